@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(conchrc VERSION 0.1.0 DESCRIPTION "ConcHRC digital twin for human-robot collaboration"
+        LANGUAGES CXX)
+
+option(CONCHRC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI does)" OFF)
+option(CONCHRC_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(CONCHRC_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
+option(CONCHRC_ENABLE_ASAN "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Every dependency is a Debian 12 package (scripts/install-deps.sh installs them).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+
+# Flags shared by every project target.
+add_library(conchrc_options INTERFACE)
+add_library(conchrc::options ALIAS conchrc_options)
+target_compile_features(conchrc_options INTERFACE cxx_std_20)
+target_include_directories(conchrc_options INTERFACE ${PROJECT_SOURCE_DIR})
+target_compile_options(conchrc_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Wunused
+                       -Woverloaded-virtual -Wnull-dereference)
+if(CONCHRC_WARNINGS_AS_ERRORS)
+  target_compile_options(conchrc_options INTERFACE -Werror)
+endif()
+if(CONCHRC_ENABLE_ASAN)
+  target_compile_options(conchrc_options INTERFACE -fsanitize=address,undefined
+                         -fno-omit-frame-pointer)
+  target_link_options(conchrc_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Where the shipped data (robot models, cell and graph files) lives when running from the build.
+set(CONCHRC_MODELS_DIR "${PROJECT_SOURCE_DIR}/models" CACHE PATH "Directory of the shipped models")
+
+# Modules, in dependency order: planning and perception depend on nothing of the project,
+# control on MuJoCo, twin on control, app on everything.
+foreach(module planning perception control twin app)
+  if(EXISTS "${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt")
+    add_subdirectory(${module})
+  endif()
+endforeach()
+
+if(CONCHRC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

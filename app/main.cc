@@ -1,0 +1,38 @@
+// The `conchrc` command line. Each subcommand lives in its own app/*_command.cc and registers
+// itself here. Exit codes: 0 success, 1 internal failure, 2 bad input (a file, a key, a flag).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <stdexcept>
+
+namespace {
+
+constexpr int kExitInternal = 1;
+constexpr int kExitBadInput = 2;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"conchrc: digital twin for concurrent human-robot collaboration (ConcHRC)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", CONCHRC_VERSION);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    // CLI11 returns 0 for --help and --version; every real parse error is bad input.
+    const int code = app.exit(error);
+    return code == 0 ? 0 : kExitBadInput;
+  } catch (const std::invalid_argument& error) {
+    // Project convention: every bad-input error derives from std::invalid_argument and its
+    // message already names the file, line or key and what was expected.
+    std::cerr << "conchrc: " << error.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& error) {
+    std::cerr << "conchrc: internal error: " << error.what() << '\n';
+    return kExitInternal;
+  }
+  return 0;
+}

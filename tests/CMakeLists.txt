@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per module (few, larger binaries build faster on two cores).
+# conchrc_add_test(NAME SOURCES... LIBS ...)
+function(conchrc_add_test name)
+  cmake_parse_arguments(arg "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE conchrc::options ${arg_LIBS} GTest::gtest GTest::gmock
+                        GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/include)
+  target_compile_definitions(${name} PRIVATE
+    CONCHRC_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+    CONCHRC_MODELS_DIR="${CONCHRC_MODELS_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+foreach(module planning perception control twin app)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
+    add_subdirectory(${module})
+  endif()
+endforeach()
+
+if(CONCHRC_BUILD_BENCHMARKS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/benchmark/CMakeLists.txt")
+  add_subdirectory(benchmark)
+endif()
