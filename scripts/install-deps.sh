@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config
-  libmujoco-dev libmujoco-samples
+  libmujoco-dev libmujoco-samples libqhull-dev  # mujoco's CMake config names qhull's include dir
   libeigen3-dev libopencv-dev liburdfdom-dev liburdfdom-tools
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev
   libzbar-dev libgtest-dev libgmock-dev libbenchmark-dev

@@ -1,0 +1,16 @@
+find_package(mujoco REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs objdetect)
+find_package(yaml-cpp REQUIRED)
+find_package(urdfdom REQUIRED)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+
+# The physical cell: URDF/cell assembly into MuJoCo, the physics loop, off-screen rendering.
+add_library(conchrc_twin
+  mujoco_handles.cc
+  mujoco_hooks.cc
+)
+add_library(conchrc::twin ALIAS conchrc_twin)
+target_link_libraries(conchrc_twin
+  PUBLIC conchrc::options mujoco::mujoco Eigen3::Eigen ${OpenCV_LIBS}
+  PRIVATE yaml-cpp ${urdfdom_LIBRARIES} PkgConfig::EGL)
+target_include_directories(conchrc_twin SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
