@@ -1,0 +1,15 @@
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+pkg_check_modules(zbar REQUIRED IMPORTED_TARGET zbar)
+
+# Perception layer: takes images and IMU samples, never the twin (the same code runs on a real
+# camera and smartwatch in bridge mode).
+add_library(conchrc_perception
+  # human activity recognition (wrist accelerometer, GMM/GMR)
+  signal_filter.cc
+  gmm.cc
+  gmr.cc
+)
+add_library(conchrc::perception ALIAS conchrc_perception)
+target_link_libraries(conchrc_perception
+  PUBLIC conchrc::options Eigen3::Eigen ${OpenCV_LIBS} PkgConfig::zbar)
+target_include_directories(conchrc_perception SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
