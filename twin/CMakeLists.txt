@@ -8,6 +8,8 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 add_library(conchrc_twin
   mujoco_handles.cc
   mujoco_hooks.cc
+  egl_context.cc
+  offscreen_renderer.cc
 )
 add_library(conchrc::twin ALIAS conchrc_twin)
 target_link_libraries(conchrc_twin

@@ -1,4 +1,6 @@
 conchrc_add_test(twin_tests
   SOURCES
     mujoco_handles_test.cc
+    egl_context_test.cc
+    offscreen_renderer_test.cc
   LIBS conchrc::twin)

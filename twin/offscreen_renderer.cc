@@ -1,0 +1,163 @@
+#include "twin/offscreen_renderer.h"
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "twin/mujoco_hooks.h"
+
+namespace conchrc::twin {
+namespace {
+
+void RequireCurrent(const EglContext& context, std::string_view what) {
+  if (!context.IsCurrent()) {
+    throw std::logic_error(std::string(what) +
+                           ": the EGL context is not current on this thread; the renderer must "
+                           "be used on the thread that owns its OpenGL context");
+  }
+}
+
+std::string CameraNames(const mjModel& model) {
+  if (model.ncam == 0) return "the model has no cameras";
+  std::string names = "the model's cameras are:";
+  for (int i = 0; i < model.ncam; ++i) {
+    const char* name = mj_id2name(&model, mjOBJ_CAMERA, i);
+    names += (i == 0 ? " " : ", ");
+    names += (name != nullptr && name[0] != '\0') ? "'" + std::string(name) + "'"
+                                                  : "#" + std::to_string(i) + " (unnamed)";
+  }
+  return names;
+}
+
+}  // namespace
+
+OffscreenRenderer::OffscreenRenderer(const EglContext& context, const mjModel& model, int max_geoms)
+    : context_(context), model_(model) {
+  RequireCurrent(context_, "OffscreenRenderer");
+  InstallMujocoHooks();  // mjr_makeContext reports unusable OpenGL through mju_error
+  mjv_defaultScene(&scene_);
+  mjv_defaultOption(&option_);
+  mjv_defaultCamera(&camera_);
+  mjr_defaultContext(&gpu_);
+  mjv_makeScene(&model_, &scene_, max_geoms);
+  try {
+    // The font is only used for overlays, which are not drawn here: the smallest scale is fastest.
+    mjr_makeContext(&model_, &gpu_, mjFONTSCALE_100);
+  } catch (...) {
+    mjr_freeContext(&gpu_);
+    mjv_freeScene(&scene_);
+    throw;
+  }
+  mjr_setBuffer(mjFB_OFFSCREEN, &gpu_);
+  if (gpu_.currentBuffer != mjFB_OFFSCREEN) {
+    mjr_freeContext(&gpu_);
+    mjv_freeScene(&scene_);
+    throw MujocoError("MuJoCo could not bind its offscreen framebuffer (mjFB_OFFSCREEN)");
+  }
+  const size_t pixels = static_cast<size_t>(gpu_.offWidth) * static_cast<size_t>(gpu_.offHeight);
+  rgb_buffer_ = std::make_unique<unsigned char[]>(3 * pixels);
+  depth_buffer_ = std::make_unique<float[]>(pixels);
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+  mjv_freeScene(&scene_);
+  // mjr_freeContext issues GL calls: it needs the context current here. If it is current on
+  // another thread, leave the GL objects to be freed with the context rather than crash.
+  if (!context_.IsCurrent()) {
+    try {
+      context_.MakeCurrent();
+    } catch (const EglError&) {
+      return;
+    }
+  }
+  mjr_freeContext(&gpu_);
+}
+
+int OffscreenRenderer::max_width() const { return gpu_.offWidth; }
+int OffscreenRenderer::max_height() const { return gpu_.offHeight; }
+
+int OffscreenRenderer::CameraId(std::string_view name) const {
+  const int id = mj_name2id(&model_, mjOBJ_CAMERA, std::string(name).c_str());
+  if (id < 0) {
+    throw UnknownCameraError("unknown camera '" + std::string(name) + "': " + CameraNames(model_));
+  }
+  return id;
+}
+
+void OffscreenRenderer::CheckSize(int width, int height) const {
+  const std::string requested = std::to_string(width) + "x" + std::to_string(height);
+  if (width <= 0 || height <= 0) {
+    throw RenderSizeError("image size " + requested +
+                          " is invalid: width and height must be "
+                          "positive");
+  }
+  if (width > gpu_.offWidth || height > gpu_.offHeight) {
+    throw RenderSizeError("image size " + requested + " exceeds the model's offscreen buffer of " +
+                          std::to_string(gpu_.offWidth) + "x" + std::to_string(gpu_.offHeight) +
+                          " pixels; raise it in the model with <visual><global offwidth=\"" +
+                          std::to_string(std::max(width, gpu_.offWidth)) + "\" offheight=\"" +
+                          std::to_string(std::max(height, gpu_.offHeight)) + "\"/></visual>");
+  }
+}
+
+Frame OffscreenRenderer::Render(mjData* data, std::string_view camera, int width, int height,
+                                bool with_depth) {
+  return RenderCameraId(data, CameraId(camera), width, height, with_depth);
+}
+
+Frame OffscreenRenderer::RenderCameraId(mjData* data, int camera_id, int width, int height,
+                                        bool with_depth) {
+  if (camera_id < 0 || camera_id >= model_.ncam) {
+    throw UnknownCameraError("camera id " + std::to_string(camera_id) +
+                             " is out of range: " + CameraNames(model_));
+  }
+  camera_.type = mjCAMERA_FIXED;
+  camera_.fixedcamid = camera_id;
+  return RenderCurrentCamera(data, width, height, with_depth);
+}
+
+Frame OffscreenRenderer::Render(mjData* data, const FreeCamera& camera, int width, int height,
+                                bool with_depth) {
+  camera_.type = mjCAMERA_FREE;
+  camera_.fixedcamid = -1;
+  camera_.trackbodyid = -1;
+  for (int i = 0; i < 3; ++i) camera_.lookat[i] = camera.lookat[i];
+  camera_.distance = camera.distance;
+  camera_.azimuth = camera.azimuth_deg;
+  camera_.elevation = camera.elevation_deg;
+  return RenderCurrentCamera(data, width, height, with_depth);
+}
+
+Frame OffscreenRenderer::RenderCurrentCamera(mjData* data, int width, int height, bool with_depth) {
+  RequireCurrent(context_, "OffscreenRenderer::Render");
+  CheckSize(width, height);
+
+  // build the abstract scene, draw it into the offscreen buffer, read it back (rows bottom-up)
+  mjv_updateScene(&model_, data, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  const mjrRect viewport = {0, 0, width, height};
+  mjr_setBuffer(mjFB_OFFSCREEN, &gpu_);
+  mjr_render(viewport, &scene_, &gpu_);
+  mjr_readPixels(rgb_buffer_.get(), with_depth ? depth_buffer_.get() : nullptr, viewport, &gpu_);
+
+  // flip to top-down and convert RGB to BGR, once, here
+  Frame frame;
+  const cv::Mat rgb_bottom_up(height, width, CV_8UC3, rgb_buffer_.get());
+  cv::Mat rgb;
+  cv::flip(rgb_bottom_up, rgb, 0);
+  cv::cvtColor(rgb, frame.bgr, cv::COLOR_RGB2BGR);
+
+  if (with_depth) {
+    // MuJoCo 2.2.2 uses the standard OpenGL depth range: a window depth d in [0, 1] of a
+    // perspective frustum [near, far] is d = (1 - near / z) * far / (far - near), hence
+    // z = near / (1 - d * (1 - near / far)). near and far are those mjr_render used.
+    const float near = scene_.camera[0].frustum_near;
+    const float far = scene_.camera[0].frustum_far;
+    const cv::Mat depth_bottom_up(height, width, CV_32F, depth_buffer_.get());
+    cv::flip(depth_bottom_up, frame.depth, 0);
+    const float k = 1.0f - near / far;
+    frame.depth.forEach<float>([near, k](float& d, const int*) { d = near / (1.0f - d * k); });
+  }
+  return frame;
+}
+
+}  // namespace conchrc::twin

@@ -1,0 +1,113 @@
+// Off-screen rendering of a MuJoCo model into OpenCV images, through an EglContext.
+//
+// Owns MuJoCo's visualisation state (mjvScene, mjvOption, mjvCamera) and the GPU-side mjrContext,
+// rendering into MuJoCo's offscreen framebuffer (mjFB_OFFSCREEN). mjr_readPixels returns rows
+// bottom-up and RGB; this class flips and converts once, here, so every image it returns is
+// upright (row 0 is the top of the view) and BGR like the rest of OpenCV.
+//
+// Threads: MuJoCo's mjrContext lives in the EglContext's OpenGL context, which is current on one
+// thread at a time. Construct, render and destroy an OffscreenRenderer on the thread where the
+// EglContext is current (the thread that created it, unless it was moved with ReleaseCurrent /
+// MakeCurrent). Render throws std::logic_error when called on another thread. The EglContext and
+// the mjModel must outlive the renderer.
+#ifndef CONCHRC_TWIN_OFFSCREEN_RENDERER_H_
+#define CONCHRC_TWIN_OFFSCREEN_RENDERER_H_
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "twin/egl_context.h"
+
+namespace conchrc::twin {
+
+// A requested image size the model's offscreen buffer cannot hold (or a non-positive size). The
+// message names the size, the limit and the MJCF attribute that raises it.
+class RenderSizeError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// A camera name the model does not have. The message lists the model's cameras.
+class UnknownCameraError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// A free (orbiting) camera, as in MuJoCo's viewer: it looks at `lookat` (world frame, metres)
+// from `distance` metres away, at `azimuth_deg` about the world z axis and `elevation_deg` above
+// the horizontal plane (negative looks down). Vertical field of view: model->vis.global.fovy.
+struct FreeCamera {
+  std::array<double, 3> lookat = {0.0, 0.0, 0.0};
+  double distance = 2.0;
+  double azimuth_deg = 90.0;
+  double elevation_deg = -45.0;
+};
+
+// One rendered view. `bgr` is CV_8UC3, upright. `depth`, when requested, is CV_32F, upright, the
+// same size: per pixel the distance in metres from the camera plane along the viewing axis
+// (z-depth, not distance along the ray); pixels where nothing was drawn read as the far clipping
+// distance (model->vis.map.zfar * model->stat.extent). Empty when not requested.
+struct Frame {
+  cv::Mat bgr;
+  cv::Mat depth;
+};
+
+class OffscreenRenderer {
+ public:
+  // Precondition: `context` is current on the calling thread. `max_geoms` bounds the geoms per
+  // frame (mjvScene capacity; extra geoms are dropped with a MuJoCo warning). Throws
+  // std::logic_error if the context is not current here, twin::MujocoError if MuJoCo rejects
+  // the OpenGL context.
+  OffscreenRenderer(const EglContext& context, const mjModel& model, int max_geoms = 5000);
+  ~OffscreenRenderer();
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+  OffscreenRenderer(OffscreenRenderer&&) = delete;
+  OffscreenRenderer& operator=(OffscreenRenderer&&) = delete;
+
+  // Renders `data` (of the constructor's model, with kinematics computed by mj_forward or
+  // mj_step; non-const because mjv_updateScene uses its scratch stack, the simulation state is
+  // not changed) from the model camera `camera`, at width x height pixels.
+  // Throws UnknownCameraError, RenderSizeError, std::logic_error (wrong thread).
+  Frame Render(mjData* data, std::string_view camera, int width, int height,
+               bool with_depth = false);
+  // Same from a free camera.
+  Frame Render(mjData* data, const FreeCamera& camera, int width, int height,
+               bool with_depth = false);
+  // Same from a camera id (0 <= id < model.ncam), for loops that resolved the name once.
+  Frame RenderCameraId(mjData* data, int camera_id, int width, int height, bool with_depth = false);
+
+  // The id of the model camera `name`; throws UnknownCameraError listing the model's cameras.
+  int CameraId(std::string_view name) const;
+
+  // The largest image this renderer can produce: the model's offscreen buffer
+  // (<visual><global offwidth offheight/>, default 640 x 480).
+  int max_width() const;
+  int max_height() const;
+
+  // What is drawn (geom groups, frames, contact points...). Defaults: mjv_defaultOption.
+  mjvOption& option() { return option_; }
+
+ private:
+  Frame RenderCurrentCamera(mjData* data, int width, int height, bool with_depth);
+  void CheckSize(int width, int height) const;
+
+  const EglContext& context_;
+  const mjModel& model_;
+  mjvScene scene_;
+  mjvOption option_;
+  mjvCamera camera_;
+  mjrContext gpu_;
+  std::unique_ptr<unsigned char[]> rgb_buffer_;
+  std::unique_ptr<float[]> depth_buffer_;
+};
+
+}  // namespace conchrc::twin
+
+#endif  // CONCHRC_TWIN_OFFSCREEN_RENDERER_H_
