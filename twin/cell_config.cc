@@ -1,0 +1,341 @@
+#include "twin/cell_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+
+namespace conchrc::twin {
+namespace {
+
+const std::set<std::string> kLabels = {"FAULTY", "NON_FAULTY", "NA"};
+constexpr int kMaxObjects = 32;
+
+// Walks a YAML mapping, remembering which keys were read so unknown ones can be reported.
+class Reader {
+ public:
+  Reader(const YAML::Node& node, std::string source, std::string path)
+      : node_(node), source_(std::move(source)), path_(std::move(path)) {
+    if (node_ && !node_.IsNull() && !node_.IsMap()) Fail(node_, path_, "expected a mapping");
+  }
+
+  [[noreturn]] void Fail(const YAML::Node& at, const std::string& key,
+                         const std::string& what) const {
+    std::ostringstream message;
+    message << source_;
+    if (at && at.Mark().line >= 0) message << ':' << at.Mark().line + 1;
+    message << ": " << key << ": " << what;
+    throw CellConfigError(message.str());
+  }
+
+  std::string Key(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+  YAML::Node Get(const std::string& key) {
+    seen_.insert(key);
+    return node_ ? node_[key] : YAML::Node();
+  }
+
+  template <typename T>
+  void Read(const std::string& key, T* value) {
+    const YAML::Node child = Get(key);
+    if (!child) return;
+    try {
+      *value = child.as<T>();
+    } catch (const YAML::Exception&) {
+      Fail(child, Key(key), "expected " + TypeName(value));
+    }
+  }
+
+  void ReadNumber(const std::string& key, double* value, double low, double high) {
+    Read(key, value);
+    if (!(*value >= low && *value <= high)) {
+      Fail(Get(key), Key(key),
+           "expected a number in [" + std::to_string(low) + ", " + std::to_string(high) + "]");
+    }
+  }
+
+  void ReadInt(const std::string& key, int* value, int low, int high) {
+    Read(key, value);
+    if (*value < low || *value > high) {
+      Fail(Get(key), Key(key),
+           "expected an integer in [" + std::to_string(low) + ", " + std::to_string(high) + "]");
+    }
+  }
+
+  template <int N>
+  void ReadVector(const std::string& key, Eigen::Matrix<double, N, 1>* value) {
+    const YAML::Node child = Get(key);
+    if (!child) return;
+    if (!child.IsSequence() || static_cast<int>(child.size()) != N) {
+      Fail(child, Key(key), "expected a list of " + std::to_string(N) + " numbers");
+    }
+    for (int i = 0; i < N; ++i) {
+      try {
+        (*value)(i) = child[static_cast<std::size_t>(i)].as<double>();
+      } catch (const YAML::Exception&) {
+        Fail(child, Key(key), "expected a list of " + std::to_string(N) + " numbers");
+      }
+    }
+  }
+
+  // Every key of the mapping must have been read.
+  void Finish() const {
+    if (!node_ || node_.IsNull()) return;
+    for (const auto& entry : node_) {
+      const std::string key = entry.first.as<std::string>();
+      if (!seen_.count(key)) {
+        std::string known;
+        for (const std::string& name : seen_) known += (known.empty() ? "" : ", ") + name;
+        Fail(entry.first, Key(key), "unknown key (expected one of: " + known + ")");
+      }
+    }
+  }
+
+  const std::string& source() const { return source_; }
+
+ private:
+  static std::string TypeName(const double*) { return "a number"; }
+  static std::string TypeName(const int*) { return "an integer"; }
+  static std::string TypeName(const bool*) { return "true or false"; }
+  static std::string TypeName(const std::string*) { return "a string"; }
+  static std::string TypeName(const std::uint64_t*) { return "a non-negative integer"; }
+  template <typename T>
+  static std::string TypeName(const T*) {
+    return "a value of the right type";
+  }
+
+  YAML::Node node_;
+  std::string source_;
+  std::string path_;
+  std::set<std::string> seen_;
+};
+
+void ParseRobot(const YAML::Node& node, const std::string& source, const std::string& path,
+                RobotConfig* robot) {
+  Reader reader(node, source, path);
+  reader.Read("name", &robot->name);
+  if (robot->name.empty()) reader.Fail(node, path + ".name", "expected a robot name");
+  reader.Read("urdf", &robot->urdf);
+  if (robot->urdf.empty()) reader.Fail(node, path + ".urdf", "expected the path of a URDF file");
+  reader.ReadVector<3>("position", &robot->position);
+  reader.ReadNumber("yaw", &robot->yaw, -10, 10);
+  reader.ReadNumber("armature", &robot->armature, 0, 10);
+  reader.Read("gravity_compensation", &robot->gravity_compensation);
+  if (const YAML::Node gains = reader.Get("servo_gains")) {
+    if (!gains.IsSequence()) reader.Fail(gains, path + ".servo_gains", "expected a list");
+    for (std::size_t i = 0; i < gains.size(); ++i) {
+      const std::string key = path + ".servo_gains[" + std::to_string(i) + "]";
+      Reader gain_reader(gains[i], source, key);
+      ServoGain gain;
+      gain_reader.Read("match", &gain.match);
+      try {
+        std::regex check(gain.match);
+      } catch (const std::regex_error&) {
+        gain_reader.Fail(gains[i], key + ".match", "expected a valid regular expression");
+      }
+      gain_reader.ReadNumber("kp", &gain.kp, 1e-6, 1e7);
+      gain_reader.ReadNumber("kv", &gain.kv, 0, 1e6);
+      gain_reader.Finish();
+      robot->servo_gains.push_back(gain);
+    }
+  }
+  if (const YAML::Node home = reader.Get("home")) {
+    if (!home.IsMap()) reader.Fail(home, path + ".home", "expected joint: position pairs");
+    for (const auto& entry : home) {
+      try {
+        robot->home[entry.first.as<std::string>()] = entry.second.as<double>();
+      } catch (const YAML::Exception&) {
+        reader.Fail(entry.second, path + ".home." + entry.first.as<std::string>(),
+                    "expected a number");
+      }
+    }
+  }
+  if (const YAML::Node sites = reader.Get("sites")) {
+    if (!sites.IsMap()) reader.Fail(sites, path + ".sites", "expected site: link pairs");
+    for (const auto& entry : sites) {
+      robot->sites[entry.first.as<std::string>()] = entry.second.as<std::string>();
+    }
+  }
+  reader.Finish();
+}
+
+void ParseCamera(const YAML::Node& node, const std::string& source, const std::string& path,
+                 CameraConfig* camera) {
+  Reader reader(node, source, path);
+  reader.Read("name", &camera->name);
+  if (camera->name.empty()) reader.Fail(node, path + ".name", "expected a camera name");
+  reader.Read("body", &camera->body);
+  reader.ReadVector<3>("position", &camera->position);
+  reader.ReadVector<3>("look_at", &camera->look_at);
+  if ((camera->look_at - camera->position).norm() < 1e-6) {
+    reader.Fail(node, path + ".look_at", "expected a point different from the position");
+  }
+  reader.ReadNumber("fovy", &camera->fovy, 1, 179);
+  reader.ReadInt("width", &camera->width, 16, 4096);
+  reader.ReadInt("height", &camera->height, 16, 4096);
+  reader.Finish();
+}
+
+void ParseObjects(const YAML::Node& node, const std::string& source, ObjectsConfig* objects) {
+  Reader reader(node, source, "objects");
+  reader.ReadInt("count", &objects->count, 1, kMaxObjects);
+  if (const YAML::Node labels = reader.Get("labels")) {
+    if (!labels.IsSequence()) reader.Fail(labels, "objects.labels", "expected a list");
+    objects->labels.clear();
+    for (const auto& label : labels) objects->labels.push_back(label.as<std::string>());
+  }
+  for (const std::string& label : objects->labels) {
+    if (!kLabels.count(label)) {
+      reader.Fail(reader.Get("labels"), "objects.labels",
+                  "unknown label '" + label + "' (expected FAULTY, NON_FAULTY or NA)");
+    }
+  }
+  reader.Read("seed", &objects->seed);
+  reader.ReadNumber("radius", &objects->radius, 0.005, 0.2);
+  reader.ReadNumber("height", &objects->height, 0.01, 0.5);
+  reader.ReadNumber("mass", &objects->mass, 0.001, 10);
+  reader.ReadNumber("min_separation", &objects->min_separation, 0, 10);
+  reader.Finish();
+  if (!objects->labels.empty() && static_cast<int>(objects->labels.size()) != objects->count) {
+    reader.Fail(node, "objects.labels",
+                "expected " + std::to_string(objects->count) + " labels (objects.count), got " +
+                    std::to_string(objects->labels.size()));
+  }
+}
+
+}  // namespace
+
+CellConfig ParseCellConfig(const std::string& yaml_text, const std::string& source,
+                           const std::string& base_dir) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& error) {
+    throw CellConfigError(source + ":" + std::to_string(error.mark.line + 1) +
+                          ": not valid YAML: " + error.msg);
+  }
+  CellConfig config;
+  config.source = source;
+  config.base_dir = base_dir;
+  Reader reader(root, source, "");
+  reader.ReadNumber("timestep", &config.timestep, 1e-4, 1e-2);
+  if (const YAML::Node robots = reader.Get("robots")) {
+    if (!robots.IsSequence()) reader.Fail(robots, "robots", "expected a list");
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      RobotConfig robot;
+      ParseRobot(robots[i], source, "robots[" + std::to_string(i) + "]", &robot);
+      config.robots.push_back(std::move(robot));
+    }
+  }
+  if (const YAML::Node table = reader.Get("table")) {
+    Reader table_reader(table, source, "table");
+    table_reader.ReadVector<3>("position", &config.table_position);
+    table_reader.ReadVector<3>("size", &config.table_size);
+    table_reader.Finish();
+  }
+  if (const YAML::Node boxes = reader.Get("boxes")) {
+    if (!boxes.IsSequence()) reader.Fail(boxes, "boxes", "expected a list");
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      const std::string key = "boxes[" + std::to_string(i) + "]";
+      Reader box_reader(boxes[i], source, key);
+      BoxConfig box;
+      box_reader.Read("name", &box.name);
+      if (box.name.empty()) box_reader.Fail(boxes[i], key + ".name", "expected a box name");
+      box_reader.ReadVector<3>("position", &box.position);
+      box_reader.ReadVector<3>("size", &box.size);
+      box_reader.ReadVector<4>("rgba", &box.rgba);
+      box_reader.Finish();
+      config.boxes.push_back(box);
+    }
+  }
+  if (const YAML::Node warehouse = reader.Get("warehouse")) {
+    Reader warehouse_reader(warehouse, source, "warehouse");
+    warehouse_reader.ReadVector<2>("center", &config.warehouse_center);
+    warehouse_reader.ReadVector<2>("size", &config.warehouse_size);
+    warehouse_reader.Finish();
+  }
+  if (const YAML::Node human = reader.Get("operator")) {
+    Reader human_reader(human, source, "operator");
+    human_reader.ReadVector<3>("position", &config.human.position);
+    human_reader.ReadNumber("yaw", &config.human.yaw, -10, 10);
+    human_reader.ReadNumber("height", &config.human.height, 1.4, 2.1);
+    human_reader.Finish();
+  }
+  if (const YAML::Node cameras = reader.Get("cameras")) {
+    if (!cameras.IsSequence()) reader.Fail(cameras, "cameras", "expected a list");
+    for (std::size_t i = 0; i < cameras.size(); ++i) {
+      CameraConfig camera;
+      ParseCamera(cameras[i], source, "cameras[" + std::to_string(i) + "]", &camera);
+      config.cameras.push_back(camera);
+    }
+  }
+  if (const YAML::Node objects = reader.Get("objects")) {
+    ParseObjects(objects, source, &config.objects);
+  }
+  if (const YAML::Node render = reader.Get("render")) {
+    Reader render_reader(render, source, "render");
+    render_reader.ReadInt("offscreen_width", &config.offscreen_width, 16, 4096);
+    render_reader.ReadInt("offscreen_height", &config.offscreen_height, 16, 4096);
+    render_reader.Finish();
+  }
+  reader.Finish();
+  return config;
+}
+
+CellConfig LoadCellConfig(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw CellConfigError(path + ": cannot open the cell file");
+  std::stringstream text;
+  text << file.rdbuf();
+  const std::string base_dir = std::filesystem::absolute(path).parent_path().string();
+  return ParseCellConfig(text.str(), path, base_dir);
+}
+
+void ApplyOverride(CellConfig* config, const std::string& assignment) {
+  const std::size_t equals = assignment.find('=');
+  if (equals == std::string::npos || equals == 0) {
+    throw CellConfigError("override '" + assignment + "': expected key=value");
+  }
+  const std::string key = assignment.substr(0, equals);
+  const std::string value = assignment.substr(equals + 1);
+  // Re-parse the one key through the same validation as the file.
+  std::string yaml;
+  const std::size_t dot = key.find('.');
+  if (dot == std::string::npos) {
+    yaml = key + ": " + value + "\n";
+  } else {
+    yaml = key.substr(0, dot) + ":\n  " + key.substr(dot + 1) + ": " + value + "\n";
+    if (key == "objects.labels") {
+      // A label list sets the count too; validate both together.
+      const auto count = 1 + std::count(value.begin(), value.end(), ',');
+      yaml = "objects:\n  labels: [" + value + "]\n  count: " + std::to_string(count) + "\n";
+    }
+  }
+  const CellConfig parsed = ParseCellConfig(yaml, "override '" + assignment + "'", "");
+  if (key == "timestep") {
+    config->timestep = parsed.timestep;
+  } else if (key == "objects.count") {
+    config->objects.count = parsed.objects.count;
+    if (!config->objects.labels.empty() &&
+        static_cast<int>(config->objects.labels.size()) != config->objects.count) {
+      config->objects.labels.clear();  // drawn from the seed for the new count
+    }
+  } else if (key == "objects.labels") {
+    config->objects.labels = parsed.objects.labels;
+    config->objects.count = static_cast<int>(parsed.objects.labels.size());
+  } else if (key == "objects.seed") {
+    config->objects.seed = parsed.objects.seed;
+  } else {
+    throw CellConfigError("override '" + assignment +
+                          "': this key cannot be overridden (expected timestep, objects.count, "
+                          "objects.labels or objects.seed)");
+  }
+}
+
+}  // namespace conchrc::twin

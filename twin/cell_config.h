@@ -1,0 +1,108 @@
+// The cell description: what stands where in the inspection cell, read from a YAML file.
+//
+// Every option has a default (the paper's cell, see models/cell/inspection_cell.yaml for the
+// documented file); loading rejects unknown keys and out-of-range values with the file, line and
+// key. Frames: world x points from Baxter towards the table, z up, origin on the floor under
+// Baxter's torso. Units: metres, radians, kilograms, seconds.
+#ifndef CONCHRC_TWIN_CELL_CONFIG_H_
+#define CONCHRC_TWIN_CELL_CONFIG_H_
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace conchrc::twin {
+
+// Bad cell file: "file:line: key: what was expected".
+class CellConfigError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+struct ServoGain {
+  std::string match;  // ECMAScript regex searched in the joint name; first match wins
+  double kp = 0.0;    // position gain [N m/rad or N/m], > 0
+  double kv = 0.0;    // velocity gain [N m s/rad or N s/m], >= 0
+};
+
+struct RobotConfig {
+  std::string name;  // "baxter" or "youbot" (the twin knows their roles by these names)
+  std::string urdf;  // path, relative to the cell file's folder
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // URDF root in world [m]
+  double yaw = 0.0;                                    // [rad]
+  double armature = 0.01;                              // added to every joint
+  bool gravity_compensation = true;    // the loop cancels gravity on the robot's joints
+  std::vector<ServoGain> servo_gains;  // position servos on every non-fixed joint
+  std::map<std::string, double> home;  // keyframe `home` joint positions (others: 0 or range)
+  // Sites to add: site name -> URDF link that carries it (at the link frame).
+  std::map<std::string, std::string> sites;
+};
+
+struct BoxConfig {
+  std::string name;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // centre of the bottom face [m]
+  Eigen::Vector3d size{0.3, 0.3, 0.15};                // outer x, y, height [m]
+  Eigen::Vector4d rgba{0.6, 0.6, 0.6, 1};
+};
+
+struct CameraConfig {
+  std::string name;
+  std::string body = "world";  // body that carries the camera ("world" or a URDF link)
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // in the body frame [m]
+  Eigen::Vector3d look_at = Eigen::Vector3d::UnitX();  // point looked at, body frame [m]
+  double fovy = 45.0;                                  // vertical field of view [deg], in (0, 180)
+  int width = 640;                                     // default render size [px]
+  int height = 480;
+};
+
+struct ObjectsConfig {
+  int count = 4;  // 1 .. 32
+  // Labels in object order: FAULTY, NON_FAULTY or NA. Empty: drawn from the seed.
+  std::vector<std::string> labels;
+  std::uint64_t seed = 1;        // drives placement and drawn labels
+  double radius = 0.02;          // [m]
+  double height = 0.10;          // [m]
+  double mass = 0.08;            // [kg]
+  double min_separation = 0.25;  // between object centres in the warehouse area [m]
+};
+
+struct OperatorConfig {
+  Eigen::Vector3d position{1.45, 0.0, 0.0};  // standing place, feet on the floor [m]
+  double yaw = 3.14159265358979;             // facing Baxter [rad]
+  double height = 1.75;                      // body height [m], 1.4 .. 2.1
+};
+
+struct CellConfig {
+  std::string source;       // the file it came from ("<defaults>" if none)
+  std::string base_dir;     // folder against which relative paths resolve
+  double timestep = 0.002;  // physics step [s], 0.0001 .. 0.01
+  std::vector<RobotConfig> robots;
+  Eigen::Vector3d table_position{0.85, 0.0, 0.0};  // centre of the table's footprint [m]
+  Eigen::Vector3d table_size{0.6, 1.2, 0.75};      // x, y, top height [m]
+  std::vector<BoxConfig> boxes;
+  Eigen::Vector2d warehouse_center{3.5, 2.5};  // [m]
+  Eigen::Vector2d warehouse_size{1.5, 1.0};    // [m]
+  OperatorConfig human;
+  std::vector<CameraConfig> cameras;
+  ObjectsConfig objects;
+  int offscreen_width = 1280;  // MuJoCo offscreen buffer [px], 16 .. 4096
+  int offscreen_height = 960;
+};
+
+// Reads a cell file. Throws CellConfigError naming the file, line and key.
+CellConfig LoadCellConfig(const std::string& path);
+
+// Parses cell YAML text; `source` names it in messages, `base_dir` resolves relative paths.
+CellConfig ParseCellConfig(const std::string& yaml_text, const std::string& source,
+                           const std::string& base_dir);
+
+// Overrides from the command line, `key=value` with dotted keys (objects.count=2,
+// objects.seed=7, objects.labels=FAULTY,NA). Throws CellConfigError naming the key.
+void ApplyOverride(CellConfig* config, const std::string& assignment);
+
+}  // namespace conchrc::twin
+
+#endif  // CONCHRC_TWIN_CELL_CONFIG_H_
