@@ -7,6 +7,8 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "app/graph_command.h"
+
 namespace {
 
 constexpr int kExitInternal = 1;
@@ -18,6 +20,7 @@ int main(int argc, char** argv) {
   CLI::App app{"conchrc: digital twin for concurrent human-robot collaboration (ConcHRC)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", CONCHRC_VERSION);
+  conchrc::app::RegisterGraphCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,14 @@
+find_package(yaml-cpp REQUIRED)
+
+# The AND/OR graph engine: no dependency on anything else of the project (usable on its own).
+add_library(conchrc_planning
+  model.cc
+  engine.cc
+  text_format.cc
+  yaml_format.cc
+  events.cc
+  dot.cc
+  generator.cc
+)
+add_library(conchrc::planning ALIAS conchrc_planning)
+target_link_libraries(conchrc_planning PUBLIC conchrc::options PRIVATE yaml-cpp)

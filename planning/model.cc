@@ -1,0 +1,896 @@
+#include "planning/model.h"
+
+#include <algorithm>
+#include <functional>
+#include <set>
+#include <sstream>
+#include <unordered_set>
+#include <utility>
+
+namespace conchrc::planning {
+
+namespace {
+
+std::string Where(const SourceLocation& where) {
+  std::ostringstream out;
+  out << (where.file.empty() ? "<graph>" : where.file);
+  if (where.line > 0) out << ':' << where.line;
+  return out.str();
+}
+
+constexpr NodeId kAmbiguous = kNone - 1;
+
+void CheckName(const std::string& name, const char* what, const SourceLocation& where) {
+  if (name.empty()) throw GraphError(where, std::string("empty ") + what + " name");
+  if (name.find_first_of("/\"\n") != std::string::npos) {
+    throw GraphError(where, std::string(what) + " name '" + name +
+                                "' must not contain '/', '\"' or a line break");
+  }
+}
+
+const GraphSpec* FindSpec(const ModelSpec& spec, const std::string& name) {
+  for (const GraphSpec& graph : spec.graphs) {
+    if (graph.name == name) return &graph;
+  }
+  return nullptr;
+}
+
+// Per-graph validation on names; returns the index of the root node.
+int ValidateGraphSpec(const ModelSpec& model, const GraphSpec& graph) {
+  CheckName(graph.name, "graph", graph.where);
+  std::unordered_map<std::string, int> node_index;
+  for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
+    const NodeSpec& node = graph.nodes[i];
+    CheckName(node.name, "node", node.where);
+    if (!node_index.emplace(node.name, static_cast<int>(i)).second) {
+      throw GraphError(
+          node.where,
+          "duplicate node '" + node.name + "' in graph '" + graph.name + "' (first at " +
+              Where(graph.nodes[static_cast<std::size_t>(node_index[node.name])].where) + ")");
+    }
+  }
+  if (graph.nodes.empty()) throw GraphError(graph.where, "graph '" + graph.name + "' has no nodes");
+  const int n = static_cast<int>(graph.nodes.size());
+  std::vector<std::vector<int>> in(static_cast<std::size_t>(n)), out(static_cast<std::size_t>(n));
+  std::vector<int> is_child(static_cast<std::size_t>(n), kNone);
+  std::unordered_set<std::string> arc_names;
+  std::vector<std::vector<int>> arc_children(graph.arcs.size());
+  std::vector<int> arc_parent(graph.arcs.size());
+  for (std::size_t a = 0; a < graph.arcs.size(); ++a) {
+    const ArcSpec& arc = graph.arcs[a];
+    CheckName(arc.name, "hyper-arc", arc.where);
+    if (!arc_names.insert(arc.name).second) {
+      throw GraphError(arc.where,
+                       "duplicate hyper-arc '" + arc.name + "' in graph '" + graph.name + "'");
+    }
+    auto parent = node_index.find(arc.parent);
+    if (parent == node_index.end()) {
+      throw GraphError(arc.where, "hyper-arc '" + arc.name + "': unknown parent node '" +
+                                      arc.parent + "' in graph '" + graph.name + "'");
+    }
+    arc_parent[a] = parent->second;
+    if (arc.children.empty()) {
+      throw GraphError(arc.where, "hyper-arc '" + arc.name + "' has no children");
+    }
+    std::unordered_set<std::string> seen;
+    for (std::size_t c = 0; c < arc.children.size(); ++c) {
+      const SourceLocation& where = c < arc.child_where.size() ? arc.child_where[c] : arc.where;
+      auto child = node_index.find(arc.children[c]);
+      if (child == node_index.end()) {
+        throw GraphError(where, "hyper-arc '" + arc.name + "': unknown child node '" +
+                                    arc.children[c] + "' in graph '" + graph.name + "'");
+      }
+      if (!seen.insert(arc.children[c]).second) {
+        throw GraphError(
+            where, "hyper-arc '" + arc.name + "' lists child '" + arc.children[c] + "' twice");
+      }
+      arc_children[a].push_back(child->second);
+      is_child[static_cast<std::size_t>(child->second)] = static_cast<int>(a);
+      out[static_cast<std::size_t>(child->second)].push_back(static_cast<int>(a));
+    }
+    in[static_cast<std::size_t>(parent->second)].push_back(static_cast<int>(a));
+
+    // Actions and precedence.
+    std::unordered_map<std::string, int> action_index;
+    for (std::size_t i = 0; i < arc.actions.size(); ++i) {
+      const ActionSpec& action = arc.actions[i];
+      CheckName(action.name, "action", action.where);
+      if (!action_index.emplace(action.name, static_cast<int>(i)).second) {
+        throw GraphError(action.where,
+                         "hyper-arc '" + arc.name + "': duplicate action '" + action.name + "'");
+      }
+      for (const std::string& agent : action.agents) {
+        const auto known =
+            std::find_if(model.agents.begin(), model.agents.end(),
+                         [&](const AgentSpec& known_agent) { return known_agent.name == agent; });
+        if (known == model.agents.end()) {
+          throw GraphError(action.where,
+                           "action '" + action.name + "': unknown agent '" + agent + "'");
+        }
+        if (!action.capability.empty() &&
+            std::find(known->capabilities.begin(), known->capabilities.end(), action.capability) ==
+                known->capabilities.end()) {
+          throw GraphError(action.where, "action '" + action.name + "': agent '" + agent +
+                                             "' lacks capability '" + action.capability + "'");
+        }
+      }
+      for (const auto& [agent, cost] : action.agent_costs) {
+        if (std::find(action.agents.begin(), action.agents.end(), agent) == action.agents.end() &&
+            std::find_if(model.agents.begin(), model.agents.end(),
+                         [&](const AgentSpec& known_agent) { return known_agent.name == agent; }) ==
+                model.agents.end()) {
+          throw GraphError(action.where,
+                           "action '" + action.name + "': cost for unknown agent '" + agent + "'");
+        }
+        (void)cost;
+      }
+    }
+    for (const ActionSpec& action : arc.actions) {
+      for (const std::string& before : action.after) {
+        if (!action_index.contains(before)) {
+          throw GraphError(action.where, "action '" + action.name + "': 'after' names unknown " +
+                                             "action '" + before + "' of hyper-arc '" + arc.name +
+                                             "'");
+        }
+      }
+    }
+    // precedence cycle check (Kahn)
+    {
+      const std::size_t k = arc.actions.size();
+      std::vector<int> indegree(k, 0);
+      std::vector<std::vector<int>> next(k);
+      for (std::size_t i = 0; i < k; ++i) {
+        const ActionSpec& action = arc.actions[i];
+        if (action.has_after) {
+          for (const std::string& before : action.after) {
+            next[static_cast<std::size_t>(action_index[before])].push_back(static_cast<int>(i));
+            ++indegree[i];
+          }
+        } else if (i > 0) {
+          next[i - 1].push_back(static_cast<int>(i));
+          ++indegree[i];
+        }
+      }
+      std::vector<int> ready;
+      for (std::size_t i = 0; i < k; ++i)
+        if (indegree[i] == 0) ready.push_back(static_cast<int>(i));
+      std::size_t done = 0;
+      while (!ready.empty()) {
+        const int i = ready.back();
+        ready.pop_back();
+        ++done;
+        for (int j : next[static_cast<std::size_t>(i)])
+          if (--indegree[static_cast<std::size_t>(j)] == 0) ready.push_back(j);
+      }
+      if (done != k) {
+        throw GraphError(arc.where,
+                         "hyper-arc '" + arc.name + "': the action precedence has a cycle");
+      }
+    }
+
+    // Lower layer.
+    if (!arc.lower.empty()) {
+      const GraphSpec* lower = FindSpec(model, arc.lower);
+      if (lower == nullptr) {
+        throw GraphError(arc.where, "hyper-arc '" + arc.name + "': unknown lower-layer graph '" +
+                                        arc.lower + "'");
+      }
+      if (!arc.actions.empty()) {
+        throw GraphError(arc.where, "hyper-arc '" + arc.name +
+                                        "' is refined by a lower graph and cannot also list "
+                                        "actions (the lower graph's arcs hold them)");
+      }
+    }
+  }
+
+  for (const std::string& agent : graph.agents) {
+    if (std::find_if(model.agents.begin(), model.agents.end(), [&](const AgentSpec& known_agent) {
+          return known_agent.name == agent;
+        }) == model.agents.end()) {
+      throw GraphError(graph.where, "graph '" + graph.name + "': unknown agent '" + agent + "'");
+    }
+  }
+
+  // Cycle check: iterative DFS over child -> parent edges (generated graphs can be 100,000 deep).
+  {
+    std::vector<int> colour(static_cast<std::size_t>(n), 0);
+    std::vector<std::pair<int, std::size_t>> stack;  // (node, next out-arc index)
+    for (int start = 0; start < n; ++start) {
+      if (colour[static_cast<std::size_t>(start)] != 0) continue;
+      stack.emplace_back(start, 0);
+      colour[static_cast<std::size_t>(start)] = 1;
+      while (!stack.empty()) {
+        auto& [v, next] = stack.back();
+        const std::vector<int>& arcs = out[static_cast<std::size_t>(v)];
+        if (next == arcs.size()) {
+          colour[static_cast<std::size_t>(v)] = 2;
+          stack.pop_back();
+          continue;
+        }
+        const int a = arcs[next++];
+        const int p = arc_parent[static_cast<std::size_t>(a)];
+        if (colour[static_cast<std::size_t>(p)] == 1) {
+          throw GraphError(graph.arcs[static_cast<std::size_t>(a)].where,
+                           "graph '" + graph.name + "' has a cycle: hyper-arc '" +
+                               graph.arcs[static_cast<std::size_t>(a)].name + "' leads from '" +
+                               graph.nodes[static_cast<std::size_t>(v)].name + "' back to '" +
+                               graph.nodes[static_cast<std::size_t>(p)].name + "'");
+        }
+        if (colour[static_cast<std::size_t>(p)] == 0) {
+          colour[static_cast<std::size_t>(p)] = 1;
+          stack.emplace_back(p, 0);
+        }
+      }
+    }
+  }
+
+  // Root: the only node that is not a child of any arc.
+  std::vector<int> roots;
+  for (int v = 0; v < n; ++v)
+    if (is_child[static_cast<std::size_t>(v)] == kNone) roots.push_back(v);
+  int root = kNone;
+  if (!graph.root.empty()) {
+    auto declared = node_index.find(graph.root);
+    if (declared == node_index.end()) {
+      throw GraphError(graph.root_where.line > 0 ? graph.root_where : graph.where,
+                       "graph '" + graph.name + "': unknown root node '" + graph.root + "'");
+    }
+    root = declared->second;
+    const int arc_of = is_child[static_cast<std::size_t>(root)];
+    if (arc_of != kNone) {
+      throw GraphError(graph.root_where.line > 0 ? graph.root_where : graph.where,
+                       "graph '" + graph.name + "': root '" + graph.root +
+                           "' is a child of hyper-arc '" +
+                           graph.arcs[static_cast<std::size_t>(arc_of)].name + "'");
+    }
+  }
+  if (roots.empty()) {
+    throw GraphError(graph.where, "graph '" + graph.name + "' has no root (every node is a child)");
+  }
+  if (roots.size() > 1) {
+    std::string list;
+    int other = kNone;
+    for (int r : roots) {
+      list += (list.empty() ? "'" : ", '") + graph.nodes[static_cast<std::size_t>(r)].name + "'";
+      if (r != root && other == kNone) other = r;
+    }
+    throw GraphError(graph.nodes[static_cast<std::size_t>(other)].where,
+                     "graph '" + graph.name +
+                         "' has several roots (nodes that are no hyper-arc's "
+                         "child): " +
+                         list);
+  }
+  root = roots.front();
+
+  // Reachability from the leaves (AND over children, OR over arcs).
+  {
+    std::vector<char> reached(static_cast<std::size_t>(n), 0);
+    std::vector<int> missing(graph.arcs.size());
+    std::vector<int> queue;
+    for (int v = 0; v < n; ++v) {
+      if (in[static_cast<std::size_t>(v)].empty()) {
+        reached[static_cast<std::size_t>(v)] = 1;
+        queue.push_back(v);
+      }
+    }
+    for (std::size_t a = 0; a < graph.arcs.size(); ++a)
+      missing[a] = static_cast<int>(arc_children[a].size());
+    while (!queue.empty()) {
+      const int v = queue.back();
+      queue.pop_back();
+      for (int a : out[static_cast<std::size_t>(v)]) {
+        if (--missing[static_cast<std::size_t>(a)] == 0) {
+          const int p = arc_parent[static_cast<std::size_t>(a)];
+          if (!reached[static_cast<std::size_t>(p)]) {
+            reached[static_cast<std::size_t>(p)] = 1;
+            queue.push_back(p);
+          }
+        }
+      }
+    }
+    for (int v = 0; v < n; ++v) {
+      if (!reached[static_cast<std::size_t>(v)]) {
+        throw GraphError(graph.nodes[static_cast<std::size_t>(v)].where,
+                         "graph '" + graph.name + "': node '" +
+                             graph.nodes[static_cast<std::size_t>(v)].name +
+                             "' cannot be reached from the leaves");
+      }
+    }
+  }
+
+  // Entangled nodes must be leaves.
+  for (int v = 0; v < n; ++v) {
+    const NodeSpec& node = graph.nodes[static_cast<std::size_t>(v)];
+    if (!node.entangled_graph.empty() && !in[static_cast<std::size_t>(v)].empty()) {
+      throw GraphError(
+          node.where,
+          "node '" + node.name + "' is entangled but is not a leaf (hyper-arc '" +
+              graph.arcs[static_cast<std::size_t>(in[static_cast<std::size_t>(v)].front())].name +
+              "' leads into it)");
+    }
+  }
+  return root;
+}
+
+}  // namespace
+
+GraphError::GraphError(const SourceLocation& where, const std::string& message)
+    : std::invalid_argument(Where(where) + ": " + message),
+      file_(where.file),
+      line_(where.line),
+      message_(message) {}
+
+// Builds a Model from a validated spec (see BuildModel).
+class ModelBuilder {
+ public:
+  ModelBuilder(const ModelSpec& spec, int objects) : spec_(spec) {
+    model_.objects_ = objects > 0 ? objects : std::max(1, spec.objects);
+  }
+
+  Model Build() {
+    model_.name_ = spec_.name;
+    ValidateModelLevel();
+    for (const AgentSpec& agent : spec_.agents) {
+      model_.agent_by_name_[agent.name] = static_cast<AgentId>(model_.agents_.size());
+      model_.agents_.push_back(Agent{agent.name, agent.human, agent.capabilities});
+    }
+    // Top-level graphs: not used as a lower layer by any arc, not the termination graph.
+    std::set<std::string> used_as_lower;
+    for (const GraphSpec& graph : spec_.graphs)
+      for (const ArcSpec& arc : graph.arcs)
+        if (!arc.lower.empty()) used_as_lower.insert(arc.lower);
+    for (const GraphSpec& graph : spec_.graphs) {
+      if (used_as_lower.contains(graph.name) || graph.name == spec_.termination) continue;
+      if (graph.per_object) {
+        for (int k = 1; k <= model_.objects_; ++k) {
+          model_.concurrent_.push_back(Instantiate(graph, GraphRole::kConcurrent, k, kNone, 0,
+                                                   graph.name + "#" + std::to_string(k)));
+        }
+      } else {
+        model_.concurrent_.push_back(
+            Instantiate(graph, GraphRole::kConcurrent, 0, kNone, 0, graph.name));
+      }
+    }
+    if (model_.concurrent_.empty()) {
+      throw GraphError(spec_.where, "model '" + spec_.name +
+                                        "' has no top-level graph (every graph is a lower layer)");
+    }
+    if (!spec_.termination.empty()) {
+      const GraphSpec* termination = FindSpec(spec_, spec_.termination);
+      if (termination == nullptr) throw GraphError(spec_.where, "unknown termination graph");
+      if (termination->per_object) {
+        throw GraphError(termination->where, "the termination graph cannot be per_object");
+      }
+      model_.top_ =
+          Instantiate(*termination, GraphRole::kTermination, 0, kNone, 0, termination->name);
+    } else if (model_.concurrent_.size() > 1) {
+      SynthesiseTermination();
+    } else {
+      model_.top_ = model_.concurrent_.front();
+    }
+    ResolveEntanglements();
+    Finish();
+    return std::move(model_);
+  }
+
+ private:
+  void ValidateModelLevel() {
+    std::unordered_set<std::string> names;
+    for (const AgentSpec& agent : spec_.agents) {
+      CheckName(agent.name, "agent", agent.where);
+      if (!names.insert(agent.name).second)
+        throw GraphError(agent.where, "duplicate agent '" + agent.name + "'");
+    }
+    names.clear();
+    for (const GraphSpec& graph : spec_.graphs) {
+      if (!names.insert(graph.name).second)
+        throw GraphError(graph.where, "duplicate graph '" + graph.name + "'");
+    }
+    if (!spec_.termination.empty() && FindSpec(spec_, spec_.termination) == nullptr) {
+      throw GraphError(spec_.where, "unknown termination graph '" + spec_.termination + "'");
+    }
+    for (const GraphSpec& graph : spec_.graphs)
+      roots_[graph.name] = ValidateGraphSpec(spec_, graph);
+    // Refinement cycles: a graph refining itself through lower layers.
+    std::map<std::string, int> colour;
+    std::function<void(const GraphSpec&)> visit = [&](const GraphSpec& graph) {
+      colour[graph.name] = 1;
+      for (const ArcSpec& arc : graph.arcs) {
+        if (arc.lower.empty()) continue;
+        if (colour[arc.lower] == 1) {
+          throw GraphError(arc.where, "cycle of lower layers: hyper-arc '" + arc.name +
+                                          "' of graph '" + graph.name + "' is refined by graph '" +
+                                          arc.lower + "', which contains it");
+        }
+        if (colour[arc.lower] == 0) visit(SpecNamed(arc.lower));
+      }
+      colour[graph.name] = 2;
+    };
+    for (const GraphSpec& graph : spec_.graphs)
+      if (colour[graph.name] == 0) visit(graph);
+    // Lower mappings and entanglement targets (by name).
+    for (const GraphSpec& graph : spec_.graphs) {
+      for (const ArcSpec& arc : graph.arcs) {
+        if (arc.lower.empty()) continue;
+        const GraphSpec& lower = SpecNamed(arc.lower);
+        const std::string& lower_root =
+            lower.nodes[static_cast<std::size_t>(roots_[lower.name])].name;
+        if (!arc.parent_to_root.empty() && arc.parent_to_root != lower_root) {
+          throw GraphError(arc.where, "hyper-arc '" + arc.name + "': parent maps to '" +
+                                          arc.parent_to_root + "' but the root of '" + lower.name +
+                                          "' is '" + lower_root + "'");
+        }
+        std::unordered_set<std::string> children(arc.children.begin(), arc.children.end());
+        std::unordered_set<std::string> used_child, used_leaf;
+        for (const auto& [child, leaf] : arc.child_to_leaf) {
+          if (!children.contains(child)) {
+            throw GraphError(arc.where, "hyper-arc '" + arc.name + "': mapping names '" + child +
+                                            "', which is not one of its children");
+          }
+          const auto it = std::find_if(lower.nodes.begin(), lower.nodes.end(),
+                                       [&](const NodeSpec& n) { return n.name == leaf; });
+          if (it == lower.nodes.end() || !IsLeaf(lower, leaf)) {
+            throw GraphError(arc.where, "hyper-arc '" + arc.name + "': mapping names '" + leaf +
+                                            "', which is not a leaf of lower graph '" + lower.name +
+                                            "'");
+          }
+          if (!it->entangled_graph.empty()) {
+            throw GraphError(arc.where, "hyper-arc '" + arc.name + "': lower leaf '" + leaf +
+                                            "' is entangled and cannot also be mapped");
+          }
+          if (!used_child.insert(child).second || !used_leaf.insert(leaf).second) {
+            throw GraphError(arc.where, "hyper-arc '" + arc.name + "': mapping uses '" + child +
+                                            "' or '" + leaf + "' twice");
+          }
+        }
+      }
+      for (const NodeSpec& node : graph.nodes) {
+        if (node.entangled_graph.empty()) continue;
+        const GraphSpec* target = FindSpec(spec_, node.entangled_graph);
+        if (target == nullptr) {
+          throw GraphError(node.where, "node '" + node.name + "' is entangled with graph '" +
+                                           node.entangled_graph + "', which does not exist");
+        }
+        if (std::none_of(target->nodes.begin(), target->nodes.end(),
+                         [&](const NodeSpec& n) { return n.name == node.entangled_node; })) {
+          throw GraphError(node.where, "node '" + node.name + "' is entangled with '" +
+                                           node.entangled_graph + "/" + node.entangled_node +
+                                           "', which does not exist");
+        }
+        if (target->name == graph.name &&
+            !(graph.per_object && node.entangled_instance == InstanceRef::kPrevious)) {
+          throw GraphError(node.where, "node '" + node.name +
+                                           "' is entangled with a node of its own graph "
+                                           "instance (only instance: previous of a per_object "
+                                           "graph may refer to its own graph)");
+        }
+      }
+    }
+  }
+
+  const GraphSpec& SpecNamed(const std::string& name) const {
+    const GraphSpec* found = FindSpec(spec_, name);
+    if (found == nullptr) throw GraphError(spec_.where, "unknown graph '" + name + "'");
+    return *found;
+  }
+
+  static bool IsLeaf(const GraphSpec& graph, const std::string& name) {
+    return std::none_of(graph.arcs.begin(), graph.arcs.end(),
+                        [&](const ArcSpec& a) { return a.parent == name; });
+  }
+
+  // Appends one instance of `spec` (and, recursively, of its lower graphs). Returns its id.
+  GraphId Instantiate(const GraphSpec& spec, GraphRole role, int object, ArcId refines, int depth,
+                      const std::string& instance_name) {
+    const GraphId id = static_cast<GraphId>(model_.graphs_.size());
+    if (!model_.graph_by_name_.emplace(instance_name, id).second) {
+      throw GraphError(spec.where, "duplicate graph instance '" + instance_name + "'");
+    }
+    Graph graph;
+    graph.name = instance_name;
+    graph.spec_name = spec.name;
+    graph.role = role;
+    graph.object = object;
+    graph.refines = refines;
+    graph.depth = depth;
+    graph.first_node = static_cast<NodeId>(model_.nodes_.size());
+    if (spec.agents.empty()) {
+      for (AgentId a = 0; a < static_cast<AgentId>(model_.agents_.size()); ++a)
+        graph.agents.push_back(a);
+    } else {
+      for (const std::string& name : spec.agents)
+        graph.agents.push_back(model_.agent_by_name_[name]);
+    }
+    // Nodes (per_object nodes of a graph that is not per-object expand to one copy per object).
+    std::unordered_map<std::string, std::vector<NodeId>> ids;
+    const bool expand = object == 0 && role != GraphRole::kLower;
+    for (const NodeSpec& node : spec.nodes) {
+      const int copies = expand && node.per_object ? model_.objects_ : 1;
+      for (int k = 1; k <= copies; ++k) {
+        Node built;
+        built.name = copies > 1 || (expand && node.per_object) ? node.name + "#" + std::to_string(k)
+                                                               : node.name;
+        built.graph = id;
+        built.cost = node.cost;
+        built.processes = node.processes;
+        built.where = node.where;
+        const NodeId nid = static_cast<NodeId>(model_.nodes_.size());
+        ids[node.name].push_back(nid);
+        model_.nodes_.push_back(std::move(built));
+        if (!node.entangled_graph.empty()) {
+          if (role == GraphRole::kLower) {
+            throw GraphError(node.where, "node '" + node.name +
+                                             "': only nodes of top-level graphs can be entangled "
+                                             "(graph '" +
+                                             spec.name + "' is a lower layer)");
+          }
+          pending_.push_back(Pending{nid, &node, expand && node.per_object ? k : object});
+        }
+      }
+    }
+    graph.end_node = static_cast<NodeId>(model_.nodes_.size());
+    graph.root = ids[spec.nodes[static_cast<std::size_t>(roots_[spec.name])].name].front();
+    // Arcs and actions.
+    graph.first_arc = static_cast<ArcId>(model_.arcs_.size());
+    std::vector<std::pair<ArcId, const ArcSpec*>> refined;
+    for (const ArcSpec& spec_arc : spec.arcs) {
+      Arc arc;
+      arc.name = spec_arc.name;
+      arc.graph = id;
+      arc.cost = spec_arc.cost;
+      arc.where = spec_arc.where;
+      const std::vector<NodeId>& parent_ids = ids[spec_arc.parent];
+      if (parent_ids.size() != 1) {
+        throw GraphError(spec_arc.where, "hyper-arc '" + spec_arc.name + "': parent '" +
+                                             spec_arc.parent + "' is a per_object node");
+      }
+      arc.parent = parent_ids.front();
+      for (const std::string& child : spec_arc.children)
+        for (NodeId c : ids[child]) arc.children.push_back(c);
+      arc.first_action = static_cast<ActionId>(model_.actions_.size());
+      arc.action_count = static_cast<int>(spec_arc.actions.size());
+      const ArcId aid = static_cast<ArcId>(model_.arcs_.size());
+      std::unordered_map<std::string, int> index;
+      for (std::size_t i = 0; i < spec_arc.actions.size(); ++i)
+        index[spec_arc.actions[i].name] = static_cast<int>(i);
+      for (std::size_t i = 0; i < spec_arc.actions.size(); ++i) {
+        const ActionSpec& s = spec_arc.actions[i];
+        Action action;
+        action.name = s.name;
+        action.arc = aid;
+        action.index = static_cast<int>(i);
+        std::vector<AgentId> allowed;
+        if (!s.agents.empty()) {
+          for (const std::string& name : s.agents) allowed.push_back(model_.agent_by_name_[name]);
+        } else {
+          for (AgentId a : graph.agents) {
+            const Agent& agent = model_.agents_[static_cast<std::size_t>(a)];
+            if (s.capability.empty() ||
+                std::find(agent.capabilities.begin(), agent.capabilities.end(), s.capability) !=
+                    agent.capabilities.end()) {
+              allowed.push_back(a);
+            }
+          }
+          if (allowed.empty() && !model_.agents_.empty()) {
+            throw GraphError(s.where, "action '" + s.name + "': no agent of graph '" + spec.name +
+                                          "' has capability '" + s.capability + "'");
+          }
+        }
+        for (AgentId a : allowed) {
+          action.agents.push_back(a);
+          const auto it = s.agent_costs.find(model_.agents_[static_cast<std::size_t>(a)].name);
+          action.agent_costs.push_back(it == s.agent_costs.end() ? s.cost : it->second);
+        }
+        if (s.has_after) {
+          for (const std::string& before : s.after) action.predecessors.push_back(index[before]);
+        } else if (i > 0) {
+          action.predecessors.push_back(static_cast<int>(i) - 1);
+        }
+        model_.actions_.push_back(std::move(action));
+      }
+      model_.arcs_.push_back(std::move(arc));
+      if (!spec_arc.lower.empty()) refined.emplace_back(aid, &spec_arc);
+    }
+    graph.end_arc = static_cast<ArcId>(model_.arcs_.size());
+    model_.graphs_.push_back(std::move(graph));
+
+    // Lower layers, one instance per use.
+    for (const auto& [aid, spec_arc] : refined) {
+      const GraphSpec& lower = SpecNamed(spec_arc->lower);
+      std::string name = lower.name + (object > 0 ? "#" + std::to_string(object) : "");
+      if (model_.graph_by_name_.contains(name))
+        name = lower.name + "@" + spec_arc->name + (object > 0 ? "#" + std::to_string(object) : "");
+      for (int suffix = 2; model_.graph_by_name_.contains(name); ++suffix)
+        name = lower.name + "@" + spec_arc->name + "~" + std::to_string(suffix);
+      const GraphId lid = Instantiate(lower, GraphRole::kLower, object, aid, depth + 1, name);
+      Arc& arc = model_.arcs_[static_cast<std::size_t>(aid)];
+      arc.lower = lid;
+      const Graph& lg = model_.graphs_[static_cast<std::size_t>(lid)];
+      model_.nodes_[static_cast<std::size_t>(lg.root)].refined_root_of = aid;
+      // M1: explicit, else same name, else declaration order.
+      std::vector<std::pair<NodeId, NodeId>> mapping;
+      auto lower_node = [&](const std::string& n) {
+        for (NodeId v = lg.first_node; v < lg.end_node; ++v)
+          if (model_.nodes_[static_cast<std::size_t>(v)].name == n) return v;
+        return kNone;
+      };
+      auto upper_child = [&](const std::string& n) {
+        for (NodeId c : arc.children)
+          if (model_.nodes_[static_cast<std::size_t>(c)].name == n) return c;
+        return kNone;
+      };
+      std::vector<NodeId> lower_leaves;
+      for (NodeId v = lg.first_node; v < lg.end_node; ++v) {
+        bool leaf = true;
+        for (const ArcSpec& la : lower.arcs)
+          if (la.parent == model_.nodes_[static_cast<std::size_t>(v)].name) leaf = false;
+        if (leaf && model_.nodes_[static_cast<std::size_t>(v)].mirror_of == kNone)
+          lower_leaves.push_back(v);
+      }
+      if (spec_arc->explicit_mapping) {
+        for (const auto& [child, leaf] : spec_arc->child_to_leaf)
+          mapping.emplace_back(upper_child(child), lower_node(leaf));
+      } else {
+        std::vector<NodeId> free_children, free_leaves;
+        std::unordered_set<NodeId> taken;
+        for (NodeId c : arc.children) {
+          const NodeId same = lower_node(model_.nodes_[static_cast<std::size_t>(c)].name);
+          if (same != kNone &&
+              std::find(lower_leaves.begin(), lower_leaves.end(), same) != lower_leaves.end()) {
+            mapping.emplace_back(c, same);
+            taken.insert(same);
+          } else {
+            free_children.push_back(c);
+          }
+        }
+        for (NodeId leaf : lower_leaves)
+          if (!taken.contains(leaf)) free_leaves.push_back(leaf);
+        for (std::size_t i = 0; i < free_children.size() && i < free_leaves.size(); ++i)
+          mapping.emplace_back(free_children[i], free_leaves[i]);
+      }
+      for (NodeId c : arc.children) {
+        if (std::none_of(mapping.begin(), mapping.end(),
+                         [&](const auto& m) { return m.first == c; }))
+          arc.unmapped_children.push_back(c);
+      }
+      for (const auto& [child, leaf] : mapping) {
+        model_.nodes_[static_cast<std::size_t>(leaf)].mirror_of = child;
+        model_.nodes_[static_cast<std::size_t>(leaf)].entangled = false;
+      }
+    }
+    return id;
+  }
+
+  void SynthesiseTermination() {
+    const GraphId id = static_cast<GraphId>(model_.graphs_.size());
+    Graph graph;
+    graph.name = "termination";
+    for (int suffix = 2; model_.graph_by_name_.contains(graph.name); ++suffix)
+      graph.name = "termination~" + std::to_string(suffix);
+    model_.graph_by_name_[graph.name] = id;
+    graph.spec_name = graph.name;
+    graph.role = GraphRole::kTermination;
+    graph.synthesised = true;
+    graph.first_node = static_cast<NodeId>(model_.nodes_.size());
+    Arc arc;
+    arc.name = "all done";
+    arc.graph = id;
+    for (GraphId g : model_.concurrent_) {
+      Node node;
+      node.name = model_.graphs_[static_cast<std::size_t>(g)].name + " done";
+      node.graph = id;
+      node.mirror_of = model_.graphs_[static_cast<std::size_t>(g)].root;
+      node.entangled = true;
+      arc.children.push_back(static_cast<NodeId>(model_.nodes_.size()));
+      model_.nodes_.push_back(std::move(node));
+    }
+    Node done;
+    done.name = "terminated";
+    done.graph = id;
+    graph.root = static_cast<NodeId>(model_.nodes_.size());
+    arc.parent = graph.root;
+    model_.nodes_.push_back(std::move(done));
+    graph.end_node = static_cast<NodeId>(model_.nodes_.size());
+    graph.first_arc = static_cast<ArcId>(model_.arcs_.size());
+    arc.first_action = static_cast<ActionId>(model_.actions_.size());
+    model_.arcs_.push_back(std::move(arc));
+    graph.end_arc = static_cast<ArcId>(model_.arcs_.size());
+    for (AgentId a = 0; a < static_cast<AgentId>(model_.agents_.size()); ++a)
+      graph.agents.push_back(a);
+    model_.graphs_.push_back(std::move(graph));
+    model_.top_ = id;
+  }
+
+  void ResolveEntanglements() {
+    for (const Pending& pending : pending_) {
+      const NodeSpec& spec = *pending.spec;
+      const GraphSpec* target_ptr = FindSpec(spec_, spec.entangled_graph);
+      if (target_ptr == nullptr) throw GraphError(spec.where, "unknown entangled graph");
+      const GraphSpec& target = *target_ptr;
+      int k = 0;
+      if (target.per_object) {
+        k = pending.object;
+        if (k == 0) {
+          throw GraphError(spec.where, "node '" + spec.name +
+                                           "' is entangled with per-object "
+                                           "graph '" +
+                                           target.name +
+                                           "': mark the node per_object to get one copy per "
+                                           "object");
+        }
+        if (spec.entangled_instance == InstanceRef::kPrevious) {
+          if (--k == 0) continue;  // the first object's copy has nothing before it: plain leaf
+        }
+      }
+      const std::string instance =
+          target.per_object ? target.name + "#" + std::to_string(k) : target.name;
+      const auto g = model_.graph_by_name_.find(instance);
+      if (g == model_.graph_by_name_.end() ||
+          model_.graphs_[static_cast<std::size_t>(g->second)].role == GraphRole::kLower) {
+        throw GraphError(spec.where, "node '" + spec.name + "' is entangled with graph '" +
+                                         instance + "', which is not a top-level graph");
+      }
+      const Graph& tg = model_.graphs_[static_cast<std::size_t>(g->second)];
+      NodeId source = kNone;
+      for (NodeId v = tg.first_node; v < tg.end_node; ++v)
+        if (model_.nodes_[static_cast<std::size_t>(v)].name == spec.entangled_node) source = v;
+      if (source == kNone) {
+        throw GraphError(spec.where, "node '" + spec.name + "' is entangled with '" + instance +
+                                         "/" + spec.entangled_node + "', which does not exist");
+      }
+      Node& node = model_.nodes_[static_cast<std::size_t>(pending.node)];
+      node.mirror_of = source;
+      node.entangled = true;
+    }
+  }
+
+  void Finish() {
+    Model& m = model_;
+    for (Node& node : m.nodes_) {
+      node.in_arcs.clear();
+      node.out_arcs.clear();
+      node.mirrors.clear();
+    }
+    for (ArcId a = 0; a < static_cast<ArcId>(m.arcs_.size()); ++a) {
+      const Arc& arc = m.arcs_[static_cast<std::size_t>(a)];
+      m.nodes_[static_cast<std::size_t>(arc.parent)].in_arcs.push_back(a);
+      for (NodeId c : arc.children) m.nodes_[static_cast<std::size_t>(c)].out_arcs.push_back(a);
+    }
+    for (NodeId v = 0; v < static_cast<NodeId>(m.nodes_.size()); ++v) {
+      Node& node = m.nodes_[static_cast<std::size_t>(v)];
+      node.leaf = node.in_arcs.empty();
+      if (node.mirror_of != kNone)
+        m.nodes_[static_cast<std::size_t>(node.mirror_of)].mirrors.push_back(v);
+    }
+    for (Graph& graph : m.graphs_) {
+      graph.leaves.clear();
+      for (NodeId v = graph.first_node; v < graph.end_node; ++v)
+        if (m.nodes_[static_cast<std::size_t>(v)].leaf) graph.leaves.push_back(v);
+    }
+    // Global topological order over cost dependencies (Kahn): child -> parent of an unrefined
+    // arc (or an unmapped child of a refined one), lower root -> parent of the refined arc,
+    // mirror source -> mirror.
+    const std::size_t n = m.nodes_.size();
+    std::vector<int> indegree(n, 0);
+    auto for_each_dependent = [&](NodeId v, auto&& fn) {
+      const Node& node = m.nodes_[static_cast<std::size_t>(v)];
+      for (ArcId a : node.out_arcs) {
+        const Arc& arc = m.arcs_[static_cast<std::size_t>(a)];
+        if (arc.lower == kNone ||
+            std::find(arc.unmapped_children.begin(), arc.unmapped_children.end(), v) !=
+                arc.unmapped_children.end())
+          fn(arc.parent);
+      }
+      if (node.refined_root_of != kNone)
+        fn(m.arcs_[static_cast<std::size_t>(node.refined_root_of)].parent);
+      for (NodeId mirror : node.mirrors) fn(mirror);
+    };
+    for (NodeId v = 0; v < static_cast<NodeId>(n); ++v)
+      for_each_dependent(v, [&](NodeId d) { ++indegree[static_cast<std::size_t>(d)]; });
+    m.topo_.clear();
+    m.topo_.reserve(n);
+    for (NodeId v = 0; v < static_cast<NodeId>(n); ++v)
+      if (indegree[static_cast<std::size_t>(v)] == 0) m.topo_.push_back(v);
+    for (std::size_t i = 0; i < m.topo_.size(); ++i) {
+      for_each_dependent(m.topo_[i], [&](NodeId d) {
+        if (--indegree[static_cast<std::size_t>(d)] == 0) m.topo_.push_back(d);
+      });
+    }
+    if (m.topo_.size() != n) {
+      for (NodeId v = 0; v < static_cast<NodeId>(n); ++v) {
+        const Node& node = m.nodes_[static_cast<std::size_t>(v)];
+        if (indegree[static_cast<std::size_t>(v)] > 0 && node.entangled) {
+          throw GraphError(node.where, "cycle through entanglements: node '" + m.QualifiedName(v) +
+                                           "' mirrors '" + m.QualifiedName(node.mirror_of) +
+                                           "', which depends on it");
+        }
+      }
+      throw GraphError(spec_.where, "cycle through entanglements or lower layers");
+    }
+    m.rank_.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i)
+      m.rank_[static_cast<std::size_t>(m.topo_[i])] = static_cast<int>(i);
+    // Name indices.
+    for (NodeId v = 0; v < static_cast<NodeId>(n); ++v) {
+      const Node& node = m.nodes_[static_cast<std::size_t>(v)];
+      m.node_by_qualified_[m.QualifiedName(v)] = v;
+      auto [it, inserted] = m.node_by_short_.emplace(node.name, v);
+      if (!inserted) it->second = kAmbiguous;
+    }
+    for (ArcId a = 0; a < static_cast<ArcId>(m.arcs_.size()); ++a) {
+      m.arc_by_qualified_[m.QualifiedArcName(a)] = a;
+      auto [it, inserted] = m.arc_by_short_.emplace(m.arcs_[static_cast<std::size_t>(a)].name, a);
+      if (!inserted) it->second = kAmbiguous;
+    }
+  }
+
+  struct Pending {
+    NodeId node;
+    const NodeSpec* spec;
+    int object;
+  };
+
+  const ModelSpec& spec_;
+  Model model_;
+  std::unordered_map<std::string, int> roots_;
+  std::vector<Pending> pending_;
+};
+
+Model BuildModel(const ModelSpec& spec, int objects) { return ModelBuilder(spec, objects).Build(); }
+
+namespace {
+
+template <typename Map>
+std::int32_t Lookup(const Map& qualified, const Map& short_names, std::string_view name,
+                    bool* ambiguous) {
+  if (ambiguous != nullptr) *ambiguous = false;
+  const std::string key(name);
+  if (name.find('/') != std::string_view::npos) {
+    const auto it = qualified.find(key);
+    return it == qualified.end() ? kNone : it->second;
+  }
+  const auto it = short_names.find(key);
+  if (it == short_names.end()) return kNone;
+  if (it->second == kAmbiguous) {
+    if (ambiguous != nullptr) *ambiguous = true;
+    return kNone;
+  }
+  return it->second;
+}
+
+}  // namespace
+
+NodeId Model::FindNode(std::string_view name, bool* ambiguous) const {
+  return Lookup(node_by_qualified_, node_by_short_, name, ambiguous);
+}
+
+ArcId Model::FindArc(std::string_view name, bool* ambiguous) const {
+  return Lookup(arc_by_qualified_, arc_by_short_, name, ambiguous);
+}
+
+GraphId Model::FindGraph(std::string_view name) const {
+  const auto it = graph_by_name_.find(std::string(name));
+  return it == graph_by_name_.end() ? kNone : it->second;
+}
+
+AgentId Model::FindAgent(std::string_view name) const {
+  const auto it = agent_by_name_.find(std::string(name));
+  return it == agent_by_name_.end() ? kNone : it->second;
+}
+
+ActionId Model::FindAction(ArcId arc_id, std::string_view name) const {
+  const Arc& a = arc(arc_id);
+  for (ActionId i = a.first_action; i < a.first_action + a.action_count; ++i)
+    if (action(i).name == name) return i;
+  return kNone;
+}
+
+std::string Model::QualifiedName(NodeId id) const {
+  return graph(node(id).graph).name + "/" + node(id).name;
+}
+
+std::string Model::QualifiedArcName(ArcId id) const {
+  return graph(arc(id).graph).name + "/" + arc(id).name;
+}
+
+}  // namespace conchrc::planning
