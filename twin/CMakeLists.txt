@@ -13,10 +13,14 @@ add_library(conchrc_twin
   urdf_to_mjcf.cc
   cell_config.cc
   operator_body.cc
+  cell.cc
+  physics_loop.cc
+  tag_texture.cc
+  surface_texture.cc
 )
 add_library(conchrc::twin ALIAS conchrc_twin)
 target_link_libraries(conchrc_twin
-  PUBLIC conchrc::options mujoco::mujoco Eigen3::Eigen ${OpenCV_LIBS}
+  PUBLIC conchrc::options conchrc::control mujoco::mujoco Eigen3::Eigen ${OpenCV_LIBS}
   PRIVATE yaml-cpp ${urdfdom_LIBRARIES} PkgConfig::EGL)
 target_include_directories(conchrc_twin SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(conchrc_twin PRIVATE CONCHRC_DEFAULT_MODELS_DIR="${CONCHRC_MODELS_DIR}")

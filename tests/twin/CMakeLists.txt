@@ -3,6 +3,7 @@ conchrc_add_test(twin_tests
     mujoco_handles_test.cc
     urdf_to_mjcf_test.cc
     cell_config_test.cc
+    cell_test.cc
     egl_context_test.cc
     offscreen_renderer_test.cc
   LIBS conchrc::twin)

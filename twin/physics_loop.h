@@ -1,0 +1,58 @@
+// The twin's physics loop: one mjData stepped on simulated time, with the cell's gravity
+// compensation and the controllers running inside the step.
+//
+// Each step: mj_step1 (positions and velocities, so kinematics and qfrc_bias are current), then
+// gravity compensation (qfrc_applied = qfrc_bias on the compensated dofs, as Baxter's firmware
+// and the youBot driver do), then the controllers when a control tick is due, then mj_step2.
+// The loop owns its mjData; one thread drives it. It never throws inside Step: MuJoCo warnings
+// are collected and reported through status().
+#ifndef CONCHRC_TWIN_PHYSICS_LOOP_H_
+#define CONCHRC_TWIN_PHYSICS_LOOP_H_
+
+#include <mujoco/mujoco.h>
+
+#include <string>
+
+#include "control/controller_manager.h"
+#include "twin/cell.h"
+#include "twin/mujoco_handles.h"
+
+namespace conchrc::twin {
+
+class PhysicsLoop {
+ public:
+  // Starts at the cell's `home` keyframe. `control_period` [s] is a positive multiple of the
+  // cell's timestep (ControllerConfigError otherwise).
+  PhysicsLoop(const Cell& cell, double control_period = 0.01);
+  PhysicsLoop(const PhysicsLoop&) = delete;
+  PhysicsLoop& operator=(const PhysicsLoop&) = delete;
+
+  // Advances one physics step. Returns false once MuJoCo has raised a warning (the state is
+  // then suspect: the caller stops and reports warnings()).
+  bool Step();
+
+  // Steps until simulated time has advanced by `seconds` or a warning stops it.
+  bool StepFor(double seconds);
+
+  const mjModel& model() const { return cell_.model(); }
+  mjData* data() { return data_.get(); }
+  const mjData& data() const { return *data_; }
+  const Cell& cell() const { return cell_; }
+  control::ControllerManager& controllers() { return controllers_; }
+  double time() const { return data_->time; }
+  long long steps() const { return steps_; }
+
+  // MuJoCo warnings raised so far ("" if none), e.g. "mjWARN_BADQACC x1".
+  const std::string& warnings() const { return warnings_; }
+
+ private:
+  const Cell& cell_;
+  MjDataPtr data_;
+  control::ControllerManager controllers_;
+  long long steps_ = 0;
+  std::string warnings_;
+};
+
+}  // namespace conchrc::twin
+
+#endif  // CONCHRC_TWIN_PHYSICS_LOOP_H_
