@@ -1,4 +1,5 @@
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+# imgcodecs, objdetect: PNG I/O and QR encoding for the inspection tests and benchmark
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs objdetect)
 pkg_check_modules(zbar REQUIRED IMPORTED_TARGET zbar)
 
 # Perception layer: takes images and IMU samples, never the twin (the same code runs on a real
@@ -8,6 +9,11 @@ add_library(conchrc_perception
   signal_filter.cc
   gmm.cc
   gmr.cc
+  # product defect detection (QR tags with zbar, visual defect mode)
+  qr_decoder.cc
+  cylinder_unwrap.cc
+  visual_defect_classifier.cc
+  defect_inspector.cc
 )
 add_library(conchrc::perception ALIAS conchrc_perception)
 target_link_libraries(conchrc_perception

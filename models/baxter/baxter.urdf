@@ -438,7 +438,7 @@
     <inertial>
       <origin xyz="0 0 0.05635" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="0.0000214726" ixy="0" ixz="0" iyy="0.0000213355" iyz="0" izz="0.0000004704"/>
+      <inertia ixx="2.14725667e-05" ixy="0" ixz="0" iyy="2.13354833e-05" iyz="0" izz="4.70416667e-07"/>
     </inertial>
   </link>
   <!-- r finger: prismatic along -y (the jaw axis), 0 = closed (17 mm gap) .. 0.020833 = open -->
@@ -468,7 +468,7 @@
     <inertial>
       <origin xyz="0 0 0.05635" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="0.0000214726" ixy="0" ixz="0" iyy="0.0000213355" iyz="0" izz="0.0000004704"/>
+      <inertia ixx="2.14725667e-05" ixy="0" ixz="0" iyy="2.13354833e-05" iyz="0" izz="4.70416667e-07"/>
     </inertial>
   </link>
 
@@ -781,7 +781,7 @@
     <inertial>
       <origin xyz="0 0 0.05635" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="0.0000214726" ixy="0" ixz="0" iyy="0.0000213355" iyz="0" izz="0.0000004704"/>
+      <inertia ixx="2.14725667e-05" ixy="0" ixz="0" iyy="2.13354833e-05" iyz="0" izz="4.70416667e-07"/>
     </inertial>
   </link>
   <!-- r finger: prismatic along -y (the jaw axis), 0 = closed (17 mm gap) .. 0.020833 = open -->
@@ -811,7 +811,7 @@
     <inertial>
       <origin xyz="0 0 0.05635" rpy="0 0 0"/>
       <mass value="0.02"/>
-      <inertia ixx="0.0000214726" ixy="0" ixz="0" iyy="0.0000213355" iyz="0" izz="0.0000004704"/>
+      <inertia ixx="2.14725667e-05" ixy="0" ixz="0" iyy="2.13354833e-05" iyz="0" izz="4.70416667e-07"/>
     </inertial>
   </link>
 

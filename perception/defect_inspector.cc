@@ -1,0 +1,209 @@
+#include "perception/defect_inspector.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "perception/cylinder_unwrap.h"
+
+namespace conchrc::perception {
+namespace {
+
+std::string Trim(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) return "";
+  const auto last = s.find_last_not_of(" \t\r\n");
+  return s.substr(first, last - first + 1);
+}
+
+std::string Format(const char* format, double a, double b = 0.0) {
+  char buffer[160];
+  std::snprintf(buffer, sizeof(buffer), format, a, b);
+  return buffer;
+}
+
+}  // namespace
+
+std::string ToString(InspectionLabel label) {
+  switch (label) {
+    case InspectionLabel::kFaulty:
+      return "faulty";
+    case InspectionLabel::kNonFaulty:
+      return "non_faulty";
+    case InspectionLabel::kNa:
+      return "na";
+  }
+  return "na";
+}
+
+std::optional<InspectionLabel> LabelFromPayload(const std::string& payload) {
+  const std::string p = Trim(payload);
+  if (p == "FAULTY") return InspectionLabel::kFaulty;
+  if (p == "NON_FAULTY") return InspectionLabel::kNonFaulty;
+  if (p == "NA") return InspectionLabel::kNa;
+  return std::nullopt;
+}
+
+DefectInspector::DefectInspector(DefectInspectorConfig config)
+    : config_(config), classifier_(config.visual) {
+  const auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("DefectInspectorConfig: " + what);
+  };
+  require(config_.max_views >= 1, "max_views must be >= 1");
+  require(config_.min_confidence >= 0.0 && config_.min_confidence <= 1.0,
+          "min_confidence must be in [0, 1]");
+  require(config_.read_reliability > 0.0 && config_.read_reliability < 1.0,
+          "read_reliability must be in (0, 1)");
+  require(config_.agreeing_views_to_stop >= 1, "agreeing_views_to_stop must be >= 1");
+  require(config_.min_views_visual >= 1, "min_views_visual must be >= 1");
+  require(config_.stop_defect_probability > 0.0 && config_.stop_defect_probability <= 1.0,
+          "stop_defect_probability must be in (0, 1]");
+}
+
+const InspectionView& DefectInspector::AddView(const cv::Mat& image, int view_index) {
+  InspectionView view;
+  view.view_index = view_index;
+  if (config_.mode == InspectionMode::kTag) {
+    view.symbols = decoder_.Decode(image);
+    if (view.symbols.empty() && config_.unwrap_cylinder && image.type() == CV_8UC3) {
+      // curved tags: decode on the view unwrapped to uniform arc length
+      const auto silhouette = FitCylinderSilhouette(SegmentWoodObject(image, config_.wood));
+      if (silhouette && silhouette->radius_px >= 8.0) {
+        view.symbols =
+            decoder_.Decode(UnwrapCylinder(image, *silhouette, 1.25, config_.unwrap_scale));
+        view.unwrapped = !view.symbols.empty();
+      }
+    }
+    for (const QrSymbol& symbol : view.symbols) {
+      const auto label = LabelFromPayload(symbol.payload);
+      if (label && std::find(view.labels.begin(), view.labels.end(), *label) == view.labels.end()) {
+        view.labels.push_back(*label);
+      }
+    }
+  } else {
+    view.visual = classifier_.Analyse(image);
+  }
+  views_.push_back(std::move(view));
+  return views_.back();
+}
+
+bool DefectInspector::Done() const {
+  if (static_cast<int>(views_.size()) >= config_.max_views) return true;
+  if (config_.mode == InspectionMode::kTag) {
+    std::array<int, 3> votes{};
+    for (const InspectionView& v : views_) {
+      for (InspectionLabel l : v.labels) ++votes[static_cast<int>(l)];
+    }
+    const int nonzero =
+        static_cast<int>(std::count_if(votes.begin(), votes.end(), [](int n) { return n > 0; }));
+    return nonzero == 1 &&
+           *std::max_element(votes.begin(), votes.end()) >= config_.agreeing_views_to_stop;
+  }
+  return std::any_of(views_.begin(), views_.end(), [this](const InspectionView& v) {
+    return v.visual.defect_probability >= config_.stop_defect_probability;
+  });
+}
+
+InspectionResult DefectInspector::Result() const {
+  InspectionResult result = config_.mode == InspectionMode::kTag ? TagResult() : VisualResult();
+  result.views_seen = static_cast<int>(views_.size());
+  return result;
+}
+
+InspectionResult DefectInspector::TagResult() const {
+  InspectionResult result;
+  // one vote per label per view (several tags of one object in one view are one observation)
+  std::array<int, 3> votes{};
+  int total = 0;
+  for (const InspectionView& v : views_) {
+    for (InspectionLabel l : v.labels) {
+      ++votes[static_cast<int>(l)];
+      ++total;
+    }
+  }
+  if (total == 0) {
+    result.label = InspectionLabel::kNa;
+    result.confidence = 0.0;
+    result.reason = "no tag read in " + std::to_string(views_.size()) + " view(s)";
+    return result;
+  }
+  const int best = static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+  const auto leading = static_cast<InspectionLabel>(best);
+  const int reads = votes[best];
+  const double agreement = static_cast<double>(reads) / total;
+  const double confidence = agreement * (1.0 - std::pow(1.0 - config_.read_reliability, reads));
+  for (const InspectionView& v : views_) {
+    if (std::find(v.labels.begin(), v.labels.end(), leading) != v.labels.end()) {
+      result.views_used.push_back(v.view_index);
+    }
+  }
+  result.confidence = confidence;
+  if (confidence < config_.min_confidence) {
+    result.label = InspectionLabel::kNa;
+    result.reason = "leading tag " + ToString(leading) + " read in " + std::to_string(reads) +
+                    " of " + std::to_string(total) + " label reads: confidence " +
+                    Format("%.2f below %.2f", confidence, config_.min_confidence);
+    return result;
+  }
+  result.label = leading;
+  result.reason = "tag " + ToString(leading) + " read in " + std::to_string(reads) + " of " +
+                  std::to_string(total) + " label reads" +
+                  (leading == InspectionLabel::kNa ? " (the tag asks for a manual check)" : "");
+  return result;
+}
+
+InspectionResult DefectInspector::VisualResult() const {
+  InspectionResult result;
+  std::vector<int> seen;
+  double worst = 0.0;
+  int worst_view = -1;
+  for (const InspectionView& v : views_) {
+    if (!v.visual.object_found) continue;
+    seen.push_back(v.view_index);
+    if (v.visual.defect_probability > worst || worst_view < 0) {
+      worst = v.visual.defect_probability;
+      worst_view = v.view_index;
+    }
+  }
+  if (seen.empty()) {
+    result.reason = "object not found in " + std::to_string(views_.size()) + " view(s)";
+    return result;
+  }
+  // faulty if any view shows a defect (a defect is visible from one side only); non-faulty
+  // only if every view is clean and enough views covered the circumference
+  InspectionLabel leading = InspectionLabel::kNonFaulty;
+  double confidence = 0.0;
+  if (worst >= 0.5) {
+    leading = InspectionLabel::kFaulty;
+    confidence = worst;
+    for (const InspectionView& v : views_) {
+      if (v.visual.object_found && v.visual.defect_probability >= 0.5) {
+        result.views_used.push_back(v.view_index);
+      }
+    }
+  } else {
+    const double coverage =
+        std::min(1.0, static_cast<double>(seen.size()) / config_.min_views_visual);
+    confidence = (1.0 - worst) * coverage;
+    result.views_used = seen;
+  }
+  result.confidence = confidence;
+  if (confidence < config_.min_confidence) {
+    result.label = InspectionLabel::kNa;
+    result.reason = "visual evidence for " + ToString(leading) + " too weak: confidence " +
+                    Format("%.2f below %.2f", confidence, config_.min_confidence) +
+                    " (max defect probability " + Format("%.2f)", worst);
+    return result;
+  }
+  result.label = leading;
+  result.reason = "visual: " + ToString(leading) + ", max defect probability " +
+                  Format("%.2f in view ", worst) + std::to_string(worst_view) + " of " +
+                  std::to_string(seen.size()) + " view(s) with the object";
+  return result;
+}
+
+void DefectInspector::Reset() { views_.clear(); }
+
+}  // namespace conchrc::perception

@@ -1,0 +1,84 @@
+// Texture images for the cell's tagged wooden cylinders: a wood surface carrying QR codes whose
+// payload is the object's label (FAULTY, NON_FAULTY, NA: the paper's surrogate for inspection),
+// laid out so that a tag faces the inspection camera at several rotations of the object.
+//
+// Two layouts of the same surface are produced; the MuJoCo model picks one:
+//
+// 1. Unwrapped (MakeTagTexture): one 2D image of the lateral surface. Column u runs around the
+//    circumference, u / width = phi / (2 pi), phi measured counter-clockwise about the cylinder's
+//    +z axis seen from above, from its +x axis; row v runs down the axis, row 0 at the top
+//    (z = +half height), row height-1 at the bottom. Tag k (k = 0..tags-1) is centred at
+//    phi = 2 pi k / tags and mid-height. Use it on a MESH cylinder whose vertices carry explicit
+//    texture coordinates (s, t) = (phi / 2 pi, (h - z) / 2h) with a material whose texture has
+//    type="2d". Do NOT put it on a primitive cylinder geom: MuJoCo 2.2.2 draws primitives with
+//    OpenGL texgen, and for type="2d" it generates s = 0.5 x - 0.5, t = -0.5 y - 0.5 from the
+//    unit-primitive object coordinates (render_gl3.c, settexture), i.e. a planar projection along
+//    the cylinder axis: the side would show the texture's columns smeared into streaks.
+//
+// 2. Cube faces (MakeTagCubeFaces): six square images for a texture of type="cube" on a
+//    PRIMITIVE cylinder geom (material texuniform="false"). For cube textures MuJoCo 2.2.2
+//    generates (s, t, r) = (x, y, z) from the unit-cylinder object coordinates and samples the
+//    cube map in that direction, with OpenGL's face-selection rules (major axis; +X face:
+//    sc = -z, tc = -y; -X: sc = z, tc = -y; +Y: sc = x, tc = z; -Y: sc = x, tc = -z; +Z: sc = x,
+//    tc = -y; -Z: sc = -x, tc = -y; face pixel column = (sc / |major| + 1) / 2, row likewise from
+//    tc, row 0 first in the file). Each face image here is the unwrapped surface resampled
+//    through that mapping, so the primitive cylinder shows the same surface as the mesh would
+//    (within the tangent-projection sampling density). Seen from outside, the side faces appear
+//    rotated by 0, 90, 180 or 270 degrees, never mirrored, so the QR codes stay decodable.
+//    Face order = MuJoCo's file attributes: fileright (+X), fileleft (-X), fileup (+Y),
+//    filedown (-Y), filefront (+Z, top cap), fileback (-Z, bottom cap).
+//    ASSUMPTION to verify with a render: MuJoCo 2.2.2 uploads each face with row 0 first and no
+//    flip (texture vflip/hflip false), and maps the file attributes to the GL faces as listed.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+namespace conchrc::twin {
+
+struct TagTextureSpec {
+  // The QR payload, e.g. "FAULTY", "NON_FAULTY", "NA"; non-empty.
+  std::string payload;
+  // Cylinder radius and full height in metres (MuJoCo's cylinder size is radius, half-height).
+  double radius_m = 0.03;
+  double height_m = 0.10;
+  // Tags evenly spaced around the circumference, >= 1.
+  int tags = 4;
+  // Printed side of one tag including its quiet zone, metres around the circumference (arc
+  // length) and along the axis; 0 picks the largest that leaves 30% of each tag's share of the
+  // circumference as wood and fits 80% of the height.
+  double tag_side_m = 0.0;
+  // Texture resolution, pixels per metre of surface; >= 1000.
+  double pixels_per_metre = 5400.0;
+  // White quiet zone around the code, in modules (the QR standard asks for 4), >= 1.
+  int quiet_zone_modules = 4;
+  // Seed of the wood grain behind the tags.
+  std::uint64_t wood_seed = 1;
+};
+
+// The QR code of `payload` as a CV_8UC1 module matrix, one pixel per module (0 black, 255 white),
+// without quiet zone, from cv::QRCodeEncoder (error correction level M, automatic version).
+// Throws std::invalid_argument for an empty payload or one the encoder rejects.
+cv::Mat EncodeQrModules(const std::string& payload);
+
+// The unwrapped layout (see the file comment): CV_8UC3 BGR, width = round(2 pi r * ppm),
+// height = round(h * ppm). Throws std::invalid_argument on a bad spec, including tags too small
+// to print the code with at least 3 pixels per module, or tags that would overlap.
+cv::Mat MakeTagTexture(const TagTextureSpec& spec);
+
+// Resamples an unwrapped lateral-surface texture (any CV_8UC3 image in the unwrapped frame above,
+// e.g. MakeTagTexture or a twin::SurfaceTexture) into the six cube faces for a primitive cylinder,
+// each face_size x face_size, in MuJoCo's order right, left, up, down, front, back (see the file
+// comment). The caps take the colour of the top/bottom rows at the same angle.
+std::array<cv::Mat, 6> CylinderCubeFaces(const cv::Mat& unwrapped, int face_size = 512);
+
+// MakeTagTexture followed by CylinderCubeFaces.
+std::array<cv::Mat, 6> MakeTagCubeFaces(const TagTextureSpec& spec, int face_size = 512);
+
+// PNG bytes of an 8-bit image (cv::imencode), e.g. for MuJoCo's virtual file system.
+std::vector<unsigned char> EncodePng(const cv::Mat& image);
+
+}  // namespace conchrc::twin
