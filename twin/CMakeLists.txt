@@ -1,5 +1,5 @@
 find_package(mujoco REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs objdetect)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs objdetect videoio)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
@@ -10,6 +10,7 @@ add_library(conchrc_twin
   mujoco_hooks.cc
   egl_context.cc
   offscreen_renderer.cc
+  video_writer.cc
   urdf_to_mjcf.cc
   cell_config.cc
   operator_body.cc

@@ -86,6 +86,9 @@ class OffscreenRenderer {
   // The id of the model camera `name`; throws UnknownCameraError listing the model's cameras.
   int CameraId(std::string_view name) const;
 
+  // Throws RenderSizeError unless 0 < width <= max_width() and 0 < height <= max_height().
+  void CheckSize(int width, int height) const;
+
   // The largest image this renderer can produce: the model's offscreen buffer
   // (<visual><global offwidth offheight/>, default 640 x 480).
   int max_width() const;
@@ -96,7 +99,6 @@ class OffscreenRenderer {
 
  private:
   Frame RenderCurrentCamera(mjData* data, int width, int height, bool with_depth);
-  void CheckSize(int width, int height) const;
 
   const EglContext& context_;
   const mjModel& model_;

@@ -6,4 +6,5 @@ conchrc_add_test(twin_tests
     cell_test.cc
     egl_context_test.cc
     offscreen_renderer_test.cc
+    video_writer_test.cc
   LIBS conchrc::twin)

@@ -20,7 +20,10 @@ namespace {
 // 0.2 m cubes resting on the floor, so their tops are 1.8 m from the camera plane.
 constexpr const char* kMarkers = R"(
 <mujoco>
-  <visual><global offwidth="400" offheight="300"/></visual>
+  <visual>
+    <global offwidth="400" offheight="300"/>
+    <quality shadowsize="512"/>  <!-- the default 4096 shadow map makes each renderer cost ~1 s -->
+  </visual>
   <worldbody>
     <light pos="0 0 3" dir="0 0 -1" directional="true"/>
     <geom name="floor" type="plane" size="3 3 0.1" rgba="0.5 0.5 0.5 1"/>
