@@ -1,0 +1,313 @@
+#include "control/resolved_rate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace conchrc::control {
+namespace {
+
+void Require(bool ok, const ArmControllerConfig& config, const char* what) {
+  if (!ok) {
+    throw ControllerConfigError("arm controller '" + config.name + "': option " + what);
+  }
+}
+
+double MaxAbs(const GroupVector& v) { return v.size() == 0 ? 0.0 : v.cwiseAbs().maxCoeff(); }
+
+}  // namespace
+
+ArmController::ArmController(ArmControllerConfig config) : config_(std::move(config)) {
+  const ArmControllerConfig& c = config_;
+  Require(!c.actuators.empty(), c, "actuators must name at least one actuator");
+  Require(c.actuators.size() <= static_cast<size_t>(kMaxGroupJoints), c,
+          "actuators: too many (at most 8)");
+  Require(!c.site.empty(), c, "site must name the end-effector site");
+  Require(c.joint_speed_limit > 0.0, c, "joint_speed_limit must be > 0");
+  Require(c.speed_margin > 0.0 && c.speed_margin <= 1.0, c, "speed_margin must be in (0, 1]");
+  Require(c.ramp_time > 0.0, c, "ramp_time must be > 0");
+  Require(c.linear_speed_cap > 0.0 && c.angular_speed_cap > 0.0, c,
+          "linear_speed_cap and angular_speed_cap must be > 0");
+  Require(c.linear_deceleration > 0.0 && c.angular_deceleration > 0.0 && c.joint_deceleration > 0.0,
+          c, "decelerations must be > 0");
+  Require(c.gain > 0.0, c, "gain must be > 0");
+  Require(c.damping >= 0.0 && c.manipulability_threshold > 0.0, c,
+          "damping must be >= 0 and manipulability_threshold > 0");
+  Require(c.null_space_gain >= 0.0, c, "null_space_gain must be >= 0");
+  Require(c.limit_zone >= 0.0 && c.limit_zone < 0.5, c, "limit_zone must be in [0, 0.5)");
+  Require(c.limit_margin >= 0.0, c, "limit_margin must be >= 0");
+  Require(c.position_tolerance > 0.0 && c.orientation_tolerance > 0.0 && c.joint_tolerance > 0.0, c,
+          "tolerances must be > 0");
+  Require(c.settle_speed > 0.0, c, "settle_speed must be > 0");
+  Require(c.stall_time > 0.0, c, "stall_time must be > 0");
+}
+
+void ArmController::Start(const mjModel& model, const mjData& data) {
+  group_.Resolve(model, config_.actuators, config_.name);
+  site_ = mj_name2id(&model, mjOBJ_SITE, config_.site.c_str());
+  if (site_ < 0) {
+    throw ControllerConfigError("arm controller '" + config_.name + "': no site named '" +
+                                config_.site + "'");
+  }
+  const int n = group_.size();
+  jacp_.assign(static_cast<size_t>(3 * model.nv), 0.0);
+  jacr_.assign(static_cast<size_t>(3 * model.nv), 0.0);
+  jacobian_.setZero(6, n);
+  masked_.setZero(6, n);
+  for (GroupVector* v : {&q_, &qvel_, &offset_, &qdot_, &null_, &gradient_, &goal_q_}) {
+    v->setZero(n);
+  }
+  gram_.setZero(n, n);
+  projector_.setZero(n, n);
+  undamped_.setZero(n, n);
+  group_.HoldCurrent(data);
+  Hold();
+}
+
+void ArmController::SetPoseGoal(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation) {
+  mode_ = Mode::kPose;
+  goal_position_ = position;
+  goal_rotation_ = rotation;
+  // a rotation matrix: finite and orthonormal with determinant +1
+  goal_valid_ = position.allFinite() && rotation.allFinite() &&
+                (rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).norm() < 1e-6 &&
+                rotation.determinant() > 0.0;
+  failed_ = false;
+  failure_ = FailureReason::kNone;
+  fresh_goal_ = true;
+}
+
+void ArmController::SetJointGoal(const Eigen::Ref<const Eigen::VectorXd>& q) {
+  mode_ = Mode::kJoint;
+  failed_ = false;
+  failure_ = FailureReason::kNone;
+  fresh_goal_ = true;
+  goal_valid_ = q.size() == group_.size();
+  if (!goal_valid_) return;
+  for (int i = 0; i < group_.size(); ++i) {
+    if (!std::isfinite(q[i]) || q[i] < group_.lower(i) || q[i] > group_.upper(i)) {
+      goal_valid_ = false;
+      return;
+    }
+    // the reference keeps limit_margin inside the range: so does the goal
+    const double lo = group_.lower(i) + config_.limit_margin;
+    const double hi = group_.upper(i) - config_.limit_margin;
+    goal_q_[i] = lo <= hi ? std::clamp(q[i], lo, hi) : q[i];
+  }
+}
+
+void ArmController::Hold() {
+  mode_ = Mode::kHold;
+  goal_valid_ = true;
+  failed_ = false;
+  failure_ = FailureReason::kNone;
+  speed_fraction_ = 0.0;
+}
+
+void ArmController::SolveJointVelocities(const Eigen::Matrix<double, 6, 1>& twist) {
+  const int n = group_.size();
+  const GroupVector& ref = group_.reference();
+  const bool redundant = n > 6;
+  std::fill(locked_.begin(), locked_.end(), false);
+
+  // null-space objective: push joints out of the zone next to their limits
+  null_.setZero(n);
+  if (redundant && config_.null_space_gain > 0.0 && config_.limit_zone > 0.0) {
+    for (int i = 0; i < n; ++i) {
+      const double lo = group_.lower(i);
+      const double hi = group_.upper(i);
+      if (!std::isfinite(lo) || !std::isfinite(hi)) continue;
+      const double zone = config_.limit_zone * (hi - lo);
+      double g = 0.0;
+      if (ref[i] < lo + zone) g = (ref[i] - (lo + zone)) / zone;
+      if (ref[i] > hi - zone) g = (ref[i] - (hi - zone)) / zone;
+      null_[i] = -config_.null_space_gain * g;
+    }
+  }
+
+  for (int iteration = 0; iteration <= n; ++iteration) {
+    masked_ = jacobian_;
+    for (int i = 0; i < n; ++i) {
+      if (locked_[static_cast<size_t>(i)]) masked_.col(i).setZero();
+    }
+    undamped_.noalias() = masked_.transpose() * masked_;
+    // manipulability from the smaller Gram matrix (J J^T is 6 x 6 for redundant arms)
+    double det = 0.0;
+    if (redundant) {
+      const Eigen::Matrix<double, 6, 6> outer = masked_ * masked_.transpose();
+      det = outer.determinant();
+    } else {
+      det = undamped_.determinant();
+    }
+    const double manipulability = std::sqrt(std::max(det, 0.0));
+    double lambda2 = 1e-10;
+    if (manipulability < config_.manipulability_threshold) {
+      const double ratio = manipulability / config_.manipulability_threshold;
+      lambda2 += config_.damping * config_.damping * (1.0 - ratio * ratio);
+    }
+    gram_ = undamped_;
+    gram_.diagonal().array() += lambda2;
+    ldlt_.compute(gram_);
+    gradient_.noalias() = masked_.transpose() * twist;
+    qdot_ = ldlt_.solve(gradient_);
+    if (redundant) {
+      projector_ = ldlt_.solve(undamped_);
+      projector_ = Gram::Identity(n, n) - projector_;
+      GroupVector free_null = null_;
+      for (int i = 0; i < n; ++i) {
+        if (locked_[static_cast<size_t>(i)]) free_null[i] = 0.0;
+      }
+      qdot_.noalias() += projector_ * free_null;
+    }
+    for (int i = 0; i < n; ++i) {
+      if (locked_[static_cast<size_t>(i)]) qdot_[i] = 0.0;
+    }
+    // lock joints whose reference sits at a limit and that the solution pushes further out
+    bool changed = false;
+    for (int i = 0; i < n; ++i) {
+      if (locked_[static_cast<size_t>(i)]) continue;
+      const double lo = group_.lower(i) + config_.limit_margin;
+      const double hi = group_.upper(i) - config_.limit_margin;
+      const bool at_upper = ref[i] >= hi - 1e-9 && qdot_[i] > 0.0;
+      const bool at_lower = ref[i] <= lo + 1e-9 && qdot_[i] < 0.0;
+      if (at_upper || at_lower) {
+        locked_[static_cast<size_t>(i)] = true;
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+}
+
+void ArmController::LimitAndIntegrate(double dt) {
+  const int n = group_.size();
+  const double limit = config_.joint_speed_limit * config_.speed_margin;
+  double scale = WholeVectorScale(qdot_, limit);
+  double fraction = scale * MaxAbs(qdot_) / limit;
+  // acceleration ramp on the fraction of the limit in use (scaling, so direction is kept)
+  const double allowed = speed_fraction_ + dt / config_.ramp_time;
+  if (fraction > allowed) {
+    scale *= allowed / fraction;
+  }
+  // never let the reference leave the range shrunk by the margin
+  const GroupVector& ref = group_.reference();
+  for (int i = 0; i < n; ++i) {
+    const double step = scale * qdot_[i] * dt;
+    const double lo = group_.lower(i) + config_.limit_margin;
+    const double hi = group_.upper(i) - config_.limit_margin;
+    if (step > 0.0 && ref[i] + step > hi) {
+      scale *= std::max(0.0, hi - ref[i]) / step;
+    } else if (step < 0.0 && ref[i] + step < lo) {
+      scale *= std::max(0.0, ref[i] - lo) / -step;
+    }
+  }
+  qdot_ *= scale;
+  speed_fraction_ = MaxAbs(qdot_) / limit;
+  group_.Integrate(qdot_, dt);
+}
+
+UpdateResult ArmController::Progress(double t, double error) {
+  if (fresh_goal_) {
+    fresh_goal_ = false;
+    best_error_ = error;
+    last_progress_time_ = t;
+  }
+  // progress: the error shrank by 1 % (or 0.1 mm / 1 mrad) since the best so far
+  if (error < best_error_ - std::max(0.01 * best_error_, 1e-4)) {
+    best_error_ = error;
+    last_progress_time_ = t;
+  }
+  if (t - last_progress_time_ > config_.stall_time) {
+    failed_ = true;
+    failure_ = FailureReason::kStalled;
+    return {Status::kFailed, failure_};
+  }
+  return {Status::kRunning, FailureReason::kNone};
+}
+
+UpdateResult ArmController::Update(double t, double dt, const mjModel& model, mjData* data) {
+  if (!goal_valid_) {
+    group_.Write(data);
+    return {Status::kFailed, FailureReason::kInvalidGoal};
+  }
+  if (failed_) {
+    group_.Write(data);
+    return {Status::kFailed, failure_};
+  }
+  group_.Positions(*data, &q_);
+  group_.Velocities(*data, &qvel_);
+  group_.StaticOffset(*data, &offset_);
+  const bool settled = MaxAbs(qvel_) < config_.settle_speed;
+  // where the joints come to rest if the reference stopped now
+  const GroupVector delta = group_.reference() - q_ - offset_;
+
+  if (mode_ == Mode::kHold) {
+    group_.Write(data);
+    return {Status::kDone, FailureReason::kNone};
+  }
+
+  bool converged = false;
+  if (mode_ == Mode::kPose) {
+    GetSiteJacobian(model, *data, site_, group_, jacp_, jacr_, &jacobian_);
+    const SitePose pose = GetSitePose(*data, site_);
+    const Eigen::Matrix<double, 6, 1> moved = jacobian_ * delta;
+    const Eigen::Vector3d predicted_position = pose.position + moved.head<3>();
+    const Eigen::Matrix3d predicted_rotation = RotationFromVector(moved.tail<3>()) * pose.rotation;
+    const Eigen::Vector3d position_error = goal_position_ - predicted_position;
+    const Eigen::Vector3d orientation_error = RotationError(goal_rotation_, predicted_rotation);
+    position_error_ = (goal_position_ - pose.position).norm();
+    orientation_error_ = RotationError(goal_rotation_, pose.rotation).norm();
+
+    // one rate for the whole twist: straight line, translation and rotation arrive together
+    double rate = config_.gain;
+    const double dp = position_error.norm();
+    const double dr = orientation_error.norm();
+    if (dp > 1e-12) {
+      rate = std::min(rate, ProfileSpeed(dp, config_.linear_speed_cap, config_.linear_deceleration,
+                                         config_.gain) /
+                                dp);
+    }
+    if (dr > 1e-12) {
+      rate = std::min(rate, ProfileSpeed(dr, config_.angular_speed_cap,
+                                         config_.angular_deceleration, config_.gain) /
+                                dr);
+    }
+    Eigen::Matrix<double, 6, 1> twist;
+    twist << rate * position_error, rate * orientation_error;
+    SolveJointVelocities(twist);
+    converged = position_error_ <= config_.position_tolerance &&
+                orientation_error_ <= config_.orientation_tolerance;
+  } else {
+    // joint goal: straight line in joint space towards the predicted rest position
+    gradient_ = goal_q_ - (group_.reference() - offset_);
+    const double lead = MaxAbs(gradient_);
+    double rate = config_.gain;
+    if (lead > 1e-12) {
+      const double limit = config_.joint_speed_limit * config_.speed_margin;
+      rate = std::min(rate,
+                      ProfileSpeed(lead, limit, config_.joint_deceleration, config_.gain) / lead);
+    }
+    qdot_ = rate * gradient_;
+    joint_error_ = MaxAbs(goal_q_ - q_);
+    converged = joint_error_ <= config_.joint_tolerance;
+  }
+
+  if (!qdot_.allFinite()) {
+    failed_ = true;
+    failure_ = FailureReason::kNumerical;
+    group_.Write(data);
+    return {Status::kFailed, failure_};
+  }
+  LimitAndIntegrate(dt);
+  group_.Write(data);
+  if (converged && settled) {
+    fresh_goal_ = true;  // a later disturbance restarts the stall clock
+    return {Status::kDone, FailureReason::kNone};
+  }
+  const double error =
+      mode_ == Mode::kPose ? position_error_ + 0.1 * orientation_error_ : joint_error_;
+  return Progress(t, error);
+}
+
+}  // namespace conchrc::control

@@ -1,0 +1,163 @@
+// Resolved-rate motion control of an arm's end-effector site, and joint-space motions of the
+// same arm.
+//
+// Each control step (pose goal):
+//  1. predict where the arm comes to rest if the servo reference stopped now: joint offset
+//     delta = q_ref - q - static offset (see servo_group.h), site pose p + Jp delta,
+//     exp([Jr delta]) R;
+//  2. pose error e = (p_goal - p_pred, RotationError(R_goal, R_pred)), world frame;
+//  3. desired twist = rate * e, one rate for all six components so the site moves on a straight
+//     line and its position and orientation arrive together; the rate follows ProfileSpeed
+//     (cruise cap, braking, proportional tail) for the translation and the rotation, the smaller
+//     one wins. The twist is saturated, not the joints: with the default caps the joint speed
+//     limit binds during the cruise, so the arm moves as fast as its joints allow;
+//  4. joint velocities by damped least squares, qdot = (J^T J + l^2 I)^-1 J^T twist, with l
+//     growing near singularities (manipulability below a threshold); for a redundant arm
+//     (more than 6 joints) a null-space term pushes joints out of the zone near their limits;
+//     a joint whose reference sits at its limit and would be pushed further is locked (its
+//     column removed) and the solution recomputed;
+//  5. the whole vector is scaled (direction kept) to the joint speed limit times the margin, to
+//     the acceleration ramp, and so no reference leaves the joint range shrunk by the margin;
+//  6. q_ref += qdot * dt; ctrl = gear * q_ref.
+// Joint goals use steps 1, 3, 5, 6 in joint space: a straight line in joint space.
+// Done when the MEASURED pose (or joint) error is within tolerance and every joint is slower
+// than settle_speed. Failed (kStalled) when the measured error has not improved for stall_time.
+#ifndef CONCHRC_CONTROL_RESOLVED_RATE_H_
+#define CONCHRC_CONTROL_RESOLVED_RATE_H_
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "control/controller.h"
+#include "control/servo_group.h"
+#include "control/site_kinematics.h"
+#include "control/velocity_limits.h"
+
+namespace conchrc::control {
+
+struct ArmControllerConfig {
+  std::string name = "arm";
+  // One position servo per arm joint, proximal first (at most kMaxGroupJoints).
+  std::vector<std::string> actuators;
+  // The end-effector site whose pose is controlled.
+  std::string site;
+
+  // Joint speed limit, rad/s, > 0 (the paper: 0.6 on every arm joint).
+  double joint_speed_limit = kArmJointSpeedLimit;
+  // Fraction of the limit the reference may use, in (0, 1]: headroom for the servo's tracking
+  // transients so the measured joint speed stays under the limit too.
+  double speed_margin = 0.97;
+  // Time to ramp from rest to full speed, s, > 0 (limits the reference's acceleration).
+  double ramp_time = 0.15;
+
+  // Twist caps (the feed-forward saturation), m/s and rad/s, > 0. Set above what the joints
+  // can deliver so the joint limit, not the twist, binds during the cruise.
+  double linear_speed_cap = 1.0;
+  double angular_speed_cap = 2.0;
+  // Braking decelerations, m/s^2, rad/s^2 (task space) and rad/s^2 (joint goals), > 0.
+  double linear_deceleration = 1.5;
+  double angular_deceleration = 4.0;
+  double joint_deceleration = 2.0;
+  // Proportional gain of the final approach, 1/s, > 0 (gain * control period < 1).
+  double gain = 20.0;
+
+  // Damped least squares: damping l (m or rad) reached at zero manipulability, >= 0, and the
+  // manipulability sqrt(det(Gram)) below which damping starts, > 0.
+  double damping = 0.05;
+  double manipulability_threshold = 0.01;
+  // Null-space joint-limit avoidance (redundant arms): gain, rad/s at the limit, >= 0, and
+  // the zone next to each limit, as a fraction of the range, in [0, 0.5).
+  double null_space_gain = 0.5;
+  double limit_zone = 0.1;
+  // The reference stays this far inside each joint limit, rad, >= 0.
+  double limit_margin = 0.01;
+
+  // Completion: measured errors, m / rad / rad (joint goals), > 0, and joint speed, rad/s.
+  double position_tolerance = 0.002;
+  double orientation_tolerance = 0.5 * 3.14159265358979323846 / 180.0;
+  double joint_tolerance = 0.002;
+  double settle_speed = 0.02;
+  // Failure: seconds of simulated time without the error improving, > 0.
+  double stall_time = 2.0;
+};
+
+class ArmController final : public Controller {
+ public:
+  // Throws ControllerConfigError on an invalid option (names are checked at Start).
+  explicit ArmController(ArmControllerConfig config);
+
+  std::string_view name() const override { return config_.name; }
+  std::span<const std::string> claimed_actuators() const override { return config_.actuators; }
+  void Start(const mjModel& model, const mjData& data) override;
+  UpdateResult Update(double t, double dt, const mjModel& model, mjData* data) override;
+
+  // Goals. None allocates or throws; an invalid goal makes the next Update fail with
+  // kInvalidGoal. Preconditions: Start has run.
+  // World pose of the site: position (m) and rotation (site axes in world coordinates).
+  void SetPoseGoal(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation);
+  // Joint positions, one per actuator (rad or m), inside the joint ranges.
+  void SetJointGoal(const Eigen::Ref<const Eigen::VectorXd>& q);
+  // Stops where the reference is (with the ramp-down skipped) and reports done.
+  void Hold();
+
+  const ArmControllerConfig& config() const { return config_; }
+  const ServoGroup& group() const { return group_; }
+  int site() const { return site_; }
+  // Measured errors at the last Update: position (m) and orientation (rad) for pose goals, the
+  // largest joint error (rad) for joint goals.
+  double position_error() const { return position_error_; }
+  double orientation_error() const { return orientation_error_; }
+  double joint_error() const { return joint_error_; }
+
+ private:
+  enum class Mode { kHold, kPose, kJoint };
+  using Gram =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxGroupJoints, kMaxGroupJoints>;
+
+  // Damped least squares with limit locking and null-space avoidance: fills qdot_.
+  void SolveJointVelocities(const Eigen::Matrix<double, 6, 1>& twist);
+  // Scales qdot_ as a whole to the speed limit, the ramp and the joint ranges; integrates.
+  void LimitAndIntegrate(double dt);
+  UpdateResult Progress(double t, double error);
+
+  ArmControllerConfig config_;
+  ServoGroup group_;
+  int site_ = -1;
+  Mode mode_ = Mode::kHold;
+  bool goal_valid_ = true;
+  Eigen::Vector3d goal_position_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d goal_rotation_ = Eigen::Matrix3d::Identity();
+  GroupVector goal_q_;
+
+  // buffers sized at Start
+  std::vector<mjtNum> jacp_;
+  std::vector<mjtNum> jacr_;
+  SiteJacobian jacobian_;
+  SiteJacobian masked_;
+  GroupVector q_, qvel_, offset_, qdot_, null_, gradient_;
+  Gram gram_;
+  Gram projector_;
+  Gram undamped_;
+  Eigen::LDLT<Gram> ldlt_;
+  std::array<bool, kMaxGroupJoints> locked_{};
+
+  double speed_fraction_ = 0.0;  // of the margin-scaled limit used at the last step
+  double best_error_ = 0.0;
+  double last_progress_time_ = 0.0;
+  bool failed_ = false;
+  FailureReason failure_ = FailureReason::kNone;
+  bool fresh_goal_ = false;
+  double position_error_ = 0.0;
+  double orientation_error_ = 0.0;
+  double joint_error_ = 0.0;
+};
+
+}  // namespace conchrc::control
+
+#endif  // CONCHRC_CONTROL_RESOLVED_RATE_H_

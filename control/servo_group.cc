@@ -1,0 +1,108 @@
+#include "control/servo_group.h"
+
+#include <cmath>
+#include <limits>
+
+#include "control/controller.h"
+
+namespace conchrc::control {
+namespace {
+
+[[noreturn]] void Fail(std::string_view owner, const std::string& what) {
+  throw ControllerConfigError("controller '" + std::string(owner) + "': " + what);
+}
+
+}  // namespace
+
+void ServoGroup::Resolve(const mjModel& model, std::span<const std::string> actuator_names,
+                         std::string_view owner) {
+  if (actuator_names.empty()) Fail(owner, "no actuators given");
+  if (actuator_names.size() > static_cast<size_t>(kMaxGroupJoints)) {
+    Fail(owner, "at most " + std::to_string(kMaxGroupJoints) + " actuators, got " +
+                    std::to_string(actuator_names.size()));
+  }
+  size_ = static_cast<int>(actuator_names.size());
+  for (int i = 0; i < size_; ++i) {
+    const std::string& name = actuator_names[static_cast<size_t>(i)];
+    const auto k = static_cast<size_t>(i);
+    const int id = mj_name2id(&model, mjOBJ_ACTUATOR, name.c_str());
+    if (id < 0) Fail(owner, "no actuator named '" + name + "'");
+    if (model.actuator_trntype[id] != mjTRN_JOINT) {
+      Fail(owner, "actuator '" + name + "' does not drive a joint");
+    }
+    const int joint = model.actuator_trnid[2 * id];
+    const int type = model.jnt_type[joint];
+    if (type != mjJNT_HINGE && type != mjJNT_SLIDE) {
+      Fail(owner, "actuator '" + name + "' drives a joint that is not a hinge or a slide");
+    }
+    const mjtNum* gain = model.actuator_gainprm + mjNGAIN * id;
+    const mjtNum* bias = model.actuator_biasprm + mjNBIAS * id;
+    const double kp = gain[0];
+    const bool servo = model.actuator_gaintype[id] == mjGAIN_FIXED &&
+                       model.actuator_biastype[id] == mjBIAS_AFFINE && kp > 0.0 &&
+                       std::abs(bias[1] + kp) <= 1e-9 * kp;
+    if (!servo) {
+      Fail(owner, "actuator '" + name +
+                      "' is not a position servo (expected a general actuator with gaintype "
+                      "fixed, gainprm[0] = kp > 0, biastype affine, biasprm[1] = -kp)");
+    }
+    if (model.actuator_dyntype[id] != mjDYN_NONE) {
+      Fail(owner, "actuator '" + name + "' has activation dynamics; expected none");
+    }
+    const double gear = model.actuator_gear[6 * id];
+    if (gear == 0.0) Fail(owner, "actuator '" + name + "' has gear 0");
+    for (int j = 0; j < i; ++j) {
+      if (joint_[static_cast<size_t>(j)] == joint) {
+        Fail(owner, "actuators '" + actuator_names[static_cast<size_t>(j)] + "' and '" + name +
+                        "' drive the same joint");
+      }
+    }
+    actuator_[k] = id;
+    joint_[k] = joint;
+    qpos_[k] = model.jnt_qposadr[joint];
+    dof_[k] = model.jnt_dofadr[joint];
+    gear_[k] = gear;
+    stiffness_[k] = kp * gear * gear;
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    lower_[k] = model.jnt_limited[joint] ? model.jnt_range[2 * joint] : -kInf;
+    upper_[k] = model.jnt_limited[joint] ? model.jnt_range[2 * joint + 1] : kInf;
+  }
+  reference_.setZero(size_);
+}
+
+void ServoGroup::Positions(const mjData& data, GroupVector* q) const {
+  q->resize(size_);
+  for (int i = 0; i < size_; ++i) (*q)[i] = data.qpos[qpos_[static_cast<size_t>(i)]];
+}
+
+void ServoGroup::Velocities(const mjData& data, GroupVector* qdot) const {
+  qdot->resize(size_);
+  for (int i = 0; i < size_; ++i) (*qdot)[i] = data.qvel[dof_[static_cast<size_t>(i)]];
+}
+
+void ServoGroup::StaticOffset(const mjData& data, GroupVector* offset) const {
+  offset->resize(size_);
+  for (int i = 0; i < size_; ++i) {
+    const int dof = dof_[static_cast<size_t>(i)];
+    // at rest the servo force balances gravity, applied and constraint forces
+    const double load = data.qfrc_bias[dof] - data.qfrc_applied[dof] - data.qfrc_constraint[dof];
+    (*offset)[i] = load / stiffness_[static_cast<size_t>(i)];
+  }
+}
+
+void ServoGroup::HoldCurrent(const mjData& data) {
+  GroupVector q;
+  GroupVector offset;
+  Positions(data, &q);
+  StaticOffset(data, &offset);
+  reference_ = q + offset;
+}
+
+void ServoGroup::Write(mjData* data) const {
+  for (int i = 0; i < size_; ++i) {
+    const auto k = static_cast<size_t>(i);
+    data->ctrl[actuator_[k]] = gear_[k] * reference_[i];
+  }
+}
+
+}  // namespace conchrc::control

@@ -1,0 +1,55 @@
+// Shared helpers of the control tests: run a controller to completion while checking limits at
+// every physics step.
+#ifndef CONCHRC_TESTS_CONTROL_CONTROL_TEST_UTIL_H_
+#define CONCHRC_TESTS_CONTROL_CONTROL_TEST_UTIL_H_
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "control/controller.h"
+#include "control/controller_manager.h"
+#include "control/servo_group.h"
+
+namespace conchrc::control::testing {
+
+struct RunStats {
+  UpdateResult result;
+  double duration = 0.0;          // simulated seconds until the result was not kRunning
+  double max_joint_speed = 0.0;   // largest |qvel| of the group's joints at any step
+  double max_range_excess = 0.0;  // largest distance outside a joint range at any step
+};
+
+// Steps until controller `index` reports done or failed after at least one update, or `timeout`
+// simulated seconds pass (result then kRunning). `per_step` runs after every physics step.
+inline RunStats RunUntilFinished(ControllerManager* manager, int index, const mjModel& model,
+                                 mjData* data, const ServoGroup& group, double timeout,
+                                 const std::function<void()>& per_step = {}) {
+  RunStats stats;
+  stats.result.status = Status::kRunning;
+  const double start = data->time;
+  while (data->time - start < timeout) {
+    const bool ran = manager->UpdateIfDue(model, data);
+    mj_step(&model, data);
+    for (int i = 0; i < group.size(); ++i) {
+      stats.max_joint_speed =
+          std::max(stats.max_joint_speed, std::abs(data->qvel[group.dof_address(i)]));
+      const double q = data->qpos[group.qpos_address(i)];
+      stats.max_range_excess =
+          std::max({stats.max_range_excess, group.lower(i) - q, q - group.upper(i)});
+    }
+    if (per_step) per_step();
+    if (ran && manager->last_result(index).status != Status::kRunning) {
+      stats.result = manager->last_result(index);
+      break;
+    }
+  }
+  stats.duration = data->time - start;
+  return stats;
+}
+
+}  // namespace conchrc::control::testing
+
+#endif  // CONCHRC_TESTS_CONTROL_CONTROL_TEST_UTIL_H_
