@@ -9,6 +9,10 @@ add_library(conchrc_perception
   signal_filter.cc
   gmm.cc
   gmr.cc
+  gesture_model.cc
+  gesture_classifier.cc
+  accel_dataset.cc
+  har_evaluation.cc
   # product defect detection (QR tags with zbar, visual defect mode)
   qr_decoder.cc
   cylinder_unwrap.cc

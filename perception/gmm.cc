@@ -248,6 +248,24 @@ double Gmm::LogLikelihood(const Eigen::MatrixXd& data) const {
   return (max.array() + (log_p.rowwise() - max).array().exp().colwise().sum().log()).sum();
 }
 
+double Gmm::ConditionalLogLikelihood(const Eigen::MatrixXd& data) const {
+  Demand(dimension_ >= 2, "conditional likelihood needs an input and an output");
+  // log p(t) of the mixture's time marginal: 1-D Gaussians with the same weights.
+  const auto k = static_cast<Eigen::Index>(components_.size());
+  Eigen::MatrixXd log_p(k, data.cols());
+  for (Eigen::Index c = 0; c < k; ++c) {
+    const GmmComponent& comp = components_[static_cast<std::size_t>(c)];
+    const double var = comp.covariance(0, 0);
+    log_p.row(c) = (std::log(comp.weight) - 0.5 * std::log(2.0 * std::numbers::pi * var) -
+                    0.5 * (data.row(0).array() - comp.mean[0]).square() / var)
+                       .matrix();
+  }
+  const Eigen::RowVectorXd max = log_p.colwise().maxCoeff();
+  const double marginal =
+      (max.array() + (log_p.rowwise() - max).array().exp().colwise().sum().log()).sum();
+  return LogLikelihood(data) - marginal;
+}
+
 int Gmm::FreeParameters() const {
   const int k = static_cast<int>(components_.size());
   const int d = dimension_;
@@ -267,14 +285,15 @@ Gmm FitGmm(const Eigen::MatrixXd& data, int components, const GmmFitConfig& conf
   return Gmm(std::move(best.components));
 }
 
-double BayesianInformationCriterion(const Gmm& gmm, const Eigen::MatrixXd& data) {
-  return -2.0 * gmm.LogLikelihood(data) +
-         gmm.FreeParameters() * std::log(static_cast<double>(data.cols()));
+double BayesianInformationCriterion(const Gmm& gmm, const Eigen::MatrixXd& data, bool conditional) {
+  const double log_likelihood =
+      conditional ? gmm.ConditionalLogLikelihood(data) : gmm.LogLikelihood(data);
+  return -2.0 * log_likelihood + gmm.FreeParameters() * std::log(static_cast<double>(data.cols()));
 }
 
 GmmSelection FitGmmSelectingComponents(const Eigen::MatrixXd& data, int min_components,
                                        int max_components, const GmmFitConfig& config,
-                                       std::uint64_t seed) {
+                                       std::uint64_t seed, bool conditional) {
   if (min_components < 1 || max_components < min_components) {
     std::ostringstream message;
     message << "GMM component range must satisfy 1 <= min <= max, got " << min_components << " .. "
@@ -291,7 +310,7 @@ GmmSelection FitGmmSelectingComponents(const Eigen::MatrixXd& data, int min_comp
     // every candidate gets its own seed derived from the caller's, so results do not depend on
     // the range tried.
     Gmm gmm = FitGmm(data, k, config, seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(k));
-    const double bic = BayesianInformationCriterion(gmm, data);
+    const double bic = BayesianInformationCriterion(gmm, data, conditional);
     selection.bic.push_back(bic);
     if (bic < best) {
       best = bic;

@@ -29,6 +29,9 @@ class Gmm {
   [[nodiscard]] double LogDensity(const Eigen::VectorXd& x) const;
   // sum of log p(x_i) over the columns of data (d x n).
   [[nodiscard]] double LogLikelihood(const Eigen::MatrixXd& data) const;
+  // sum of log p(x_i[1..d-1] | x_i[0]): the likelihood of the outputs given the input (time),
+  // the quantity a GMR model is used for. Requires dimension >= 2.
+  [[nodiscard]] double ConditionalLogLikelihood(const Eigen::MatrixXd& data) const;
   // number of free parameters: (K - 1) weights, K d means, K d (d + 1) / 2 covariances.
   [[nodiscard]] int FreeParameters() const;
 
@@ -48,8 +51,8 @@ class Gmm {
 // - min_variance (empty, or d entries >= 0): an absolute floor added to the diagonal, in the
 //   data's units squared (e.g. the sensor's noise variance).
 struct GmmFitConfig {
-  int max_iterations = 150;
-  double tolerance = 1e-6;
+  int max_iterations = 100;
+  double tolerance = 1e-5;
   int kmeans_iterations = 30;
   int restarts = 2;
   double relative_regularization = 1e-3;
@@ -61,8 +64,12 @@ struct GmmFitConfig {
 Gmm FitGmm(const Eigen::MatrixXd& data, int components, const GmmFitConfig& config,
            std::uint64_t seed);
 
-// BIC = -2 log L + p log n; lower is better.
-double BayesianInformationCriterion(const Gmm& gmm, const Eigen::MatrixXd& data);
+// BIC = -2 log L + p log n; lower is better. With conditional, L is the likelihood of the
+// outputs given the input (dimension 0, time): a GMM over (time, signal) would otherwise keep
+// adding Gaussians only to shape the time marginal, which is uniform over a window, not
+// Gaussian, and says nothing about the gesture.
+double BayesianInformationCriterion(const Gmm& gmm, const Eigen::MatrixXd& data,
+                                    bool conditional = false);
 
 struct GmmSelection {
   Gmm gmm;  // the fit with the lowest BIC
@@ -71,9 +78,9 @@ struct GmmSelection {
 };
 
 // Fits min_components .. max_components Gaussians (max capped so that every Gaussian has at least
-// 2 (d + d(d+1)/2) points on average) and keeps the lowest BIC.
+// 2 (d + d(d+1)/2) points on average) and keeps the lowest BIC (conditional: see above).
 GmmSelection FitGmmSelectingComponents(const Eigen::MatrixXd& data, int min_components,
                                        int max_components, const GmmFitConfig& config,
-                                       std::uint64_t seed);
+                                       std::uint64_t seed, bool conditional = false);
 
 }  // namespace conchrc::perception

@@ -17,6 +17,13 @@ conchrc_add_test(perception_tests
     # product defect detection
     qr_decoder_test.cc
     defect_inspector_test.cc
+    # human activity recognition
+    signal_filter_test.cc
+    gmm_test.cc
+    gmr_test.cc
+    gesture_model_test.cc
+    gesture_classifier_test.cc
+    accel_dataset_test.cc
   LIBS conchrc::perception conchrc_twin_textures_tmp
 )
 

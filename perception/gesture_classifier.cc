@@ -1,0 +1,134 @@
+#include "perception/gesture_classifier.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+namespace conchrc::perception {
+namespace {
+
+bool SameFilter(const LowPassConfig& a, const LowPassConfig& b) {
+  return a.order == b.order && a.ripple_db == b.ripple_db && a.cutoff_hz == b.cutoff_hz &&
+         a.sample_rate_hz == b.sample_rate_hz;
+}
+
+// The nearest model whose distance is under its threshold.
+std::optional<std::size_t> Nearest(const std::vector<GestureModel>& models,
+                                   const std::vector<double>& distances) {
+  std::optional<std::size_t> best;
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    if (distances[i] < models[i].threshold() && (!best || distances[i] < distances[*best])) {
+      best = i;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+void ValidateModelSet(const std::vector<GestureModel>& models) {
+  if (models.empty()) throw std::invalid_argument("the gesture model set is empty");
+  for (const GestureModel& m : models) {
+    if (!SameFilter(m.filter(), models.front().filter())) {
+      throw std::invalid_argument("gesture models '" + models.front().name() + "' and '" +
+                                  m.name() + "' were trained with different filters or rates");
+    }
+  }
+}
+
+TrialClassification ClassifyTrial(const std::vector<GestureModel>& models,
+                                  const AccelTrial& trial) {
+  ValidateModelSet(models);
+  if (trial.size() < 1) throw std::invalid_argument(trial.source + ": the trial has no samples");
+  const FilteredTrial filtered = SplitGravityBody(trial, models.front().filter());
+  TrialClassification out;
+  for (const GestureModel& m : models) out.distances.push_back(m.TrialDistance(filtered));
+  out.model = Nearest(models, out.distances);
+  return out;
+}
+
+StreamingGestureClassifier::StreamingGestureClassifier(std::vector<GestureModel> models,
+                                                       StreamClassifierConfig config)
+    : models_(std::move(models)), config_(config) {
+  ValidateModelSet(models_);
+  if (!(config_.confirm_s >= 0.0) || !(config_.refractory_s >= 0.0)) {
+    throw std::invalid_argument("stream classifier confirm_s and refractory_s must be >= 0");
+  }
+  splitter_ = GravityBodySplitter(models_.front().filter());
+  for (const GestureModel& m : models_)
+    longest_window_ = std::max(longest_window_, m.window_samples());
+  gravity_.resize(3, 2 * longest_window_);
+  body_.resize(3, 2 * longest_window_);
+  times_.resize(2 * longest_window_);
+  last_distances_.assign(models_.size(), std::numeric_limits<double>::quiet_NaN());
+}
+
+void StreamingGestureClassifier::Reset() {
+  splitter_.Reset();
+  begin_ = 0;
+  count_ = 0;
+  candidate_.reset();
+  refractory_until_s_.reset();
+  std::fill(last_distances_.begin(), last_distances_.end(),
+            std::numeric_limits<double>::quiet_NaN());
+}
+
+std::optional<GestureEvent> StreamingGestureClassifier::Emit(double now) {
+  const Candidate c = *candidate_;
+  candidate_.reset();
+  refractory_until_s_ = now + config_.refractory_s;
+  const GestureModel& m = models_[c.model];
+  return GestureEvent{m.name(), now, c.window_start_s, c.time_s, c.distance, m.threshold()};
+}
+
+std::optional<GestureEvent> StreamingGestureClassifier::Push(const ImuSample& sample) {
+  const GravityBody split = splitter_.Push(sample.accel_g);
+  // append to the contiguous buffer, shifting the last window back to the front when full.
+  if (begin_ + count_ == gravity_.cols()) {
+    const Eigen::Index keep = longest_window_ - 1;
+    const Eigen::Index from = begin_ + count_ - keep;
+    for (Eigen::Index i = 0; i < keep; ++i) {
+      gravity_.col(i) = gravity_.col(from + i);
+      body_.col(i) = body_.col(from + i);
+      times_[i] = times_[from + i];
+    }
+    begin_ = 0;
+    count_ = keep;
+  }
+  const Eigen::Index end = begin_ + count_;
+  gravity_.col(end) = split.gravity_g;
+  body_.col(end) = split.body_g;
+  times_[end] = sample.time_s;
+  ++count_;
+  if (count_ > longest_window_) {
+    ++begin_;
+    --count_;
+  }
+
+  const double now = sample.time_s;
+  if (refractory_until_s_ && now < *refractory_until_s_) return std::nullopt;
+  if (count_ < longest_window_) return std::nullopt;
+
+  // the window of each model ends at this sample.
+  for (std::size_t i = 0; i < models_.size(); ++i) {
+    const Eigen::Index w = models_[i].window_samples();
+    const Eigen::Index start = begin_ + count_ - w;
+    last_distances_[i] =
+        models_[i].WindowDistance(gravity_.middleCols(start, w), body_.middleCols(start, w));
+  }
+  const std::optional<std::size_t> best = Nearest(models_, last_distances_);
+  if (best) {
+    const double distance = last_distances_[*best];
+    if (!candidate_ || distance < candidate_->distance) {
+      const Eigen::Index start = begin_ + count_ - models_[*best].window_samples();
+      candidate_ = Candidate{*best, distance, now, times_[start]};
+    }
+  }
+  if (candidate_ && (!best || now - candidate_->time_s >= config_.confirm_s)) return Emit(now);
+  return std::nullopt;
+}
+
+}  // namespace conchrc::perception

@@ -1,0 +1,139 @@
+// One gesture's model for Human Activity Recognition (Bruno, Mastrogiovanni, Sgorbissa et al.):
+// two GMMs, over (time, gravity xyz) and (time, body xyz), trained from the gesture's trials;
+// Gaussian Mixture Regression gives the expected gravity and body curves with their covariance at
+// every time step of the model's window; a window of a signal is compared with the model by the
+// mean Mahalanobis distance to the expected curves; the model accepts a window whose distance is
+// under its threshold, which is set from its own training trials.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "perception/gmm.h"
+#include "perception/imu_trial.h"
+#include "perception/signal_filter.h"
+
+namespace conchrc::perception {
+
+// Training settings. Defaults, and valid values:
+// - filter: the gravity/body split (see LowPassConfig); its sample rate must be the trials'.
+// - min_components .. max_components (1 <= min <= max), selection_folds (>= 2): the number of
+//   Gaussians of each GMM is chosen from the data, by cross-validation over the trials (the K
+//   whose GMM best predicts held-out trials; see TrainGestureModel). max is only a safety cap.
+// - window_quantile (0 .. 1]: the model's window length is this quantile of the training trials'
+//   lengths (0.5: the median). Shorter trials are padded with their last sample (the arm holds
+//   still after a gesture), longer ones truncated: time runs from the trial's start, at the
+//   gesture's natural speed, exactly as a sliding window sees it in a stream.
+// - accel_variance_floor_g2 (> 0): added to the acceleration covariances (g^2), the noise a
+//   model must tolerate even when its training trials agree exactly; 1e-4 is 0.01 g rms, below
+//   the dataset format's quantisation step (0.048 g).
+// - threshold_folds (>= 2): the threshold comes from a k-fold cross-validation over the training
+//   trials (each trial's distance to a model trained without it), so that it reflects unseen
+//   performances, not the ones the model was fitted to. Capped at the number of trials.
+// - threshold_margin (>= 1): threshold = margin * the largest cross-validated distance.
+// - seed: every random choice (k-means seeding) derives from it.
+struct GestureTrainingConfig {
+  LowPassConfig filter;
+  GmmFitConfig gmm;
+  int min_components = 1;
+  int max_components = 20;
+  int selection_folds = 3;
+  double window_quantile = 0.5;
+  double accel_variance_floor_g2 = 1e-4;
+  int threshold_folds = 5;
+  double threshold_margin = 1.1;
+  std::uint64_t seed = 1;
+};
+
+// The GMR expectation of a model at each time step k = 0 .. W-1 (t = k / sample rate).
+struct ExpectedCurve {
+  Eigen::Matrix3Xd mean;                            // 3 x W, g
+  std::vector<Eigen::Matrix3d> covariance;          // W, g^2
+  std::vector<Eigen::Matrix3d> inverse_covariance;  // W, for the Mahalanobis distance
+};
+
+class GestureModel {
+ public:
+  // Aborts on broken invariants (GMMs not of dimension 4, window < 1); callers validate input.
+  GestureModel(std::string name, LowPassConfig filter, int window_samples, Gmm gravity, Gmm body,
+               double threshold);
+
+  [[nodiscard]] const std::string& name() const { return name_; }
+  [[nodiscard]] const LowPassConfig& filter() const { return filter_; }
+  [[nodiscard]] double sample_rate_hz() const { return filter_.sample_rate_hz; }
+  [[nodiscard]] int window_samples() const { return window_samples_; }
+  [[nodiscard]] const Gmm& gravity_gmm() const { return gravity_gmm_; }
+  [[nodiscard]] const Gmm& body_gmm() const { return body_gmm_; }
+  [[nodiscard]] double threshold() const { return threshold_; }
+  void set_threshold(double threshold) { threshold_ = threshold; }
+  [[nodiscard]] const ExpectedCurve& gravity_curve() const { return gravity_curve_; }
+  [[nodiscard]] const ExpectedCurve& body_curve() const { return body_curve_; }
+
+  // Mean Mahalanobis distance of a window to the expected curves:
+  //   D = ( mean_k |g_k - mu_g(k)|_{Sg(k)} + mean_k |b_k - mu_b(k)|_{Sb(k)} ) / 2.
+  // gravity and body are 3 x n filtered samples starting at the window's first sample; if n <
+  // window_samples the last column stands for the missing ones. Precondition: n >= 1.
+  [[nodiscard]] double WindowDistance(const Eigen::Ref<const Eigen::Matrix3Xd>& gravity,
+                                      const Eigen::Ref<const Eigen::Matrix3Xd>& body) const;
+
+  // The smallest window distance over every window of a filtered trial (one padded window if the
+  // trial is shorter than the model's window). Precondition: trial.size() >= 1.
+  [[nodiscard]] double TrialDistance(const FilteredTrial& trial) const;
+
+ private:
+  std::string name_;
+  LowPassConfig filter_;
+  int window_samples_ = 0;
+  Gmm gravity_gmm_;
+  Gmm body_gmm_;
+  double threshold_ = 0.0;
+  ExpectedCurve gravity_curve_;
+  ExpectedCurve body_curve_;
+};
+
+// Trains one gesture's model from its trials: filter each trial; window W from the lengths; for
+// gravity and body, the number of Gaussians K maximising the held-out trials' conditional
+// log-likelihood log p(x | t) (selection_folds folds over trials; BIC is not used because a
+// trial's samples are not independent); EM fits with K on all trials; the threshold from
+// threshold_folds cross-validation.
+// Trains one gesture's model from its trials (at least 3, each at least 2 samples, all at the
+// filter's sample rate). Throws std::invalid_argument naming the gesture and the problem.
+GestureModel TrainGestureModel(const std::string& name, const std::vector<AccelTrial>& trials,
+                               const GestureTrainingConfig& config = {});
+
+// The filtered training data of a GMM: 4 x (trials * W) columns (t, x, y, z), t = k / rate, x
+// from gravity (use_body false) or body; trials shorter than W padded with their last sample.
+Eigen::MatrixXd GestureTrainingData(const std::vector<FilteredTrial>& trials, int window_samples,
+                                    double sample_rate_hz, bool use_body);
+
+// A model file that cannot be read or is invalid; the message names file, line and key.
+class ModelFileError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// Model file format (text, one key and its values per line, '#' starts a comment line):
+//   conchrc_har_models 1
+//   model <name>                      (then, in this order:)
+//   sample_rate_hz <Hz>
+//   filter_order <n>
+//   filter_ripple_db <dB>
+//   filter_cutoff_hz <Hz>
+//   window_samples <W>
+//   threshold <mean Mahalanobis distance>
+//   gmm gravity <K>                   (then K lines:)
+//   component <weight> <mean: 4 numbers> <covariance: 16 numbers, row-major>
+//   gmm body <K>                      (then K component lines)
+//   end_model
+// Any number of models; names unique. Loading checks every value (finite numbers, positive
+// weights summing to 1, symmetric positive definite covariances, a valid filter, W >= 1,
+// threshold > 0) and throws ModelFileError "file:line: key: expected ...". Saving writes a
+// temporary file then renames it, so a failed save leaves no half-written file.
+void SaveGestureModels(const std::filesystem::path& path, const std::vector<GestureModel>& models);
+std::vector<GestureModel> LoadGestureModels(const std::filesystem::path& path);
+
+}  // namespace conchrc::perception
