@@ -1,13 +1,14 @@
 // The `conchrc` command line. Each subcommand lives in its own app/*_command.cc and registers
 // itself here. Exit codes: 0 success, 1 internal failure, 2 bad input (a file, a key, a flag).
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <exception>
 #include <iostream>
 #include <stdexcept>
 
+#include "app/cell_commands.h"
 #include "app/graph_command.h"
+#include "app/run_command.h"
 
 namespace {
 
@@ -20,6 +21,9 @@ int main(int argc, char** argv) {
   CLI::App app{"conchrc: digital twin for concurrent human-robot collaboration (ConcHRC)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", CONCHRC_VERSION);
+  conchrc::app::RegisterRunCommand(app);
+  conchrc::app::RegisterModelCommand(app);
+  conchrc::app::RegisterRenderCommand(app);
   conchrc::app::RegisterGraphCommand(app);
 
   try {

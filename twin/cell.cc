@@ -329,7 +329,7 @@ Assembly Assemble(const CellConfig& config) {
        << "  <!-- Assembled by conchrc from " << config.source << "; do not edit by hand. -->\n"
        << "  <compiler angle=\"radian\" inertiafromgeom=\"auto\"/>\n"
        << "  <option timestep=\"" << FormatNumbers({config.timestep})
-       << "\" integrator=\"implicit\" gravity=\"0 0 -9.81\"/>\n"
+       << "\" integrator=\"Euler\" gravity=\"0 0 -9.81\"/>\n"
        << "  <size nconmax=\"400\" njmax=\"1200\"/>\n"
        << "  <visual>\n"
        << "    <global offwidth=\"" << config.offscreen_width << "\" offheight=\""

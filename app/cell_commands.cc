@@ -1,0 +1,120 @@
+#include "app/cell_commands.h"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/cell_options.h"
+#include "twin/cell.h"
+#include "twin/egl_context.h"
+#include "twin/offscreen_renderer.h"
+#include "twin/physics_loop.h"
+
+namespace conchrc::app {
+namespace {
+
+struct ModelOptions {
+  CellOptions cell;
+  std::string export_dir;
+};
+
+void RunModel(const ModelOptions& options) {
+  const twin::Cell cell = twin::Cell::Build(ResolveCellConfig(options.cell));
+  const mjModel& m = cell.model();
+  std::cout << "cell: " << cell.config().source << "\n"
+            << "bodies " << m.nbody << ", joints " << m.njnt << ", dofs " << m.nv << ", actuators "
+            << m.nu << ", geoms " << m.ngeom << ", cameras " << m.ncam << ", sensors " << m.nsensor
+            << ", objects " << cell.objects().size() << ", model hash " << cell.ModelHash() << "\n";
+  for (const twin::CellRobot& robot : cell.robots()) {
+    std::cout << "robot " << robot.name << ": " << robot.joints.size() << " joints\n";
+  }
+  for (const twin::CellObject& object : cell.objects()) {
+    std::cout << object.name << " " << object.label << " at (" << object.home_position.x() << ", "
+              << object.home_position.y() << ")\n";
+  }
+  if (!options.export_dir.empty()) {
+    cell.Export(options.export_dir);
+    std::cout << "exported " << options.export_dir << "/cell.xml and "
+              << cell.assembled().assets.size() << " textures\n";
+  }
+}
+
+struct RenderOptions {
+  CellOptions cell;
+  std::string camera;
+  std::string out;
+  int width = 0;  // 0: the camera's configured size
+  int height = 0;
+  double settle = 0.0;  // simulated seconds to step before rendering
+};
+
+void RunRender(const RenderOptions& options) {
+  const twin::Cell cell = twin::Cell::Build(ResolveCellConfig(options.cell));
+  // Validate everything before touching the output path: nothing is half-written.
+  const std::string extension = std::filesystem::path(options.out).extension().string();
+  if (extension != ".png" && extension != ".jpg" && extension != ".ppm") {
+    throw std::invalid_argument("--out " + options.out + ": expected a .png, .jpg or .ppm file");
+  }
+  int width = options.width, height = options.height;
+  for (const twin::CameraConfig& camera : cell.config().cameras) {
+    if (camera.name == options.camera) {
+      if (width == 0) width = camera.width;
+      if (height == 0) height = camera.height;
+    }
+  }
+  if (width == 0) width = 800;  // Baxter's simulated cameras are 800 x 800 (robot-facts.md)
+  if (height == 0) height = 800;
+  twin::PhysicsLoop loop(cell);
+  if (options.settle > 0 && !loop.StepFor(options.settle)) {
+    throw std::runtime_error("MuJoCo warning while settling: " + loop.warnings());
+  }
+  twin::EglContext context;
+  twin::OffscreenRenderer renderer(context, cell.model());
+  const twin::Frame frame = renderer.Render(loop.data(), options.camera, width, height);
+  const std::filesystem::path target(options.out);
+  const std::filesystem::path partial = target.string() + ".partial" + extension;
+  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
+  if (!cv::imwrite(partial.string(), frame.bgr)) {
+    throw std::runtime_error("cannot write " + partial.string());
+  }
+  std::filesystem::rename(partial, target);
+  std::cout << "wrote " << options.out << " (" << width << "x" << height << ", camera "
+            << options.camera << ", renderer " << context.gl_renderer() << ")\n";
+}
+
+}  // namespace
+
+void RegisterModelCommand(CLI::App& app) {
+  auto options = std::make_shared<ModelOptions>();
+  CLI::App* command = app.add_subcommand(
+      "model", "assemble the cell from its description and URDFs; print a summary");
+  AddCellOptions(command, &options->cell);
+  command->add_option("--export", options->export_dir,
+                      "write the assembled MJCF (cell.xml) and its textures into DIR, loadable "
+                      "by MuJoCo's own tools");
+  command->callback([options] { RunModel(*options); });
+}
+
+void RegisterRenderCommand(CLI::App& app) {
+  auto options = std::make_shared<RenderOptions>();
+  CLI::App* command =
+      app.add_subcommand("render", "render one camera of the cell off-screen (headless EGL)");
+  AddCellOptions(command, &options->cell);
+  command->add_option("--camera", options->camera, "camera name")->required();
+  command->add_option("--out", options->out, "output image (.png, .jpg, .ppm)")->required();
+  command->add_option("--width", options->width, "width in pixels (default: the camera's)")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--height", options->height, "height in pixels (default: the camera's)")
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--settle", options->settle,
+                   "simulated seconds to step from the home pose before rendering")
+      ->check(CLI::NonNegativeNumber);
+  command->callback([options] { RunRender(*options); });
+}
+
+}  // namespace conchrc::app
