@@ -11,6 +11,7 @@ packages=(
   libzbar-dev libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   graphviz
+  xvfb  # xvfb-run: Debian's mujoco-record uses GLFW and needs an X server (render benchmark)
 )
 
 missing=()

@@ -177,7 +177,7 @@ void BM_MujocoRecord(benchmark::State& state) {
   std::ofstream(model_file) << ReferenceScene(width, height);
 
   constexpr double kShort = 1.0;  // simulated seconds
-  constexpr double kLong = 11.0;
+  constexpr double kLong = 6.0;
   double fps = 0.0;
   for (auto _ : state) {
     const RecordRun short_run =
@@ -197,21 +197,30 @@ void BM_MujocoRecord(benchmark::State& state) {
   std::filesystem::remove_all(dir, error);
 }
 
+// Registered size by size so each mujoco-record figure is measured right after the twin's at the
+// same size (the machines are shared and their load drifts).
 BENCHMARK(BM_TwinRenderOnly)
     ->Args({640, 480})
-    ->Args({1280, 720})
     ->UseRealTime()
+    ->MinTime(3.0)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TwinRecordLoop)
     ->Args({640, 480})
+    ->UseRealTime()
+    ->MinTime(3.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MujocoRecord)->Args({640, 480})->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_TwinRenderOnly)
     ->Args({1280, 720})
     ->UseRealTime()
+    ->MinTime(3.0)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MujocoRecord)
-    ->Args({640, 480})
+BENCHMARK(BM_TwinRecordLoop)
     ->Args({1280, 720})
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond);
+    ->UseRealTime()
+    ->MinTime(3.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MujocoRecord)->Args({1280, 720})->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 }  // namespace conchrc::twin
