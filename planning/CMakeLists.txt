@@ -9,6 +9,7 @@ add_library(conchrc_planning
   events.cc
   dot.cc
   generator.cc
+  task_planner.cc
 )
 add_library(conchrc::planning ALIAS conchrc_planning)
 target_link_libraries(conchrc_planning PUBLIC conchrc::options PRIVATE yaml-cpp)

@@ -191,6 +191,42 @@ int ValidateGraphSpec(const ModelSpec& model, const GraphSpec& graph) {
     }
   }
 
+  // Reachability from the leaves (AND over children, OR over arcs).
+  {
+    std::vector<char> reached(static_cast<std::size_t>(n), 0);
+    std::vector<int> missing(graph.arcs.size());
+    std::vector<int> queue;
+    for (int v = 0; v < n; ++v) {
+      if (in[static_cast<std::size_t>(v)].empty()) {
+        reached[static_cast<std::size_t>(v)] = 1;
+        queue.push_back(v);
+      }
+    }
+    for (std::size_t a = 0; a < graph.arcs.size(); ++a)
+      missing[a] = static_cast<int>(arc_children[a].size());
+    while (!queue.empty()) {
+      const int v = queue.back();
+      queue.pop_back();
+      for (int a : out[static_cast<std::size_t>(v)]) {
+        if (--missing[static_cast<std::size_t>(a)] == 0) {
+          const int p = arc_parent[static_cast<std::size_t>(a)];
+          if (!reached[static_cast<std::size_t>(p)]) {
+            reached[static_cast<std::size_t>(p)] = 1;
+            queue.push_back(p);
+          }
+        }
+      }
+    }
+    for (int v = 0; v < n; ++v) {
+      if (!reached[static_cast<std::size_t>(v)]) {
+        throw GraphError(graph.nodes[static_cast<std::size_t>(v)].where,
+                         "graph '" + graph.name + "': node '" +
+                             graph.nodes[static_cast<std::size_t>(v)].name +
+                             "' cannot be reached from the leaves");
+      }
+    }
+  }
+
   // Cycle check: iterative DFS over child -> parent edges (generated graphs can be 100,000 deep).
   {
     std::vector<int> colour(static_cast<std::size_t>(n), 0);
@@ -261,42 +297,6 @@ int ValidateGraphSpec(const ModelSpec& model, const GraphSpec& graph) {
                          list);
   }
   root = roots.front();
-
-  // Reachability from the leaves (AND over children, OR over arcs).
-  {
-    std::vector<char> reached(static_cast<std::size_t>(n), 0);
-    std::vector<int> missing(graph.arcs.size());
-    std::vector<int> queue;
-    for (int v = 0; v < n; ++v) {
-      if (in[static_cast<std::size_t>(v)].empty()) {
-        reached[static_cast<std::size_t>(v)] = 1;
-        queue.push_back(v);
-      }
-    }
-    for (std::size_t a = 0; a < graph.arcs.size(); ++a)
-      missing[a] = static_cast<int>(arc_children[a].size());
-    while (!queue.empty()) {
-      const int v = queue.back();
-      queue.pop_back();
-      for (int a : out[static_cast<std::size_t>(v)]) {
-        if (--missing[static_cast<std::size_t>(a)] == 0) {
-          const int p = arc_parent[static_cast<std::size_t>(a)];
-          if (!reached[static_cast<std::size_t>(p)]) {
-            reached[static_cast<std::size_t>(p)] = 1;
-            queue.push_back(p);
-          }
-        }
-      }
-    }
-    for (int v = 0; v < n; ++v) {
-      if (!reached[static_cast<std::size_t>(v)]) {
-        throw GraphError(graph.nodes[static_cast<std::size_t>(v)].where,
-                         "graph '" + graph.name + "': node '" +
-                             graph.nodes[static_cast<std::size_t>(v)].name +
-                             "' cannot be reached from the leaves");
-      }
-    }
-  }
 
   // Entangled nodes must be leaves.
   for (int v = 0; v < n; ++v) {

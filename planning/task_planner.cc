@@ -1,0 +1,202 @@
+#include "planning/task_planner.h"
+
+#include <algorithm>
+#include <tuple>
+
+namespace conchrc::planning {
+namespace {
+
+std::size_t Index(int id) { return static_cast<std::size_t>(id); }
+
+}  // namespace
+
+TaskPlanner::TaskPlanner(Engine* engine, TaskPlannerOptions options, ActionCostFn base_cost)
+    : engine_(engine),
+      options_(options),
+      base_cost_(std::move(base_cost)),
+      blocked_(engine->model().actions().size(), false) {
+  engine_->SetActionCostFn(
+      [this](const Model& model, ActionId action, AgentId agent) -> std::optional<double> {
+        if (blocked_[Index(action)]) return kInfinity;
+        std::optional<double> cost = base_cost_ ? base_cost_(model, action, agent) : std::nullopt;
+        if (!cost) {
+          const Action& spec = model.action(action);
+          for (std::size_t i = 0; i < spec.agents.size(); ++i) {
+            if (spec.agents[i] == agent) cost = spec.agent_costs[i];
+          }
+          if (!cost) return std::nullopt;
+        }
+        if (const auto it = failures_.find({action, agent}); it != failures_.end()) {
+          *cost += options_.failure_penalty * it->second;
+        }
+        return cost;
+      });
+}
+
+GraphId TaskPlanner::TopInstance(GraphId graph) const {
+  const Model& model = engine_->model();
+  while (model.graph(graph).refines != kNone) graph = model.arc(model.graph(graph).refines).graph;
+  return graph;
+}
+
+const std::string& TaskPlanner::group(GraphId graph) const {
+  return engine_->model().graph(TopInstance(graph)).spec_name;
+}
+
+bool TaskPlanner::busy(AgentId agent) const {
+  return std::any_of(in_flight_.begin(), in_flight_.end(),
+                     [&](const Assignment& a) { return a.agent == agent; });
+}
+
+bool TaskPlanner::Started(GraphId graph) const {
+  const Model& model = engine_->model();
+  const Graph& spec = model.graph(graph);
+  for (ArcId arc = spec.first_arc; arc < spec.end_arc; ++arc) {
+    if (engine_->solved(arc)) return true;
+    const Arc& a = model.arc(arc);
+    for (int i = 0; i < a.action_count; ++i) {
+      if (engine_->done(a.first_action + i)) return true;
+    }
+  }
+  return std::any_of(in_flight_.begin(), in_flight_.end(),
+                     [&](const Assignment& a) { return TopInstance(a.graph) == graph; });
+}
+
+bool TaskPlanner::NeedsRobot(GraphId graph) const {
+  const Model& model = engine_->model();
+  if (engine_->met(model.graph(graph).root)) return false;
+  const PathSummary path = engine_->SelectedPath(graph);
+  for (const ArcId arc : path.arcs) {
+    const Arc& a = model.arc(arc);
+    for (int i = 0; i < a.action_count; ++i) {
+      const ActionId action = a.first_action + i;
+      if (engine_->done(action)) continue;
+      for (const AgentId agent : model.action(action).agents) {
+        if (!model.agent(agent).human) return true;
+      }
+    }
+  }
+  return false;
+}
+
+void TaskPlanner::MeetReachedNodes() {
+  // Meeting a node can make nodes of other graphs reachable (entanglement): repeat to a fixpoint.
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (const Step& step : engine_->Suggest()) {
+      if (step.kind == StepKind::kMeetNode && engine_->MeetNode(step.node).ok()) progress = true;
+    }
+  }
+}
+
+std::vector<Assignment> TaskPlanner::Assign() {
+  MeetReachedNodes();
+  std::vector<Assignment> assigned;
+  if (options_.sequential && !in_flight_.empty()) return assigned;
+  const Model& model = engine_->model();
+
+  struct Candidate {
+    bool started;
+    double cost;
+    Step step;
+    GraphId instance;
+  };
+  std::vector<Candidate> candidates;
+  for (Step& step : engine_->Suggest()) {
+    if (step.kind != StepKind::kDoAction || blocked_[Index(step.action)]) continue;
+    if (std::any_of(in_flight_.begin(), in_flight_.end(),
+                    [&](const Assignment& a) { return a.action == step.action; })) {
+      continue;
+    }
+    const GraphId instance = TopInstance(step.graph);
+    const bool started = Started(instance);
+    const double cost =
+        started ? (step.agents.empty() ? kInfinity : step.agents.front().cost)
+                : engine_->remaining_cost(model.graph(instance).root);
+    if (!(cost < kInfinity)) continue;
+    candidates.push_back({started, cost, std::move(step), instance});
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) {
+                     return std::tie(b.started, a.cost, a.step.graph, a.step.action) <
+                            std::tie(a.started, b.cost, b.step.graph, b.step.action);
+                   });
+
+  std::vector<std::string> groups_starting;
+  for (const Candidate& candidate : candidates) {
+    if (!candidate.started) {
+      const std::string& name = group(candidate.instance);
+      // One new instance per group per tick, and none while another still needs the robots.
+      if (std::find(groups_starting.begin(), groups_starting.end(), name) !=
+          groups_starting.end()) {
+        continue;
+      }
+      bool group_busy = false;
+      for (const GraphId other : model.concurrent()) {
+        if (other != candidate.instance && group(other) == name && Started(other) &&
+            NeedsRobot(other)) {
+          group_busy = true;
+          break;
+        }
+      }
+      if (group_busy) continue;
+    }
+    AgentId chosen = kNone;
+    double chosen_cost = kInfinity;
+    for (const AgentOption& option : candidate.step.agents) {
+      if (option.cost < kInfinity && !busy(option.agent)) {
+        chosen = option.agent;
+        chosen_cost = option.cost;
+        break;
+      }
+    }
+    if (chosen == kNone) continue;
+    if (!candidate.started) groups_starting.push_back(group(candidate.instance));
+    Assignment assignment{candidate.step.graph, candidate.step.arc, candidate.step.action, chosen,
+                          model.graph(candidate.instance).object, chosen_cost};
+    in_flight_.push_back(assignment);
+    assigned.push_back(assignment);
+    if (options_.sequential) break;
+  }
+  return assigned;
+}
+
+EventResult TaskPlanner::Done(const Assignment& assignment) {
+  std::erase_if(in_flight_, [&](const Assignment& a) {
+    return a.action == assignment.action && a.agent == assignment.agent;
+  });
+  return engine_->DoAction(assignment.action, assignment.agent);
+}
+
+void TaskPlanner::Failed(const Assignment& assignment) {
+  std::erase_if(in_flight_, [&](const Assignment& a) {
+    return a.action == assignment.action && a.agent == assignment.agent;
+  });
+  ++failures_[{assignment.action, assignment.agent}];
+  engine_->RefreshCosts();
+}
+
+void TaskPlanner::Block(ActionId action) {
+  blocked_[Index(action)] = true;
+  engine_->RefreshCosts();
+}
+
+std::vector<ArcId> TaskPlanner::PendingChoices() const {
+  std::vector<ArcId> choices;
+  const Model& model = engine_->model();
+  for (ArcId arc = 0; arc < static_cast<ArcId>(model.arcs().size()); ++arc) {
+    if (model.arc(arc).action_count == 0 && model.arc(arc).lower == kNone &&
+        engine_->arc_feasible(arc)) {
+      choices.push_back(arc);
+    }
+  }
+  return choices;
+}
+
+EventResult TaskPlanner::Resolve(ArcId arc) {
+  EventResult result = engine_->SolveArc(arc);
+  if (result.ok()) MeetReachedNodes();
+  return result;
+}
+
+}  // namespace conchrc::planning

@@ -1,0 +1,13 @@
+conchrc_graph: 1
+name: bad
+graphs:
+  - name: g1
+    nodes: [a, b]
+    arcs:
+      - {name: h, children: [a], parent: b}
+  - name: g2
+    nodes:
+      - {name: x, entangled: g1/nowhere}
+      - y
+    arcs:
+      - {name: h, children: [x], parent: y}

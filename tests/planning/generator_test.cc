@@ -1,0 +1,83 @@
+// The synthetic graph generators.
+#include "planning/generator.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "planning/engine.h"
+#include "planning/text_format.h"
+
+namespace conchrc::planning {
+namespace {
+
+TEST(Generator, TableAssemblyHasTheOriginalShape) {
+  for (const int legs : {1, 4, 9, 10}) {
+    const Model model = BuildModel(TableAssembly(legs));
+    EXPECT_EQ(model.nodes().size(), static_cast<std::size_t>(3 + 3 * legs));
+    EXPECT_EQ(model.arcs().size(), static_cast<std::size_t>(2 + 5 * legs));
+    EXPECT_EQ(model.node(model.graph(model.top()).root).name, "Table_FinalPose");
+    for (const NodeSpec& node : TableAssembly(legs).graphs[0].nodes) EXPECT_EQ(node.cost, 0.0);
+    EXPECT_EQ(Engine(std::make_shared<const Model>(model)).remaining_cost(), legs + 2.0);
+  }
+  const Model nine = BuildModel(TableAssembly(9));
+  EXPECT_EQ(nine.nodes().size(), 30u);
+  EXPECT_EQ(nine.arcs().size(), 47u);
+  const ArcId human = nine.FindArc("Leg3_connectHuman");
+  ASSERT_NE(human, kNone);
+  EXPECT_EQ(nine.arc(human).cost, 5.0);
+  EXPECT_EQ(nine.node(nine.arc(human).children[1]).name, "Leg2_Plate_connected");
+}
+
+TEST(Generator, TableAssemblyRoundTripsThroughTheOriginalTextFormat) {
+  const GraphSpec spec = TableAssemblyGraph(10);
+  const GraphSpec parsed = ParseTextGraph(ToTextFormat(spec), "table10.txt");
+  EXPECT_EQ(parsed.nodes.size(), spec.nodes.size());
+  EXPECT_EQ(parsed.arcs.size(), spec.arcs.size());
+}
+
+TEST(Generator, TableAssemblySolvesAlongTheSuggestions) {
+  Engine e(std::make_shared<const Model>(BuildModel(TableAssembly(10))), EngineOptions{true});
+  for (int step = 0; step < 200 && !e.solved(); ++step) {
+    const std::vector<Step> steps = e.Suggest();
+    ASSERT_FALSE(steps.empty());
+    const Step& s = steps.front();
+    ASSERT_TRUE((s.kind == StepKind::kMeetNode ? e.MeetNode(s.node) : e.SolveArc(s.arc)).ok());
+  }
+  EXPECT_TRUE(e.solved());
+}
+
+TEST(Generator, WideAndDeepHierarchies) {
+  const Model wide = BuildModel(WideHierarchy(50));
+  EXPECT_GE(wide.nodes().size(), 250u);
+  EXPECT_EQ(wide.graphs().size(), 51u);
+  Engine w(std::make_shared<const Model>(wide));
+  // each work item: refined 1 + lower (step 1 + mid 1 + finish 1) = 4
+  EXPECT_EQ(w.remaining_cost(), 50 * 4.0);
+
+  const Model deep = BuildModel(DeepHierarchy(20, 5));
+  EXPECT_EQ(deep.graphs().size(), 20u);
+  EXPECT_EQ(deep.graph(static_cast<GraphId>(deep.graphs().size() - 1)).depth, 19);
+  Engine d(std::make_shared<const Model>(deep), EngineOptions{true});
+  for (int step = 0; step < 1000 && !d.solved(); ++step) {
+    const std::vector<Step> steps = d.Suggest();
+    ASSERT_FALSE(steps.empty());
+    const Step& s = steps.front();
+    ASSERT_TRUE((s.kind == StepKind::kMeetNode ? d.MeetNode(s.node) : d.SolveArc(s.arc)).ok());
+  }
+  EXPECT_TRUE(d.solved());
+}
+
+TEST(Generator, RandomIsDeterministicAndValid) {
+  RandomGraphOptions options;
+  options.nodes = 200;
+  options.window = 10;
+  options.lower_probability = 0.2;
+  const ModelSpec a = RandomModel(options, 42), b = RandomModel(options, 42);
+  ASSERT_EQ(a.graphs.size(), b.graphs.size());
+  EXPECT_EQ(ToTextFormat(a.graphs[0]), ToTextFormat(b.graphs[0]));
+  EXPECT_NO_THROW((void)BuildModel(a));
+}
+
+}  // namespace
+}  // namespace conchrc::planning

@@ -1,0 +1,118 @@
+#include "planning/task_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planning/yaml_format.h"
+
+namespace conchrc::planning {
+namespace {
+
+std::shared_ptr<const Model> Inspection(int objects, const char* file = "inspection.yaml") {
+  return std::make_shared<const Model>(
+      LoadModel(std::string(CONCHRC_MODELS_DIR) + "/graphs/" + file, objects));
+}
+
+// Plays the model to the end: every assignment completes at once, classification choices are
+// resolved from `labels` (per object, 1-based index - 1). Returns the largest number of actions
+// in flight at once.
+int PlayToTheEnd(Engine* engine, TaskPlanner* planner, const std::vector<std::string>& labels,
+                 int* steps_taken) {
+  int most_in_flight = 0;
+  for (int tick = 0; tick < 10000 && !engine->solved(); ++tick) {
+    std::vector<Assignment> assignments = planner->Assign();
+    most_in_flight = std::max(most_in_flight, planner->in_flight());
+    for (const ArcId choice : planner->PendingChoices()) {
+      const Model& model = engine->model();
+      const int object = model.graph(model.arc(choice).graph).object;
+      const std::string& label = labels[static_cast<std::size_t>(object - 1)];
+      const std::string& name = model.arc(choice).name;
+      if ((label == "faulty" && name == "classified faulty") ||
+          (label == "non_faulty" && name == "classified non faulty") ||
+          (label == "na" && name == "classified na")) {
+        ASSERT_TRUE(planner->Resolve(choice).ok()) << name;
+      }
+    }
+    for (const Assignment& assignment : assignments) {
+      EXPECT_TRUE(planner->Done(assignment).ok()) << engine->model().action(assignment.action).name;
+      ++*steps_taken;
+    }
+    if (assignments.empty() && planner->PendingChoices().empty() && planner->in_flight() == 0) {
+      planner->Assign();
+      if (planner->in_flight() == 0 && planner->PendingChoices().empty()) break;
+    }
+  }
+  return most_in_flight;
+}
+
+TEST(TaskPlannerTest, ConcurrentRunSolvesEveryObjectWithSeveralAgentsAtOnce) {
+  Engine engine(Inspection(3));
+  TaskPlanner planner(&engine, {});
+  int steps = 0;
+  const int most = PlayToTheEnd(&engine, &planner, {"faulty", "non_faulty", "na"}, &steps);
+  EXPECT_TRUE(engine.solved());
+  EXPECT_GT(most, 1);
+  EXPECT_GT(steps, 20);
+}
+
+TEST(TaskPlannerTest, SequentialModeKeepsOneActionInFlight) {
+  Engine engine(Inspection(2, "inspection_sequential.yaml"));
+  TaskPlanner planner(&engine, {.sequential = true});
+  int steps = 0;
+  const int most = PlayToTheEnd(&engine, &planner, {"faulty", "non_faulty"}, &steps);
+  EXPECT_TRUE(engine.solved());
+  EXPECT_EQ(most, 1);
+}
+
+TEST(TaskPlannerTest, AnAgentGetsOneActionAtATime) {
+  Engine engine(Inspection(4));
+  TaskPlanner planner(&engine, {});
+  const std::vector<Assignment> first = planner.Assign();
+  ASSERT_FALSE(first.empty());
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    for (std::size_t j = i + 1; j < first.size(); ++j) EXPECT_NE(first[i].agent, first[j].agent);
+  }
+  // The youBot starts with one object only.
+  int youbot_moves = 0;
+  for (const Assignment& a : first) youbot_moves += engine.model().action(a.action).name == "move to object";
+  EXPECT_EQ(youbot_moves, 1);
+}
+
+TEST(TaskPlannerTest, RepeatedGraspFailuresHandTheObjectToTheOperator) {
+  Engine engine(Inspection(1));
+  TaskPlanner planner(&engine, {.failure_penalty = 100.0});
+  const Model& model = engine.model();
+  bool operator_fetched = false;
+  for (int tick = 0; tick < 200 && !operator_fetched; ++tick) {
+    for (const Assignment& a : planner.Assign()) {
+      const std::string& name = model.action(a.action).name;
+      if (name == "grasp" && model.agent(a.agent).name == "youbot_arm") {
+        planner.Failed(a);  // the youBot never manages to grasp
+      } else if (name == "fetch object") {
+        operator_fetched = true;
+        EXPECT_EQ(model.agent(a.agent).name, "operator");
+      } else {
+        ASSERT_TRUE(planner.Done(a).ok()) << name;
+      }
+    }
+  }
+  EXPECT_TRUE(operator_fetched);
+}
+
+TEST(TaskPlannerTest, BlockedActionsAreNeverAssigned) {
+  Engine engine(Inspection(1));
+  TaskPlanner planner(&engine, {});
+  const Model& model = engine.model();
+  for (ActionId action = 0; action < static_cast<ActionId>(model.actions().size()); ++action) {
+    if (model.action(action).name == "move to object") planner.Block(action);
+  }
+  for (const Assignment& a : planner.Assign()) {
+    EXPECT_NE(model.action(a.action).name, "move to object");
+  }
+}
+
+}  // namespace
+}  // namespace conchrc::planning

@@ -1,0 +1,187 @@
+// The original library's text format, including its known defects (which must not recur here).
+#include "planning/text_format.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+#include "planning/engine.h"
+#include "planning/yaml_format.h"
+
+namespace conchrc::planning {
+namespace {
+
+const std::string kData = std::string(CONCHRC_TEST_DATA_DIR) + "/planning/";
+
+TEST(TextFormat, LoadsTheIssueExampleWithItsHierarchicalCheck) {
+  const Model model = LoadModel(kData + "inspect.txt");
+  ASSERT_EQ(model.graphs().size(), 2u);
+  EXPECT_EQ(model.graph(model.top()).name, "Inspect");
+  EXPECT_EQ(model.node(model.graph(model.top()).root).name, "Sorted");
+  const ArcId check = model.FindArc("Inspect/hCheck");
+  ASSERT_NE(check, kNone);
+  const GraphId lower = model.arc(check).lower;
+  ASSERT_NE(lower, kNone);
+  EXPECT_EQ(model.graph(lower).spec_name, "QrCheck");
+  EXPECT_EQ(model.graph(lower).depth, 1);
+  // M1: the only child maps to the only leaf; M2: parent <-> lower root.
+  const NodeId held = model.FindNode("QrCheck/Held");
+  ASSERT_NE(held, kNone);
+  EXPECT_EQ(model.node(held).mirror_of, model.FindNode("Inspect/Part_inGripper"));
+  EXPECT_FALSE(model.node(held).entangled);
+  EXPECT_EQ(model.node(model.graph(lower).root).refined_root_of, check);
+  EXPECT_EQ(model.arcs().size(), 7u);
+  EXPECT_EQ(model.nodes().size(), 8u);
+}
+
+TEST(TextFormat, HierarchicalRunSolvesThroughTheLowerLayer) {
+  Engine engine(std::make_shared<const Model>(LoadModel(kData + "inspect.txt")));
+  // Remaining cost: hPick 2 + hCheck 1 + QrCheck (hToCam 1 + hRead 1) + hPlaceRobot 2 + hDone 0.
+  EXPECT_EQ(engine.remaining_cost(), 7.0);
+  ASSERT_TRUE(engine.MeetNode("Part_onTable").ok());
+  ASSERT_TRUE(engine.SolveArc("hPick").ok());
+  const ArcId check = engine.model().FindArc("hCheck");
+  EXPECT_FALSE(engine.arc_feasible(check));  // Part_inGripper not met yet
+  ASSERT_TRUE(engine.MeetNode("Part_inGripper").ok());
+  EXPECT_TRUE(engine.met(engine.model().FindNode("Held")));  // mirrored at once
+  EXPECT_TRUE(engine.arc_feasible(check));                   // its lower graph is feasible
+  ASSERT_TRUE(engine.SolveArc("hToCam").ok());
+  ASSERT_TRUE(engine.MeetNode("AtCamera").ok());
+  ASSERT_TRUE(engine.SolveArc("hRead").ok());
+  ASSERT_TRUE(engine.MeetNode("Checked").ok());
+  EXPECT_TRUE(engine.solved(check));
+  EXPECT_TRUE(engine.met(engine.model().FindNode("Part_checked")));  // M2
+  ASSERT_TRUE(engine.SolveArc("hPlaceHuman").ok());  // an override: the human alternative
+  EXPECT_TRUE(engine.disabled(engine.model().FindArc("hPlaceRobot")));
+  ASSERT_TRUE(engine.MeetNode("Part_inBoxA").ok());
+  ASSERT_TRUE(engine.SolveArc("hDone").ok());
+  ASSERT_TRUE(engine.MeetNode("Sorted").ok());
+  EXPECT_TRUE(engine.solved());
+  EXPECT_EQ(engine.remaining_cost(), 0.0);
+}
+
+TEST(TextFormat, OlderVariantWithoutLowerAndAnyWhitespace) {
+  const Model model = LoadModel(kData + "old_variant.txt");
+  EXPECT_EQ(model.nodes().size(), 3u);
+  EXPECT_EQ(model.arcs().size(), 2u);
+  EXPECT_EQ(model.node(model.FindNode("B")).cost, 2.0);
+  EXPECT_EQ(model.arc(model.FindArc("hTop")).cost, 0.5);
+}
+
+TEST(TextFormat, LowerResolvesFromTheTopFolderThenBesideTheIncludingFile) {
+  const Model model = LoadModel(kData + "hier/top.txt");
+  // top -> sub/middle (top folder) -> leaf (top folder, not sub/) and beside (sub/ only)
+  EXPECT_NE(model.FindGraph("Middle"), kNone);
+  EXPECT_NE(model.FindGraph("Leaf"), kNone);
+  EXPECT_NE(model.FindGraph("Beside"), kNone);
+  EXPECT_EQ(model.graph(model.FindGraph("Leaf")).depth, 2);
+  Engine engine(std::make_shared<const Model>(model));
+  for (const char* event : {"Start"}) ASSERT_TRUE(engine.MeetNode(event).ok());
+  ASSERT_TRUE(engine.SolveArc("hL").ok());
+  ASSERT_TRUE(engine.MeetNode("L_done").ok());  // solves hM1, meets M_mid
+  EXPECT_TRUE(engine.met(engine.model().FindNode("M_mid")));
+  ASSERT_TRUE(engine.SolveArc("hB").ok());
+  ASSERT_TRUE(engine.MeetNode("B_done").ok());  // solves hM2 -> M_done -> hWork -> Done
+  EXPECT_TRUE(engine.solved());
+}
+
+TEST(TextFormat, CommentsDoNotCrash) {
+  // The original library crashes on '#' lines.
+  const GraphSpec graph =
+      ParseTextGraph("# a comment\nG 2 B\n# another\nA 0\nB 0\nh 1 B 1 -\nA\n", "inline.txt");
+  EXPECT_EQ(graph.nodes.size(), 2u);
+  EXPECT_EQ(graph.arcs.size(), 1u);
+}
+
+TEST(TextFormat, HierarchicalAlternativeFollowedByAnotherAlternativeOfTheSameParent) {
+  // The original reads freed memory here. Both alternatives must work, in both orders.
+  for (const bool take_flat : {false, true}) {
+    Engine engine(std::make_shared<const Model>(LoadModel(kData + "alt_after_hier.txt")));
+    ASSERT_TRUE(engine.MeetNode("Start").ok());
+    ASSERT_TRUE(engine.SolveArc("hStart").ok());
+    ASSERT_TRUE(engine.MeetNode("Mid").ok());
+    EXPECT_TRUE(engine.arc_feasible(engine.model().FindArc("hGoalHier")));
+    EXPECT_TRUE(engine.arc_feasible(engine.model().FindArc("hGoalFlat")));
+    if (take_flat) {
+      ASSERT_TRUE(engine.SolveArc("hGoalFlat").ok());
+      EXPECT_TRUE(engine.disabled(engine.model().FindArc("hGoalHier")));
+      EXPECT_EQ(engine.status(engine.model().FindGraph("QrCheck")), GraphStatus::kInactive);
+      ASSERT_TRUE(engine.MeetNode("Goal").ok());
+    } else {
+      ASSERT_TRUE(engine.SolveArc("hToCam").ok());
+      ASSERT_TRUE(engine.MeetNode("AtCamera").ok());
+      ASSERT_TRUE(engine.SolveArc("hRead").ok());
+      ASSERT_TRUE(engine.MeetNode("Checked").ok());
+      EXPECT_TRUE(engine.solved(engine.model().FindArc("hGoalHier")));
+    }
+    EXPECT_TRUE(engine.solved());
+  }
+}
+
+struct MalformedCase {
+  const char* file;
+  int line;
+  const char* fragment;
+};
+
+class MalformedText : public testing::TestWithParam<MalformedCase> {};
+
+TEST_P(MalformedText, GivesItsMessageAndLine) {
+  const MalformedCase& c = GetParam();
+  const std::string path = kData + "malformed/" + c.file;
+  try {
+    (void)LoadModel(path);
+    FAIL() << "no error for " << c.file;
+  } catch (const GraphError& error) {
+    EXPECT_EQ(error.file(), path);
+    EXPECT_EQ(error.line(), c.line) << error.what();
+    EXPECT_NE(std::string(error.what()).find(c.fragment), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find(path + ":" + std::to_string(c.line) + ":"),
+              std::string::npos);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, MalformedText,
+    testing::Values(MalformedCase{"node_count_high_lines.txt", 5, "more 'NODE COST' lines"},
+                    MalformedCase{"node_count_low_lines.txt", 5, "NODE_COUNT is 4"},
+                    MalformedCase{"child_count.txt", 7, "CHILD_COUNT is 2"},
+                    MalformedCase{"child_count_extra.txt", 9, "more child lines follow"},
+                    MalformedCase{"truncated.txt", 7, "file ends after 0 children"},
+                    MalformedCase{"bad_cost.txt", 3, "not a 'NODE COST' line"},
+                    MalformedCase{"unknown_child.txt", 8, "unknown child node 'X'"},
+                    MalformedCase{"unknown_parent.txt", 7, "unknown parent node 'Y'"},
+                    MalformedCase{"unknown_root.txt", 1, "unknown root node 'Z'"},
+                    MalformedCase{"duplicate_node.txt", 4, "duplicate node 'B'"},
+                    MalformedCase{"duplicate_arc.txt", 7, "duplicate hyper-arc 'h1'"},
+                    MalformedCase{"missing_lower.txt", 5,
+                                  "lower-layer file 'no_such_graph.txt' not found"},
+                    MalformedCase{"self_lower.txt", 5, "cycle of lower layers"},
+                    MalformedCase{"several_roots.txt", 5, "several roots"},
+                    MalformedCase{"no_root.txt", 1, "root 'B' is a child"},
+                    MalformedCase{"cycle.txt", 10, "cycle"},
+                    MalformedCase{"unreachable.txt", 4, "cannot be reached from the leaves"}),
+    [](const testing::TestParamInfo<MalformedCase>& param_info) {
+      std::string name = param_info.param.file;
+      return name.substr(0, name.find('.'));
+    });
+
+TEST(TextFormat, ErrorsDeriveFromInvalidArgument) {
+  EXPECT_THROW((void)LoadModel(kData + "malformed/unknown_child.txt"), std::invalid_argument);
+  EXPECT_THROW((void)LoadModel(kData + "does_not_exist.txt"), std::invalid_argument);
+  EXPECT_THROW((void)LoadModel(kData + "inspect.json"), std::invalid_argument);
+}
+
+TEST(TextFormat, RoundTripsThroughTheWriter) {
+  const GraphSpec graph =
+      ParseTextGraph("G 3 C\nA 1\nB 2\nC 0\nh1 1 B 1.5 -\nA\nh2 2 C 3 -\nA\nB\n", "inline.txt");
+  const GraphSpec again = ParseTextGraph(ToTextFormat(graph), "again.txt");
+  ASSERT_EQ(again.nodes.size(), 3u);
+  ASSERT_EQ(again.arcs.size(), 2u);
+  EXPECT_EQ(again.arcs[0].cost, 1.5);
+  EXPECT_EQ(again.arcs[1].children, (std::vector<std::string>{"A", "B"}));
+}
+
+}  // namespace
+}  // namespace conchrc::planning
