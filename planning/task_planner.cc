@@ -79,12 +79,33 @@ bool TaskPlanner::NeedsRobot(GraphId graph) const {
   return false;
 }
 
+bool TaskPlanner::IsChoice(ArcId arc) const {
+  // An action-less arc with an action-less alternative over a shared child: which of them
+  // happened is for the world (perception) to say, not for the planner.
+  const Model& model = engine_->model();
+  const Arc& spec = model.arc(arc);
+  if (spec.action_count != 0 || spec.lower != kNone) return false;
+  for (const NodeId child : spec.children) {
+    for (const ArcId other : model.node(child).out_arcs) {
+      if (other != arc && model.arc(other).action_count == 0 && model.arc(other).lower == kNone) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 void TaskPlanner::MeetReachedNodes() {
   // Meeting a node can make nodes of other graphs reachable (entanglement): repeat to a fixpoint.
+  // Structural arcs without actions (not choices) hold as soon as they are feasible.
   for (bool progress = true; progress;) {
     progress = false;
     for (const Step& step : engine_->Suggest()) {
       if (step.kind == StepKind::kMeetNode && engine_->MeetNode(step.node).ok()) progress = true;
+      if (step.kind == StepKind::kSolveArc && !IsChoice(step.arc) &&
+          engine_->SolveArc(step.arc).ok()) {
+        progress = true;
+      }
     }
   }
 }
@@ -110,9 +131,8 @@ std::vector<Assignment> TaskPlanner::Assign() {
     }
     const GraphId instance = TopInstance(step.graph);
     const bool started = Started(instance);
-    const double cost =
-        started ? (step.agents.empty() ? kInfinity : step.agents.front().cost)
-                : engine_->remaining_cost(model.graph(instance).root);
+    const double cost = started ? (step.agents.empty() ? kInfinity : step.agents.front().cost)
+                                : engine_->remaining_cost(model.graph(instance).root);
     if (!(cost < kInfinity)) continue;
     candidates.push_back({started, cost, std::move(step), instance});
   }
@@ -152,8 +172,12 @@ std::vector<Assignment> TaskPlanner::Assign() {
     }
     if (chosen == kNone) continue;
     if (!candidate.started) groups_starting.push_back(group(candidate.instance));
-    Assignment assignment{candidate.step.graph, candidate.step.arc, candidate.step.action, chosen,
-                          model.graph(candidate.instance).object, chosen_cost};
+    Assignment assignment{candidate.step.graph,
+                          candidate.step.arc,
+                          candidate.step.action,
+                          chosen,
+                          model.graph(candidate.instance).object,
+                          chosen_cost};
     in_flight_.push_back(assignment);
     assigned.push_back(assignment);
     if (options_.sequential) break;
@@ -185,8 +209,7 @@ std::vector<ArcId> TaskPlanner::PendingChoices() const {
   std::vector<ArcId> choices;
   const Model& model = engine_->model();
   for (ArcId arc = 0; arc < static_cast<ArcId>(model.arcs().size()); ++arc) {
-    if (model.arc(arc).action_count == 0 && model.arc(arc).lower == kNone &&
-        engine_->arc_feasible(arc)) {
+    if (IsChoice(arc) && engine_->arc_feasible(arc)) {
       choices.push_back(arc);
     }
   }

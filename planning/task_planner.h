@@ -79,6 +79,7 @@ class TaskPlanner {
  private:
   bool Started(GraphId graph) const;
   bool NeedsRobot(GraphId graph) const;
+  bool IsChoice(ArcId arc) const;
   void MeetReachedNodes();
   GraphId TopInstance(GraphId graph) const;
 

@@ -22,6 +22,7 @@ std::shared_ptr<const Model> Inspection(int objects, const char* file = "inspect
 int PlayToTheEnd(Engine* engine, TaskPlanner* planner, const std::vector<std::string>& labels,
                  int* steps_taken) {
   int most_in_flight = 0;
+  int idle = 0;
   for (int tick = 0; tick < 10000 && !engine->solved(); ++tick) {
     std::vector<Assignment> assignments = planner->Assign();
     most_in_flight = std::max(most_in_flight, planner->in_flight());
@@ -33,17 +34,16 @@ int PlayToTheEnd(Engine* engine, TaskPlanner* planner, const std::vector<std::st
       if ((label == "faulty" && name == "classified faulty") ||
           (label == "non_faulty" && name == "classified non faulty") ||
           (label == "na" && name == "classified na")) {
-        ASSERT_TRUE(planner->Resolve(choice).ok()) << name;
+        EXPECT_TRUE(planner->Resolve(choice).ok()) << name;
       }
     }
     for (const Assignment& assignment : assignments) {
       EXPECT_TRUE(planner->Done(assignment).ok()) << engine->model().action(assignment.action).name;
       ++*steps_taken;
     }
-    if (assignments.empty() && planner->PendingChoices().empty() && planner->in_flight() == 0) {
-      planner->Assign();
-      if (planner->in_flight() == 0 && planner->PendingChoices().empty()) break;
-    }
+    // Two quiet ticks in a row (the first may only have resolved a choice): nothing left to do.
+    idle = assignments.empty() && planner->in_flight() == 0 ? idle + 1 : 0;
+    if (idle >= 2) break;
   }
   return most_in_flight;
 }
@@ -77,7 +77,8 @@ TEST(TaskPlannerTest, AnAgentGetsOneActionAtATime) {
   }
   // The youBot starts with one object only.
   int youbot_moves = 0;
-  for (const Assignment& a : first) youbot_moves += engine.model().action(a.action).name == "move to object";
+  for (const Assignment& a : first)
+    youbot_moves += engine.model().action(a.action).name == "move to object";
   EXPECT_EQ(youbot_moves, 1);
 }
 
