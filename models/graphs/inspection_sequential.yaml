@@ -62,6 +62,13 @@ graphs:
         parent: youbot+obj+human
         actions:
           - {name: move to operator, agents: [youbot_base], cost: 20}
+      # The youBot dropped the object on the way: the operator picks it up from the floor.
+      - name: operator picks up dropped
+        children: [obj picked]
+        parent: human+obj
+        cost: 5
+        actions:
+          - {name: fetch dropped object, agents: [operator], cost: 40}
       - name: announce pick up
         children: [youbot+obj+human]
         parent: human ready
@@ -71,8 +78,9 @@ graphs:
         children: [human ready]
         parent: human+obj
         actions:
-          - {name: open gripper, agents: [youbot_arm], cost: 1}
+          # The operator holds the object before the gripper opens, or it would fall.
           - {name: take object, agents: [operator], cost: 2}
+          - {name: open gripper, agents: [youbot_arm], cost: 1}
       - name: put on table
         children: [human+obj]
         parent: obj on table
