@@ -5,6 +5,7 @@
 // (Debian's libmujoco-samples) on the same model, size and view in the same run.
 //
 //   BM_TwinRenderOnly    mjv_updateScene + mjr_render + mjr_readPixels (RGB) + flip/convert.
+//   BM_TwinRenderOnlyLight  the same with a 1024 shadow map and no multisampling.
 //   BM_TwinRecordLoop    what mujoco-record does per frame: advance the physics by 1/30 s, then
 //                        render and read RGB and depth (the twin also flips, converts and turns
 //                        depth into metres; mujoco-record draws a text overlay and writes the
@@ -14,8 +15,11 @@
 //                        dividing the frame difference by the time difference. Debian builds it
 //                        with GLFW, so it needs an X display: without DISPLAY it runs under
 //                        xvfb-run (package xvfb), which renders with the same Mesa llvmpipe.
+//                        Counters: fps (wall clock) and cpu_ms_per_frame (CPU time of the
+//                        child processes, all threads), comparable to the twin's CPU column.
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
@@ -38,7 +42,9 @@ constexpr double kFramesPerSecond = 30.0;
 // capsule robot, objects on the table) with a shadow-casting light, at the default 2 ms step.
 // The offscreen buffer is set to the benchmarked size because mujoco-record renders the whole
 // buffer.
-std::string ReferenceScene(int width, int height) {
+// `light` lowers the two most expensive defaults on a software rasteriser: the 4096x4096
+// shadow map (to 1024) and 4x multisampling of the offscreen buffer (to none).
+std::string ReferenceScene(int width, int height, bool light = false) {
   std::string objects;
   for (int i = 0; i < 4; ++i) {
     for (int j = 0; j < 3; ++j) {
@@ -60,7 +66,8 @@ std::string ReferenceScene(int width, int height) {
   }
   return R"(<mujoco model="render_reference">
   <visual><global offwidth=")" +
-         std::to_string(width) + "\" offheight=\"" + std::to_string(height) + R"("/></visual>
+         std::to_string(width) + "\" offheight=\"" + std::to_string(height) + "\"/>" +
+         (light ? "<quality shadowsize=\"1024\" offsamples=\"0\"/>" : "") + R"(</visual>
   <asset>
     <texture name="grid" type="2d" builtin="checker" rgb1=".2 .3 .4" rgb2=".1 .2 .3"
              width="512" height="512"/>
@@ -93,11 +100,11 @@ FreeCamera RecordView(const mjModel& model) {
   return camera;
 }
 
-void BM_TwinRenderOnly(benchmark::State& state) {
+void RenderOnly(benchmark::State& state, bool light) {
   const int width = static_cast<int>(state.range(0));
   const int height = static_cast<int>(state.range(1));
   EglContext context;
-  MjModelPtr model = LoadModelFromString(ReferenceScene(width, height), "render reference");
+  MjModelPtr model = LoadModelFromString(ReferenceScene(width, height, light), "render reference");
   MjDataPtr data = MakeData(*model);
   mj_forward(model.get(), data.get());
   OffscreenRenderer renderer(context, *model);
@@ -106,9 +113,15 @@ void BM_TwinRenderOnly(benchmark::State& state) {
     Frame frame = renderer.Render(data.get(), camera, width, height);
     benchmark::DoNotOptimize(frame.bgr.data);
   }
-  state.SetItemsProcessed(state.iterations());  // items/s = frames per second
+  // items_per_second = frames per wall-clock second; the CPU column is the process CPU time per
+  // frame over all threads (llvmpipe's workers included), which depends far less on machine load.
+  state.SetItemsProcessed(state.iterations());
   state.SetLabel(context.gl_renderer());
 }
+
+void BM_TwinRenderOnly(benchmark::State& state) { RenderOnly(state, false); }
+// The same with a 1024 shadow map and no multisampling: what a cheaper visual setting buys.
+void BM_TwinRenderOnlyLight(benchmark::State& state) { RenderOnly(state, true); }
 
 void BM_TwinRecordLoop(benchmark::State& state) {
   const int width = static_cast<int>(state.range(0));
@@ -129,9 +142,19 @@ void BM_TwinRecordLoop(benchmark::State& state) {
   state.SetLabel(context.gl_renderer());
 }
 
+// CPU time of all waited-for child processes and their threads (llvmpipe rasterises on worker
+// threads), in seconds.
+double ChildrenCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_CHILDREN, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
 // Runs mujoco-record for `duration` simulated seconds; returns wall seconds and frames written.
 struct RecordRun {
   double seconds = 0.0;
+  double cpu_seconds = 0.0;  // user + system time of the child processes, all threads
   long frames = 0;
   bool ok = false;
 };
@@ -141,11 +164,13 @@ RecordRun RunRecord(const std::string& launcher, const std::filesystem::path& mo
   const std::string command = launcher + "mujoco-record '" + model_file.string() + "' " +
                               std::to_string(duration) + " " + std::to_string(kFramesPerSecond) +
                               " '" + out.string() + "' > /dev/null 2>&1";
+  const double cpu_before = ChildrenCpuSeconds();
   const auto start = std::chrono::steady_clock::now();
   const int status = std::system(command.c_str());  // mujoco-record exits with 1 on success
   const auto stop = std::chrono::steady_clock::now();
   RecordRun run;
   run.seconds = std::chrono::duration<double>(stop - start).count();
+  run.cpu_seconds = ChildrenCpuSeconds() - cpu_before;
   std::error_code error;
   const auto bytes = std::filesystem::file_size(out, error);
   run.ok = status != -1 && !error && bytes > 0;
@@ -191,6 +216,8 @@ void BM_MujocoRecord(benchmark::State& state) {
     fps = static_cast<double>(long_run.frames - short_run.frames) /
           (long_run.seconds - short_run.seconds);
     state.counters["frames"] = static_cast<double>(long_run.frames - short_run.frames);
+    state.counters["cpu_ms_per_frame"] = 1e3 * (long_run.cpu_seconds - short_run.cpu_seconds) /
+                                         static_cast<double>(long_run.frames - short_run.frames);
   }
   state.counters["fps"] = fps;
   std::error_code error;
@@ -202,22 +229,38 @@ void BM_MujocoRecord(benchmark::State& state) {
 BENCHMARK(BM_TwinRenderOnly)
     ->Args({640, 480})
     ->UseRealTime()
+    ->MeasureProcessCPUTime()
     ->MinTime(3.0)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TwinRecordLoop)
     ->Args({640, 480})
     ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->MinTime(3.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TwinRenderOnlyLight)
+    ->Args({640, 480})
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
     ->MinTime(3.0)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MujocoRecord)->Args({640, 480})->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_TwinRenderOnly)
     ->Args({1280, 720})
     ->UseRealTime()
+    ->MeasureProcessCPUTime()
     ->MinTime(3.0)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TwinRecordLoop)
     ->Args({1280, 720})
     ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->MinTime(3.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TwinRenderOnlyLight)
+    ->Args({1280, 720})
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
     ->MinTime(3.0)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MujocoRecord)->Args({1280, 720})->Iterations(1)->Unit(benchmark::kSecond);
