@@ -39,13 +39,14 @@ VisualDefectClassifier::VisualDefectClassifier(VisualDefectConfig config) : conf
     if (!ok) throw std::invalid_argument("VisualDefectConfig: " + what);
   };
   require(config_.normalised_width >= 32, "normalised_width must be >= 32");
+  require(config_.max_angle_rad > 0.0 && config_.max_angle_rad < 1.5,
+          "max_angle_rad must be in (0, 1.5)");
   require(config_.trim_fraction >= 0.0 && config_.trim_fraction < 0.4,
           "trim_fraction must be in [0, 0.4)");
-  require(config_.background_window_fraction > 0.0 && config_.background_window_fraction <= 1.0,
-          "background_window_fraction must be in (0, 1]");
   require(config_.dark_threshold > 0.0 && config_.dark_threshold < 1.0,
           "dark_threshold must be in (0, 1)");
-  require(config_.chroma_threshold > 0.0, "chroma_threshold must be > 0");
+  require(config_.desaturation_threshold > 0.0 && config_.desaturation_threshold < 1.0,
+          "desaturation_threshold must be in (0, 1)");
   require(config_.min_blob_area >= 1, "min_blob_area must be >= 1");
   require(config_.evidence_midpoint > 0.0 && config_.evidence_slope > 0.0,
           "evidence_midpoint and evidence_slope must be > 0");
@@ -65,62 +66,72 @@ ViewDefectEvidence VisualDefectClassifier::Analyse(const cv::Mat& image,
   const cv::Mat mask =
       object_mask.empty() ? SegmentWoodObject(image, config_.wood) : (object_mask != 0);
   if (cv::countNonZero(mask) < config_.min_object_area) return evidence;
-  const cv::Rect box = cv::boundingRect(mask);
-  evidence.object_box = box;
+  const auto silhouette = FitCylinderSilhouette(mask);
+  if (!silhouette || silhouette->radius_px < 4.0) return evidence;
+  evidence.object_box = cv::boundingRect(mask);
 
-  // normalise scale: the object's short side (a cylinder's diameter) becomes normalised_width
-  std::vector<cv::Point> points;
-  cv::findNonZero(mask, points);
-  const cv::RotatedRect extent = cv::minAreaRect(points);
-  const double short_side = std::max(1.0f, std::min(extent.size.width, extent.size.height));
-  const double scale = config_.normalised_width / short_side;
-  cv::Mat patch, patch_mask;
-  cv::resize(image(box), patch, cv::Size(), scale, scale, cv::INTER_AREA);
-  cv::resize(mask(box), patch_mask, patch.size(), 0, 0, cv::INTER_NEAREST);
-
-  // trim the limbs, where the shading falls off steeply
-  const int trim = static_cast<int>(std::lround(config_.trim_fraction * config_.normalised_width));
-  cv::Mat inner = patch_mask.clone();
-  if (trim > 0) {
-    cv::erode(patch_mask, inner,
-              cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * trim + 1, 2 * trim + 1)));
-  }
+  // the visible surface, unwrapped and scaled so the diameter is normalised_width pixels:
+  // columns across the axis (uniform in arc length), rows along it
+  const double scale = config_.normalised_width / (2.0 * silhouette->radius_px);
+  const cv::Mat patch = UnwrapCylinder(image, *silhouette, config_.max_angle_rad, scale);
+  cv::Mat inner = UnwrapCylinder(mask, *silhouette, config_.max_angle_rad, scale) > 128;
+  const int trim_rows = static_cast<int>(config_.trim_fraction * patch.rows);
+  inner.rowRange(0, std::min(trim_rows, inner.rows)).setTo(0);
+  inner.rowRange(std::max(0, inner.rows - trim_rows), inner.rows).setTo(0);
+  cv::erode(inner, inner, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
   const int inner_area = cv::countNonZero(inner);
-  if (inner_area < config_.min_blob_area * 10) return evidence;
+  if (inner_area < config_.min_blob_area * 20) return evidence;
   evidence.object_found = true;
 
   cv::Mat lab;
   cv::cvtColor(patch, lab, cv::COLOR_BGR2Lab);
   std::vector<cv::Mat> channels;
   cv::split(lab, channels);
-  const cv::Mat& lum = channels[0];
+  cv::Mat lum;
+  channels[0].convertTo(lum, CV_32F);
+  cv::Mat hsv;
+  cv::cvtColor(patch, hsv, cv::COLOR_BGR2HSV);
+  cv::Mat saturation;
+  cv::extractChannel(hsv, saturation, 1);
+  const double desaturated =
+      (1.0 - config_.desaturation_threshold) * MaskedMedian(saturation, inner);
 
-  // local background luminance: a wide median, with everything off the object set to the
-  // object's median so the background does not leak in
-  const double median_l = MaskedMedian(lum, inner);
-  const double median_a = MaskedMedian(channels[1], inner);
-  const double median_b = MaskedMedian(channels[2], inner);
-  cv::Mat filled(lum.size(), CV_8U, cv::Scalar(median_l));
-  lum.copyTo(filled, inner);
-  int window = static_cast<int>(config_.background_window_fraction * config_.normalised_width);
-  window = std::max(3, window | 1);
-  cv::Mat background;
-  cv::medianBlur(filled, background, window);
+  // separable background: column medians, then row medians of the remaining ratio (medians
+  // ignore the defects, which cover a minority of any column or row)
+  std::vector<float> column(lum.cols, 0.0f), row(lum.rows, 1.0f), values;
+  for (int c = 0; c < lum.cols; ++c) {
+    values.clear();
+    for (int r = 0; r < lum.rows; ++r) {
+      if (inner.at<uchar>(r, c) != 0) values.push_back(lum.at<float>(r, c));
+    }
+    if (values.empty()) continue;
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    column[c] = values[values.size() / 2];
+  }
+  for (int r = 0; r < lum.rows; ++r) {
+    values.clear();
+    for (int c = 0; c < lum.cols; ++c) {
+      if (inner.at<uchar>(r, c) != 0 && column[c] > 0.0f) {
+        values.push_back(lum.at<float>(r, c) / column[c]);
+      }
+    }
+    if (values.empty()) continue;
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    row[r] = values[values.size() / 2];
+  }
 
   cv::Mat anomalous = cv::Mat::zeros(lum.size(), CV_8U);
   for (int r = 0; r < lum.rows; ++r) {
-    const uchar* l = lum.ptr<uchar>(r);
-    const uchar* bg = background.ptr<uchar>(r);
+    const float* l = lum.ptr<float>(r);
     const uchar* in = inner.ptr<uchar>(r);
-    const uchar* a = channels[1].ptr<uchar>(r);
-    const uchar* b = channels[2].ptr<uchar>(r);
+    const uchar* sat = saturation.ptr<uchar>(r);
     uchar* out = anomalous.ptr<uchar>(r);
     for (int c = 0; c < lum.cols; ++c) {
-      if (in[c] == 0 || bg[c] == 0) continue;
-      const double darkness = (bg[c] - static_cast<double>(l[c])) / bg[c];
-      const double chroma = std::hypot(a[c] - median_a, b[c] - median_b);
+      const double background = column[c] * row[r];
+      if (in[c] == 0 || background <= 1.0) continue;
+      const double darkness = 1.0 - l[c] / background;
       if (darkness > config_.dark_threshold ||
-          (darkness > 0.5 * config_.dark_threshold && chroma > config_.chroma_threshold)) {
+          (darkness > 0.5 * config_.dark_threshold && sat[c] < desaturated)) {
         out[c] = 255;
       }
     }
@@ -137,6 +148,8 @@ ViewDefectEvidence VisualDefectClassifier::Analyse(const cv::Mat& image,
     evidence.largest_blob_area = std::max(evidence.largest_blob_area, static_cast<double>(area));
   }
   evidence.anomalous_fraction = static_cast<double>(anomalous_area) / inner_area;
+  evidence.patch = patch;
+  evidence.anomalies = anomalous;
   if (evidence.largest_blob_area > 0.0) {
     const double x = std::log(evidence.largest_blob_area / config_.evidence_midpoint);
     evidence.defect_probability = 1.0 / (1.0 + std::exp(-config_.evidence_slope * x));

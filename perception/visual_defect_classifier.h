@@ -11,19 +11,23 @@
 namespace conchrc::perception {
 
 struct VisualDefectConfig {
-  // The object's width in the image (its short side) is resampled to this many pixels; the
-  // other pixel quantities below are in that normalised frame. >= 32.
+  // The object's diameter in the image is resampled to this many pixels; the other pixel
+  // quantities below are in that normalised frame. >= 32.
   int normalised_width = 160;
-  // Fraction of the object's width trimmed from each side of its silhouette (shading falls off
-  // at the limbs of a cylinder), in [0, 0.4).
-  double trim_fraction = 0.12;
-  // Local background: median of the luminance over a window of this fraction of the width.
-  double background_window_fraction = 0.35;
-  // A pixel is anomalous when it is darker than its local background by this fraction ...
+  // The visible half-cylinder is unwrapped (cylinder_unwrap.h) over |angle| <= this, radians,
+  // in (0, pi/2): beyond it the limbs are too foreshortened and shaded to judge.
+  double max_angle_rad = 0.8;
+  // Fraction of the object's length trimmed at each end (caps, gripper fingers), in [0, 0.4).
+  double trim_fraction = 0.1;
+  // Shading is separable on the unwrapped patch (across the axis it follows the light, along
+  // it it is constant): the background luminance is the median of each column times the median
+  // of each row of the ratio. A pixel is anomalous when it is darker than that by this
+  // fraction ...
   double dark_threshold = 0.24;
-  // ... or darker by half that and this far (CIE Lab a*b* distance, 8-bit Lab units) from the
-  // object's median colour (greyish stains).
-  double chroma_threshold = 10.0;
+  // ... or darker by half that and desaturated: HSV saturation below (1 - this) times the
+  // object's median saturation (greyish stains; multiplicative shading and grain keep the
+  // saturation), in (0, 1).
+  double desaturation_threshold = 0.3;
   // Anomalous blobs smaller than this (normalised pixels) are noise.
   int min_blob_area = 6;
   // The defect probability of a view is a logistic function of log(largest blob area):
@@ -43,6 +47,10 @@ struct ViewDefectEvidence {
   double anomalous_fraction = 0.0;  // of the analysed (trimmed) object area
   int blobs = 0;                    // anomalous blobs above min_blob_area
   double defect_probability = 0.0;  // in [0, 1]; 0 when no object was found
+  // The normalised object patch (BGR) and its anomalous pixels (CV_8U, 255), for display and
+  // reports; empty when no object was found.
+  cv::Mat patch;
+  cv::Mat anomalies;
 };
 
 class VisualDefectClassifier {
