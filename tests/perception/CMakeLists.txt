@@ -17,6 +17,7 @@ conchrc_add_test(perception_tests
     # product defect detection
     qr_decoder_test.cc
     defect_inspector_test.cc
+    visual_defect_classifier_test.cc
     # human activity recognition
     signal_filter_test.cc
     gmm_test.cc
@@ -34,3 +35,9 @@ conchrc_add_test(twin_texture_tests
     ${PROJECT_SOURCE_DIR}/tests/twin/surface_texture_test.cc
   LIBS conchrc_twin_textures_tmp conchrc::perception
 )
+
+# Not a test: prints the visual defect mode's confusion matrix on a generated set
+# (inspection_eval [objects] [first_seed] [views]); see docs/benchmarks.md.
+add_executable(inspection_eval inspection_eval.cc)
+target_link_libraries(inspection_eval PRIVATE conchrc::options conchrc::perception
+                      conchrc_twin_textures_tmp)
