@@ -26,7 +26,8 @@ struct VisualSetOptions {
   cv::Size image_size{640, 480};
   double focal_px = 700.0;  // at 640 px wide; scaled with the width
   double defect_probability = 0.5;
-  double noise_sigma = 2.0;  // grey levels
+  double noise_sigma = 2.0;   // grey levels
+  double min_severity = 0.6;  // defect contrast drawn in [min_severity, 1]
 };
 
 // One object of the set: texture from `seed`, views with a pose and lighting drawn from `seed`.
@@ -37,8 +38,9 @@ inline VisualObjectViews MakeVisualObject(std::uint64_t seed, const VisualSetOpt
   };
   VisualObjectViews out;
   out.seed = seed;
-  out.surface = twin::GenerateSurfaceTexture(
-      twin::RandomSurfaceSpec(seed, o.defect_probability, 512, 272), seed);
+  twin::SurfaceTextureSpec spec = twin::RandomSurfaceSpec(seed, o.defect_probability, 512, 272);
+  spec.min_severity = o.min_severity;
+  out.surface = twin::GenerateSurfaceTexture(spec, seed);
   CylinderViewParams p;
   p.image_size = o.image_size;
   p.focal_px = o.focal_px * o.image_size.width / 640.0;

@@ -1,9 +1,8 @@
 // Evaluation of the visual defect mode on a generated set of wooden cylinders (not a test: it
-// prints the confusion matrix). Usage: inspection_eval [objects=200] [first_seed=1000]
-//   [views=6] [--dump DIR]
+// prints the confusion matrix and the misclassified objects). Usage:
+//   inspection_eval [objects=200] [first_seed=1000] [views=6] [min_severity=0.6]
 #include <cstdio>
 #include <cstdlib>
-#include <opencv2/imgcodecs.hpp>
 #include <string>
 
 #include "perception/defect_inspector.h"
@@ -15,7 +14,7 @@ int main(int argc, char** argv) {
   const std::uint64_t first = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1000;
   testing::VisualSetOptions options;
   if (argc > 3) options.views = std::atoi(argv[3]);
-  const std::string dump = argc > 5 && std::string(argv[4]) == "--dump" ? argv[5] : "";
+  if (argc > 4) options.min_severity = std::atof(argv[4]);
   perception::DefectInspectorConfig config;
   config.mode = perception::InspectionMode::kVisual;
   config.max_views = options.views;
@@ -42,18 +41,11 @@ int main(int argc, char** argv) {
                   static_cast<unsigned long long>(object.seed),
                   truth == 0 ? "faulty" : "non_faulty", perception::ToString(result.label).c_str(),
                   result.confidence, kinds.c_str(), result.reason.c_str());
-      if (!dump.empty()) {
-        for (size_t k = 0; k < object.views.size(); ++k) {
-          cv::imwrite(
-              dump + "/seed" + std::to_string(object.seed) + "_v" + std::to_string(k) + ".png",
-              object.views[k]);
-        }
-      }
     }
   }
   const int decided = matrix[0][0] + matrix[0][1] + matrix[1][0] + matrix[1][1];
-  std::printf("\n%d objects, %d views each (seeds %llu..%llu)\n", objects, options.views,
-              static_cast<unsigned long long>(first),
+  std::printf("\n%d objects, %d views each, defect severity >= %.2f (seeds %llu..%llu)\n", objects,
+              options.views, options.min_severity, static_cast<unsigned long long>(first),
               static_cast<unsigned long long>(first + objects - 1));
   std::printf("truth \\ answer   faulty  non_faulty  na\n");
   std::printf("faulty          %6d  %10d  %3d\n", matrix[0][0], matrix[0][1], matrix[0][2]);
