@@ -8,6 +8,7 @@
 
 #include "app/cell_commands.h"
 #include "app/graph_command.h"
+#include "app/har_command.h"
 #include "app/run_command.h"
 
 namespace {
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   conchrc::app::RegisterModelCommand(app);
   conchrc::app::RegisterRenderCommand(app);
   conchrc::app::RegisterGraphCommand(app);
+  conchrc::app::RegisterHarCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -51,8 +51,8 @@ struct GestureEvent {
 // Streaming recogniser. Push one sample at a time, in time order, at the models' sample rate
 // (the samples' times are used for reporting and for the confirm/refractory periods; the filter
 // assumes the constant rate). Classification runs on every sample once the longest model window
-// is full, on the windows ending at that sample. Copyable state, no allocation after
-// construction.
+// is full, on the windows ending at that sample. Copyable state; a sample costs no allocation
+// (the buffers are sized at construction), apart from the event's copy of a long model name.
 class StreamingGestureClassifier {
  public:
   // Throws std::invalid_argument if the model set is invalid (ValidateModelSet) or config has a

@@ -25,6 +25,7 @@ conchrc_add_test(perception_tests
     gesture_model_test.cc
     gesture_classifier_test.cc
     accel_dataset_test.cc
+    har_evaluation_test.cc
   LIBS conchrc::perception conchrc_twin_textures_tmp
 )
 
@@ -41,3 +42,8 @@ conchrc_add_test(twin_texture_tests
 add_executable(inspection_eval inspection_eval.cc)
 target_link_libraries(inspection_eval PRIVATE conchrc::options conchrc::perception
                       conchrc_twin_textures_tmp)
+
+# Not a test: writes a synthetic wrist-accelerometer dataset in the public format
+# (har_synthetic_dataset OUT_DIR [seed] [model_trials] [test_trials]); see docs/benchmarks.md.
+add_executable(har_synthetic_dataset har_synthetic_dataset.cc)
+target_link_libraries(har_synthetic_dataset PRIVATE conchrc::options conchrc::perception)

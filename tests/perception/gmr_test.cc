@@ -30,7 +30,7 @@ TEST(Gmr, RecoversAKnownCurveFromAFittedGmm) {
       data.col(r * steps + k) << t, Curve(t) + Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
     }
   }
-  const GmmSelection selection = FitGmmSelectingComponents(data, 1, 12, {}, 3);
+  const GmmSelection selection = FitGmmSelectingComponents(data, 1, 10, {}, 3);
   EXPECT_GE(selection.components, 4);  // a curved path needs several Gaussians
 
   double worst = 0.0;
