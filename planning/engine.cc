@@ -540,12 +540,12 @@ void Engine::PropagateCosts() {
 // ---------------------------------------------------------------------------------------------
 // Suggestions.
 
-std::vector<Step> Engine::Suggest(GraphId g) const {
+std::vector<Step> Engine::Suggest(GraphId g, std::size_t limit) const {
   std::vector<Step> steps;
   const Model& m = *model_;
   std::unordered_set<NodeId> visited;
   std::vector<NodeId> stack{m.graph(g).root};
-  while (!stack.empty()) {
+  while (!stack.empty() && steps.size() < limit) {
     const NodeId n = stack.back();
     stack.pop_back();
     if (state_.met[Index(n)] || !visited.insert(n).second) continue;
@@ -571,7 +571,8 @@ std::vector<Step> Engine::Suggest(GraphId g) const {
       } else if (arc.action_count == 0) {
         steps.push_back(Step{StepKind::kSolveArc, arc.graph, kNone, a, kNone, kNone, {}});
       } else {
-        for (ActionId i = arc.first_action; i < arc.first_action + arc.action_count; ++i) {
+        for (ActionId i = arc.first_action;
+             i < arc.first_action + arc.action_count && steps.size() < limit; ++i) {
           if (state_.done[Index(i)]) continue;
           const Action& action = m.action(i);
           bool ready = true;
@@ -598,15 +599,16 @@ std::vector<Step> Engine::Suggest(GraphId g) const {
   return steps;
 }
 
-std::vector<Step> Engine::Suggest() const {
+std::vector<Step> Engine::Suggest(std::size_t limit) const {
   std::vector<Step> steps;
   for (GraphId g : model_->concurrent()) {
-    std::vector<Step> more = Suggest(g);
+    if (steps.size() >= limit) break;
+    std::vector<Step> more = Suggest(g, limit - steps.size());
     steps.insert(steps.end(), std::make_move_iterator(more.begin()),
                  std::make_move_iterator(more.end()));
   }
-  if (model_->graph(model_->top()).role == GraphRole::kTermination) {
-    for (Step& step : Suggest(model_->top()))
+  if (steps.size() < limit && model_->graph(model_->top()).role == GraphRole::kTermination) {
+    for (Step& step : Suggest(model_->top(), limit - steps.size()))
       if (step.kind != StepKind::kWait) steps.push_back(std::move(step));
   }
   return steps;

@@ -1,0 +1,186 @@
+// Planning engine benchmarks: load time, per-event update time and suggestion time for
+// generated graphs of 10 to 100,000 nodes (flat table assembly, wide and deep hierarchies,
+// random graphs), and the original library's 9-leg and 10-leg flat table assemblies.
+//
+// Run: build-planning/tests/benchmark/conchrc_planning_bench
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planning/engine.h"
+#include "planning/generator.h"
+#include "planning/text_format.h"
+
+namespace conchrc::planning {
+namespace {
+
+enum Shape { kTable = 0, kWide = 1, kDeep = 2, kRandom = 3 };
+const char* kShapeNames[] = {"table", "wide", "deep", "random"};
+
+ModelSpec Generate(int shape, int nodes) {
+  switch (shape) {
+    case kTable:
+      return TableAssembly(std::max(1, (nodes - 3) / 3));
+    case kWide:
+      return WideHierarchy(std::max(1, nodes / 6));
+    case kDeep: {
+      const int chain = std::min(100, std::max(3, nodes));
+      return DeepHierarchy(std::max(1, nodes / chain), chain);
+    }
+    default: {
+      RandomGraphOptions options;
+      options.nodes = nodes;
+      options.window = 16;
+      options.max_actions = 1;
+      return RandomModel(options, 7);
+    }
+  }
+}
+
+// The first `limit` events of a run that follows the engine's first suggestion each time.
+struct Script {
+  std::vector<Step> events;
+};
+Script MakeScript(const Engine& start, std::size_t limit) {
+  Engine e = start;
+  Script script;
+  while (script.events.size() < limit && !e.solved()) {
+    // prefer steps that move the frontier (arcs, actions, reached states) over meeting leaves,
+    // so that the script exercises cost propagation, not only leaf events
+    const std::vector<Step> steps = e.Suggest(64);
+    if (steps.empty()) break;
+    const Step* pick = &steps.front();
+    for (const Step& s : steps) {
+      if (s.kind != StepKind::kMeetNode || !e.model().node(s.node).leaf) {
+        pick = &s;
+        break;
+      }
+    }
+    const Step& s = *pick;
+    EventResult result;
+    if (s.kind == StepKind::kMeetNode) result = e.MeetNode(s.node);
+    if (s.kind == StepKind::kSolveArc) result = e.SolveArc(s.arc);
+    if (s.kind == StepKind::kDoAction) result = e.DoAction(s.action, s.agents.front().agent);
+    if (s.kind == StepKind::kWait || !result.ok()) break;
+    script.events.push_back(s);
+  }
+  return script;
+}
+
+void Apply(Engine& e, const Step& s) {
+  if (s.kind == StepKind::kMeetNode) benchmark::DoNotOptimize(e.MeetNode(s.node));
+  if (s.kind == StepKind::kSolveArc) benchmark::DoNotOptimize(e.SolveArc(s.arc));
+  if (s.kind == StepKind::kDoAction)
+    benchmark::DoNotOptimize(e.DoAction(s.action, s.agents.front().agent));
+}
+
+void BM_Load(benchmark::State& state) {
+  const ModelSpec spec =
+      Generate(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  std::size_t nodes = 0;
+  for (auto _ : state) {
+    auto model = std::make_shared<const Model>(BuildModel(spec));
+    Engine engine(model);  // initial feasibility and costs from scratch
+    nodes = model->nodes().size();
+    benchmark::DoNotOptimize(engine.remaining_cost());
+  }
+  state.SetLabel(std::string(kShapeNames[state.range(0)]) + " nodes=" + std::to_string(nodes));
+}
+
+void BM_Event(benchmark::State& state) {
+  const auto model = std::make_shared<const Model>(
+      BuildModel(Generate(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)))));
+  const Engine start(model, EngineOptions{true});
+  const Script script = MakeScript(start, 200);
+  if (script.events.empty()) {
+    state.SkipWithError("no events");
+    return;
+  }
+  Engine e = start;
+  std::size_t next = 0;
+  for (auto _ : state) {
+    if (next == script.events.size()) {
+      state.PauseTiming();
+      e = start;
+      next = 0;
+      state.ResumeTiming();
+    }
+    Apply(e, script.events[next++]);
+  }
+  state.SetLabel(std::string(kShapeNames[state.range(0)]) +
+                 " nodes=" + std::to_string(model->nodes().size()) +
+                 " script=" + std::to_string(script.events.size()));
+}
+
+void BM_Suggest(benchmark::State& state) {
+  const auto model = std::make_shared<const Model>(
+      BuildModel(Generate(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)))));
+  Engine e(model, EngineOptions{true});
+  const Script script = MakeScript(e, 100);
+  for (const Step& s : script.events) Apply(e, s);  // somewhere into the run
+  const std::size_t limit = static_cast<std::size_t>(state.range(2));
+  std::size_t steps = 0;
+  for (auto _ : state) {
+    const std::vector<Step> suggested = e.Suggest(limit == 0 ? Engine::kAllSteps : limit);
+    steps = suggested.size();
+    benchmark::DoNotOptimize(suggested.data());
+  }
+  state.SetLabel(std::string(kShapeNames[state.range(0)]) + " nodes=" +
+                 std::to_string(model->nodes().size()) + " steps=" + std::to_string(steps));
+}
+
+void Sizes(benchmark::internal::Benchmark* b) {
+  for (int shape = 0; shape < 4; ++shape)
+    for (int nodes : {10, 100, 1000, 10000, 100000}) b->Args({shape, nodes});
+}
+
+BENCHMARK(BM_Load)->Apply(Sizes)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Event)->Apply(Sizes)->Unit(benchmark::kMicrosecond);
+// Third argument: at most that many steps (0 = every step of the cheapest path's frontier).
+void SuggestSizes(benchmark::internal::Benchmark* b) {
+  for (int shape = 0; shape < 4; ++shape)
+    for (int nodes : {10, 100, 1000, 10000, 100000})
+      for (int limit : {8, 0}) b->Args({shape, nodes, limit});
+}
+BENCHMARK(BM_Suggest)->Apply(SuggestSizes)->Unit(benchmark::kMicrosecond);
+
+// The original library's figures: 9 legs load in 311 s, 10 legs do not load in 400 s.
+void BM_TableTextLoad(benchmark::State& state) {
+  const int legs = static_cast<int>(state.range(0));
+  const std::string text = ToTextFormat(TableAssemblyGraph(legs));
+  for (auto _ : state) {
+    ModelSpec spec;
+    spec.name = "table";
+    spec.graphs.push_back(ParseTextGraph(text, "table.txt"));
+    Engine engine(std::make_shared<const Model>(BuildModel(spec)));
+    benchmark::DoNotOptimize(engine.remaining_cost());
+  }
+  state.SetLabel(std::to_string(legs) + " legs, 4^" + std::to_string(legs) + " paths");
+}
+BENCHMARK(BM_TableTextLoad)->Arg(9)->Arg(10)->Unit(benchmark::kMicrosecond);
+
+void BM_TableEvent(benchmark::State& state) {
+  const auto model =
+      std::make_shared<const Model>(BuildModel(TableAssembly(static_cast<int>(state.range(0)))));
+  const Engine start(model, EngineOptions{true});
+  const Script script = MakeScript(start, 1000);
+  Engine e = start;
+  std::size_t next = 0;
+  for (auto _ : state) {
+    if (next == script.events.size()) {
+      state.PauseTiming();
+      e = start;
+      next = 0;
+      state.ResumeTiming();
+    }
+    Apply(e, script.events[next++]);
+  }
+  state.SetLabel(std::to_string(state.range(0)) + " legs, whole run of " +
+                 std::to_string(script.events.size()) + " events");
+}
+BENCHMARK(BM_TableEvent)->Arg(9)->Arg(10)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace conchrc::planning
