@@ -27,8 +27,21 @@
 //    rotated by 0, 90, 180 or 270 degrees, never mirrored, so the QR codes stay decodable.
 //    Face order = MuJoCo's file attributes: fileright (+X), fileleft (-X), fileup (+Y),
 //    filedown (-Y), filefront (+Z, top cap), fileback (-Z, bottom cap).
-//    ASSUMPTION to verify with a render: MuJoCo 2.2.2 uploads each face with row 0 first and no
-//    flip (texture vflip/hflip false), and maps the file attributes to the GL faces as listed.
+//
+// Verified 2026-12-13 with MuJoCo 2.2.2 itself (headless EGL, Mesa surfaceless, a throwaway
+// program outside the repository): a 3 cm x 10 cm cylinder seen from 0.25 m by a 640x480
+// camera, both as a primitive with these cube faces (fileright..fileback) and as a mesh with
+// texcoord (phi / 2 pi, (h - z) / 2h) and the unwrapped texture as type="2d", renders the same
+// image as tests/include/cylinder_view.h at the same rotation (orientation and layout match,
+// not mirrored, not flipped; body euler z = +a shows what spin_rad = +a shows there), and the
+// tag decodes at rotations 0, 90, 180, 270 degrees (zbar directly) and 25, -30 degrees
+// (perception::DefectInspector, on the unwrapped view); the unwrapped texture as type="2d" on the
+// primitive cylinder decodes at none of them. Note zbar 0.23 also decodes mirrored codes, so a
+// decode alone would not prove the orientation: the comparison with the helper does.
+//
+// Sizing: with the defaults (4 tags on a 3 cm radius, 4-module quiet zone) a module is 1.2 mm;
+// zbar needs about 2 image pixels per module or more (a 480 px focal length at 0.25 m gives
+// 2.3 px and reads 20 of 24 rotations 15 degrees apart in the tests' helper).
 #pragma once
 
 #include <array>
