@@ -73,7 +73,7 @@ void RunRender(const RenderOptions& options) {
     throw std::runtime_error("MuJoCo warning while settling: " + loop.warnings());
   }
   twin::EglContext context;
-  twin::OffscreenRenderer renderer(context, cell.model());
+  twin::OffscreenRenderer renderer(context, loop.model());
   const twin::Frame frame = renderer.Render(loop.data(), options.camera, width, height);
   const std::filesystem::path target(options.out);
   const std::filesystem::path partial = target.string() + ".partial" + extension;

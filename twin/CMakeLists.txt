@@ -22,6 +22,7 @@ add_library(conchrc_twin
 add_library(conchrc::twin ALIAS conchrc_twin)
 target_link_libraries(conchrc_twin
   PUBLIC conchrc::options conchrc::control mujoco::mujoco Eigen3::Eigen ${OpenCV_LIBS}
-  PRIVATE yaml-cpp ${urdfdom_LIBRARIES} PkgConfig::EGL)
+  PUBLIC yaml-cpp
+  PRIVATE ${urdfdom_LIBRARIES} PkgConfig::EGL)
 target_include_directories(conchrc_twin SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(conchrc_twin PRIVATE CONCHRC_DEFAULT_MODELS_DIR="${CONCHRC_MODELS_DIR}")

@@ -11,114 +11,17 @@
 #include <sstream>
 #include <string>
 
+#include "twin/yaml_reader.h"
+
 namespace conchrc::twin {
 namespace {
 
 const std::set<std::string> kLabels = {"FAULTY", "NON_FAULTY", "NA"};
 constexpr int kMaxObjects = 32;
 
-// Walks a YAML mapping, remembering which keys were read so unknown ones can be reported.
-class Reader {
- public:
-  Reader(const YAML::Node& node, std::string source, std::string path)
-      : node_(node), source_(std::move(source)), path_(std::move(path)) {
-    if (node_ && !node_.IsNull() && !node_.IsMap()) Fail(node_, path_, "expected a mapping");
-  }
-
-  [[noreturn]] void Fail(const YAML::Node& at, const std::string& key,
-                         const std::string& what) const {
-    std::ostringstream message;
-    message << source_;
-    if (at && at.Mark().line >= 0) message << ':' << at.Mark().line + 1;
-    message << ": " << key << ": " << what;
-    throw CellConfigError(message.str());
-  }
-
-  std::string Key(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-
-  YAML::Node Get(const std::string& key) {
-    seen_.insert(key);
-    return node_ ? node_[key] : YAML::Node();
-  }
-
-  template <typename T>
-  void Read(const std::string& key, T* value) {
-    const YAML::Node child = Get(key);
-    if (!child) return;
-    try {
-      *value = child.as<T>();
-    } catch (const YAML::Exception&) {
-      Fail(child, Key(key), "expected " + TypeName(value));
-    }
-  }
-
-  void ReadNumber(const std::string& key, double* value, double low, double high) {
-    Read(key, value);
-    if (!(*value >= low && *value <= high)) {
-      Fail(Get(key), Key(key),
-           "expected a number in [" + std::to_string(low) + ", " + std::to_string(high) + "]");
-    }
-  }
-
-  void ReadInt(const std::string& key, int* value, int low, int high) {
-    Read(key, value);
-    if (*value < low || *value > high) {
-      Fail(Get(key), Key(key),
-           "expected an integer in [" + std::to_string(low) + ", " + std::to_string(high) + "]");
-    }
-  }
-
-  template <int N>
-  void ReadVector(const std::string& key, Eigen::Matrix<double, N, 1>* value) {
-    const YAML::Node child = Get(key);
-    if (!child) return;
-    if (!child.IsSequence() || static_cast<int>(child.size()) != N) {
-      Fail(child, Key(key), "expected a list of " + std::to_string(N) + " numbers");
-    }
-    for (int i = 0; i < N; ++i) {
-      try {
-        (*value)(i) = child[static_cast<std::size_t>(i)].as<double>();
-      } catch (const YAML::Exception&) {
-        Fail(child, Key(key), "expected a list of " + std::to_string(N) + " numbers");
-      }
-    }
-  }
-
-  // Every key of the mapping must have been read.
-  void Finish() const {
-    if (!node_ || node_.IsNull()) return;
-    for (const auto& entry : node_) {
-      const std::string key = entry.first.as<std::string>();
-      if (!seen_.count(key)) {
-        std::string known;
-        for (const std::string& name : seen_) known += (known.empty() ? "" : ", ") + name;
-        Fail(entry.first, Key(key), "unknown key (expected one of: " + known + ")");
-      }
-    }
-  }
-
-  const std::string& source() const { return source_; }
-
- private:
-  static std::string TypeName(const double*) { return "a number"; }
-  static std::string TypeName(const int*) { return "an integer"; }
-  static std::string TypeName(const bool*) { return "true or false"; }
-  static std::string TypeName(const std::string*) { return "a string"; }
-  static std::string TypeName(const std::uint64_t*) { return "a non-negative integer"; }
-  template <typename T>
-  static std::string TypeName(const T*) {
-    return "a value of the right type";
-  }
-
-  YAML::Node node_;
-  std::string source_;
-  std::string path_;
-  std::set<std::string> seen_;
-};
-
 void ParseRobot(const YAML::Node& node, const std::string& source, const std::string& path,
                 RobotConfig* robot) {
-  Reader reader(node, source, path);
+  YamlReader reader(node, source, path);
   reader.Read("name", &robot->name);
   if (robot->name.empty()) reader.Fail(node, path + ".name", "expected a robot name");
   reader.Read("urdf", &robot->urdf);
@@ -131,7 +34,7 @@ void ParseRobot(const YAML::Node& node, const std::string& source, const std::st
     if (!gains.IsSequence()) reader.Fail(gains, path + ".servo_gains", "expected a list");
     for (std::size_t i = 0; i < gains.size(); ++i) {
       const std::string key = path + ".servo_gains[" + std::to_string(i) + "]";
-      Reader gain_reader(gains[i], source, key);
+      YamlReader gain_reader(gains[i], source, key);
       ServoGain gain;
       gain_reader.Read("match", &gain.match);
       try {
@@ -167,7 +70,7 @@ void ParseRobot(const YAML::Node& node, const std::string& source, const std::st
 
 void ParseCamera(const YAML::Node& node, const std::string& source, const std::string& path,
                  CameraConfig* camera) {
-  Reader reader(node, source, path);
+  YamlReader reader(node, source, path);
   reader.Read("name", &camera->name);
   if (camera->name.empty()) reader.Fail(node, path + ".name", "expected a camera name");
   reader.Read("body", &camera->body);
@@ -183,7 +86,7 @@ void ParseCamera(const YAML::Node& node, const std::string& source, const std::s
 }
 
 void ParseObjects(const YAML::Node& node, const std::string& source, ObjectsConfig* objects) {
-  Reader reader(node, source, "objects");
+  YamlReader reader(node, source, "objects");
   reader.ReadInt("count", &objects->count, 1, kMaxObjects);
   if (const YAML::Node labels = reader.Get("labels")) {
     if (!labels.IsSequence()) reader.Fail(labels, "objects.labels", "expected a list");
@@ -223,7 +126,7 @@ CellConfig ParseCellConfig(const std::string& yaml_text, const std::string& sour
   CellConfig config;
   config.source = source;
   config.base_dir = base_dir;
-  Reader reader(root, source, "");
+  YamlReader reader(root, source, "");
   reader.ReadNumber("timestep", &config.timestep, 1e-4, 1e-2);
   if (const YAML::Node robots = reader.Get("robots")) {
     if (!robots.IsSequence()) reader.Fail(robots, "robots", "expected a list");
@@ -234,7 +137,7 @@ CellConfig ParseCellConfig(const std::string& yaml_text, const std::string& sour
     }
   }
   if (const YAML::Node table = reader.Get("table")) {
-    Reader table_reader(table, source, "table");
+    YamlReader table_reader(table, source, "table");
     table_reader.ReadVector<3>("position", &config.table_position);
     table_reader.ReadVector<3>("size", &config.table_size);
     table_reader.Finish();
@@ -243,7 +146,7 @@ CellConfig ParseCellConfig(const std::string& yaml_text, const std::string& sour
     if (!boxes.IsSequence()) reader.Fail(boxes, "boxes", "expected a list");
     for (std::size_t i = 0; i < boxes.size(); ++i) {
       const std::string key = "boxes[" + std::to_string(i) + "]";
-      Reader box_reader(boxes[i], source, key);
+      YamlReader box_reader(boxes[i], source, key);
       BoxConfig box;
       box_reader.Read("name", &box.name);
       if (box.name.empty()) box_reader.Fail(boxes[i], key + ".name", "expected a box name");
@@ -255,13 +158,13 @@ CellConfig ParseCellConfig(const std::string& yaml_text, const std::string& sour
     }
   }
   if (const YAML::Node warehouse = reader.Get("warehouse")) {
-    Reader warehouse_reader(warehouse, source, "warehouse");
+    YamlReader warehouse_reader(warehouse, source, "warehouse");
     warehouse_reader.ReadVector<2>("center", &config.warehouse_center);
     warehouse_reader.ReadVector<2>("size", &config.warehouse_size);
     warehouse_reader.Finish();
   }
   if (const YAML::Node human = reader.Get("operator")) {
-    Reader human_reader(human, source, "operator");
+    YamlReader human_reader(human, source, "operator");
     human_reader.ReadVector<3>("position", &config.human.position);
     human_reader.ReadNumber("yaw", &config.human.yaw, -10, 10);
     human_reader.ReadNumber("height", &config.human.height, 1.4, 2.1);
@@ -279,7 +182,7 @@ CellConfig ParseCellConfig(const std::string& yaml_text, const std::string& sour
     ParseObjects(objects, source, &config.objects);
   }
   if (const YAML::Node render = reader.Get("render")) {
-    Reader render_reader(render, source, "render");
+    YamlReader render_reader(render, source, "render");
     render_reader.ReadInt("offscreen_width", &config.offscreen_width, 16, 4096);
     render_reader.ReadInt("offscreen_height", &config.offscreen_height, 16, 4096);
     render_reader.Finish();

@@ -14,13 +14,12 @@
 #include <string>
 #include <vector>
 
+#include "twin/yaml_reader.h"
+
 namespace conchrc::twin {
 
 // Bad cell file: "file:line: key: what was expected".
-class CellConfigError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
+using CellConfigError = ConfigError;
 
 struct ServoGain {
   std::string match;  // ECMAScript regex searched in the joint name; first match wins

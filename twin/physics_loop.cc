@@ -5,11 +5,14 @@
 namespace conchrc::twin {
 
 PhysicsLoop::PhysicsLoop(const Cell& cell, double control_period)
-    : cell_(cell), data_(cell.MakeHomeData()), controllers_(cell.model(), control_period) {}
+    : cell_(cell),
+      model_(mj_copyModel(nullptr, &cell.model())),
+      data_(MakeData(*model_, cell.home_key())),
+      controllers_(*model_, control_period) {}
 
 bool PhysicsLoop::Step() {
   if (!warnings_.empty()) return false;
-  const mjModel& m = cell_.model();
+  const mjModel& m = *model_;
   mjData* d = data_.get();
   mj_step1(&m, d);
   for (const int dof : cell_.gravity_compensated_dofs()) d->qfrc_applied[dof] = d->qfrc_bias[dof];
@@ -27,7 +30,7 @@ bool PhysicsLoop::Step() {
 }
 
 bool PhysicsLoop::StepFor(double seconds) {
-  const double end = data_->time + seconds - 0.5 * cell_.model().opt.timestep;
+  const double end = data_->time + seconds - 0.5 * model_->opt.timestep;
   while (data_->time < end) {
     if (!Step()) return false;
   }

@@ -34,7 +34,10 @@ class PhysicsLoop {
   // Steps until simulated time has advanced by `seconds` or a warning stops it.
   bool StepFor(double seconds);
 
-  const mjModel& model() const { return cell_.model(); }
+  // The loop's own copy of the cell's model: grasps switch welds through mjModel::eq_active
+  // and eq_data (MuJoCo 2.2.2), which must not touch the shared, immutable Cell.
+  const mjModel& model() const { return *model_; }
+  mjModel* mutable_model() { return model_.get(); }
   mjData* data() { return data_.get(); }
   const mjData& data() const { return *data_; }
   const Cell& cell() const { return cell_; }
@@ -47,6 +50,7 @@ class PhysicsLoop {
 
  private:
   const Cell& cell_;
+  MjModelPtr model_;
   MjDataPtr data_;
   control::ControllerManager controllers_;
   long long steps_ = 0;

@@ -1,0 +1,159 @@
+#include "app/scenario/scenario_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "twin/cell.h"
+#include "twin/yaml_reader.h"
+
+namespace conchrc::app {
+namespace {
+
+std::string Resolve(const std::string& base_dir, const std::string& path) {
+  if (path.empty() || std::filesystem::path(path).is_absolute() || base_dir.empty()) return path;
+  return (std::filesystem::path(base_dir) / path).lexically_normal().string();
+}
+
+void Parse(const YAML::Node& root, const std::string& source, const std::string& base_dir,
+           ScenarioConfig* config) {
+  twin::YamlReader reader(root, source, "");
+  reader.Read("mode", &config->mode);
+  if (config->mode != "concurrent" && config->mode != "sequential") {
+    reader.Fail(reader.Get("mode"), "mode", "expected concurrent or sequential");
+  }
+  std::string path;
+  for (auto [key, target] : {std::pair{"cell", &config->cell}, std::pair{"graph", &config->graph},
+                             std::pair{"sequential_graph", &config->sequential_graph},
+                             std::pair{"har_models", &config->har_models}}) {
+    path.clear();
+    reader.Read(key, &path);
+    if (!path.empty()) *target = Resolve(base_dir, path);
+  }
+  reader.ReadNumber("control_period", &config->control_period, 0.001, 0.1);
+  reader.ReadNumber("max_time", &config->max_time, 1, 1e6);
+  reader.ReadNumber("stall_time", &config->stall_time, 1, 1e6);
+  if (const YAML::Node faults = reader.Get("faults")) {
+    twin::YamlReader f(faults, source, "faults");
+    f.ReadNumber("youbot_grasp_failure", &config->youbot_grasp_failure, 0, 1);
+    f.ReadNumber("youbot_drop", &config->youbot_drop, 0, 1);
+    f.ReadNumber("sloppy_gesture", &config->sloppy_gesture, 0, 1);
+    f.ReadNumber("misclassification", &config->misclassification, 0, 1);
+    f.Finish();
+  }
+  if (const YAML::Node gestures = reader.Get("gestures")) {
+    twin::YamlReader g(gestures, source, "gestures");
+    g.ReadInt("attempts", &config->gesture_attempts, 1, 20);
+    g.ReadNumber("recognition_window", &config->recognition_window, 0.1, 10);
+    g.Finish();
+  }
+  if (const YAML::Node inspection = reader.Get("inspection")) {
+    twin::YamlReader i(inspection, source, "inspection");
+    i.Read("camera", &config->inspection_camera);
+    i.ReadInt("width", &config->view_width, 16, 4096);
+    i.ReadInt("height", &config->view_height, 16, 4096);
+    i.ReadInt("views", &config->views, 1, 36);
+    i.ReadNumber("min_confidence", &config->min_confidence, 0, 1);
+    i.Finish();
+  }
+  if (const YAML::Node human = reader.Get("operator")) {
+    twin::YamlReader o(human, source, "operator");
+    o.ReadNumber("reaction_median", &config->reaction_median, 0.05, 5);
+    o.ReadNumber("walk_speed", &config->walk_speed, 0.3, 2);
+    o.ReadNumber("deviation", &config->deviation, 0, 1);
+    o.Finish();
+  }
+  if (const YAML::Node scene = reader.Get("scene")) {
+    twin::YamlReader s(scene, source, "scene");
+    s.ReadNumber("position_noise", &config->position_noise, 0, 0.1);
+    s.ReadNumber("dropout", &config->dropout, 0, 0.9);
+    s.Finish();
+  }
+  reader.Finish();
+}
+
+}  // namespace
+
+ScenarioConfig ParseScenarioConfig(const std::string& yaml, const std::string& source,
+                                   const std::string& base_dir) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& error) {
+    throw twin::ConfigError(source + ":" + std::to_string(error.mark.line + 1) +
+                            ": not valid YAML: " + error.msg);
+  }
+  ScenarioConfig config;
+  config.source = source;
+  const std::string models = twin::DefaultModelsDir();
+  config.graph = models + "/graphs/inspection.yaml";
+  config.sequential_graph = models + "/graphs/inspection_sequential.yaml";
+  config.har_models = models + "/har";
+  Parse(root, source, base_dir, &config);
+  return config;
+}
+
+ScenarioConfig LoadScenarioConfig(const std::string& path) {
+  if (path.empty())
+    return LoadScenarioConfig(twin::DefaultModelsDir() + "/scenario/inspection.yaml");
+  std::ifstream file(path);
+  if (!file) throw twin::ConfigError(path + ": cannot open the scenario file");
+  std::stringstream text;
+  text << file.rdbuf();
+  return ParseScenarioConfig(text.str(), path,
+                             std::filesystem::absolute(path).parent_path().string());
+}
+
+void ApplyScenarioOverride(ScenarioConfig* config, const std::string& assignment) {
+  const std::size_t equals = assignment.find('=');
+  if (equals == std::string::npos || equals == 0) {
+    throw twin::ConfigError("--set " + assignment + ": expected key=value");
+  }
+  const std::string key = assignment.substr(0, equals);
+  const std::string value = assignment.substr(equals + 1);
+  const std::size_t dot = key.find('.');
+  const std::string yaml = dot == std::string::npos ? key + ": " + value + "\n"
+                                                    : key.substr(0, dot) + ":\n  " +
+                                                          key.substr(dot + 1) + ": " + value + "\n";
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception&) {
+    throw twin::ConfigError("--set " + assignment + ": not a valid value");
+  }
+  Parse(root, "--set " + assignment, "", config);
+}
+
+nlohmann::json ToJson(const ScenarioConfig& c) {
+  return {{"source", c.source},
+          {"mode", c.mode},
+          {"cell", c.cell},
+          {"graph", c.graph},
+          {"sequential_graph", c.sequential_graph},
+          {"har_models", c.har_models},
+          {"control_period", c.control_period},
+          {"max_time", c.max_time},
+          {"stall_time", c.stall_time},
+          {"faults",
+           {{"youbot_grasp_failure", c.youbot_grasp_failure},
+            {"youbot_drop", c.youbot_drop},
+            {"sloppy_gesture", c.sloppy_gesture},
+            {"misclassification", c.misclassification}}},
+          {"gestures",
+           {{"attempts", c.gesture_attempts}, {"recognition_window", c.recognition_window}}},
+          {"inspection",
+           {{"camera", c.inspection_camera},
+            {"width", c.view_width},
+            {"height", c.view_height},
+            {"views", c.views},
+            {"min_confidence", c.min_confidence}}},
+          {"operator",
+           {{"reaction_median", c.reaction_median},
+            {"walk_speed", c.walk_speed},
+            {"deviation", c.deviation}}},
+          {"scene", {{"position_noise", c.position_noise}, {"dropout", c.dropout}}}};
+}
+
+}  // namespace conchrc::app

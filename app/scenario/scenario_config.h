@@ -1,0 +1,60 @@
+// The scenario file: every parameter of a run of the inspection scenario, with defaults.
+//
+// Paths are relative to the scenario file's folder. Loading rejects unknown keys and
+// out-of-range values naming the file, line and key; overrides from the command line
+// (`--set key=value`, dotted keys) go through the same validation. The resolved configuration is
+// written into the run's manifest so a run can be repeated exactly.
+#ifndef CONCHRC_APP_SCENARIO_SCENARIO_CONFIG_H_
+#define CONCHRC_APP_SCENARIO_SCENARIO_CONFIG_H_
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace conchrc::app {
+
+struct ScenarioConfig {
+  std::string source = "<defaults>";
+  std::string mode = "concurrent";  // concurrent | sequential
+  std::string cell;                 // cell file; empty: the shipped one
+  std::string graph;                // concurrent c-layer graph (models/graphs/inspection.yaml)
+  std::string sequential_graph;     // the FlexHRC-equivalent single graph
+  std::string har_models;           // trained gesture models (conchrc har train --out)
+  double control_period = 0.01;     // [s], a multiple of the cell's timestep
+  double max_time = 3600.0;         // simulated seconds before the run stops as stalled
+  double stall_time = 300.0;        // simulated seconds without progress: stalled
+  // Faults (probabilities per attempt, 0 .. 1).
+  double youbot_grasp_failure = 0.1;
+  double youbot_drop = 0.05;
+  double sloppy_gesture = 0.05;
+  double misclassification = 0.0;
+  // Gestures: attempts before the gesture action fails; seconds after a gesture's end within
+  // which the recognition must arrive.
+  int gesture_attempts = 4;
+  double recognition_window = 1.5;
+  // Inspection: the camera rendered while the right arm rotates the object.
+  std::string inspection_camera = "inspection_camera";
+  int view_width = 640;
+  int view_height = 480;
+  int views = 6;                // views per inspection, 1 .. 36
+  double min_confidence = 0.7;  // below: na
+  // Operator variability.
+  double reaction_median = 0.5;  // [s]
+  double walk_speed = 1.0;       // [m/s]
+  double deviation = 0.0;        // probability of not following a suggestion
+  // Scene perception (the motion-capture stand-in): position noise sd [m] and dropped samples.
+  double position_noise = 0.002;
+  double dropout = 0.0;
+};
+
+// Reads a scenario file (`path` empty: defaults with the shipped files). Throws
+// twin::ConfigError naming the file, line and key.
+ScenarioConfig LoadScenarioConfig(const std::string& path);
+ScenarioConfig ParseScenarioConfig(const std::string& yaml, const std::string& source,
+                                   const std::string& base_dir);
+// `key=value`; throws twin::ConfigError naming the key.
+void ApplyScenarioOverride(ScenarioConfig* config, const std::string& assignment);
+nlohmann::json ToJson(const ScenarioConfig& config);
+
+}  // namespace conchrc::app
+
+#endif  // CONCHRC_APP_SCENARIO_SCENARIO_CONFIG_H_

@@ -1,0 +1,641 @@
+#include "app/scenario/scenario_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/scenario/execution_adapter.h"
+#include "app/scenario/robot_agents.h"
+#include "perception/defect_inspector.h"
+#include "perception/gesture_classifier.h"
+#include "perception/gesture_model.h"
+#include "planning/engine.h"
+#include "planning/task_planner.h"
+#include "planning/yaml_format.h"
+#include "twin/egl_context.h"
+#include "twin/imu_sampler.h"
+#include "twin/offscreen_renderer.h"
+#include "twin/operator_model.h"
+#include "twin/physics_loop.h"
+
+namespace conchrc::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+
+double Since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Independent streams from one seed (splitmix64), so adding draws to one part of the run does
+// not shift the others.
+std::uint64_t SubSeed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+double Round6(double value) { return std::round(value * 1e6) / 1e6; }
+
+enum class Gesture { kNone, kPickUp, kPutDown };
+const char* GestureName(Gesture gesture) {
+  return gesture == Gesture::kPickUp ? "pick_up" : gesture == Gesture::kPutDown ? "put_down" : "";
+}
+
+// One planner action of the operator, performed as a sequence of behaviours of the body.
+struct OperatorStep {
+  twin::OperatorRequest request;
+  Gesture gesture = Gesture::kNone;  // a gesture the HAR module must recognise
+};
+
+struct OperatorJob {
+  planning::Assignment assignment;
+  std::vector<OperatorStep> steps;
+  std::size_t next = 0;
+  int running_id = -1;
+  int attempt = 1;
+  double started = 0.0;
+  // a gesture waiting for its recognition
+  bool checking = false;
+  double gesture_start = 0.0, deadline = 0.0;
+};
+
+struct RobotJob {
+  planning::Assignment assignment;
+  int id = 0;
+  double started = 0.0;
+};
+
+report::Side SideOf(const std::string& group) {
+  return group == "youbot" ? report::Side::kYoubot : report::Side::kBaxter;
+}
+
+class ScenarioRun {
+ public:
+  ScenarioRun(const twin::Cell& cell, const ScenarioConfig& config, std::uint64_t seed,
+              const std::string& mode, report::RunRecorder& recorder, const ProgressFn& progress)
+      : cell_(cell),
+        config_(config),
+        seed_(seed),
+        mode_(mode),
+        recorder_(recorder),
+        progress_(progress),
+        loop_(cell, config.control_period),
+        places_(MakeCellPlaces(cell)),
+        operator_rng_(SubSeed(seed, 1)),
+        fault_rng_(SubSeed(seed, 2)),
+        judgement_rng_(SubSeed(seed, 3)) {
+    if (mode != "concurrent" && mode != "sequential") {
+      throw std::invalid_argument("mode: expected concurrent or sequential, got '" + mode + "'");
+    }
+    const int objects = static_cast<int>(cell.objects().size());
+    const auto start = Clock::now();
+    model_ = std::make_shared<const planning::Model>(planning::LoadModel(
+        mode == "sequential" ? config.sequential_graph : config.graph, objects));
+    engine_ = std::make_unique<planning::Engine>(model_);
+    planner_ = std::make_unique<planning::TaskPlanner>(
+        engine_.get(), planning::TaskPlannerOptions{.sequential = mode == "sequential"});
+    AddModuleTime(report::Side::kBaxter, report::Module::kTaskRepresentation, Since(start) / 2);
+    AddModuleTime(report::Side::kYoubot, report::Module::kTaskRepresentation, Since(start) / 2);
+
+    // The simulated operator.
+    twin::OperatorModelConfig human;
+    human.reaction_median_s = config.reaction_median;
+    human.walk_speed_mean = config.walk_speed;
+    human.sloppy_gesture_probability = config.sloppy_gesture;
+    human.deviation_probability = config.deviation;
+    operator_ = &loop_.controllers().Add(
+        std::make_unique<twin::OperatorModel>(human, operator_rng_,
+                                              twin::MakeOperatorWelds(cell, loop_.mutable_model())),
+        loop_.model(), *loop_.data());
+    robots_ = MakeRobotAgents(loop_, config, fault_rng_);
+    robots_->SetViewCallback([this](int view) { return TakeView(view); });
+
+    // The smartwatch and the gesture recogniser.
+    twin::ImuSamplerConfig watch;
+    watch.seed = SubSeed(seed, 4);
+    imu_ = std::make_unique<twin::ImuSampler>(loop_.model(), watch, loop_.time());
+    classifier_ = std::make_unique<perception::StreamingGestureClassifier>(
+        perception::LoadGestureModels(config.har_models));
+
+    perception::DefectInspectorConfig inspection;
+    inspection.max_views = config.views;
+    inspection.min_confidence = config.min_confidence;
+    inspector_ = std::make_unique<perception::DefectInspector>(inspection);
+    results_.assign(cell.objects().size(), std::nullopt);
+  }
+
+  RunOutcome Run() {
+    const auto wall_start = Clock::now();
+    json objects = json::array();
+    for (const twin::CellObject& object : cell_.objects()) {
+      objects.push_back({{"name", object.name}, {"label", object.label}});
+    }
+    Event("run_started", {{"mode", mode_}, {"seed", seed_}, {"objects", objects}});
+    const mjModel& m = loop_.model();
+    const int decimation =
+        std::max(1, static_cast<int>(std::lround(config_.control_period / m.opt.timestep)));
+    double last_progress = 0.0;
+    double last_report = -1e9;
+    RunOutcome outcome;
+    while (true) {
+      if (!loop_.Step()) {
+        outcome.reason = "MuJoCo warning: " + loop_.warnings();
+        break;
+      }
+      PollImu();
+      progress_made_ = false;
+      HandleOperatorAcks();
+      HandleRobotAcks();
+      CheckGestures();
+      if (loop_.steps() % decimation == 0) Plan();
+      if (progress_made_) last_progress = loop_.time();
+      if (engine_->solved()) {
+        outcome.completed = true;
+        break;
+      }
+      if (loop_.time() - last_progress > config_.stall_time) {
+        outcome.reason = "no progress for " + std::to_string(config_.stall_time) +
+                         " s of simulated time; " + DescribeState();
+        break;
+      }
+      if (loop_.time() > config_.max_time) {
+        outcome.reason = "simulated time limit " + std::to_string(config_.max_time) +
+                         " s reached; " + DescribeState();
+        break;
+      }
+      if (engine_->failed() && planner_->in_flight() == 0 && operator_jobs_.empty()) {
+        outcome.reason = "no feasible node or hyper-arc is left; " + DescribeState();
+        break;
+      }
+      if (progress_ && loop_.time() - last_report >= 10.0) {
+        last_report = loop_.time();
+        const double wall = Since(wall_start);
+        progress_(InspectedCount(), static_cast<int>(cell_.objects().size()), loop_.time(),
+                  wall > 0 ? loop_.time() / wall : 0.0);
+      }
+    }
+    AccountObjects();
+    outcome.status = outcome.completed ? "completed" : "stalled";
+    outcome.total = loop_.time();
+    outcome.steps = loop_.steps();
+    outcome.wall = Since(wall_start);
+    Event(
+        "run_finished",
+        {{"total", Round6(outcome.total)}, {"status", outcome.status}, {"reason", outcome.reason}});
+    return outcome;
+  }
+
+ private:
+  void Event(const std::string& type, json fields) {
+    fields["t"] = Round6(loop_.time());
+    fields["type"] = type;
+    recorder_.Event(fields);
+  }
+
+  void AddModuleTime(report::Side side, report::Module module, double seconds) {
+    recorder_.AddModuleTime(side, module, seconds);
+  }
+
+  const std::string& AgentName(planning::AgentId agent) const { return model_->agent(agent).name; }
+  const std::string& ActionName(const planning::Assignment& a) const {
+    return model_->action(a.action).name;
+  }
+
+  json AssignmentFields(const planning::Assignment& a) const {
+    return {{"agent", AgentName(a.agent)},
+            {"action", ActionName(a)},
+            {"graph", model_->graph(a.graph).name},
+            {"arc", model_->arc(a.arc).name},
+            {"object", a.object - 1}};
+  }
+
+  int InspectedCount() const {
+    int count = 0;
+    for (const planning::GraphId graph : model_->concurrent()) {
+      if (planner_->group(graph) != "youbot" && engine_->met(model_->graph(graph).root)) ++count;
+    }
+    return count;
+  }
+
+  std::string DescribeState() const {
+    std::string text = "in flight:";
+    for (const planning::Assignment& a : planner_->assignments_in_flight()) {
+      text += " [" + AgentName(a.agent) + ": " + ActionName(a) + " of " +
+              model_->graph(a.graph).name + "]";
+    }
+    if (planner_->assignments_in_flight().empty()) text += " nothing";
+    text += "; feasible elements " + std::to_string(engine_->feasible_count());
+    return text;
+  }
+
+  // --- planning ---------------------------------------------------------------------------
+
+  void Plan() {
+    // Choices the world has decided (classification outcomes).
+    {
+      const auto start = Clock::now();
+      for (const planning::ArcId arc : planner_->PendingChoices()) {
+        const planning::Graph& graph = model_->graph(model_->arc(arc).graph);
+        const int object = graph.object - 1;
+        if (object < 0 || !results_[static_cast<std::size_t>(object)]) continue;
+        const std::string wanted = "classified " + *results_[static_cast<std::size_t>(object)];
+        if (model_->arc(arc).name == wanted && planner_->Resolve(arc).ok()) {
+          progress_made_ = true;
+          Event("graph", {{"graph", graph.name}, {"kind", "arc_solved"}, {"name", wanted}});
+        }
+      }
+      AddModuleTime(report::Side::kBaxter, report::Module::kTaskRepresentation, Since(start));
+    }
+    const auto start = Clock::now();
+    std::vector<planning::Assignment> assignments = planner_->Assign();
+    const double seconds = Since(start);
+    AddModuleTime(report::Side::kBaxter, report::Module::kTaskPlanner, seconds / 2);
+    AddModuleTime(report::Side::kYoubot, report::Module::kTaskPlanner, seconds / 2);
+    for (const planning::Assignment& a : assignments) {
+      json fields = AssignmentFields(a);
+      fields["cost"] = Round6(a.cost);
+      Event("suggestion", fields);
+      if (model_->agent(a.agent).human) {
+        StartOperatorJob(a);
+      } else {
+        StartRobotJob(a);
+      }
+    }
+  }
+
+  void Finish(const planning::Assignment& a, bool done, const std::string& reason,
+              double duration) {
+    json fields = AssignmentFields(a);
+    fields["result"] = done ? "done" : "failed";
+    fields["reason"] = reason;
+    fields["duration"] = Round6(duration);
+    Event("action_finished", fields);
+    const auto start = Clock::now();
+    if (done) {
+      const planning::EventResult result = planner_->Done(a);
+      if (!result.ok()) {
+        Event("graph", {{"graph", model_->graph(a.graph).name},
+                        {"kind", "event_rejected"},
+                        {"name", result.message}});
+      }
+      if (engine_->solved(a.arc)) {
+        Event("graph", {{"graph", model_->graph(a.graph).name},
+                        {"kind", "arc_solved"},
+                        {"name", model_->arc(a.arc).name}});
+      }
+    } else {
+      planner_->Failed(a);
+    }
+    AddModuleTime(SideOf(planner_->group(a.graph)), report::Module::kTaskRepresentation,
+                  Since(start));
+    progress_made_ = true;
+  }
+
+  // --- robots -----------------------------------------------------------------------------
+
+  void StartRobotJob(const planning::Assignment& a) {
+    RobotTask task;
+    task.id = ++next_task_id_;
+    task.agent = AgentName(a.agent);
+    task.action = ActionName(a);
+    task.arc = model_->arc(a.arc).name;
+    task.object = a.object - 1;
+    if (task.action == "check object status" && task.object >= 0) {
+      inspector_->Reset();
+      inspecting_ = task.object;
+    }
+    std::string reason;
+    Event("action_started", AssignmentFields(a));
+    if (!robots_->Start(task, &reason)) {
+      Finish(a, false, "rejected: " + reason, 0.0);
+      return;
+    }
+    robot_jobs_.push_back({a, task.id, loop_.time()});
+  }
+
+  void HandleRobotAcks() {
+    while (std::optional<RobotAck> ack = robots_->PopAck()) {
+      const auto job = std::find_if(robot_jobs_.begin(), robot_jobs_.end(),
+                                    [&](const RobotJob& j) { return j.id == ack->id; });
+      if (job == robot_jobs_.end()) continue;
+      const planning::Assignment a = job->assignment;
+      robot_jobs_.erase(job);
+      const std::string& action = ActionName(a);
+      if (!ack->done) {
+        const std::string agent = AgentName(a.agent);
+        if (ack->reason == "grasp_failed" || ack->reason == "object_dropped") {
+          Event("fault", {{"kind", ack->reason == "grasp_failed" ? "grasp_failed" : "dropped"},
+                          {"agent", agent},
+                          {"object", a.object - 1}});
+        }
+        if (ack->reason == "object_dropped") BlockCarry(a);
+      }
+      if (ack->done && action == "check object status") FinishInspection(a);
+      Finish(a, ack->done, ack->reason, ack->duration);
+    }
+  }
+
+  // The youBot dropped the object: it cannot bring it any more; the operator picks it up.
+  void BlockCarry(const planning::Assignment& a) {
+    const planning::Graph& graph = model_->graph(a.graph);
+    for (planning::ArcId arc = graph.first_arc; arc < graph.end_arc; ++arc) {
+      const planning::Arc& spec = model_->arc(arc);
+      for (int i = 0; i < spec.action_count; ++i) {
+        const planning::ActionId action = spec.first_action + i;
+        const std::string& name = model_->action(action).name;
+        if (name == "move to operator" || name == "pick up gesture" || name == "open gripper") {
+          planner_->Block(action);
+        }
+      }
+    }
+  }
+
+  // --- perception -------------------------------------------------------------------------
+
+  bool TakeView(int view) {
+    if (inspecting_ < 0) return true;
+    if (!renderer_) {
+      context_ = std::make_unique<twin::EglContext>();
+      renderer_ = std::make_unique<twin::OffscreenRenderer>(*context_, loop_.model());
+    }
+    mj_forward(&loop_.model(), loop_.data());
+    const twin::Frame frame = renderer_->Render(loop_.data(), config_.inspection_camera,
+                                                config_.view_width, config_.view_height);
+    inspector_->AddView(frame.bgr, view);
+    return inspector_->Done();
+  }
+
+  void FinishInspection(const planning::Assignment& a) {
+    const int object = a.object - 1;
+    if (object < 0) return;
+    perception::InspectionResult result = inspector_->Result();
+    std::string label = perception::ToString(result.label);
+    const std::string truth = cell_.objects()[static_cast<std::size_t>(object)].label;
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    if (uniform(fault_rng_) < config_.misclassification) {
+      // An injected wrong answer: the next label in faulty -> non_faulty -> na -> faulty.
+      label = label == "faulty" ? "non_faulty" : label == "non_faulty" ? "na" : "faulty";
+      Event("fault", {{"kind", "misclassified"}, {"agent", "perception"}, {"object", object}});
+    }
+    json views = json::array();
+    for (const int v : result.views_used) views.push_back(v);
+    Event("perception", {{"object", object},
+                         {"result", label},
+                         {"confidence", Round6(result.confidence)},
+                         {"views", views},
+                         {"truth", truth}});
+    results_[static_cast<std::size_t>(object)] = label;
+    inspecting_ = -1;
+  }
+
+  void PollImu() {
+    if (const std::optional<perception::ImuSample> sample = imu_->Poll(*loop_.data())) {
+      if (const std::optional<perception::GestureEvent> event = classifier_->Push(*sample)) {
+        recognised_.push_back(*event);
+        if (recognised_.size() > 32) recognised_.pop_front();
+      }
+    }
+  }
+
+  // --- the operator -----------------------------------------------------------------------
+
+  std::vector<OperatorStep> OperatorPlan(const planning::Assignment& a) {
+    const std::string& action = ActionName(a);
+    const std::string& arc = model_->arc(a.arc).name;
+    const int object = a.object - 1;
+    using B = twin::Behaviour;
+    auto step = [&](B behaviour) {
+      OperatorStep s;
+      s.request.behaviour = behaviour;
+      s.request.object = object;
+      return s;
+    };
+    auto walk = [&](const Eigen::Vector3d& base) {
+      OperatorStep s = step(B::kWalk);
+      s.request.base = base;
+      return s;
+    };
+    std::vector<OperatorStep> steps;
+    if (action == "pick up gesture") {
+      OperatorStep s = step(B::kPickUpGesture);
+      s.gesture = Gesture::kPickUp;
+      steps.push_back(s);
+    } else if (action == "take object" && arc == "hand over") {
+      steps.push_back(walk(places_.operator_at_youbot));
+      steps.push_back(step(B::kTake));
+    } else if (action == "put down") {
+      steps.push_back(walk(places_.operator_base));
+      OperatorStep put = step(B::kPutDown);
+      put.request.point = places_.table_spot(object);
+      steps.push_back(put);
+      OperatorStep s = step(B::kPutDownGesture);
+      s.gesture = Gesture::kPutDown;
+      steps.push_back(s);
+    } else if (action == "fetch object" || action == "fetch dropped object") {
+      OperatorStep s = step(B::kFetch);
+      s.request.base = places_.operator_base;
+      steps.push_back(s);
+    } else if (action == "take object") {
+      steps.push_back(step(B::kTake));  // from Baxter's right gripper (na)
+    } else if (action == "inspect by hand") {
+      steps.push_back(step(B::kInspect));
+    } else if (action == "put into box") {
+      // The operator's own assessment: a tag's label when there is one, a judgement otherwise.
+      const std::string& truth = cell_.objects()[static_cast<std::size_t>(object)].label;
+      const bool faulty =
+          truth == "FAULTY" || (truth == "NA" && std::bernoulli_distribution(0.5)(judgement_rng_));
+      OperatorStep s = step(B::kPutIntoBox);
+      s.request.point = faulty ? places_.faulty_box_top : places_.non_faulty_box_top;
+      steps.push_back(s);
+      steps.push_back(walk(places_.operator_base));
+    } else if (action == "final check") {
+      steps.push_back(step(B::kFinalCheck));
+    } else {
+      throw std::invalid_argument(config_.graph + ": operator action '" + action +
+                                  "' has no behaviour in the twin");
+    }
+    if (operator_->DrawDeviation()) {
+      // The operator does not follow the suggestion at once: a look around first.
+      OperatorStep idle = step(B::kIdle);
+      idle.request.duration =
+          2.0 + 3.0 * std::uniform_real_distribution<double>(0, 1)(operator_rng_);
+      steps.insert(steps.begin(), idle);
+      Event("deviation", {{"agent", "operator"}, {"action", action}});
+    }
+    return steps;
+  }
+
+  void StartOperatorJob(const planning::Assignment& a) {
+    OperatorJob job;
+    job.assignment = a;
+    job.steps = OperatorPlan(a);
+    job.started = loop_.time();
+    Event("action_started", AssignmentFields(a));
+    operator_jobs_.push_back(std::move(job));
+    AdvanceOperator();
+  }
+
+  // Starts the next step of the front job when the body is free.
+  void AdvanceOperator() {
+    while (!operator_jobs_.empty() && !operator_->busy()) {
+      OperatorJob& job = operator_jobs_.front();
+      if (job.running_id >= 0 || job.checking) return;
+      if (job.next >= job.steps.size()) {
+        const planning::Assignment a = job.assignment;
+        const double duration = loop_.time() - job.started;
+        operator_jobs_.pop_front();
+        Finish(a, true, "", duration);
+        continue;
+      }
+      const twin::StartResult started =
+          operator_->Start(job.steps[job.next].request, *loop_.data());
+      if (!started.accepted) {
+        const planning::Assignment a = job.assignment;
+        const double duration = loop_.time() - job.started;
+        operator_jobs_.pop_front();
+        Finish(a, false, "operator: " + started.reason, duration);
+        continue;
+      }
+      job.running_id = started.id;
+      return;
+    }
+  }
+
+  void HandleOperatorAcks() {
+    while (std::optional<twin::OperatorAck> ack = operator_->PopAck()) {
+      if (operator_jobs_.empty() || operator_jobs_.front().running_id != ack->id) continue;
+      OperatorJob& job = operator_jobs_.front();
+      job.running_id = -1;
+      if (ack->result != twin::AckResult::kDone) {
+        const planning::Assignment a = job.assignment;
+        const double duration = loop_.time() - job.started;
+        operator_jobs_.pop_front();
+        Finish(a, false, "operator: " + std::string(ack->reason), duration);
+        continue;
+      }
+      if (job.steps[job.next].gesture != Gesture::kNone) {
+        job.checking = true;
+        job.gesture_start = ack->gesture_start;
+        job.deadline = ack->gesture_end + config_.recognition_window;
+      } else {
+        ++job.next;
+      }
+    }
+    AdvanceOperator();
+  }
+
+  void CheckGestures() {
+    if (operator_jobs_.empty() || !operator_jobs_.front().checking) return;
+    OperatorJob& job = operator_jobs_.front();
+    const Gesture expected = job.steps[job.next].gesture;
+    std::string seen = "none";
+    for (const perception::GestureEvent& event : recognised_) {
+      if (event.window_end_s < job.gesture_start - 0.25) continue;
+      seen = event.gesture;
+      if (event.gesture == GestureName(expected)) break;
+    }
+    const bool recognised = seen == GestureName(expected);
+    if (!recognised && loop_.time() < job.deadline) return;
+    Event("gesture", {{"gesture", GestureName(expected)},
+                      {"performed", true},
+                      {"recognised", seen},
+                      {"attempt", job.attempt}});
+    job.checking = false;
+    recognised_.clear();
+    if (recognised) {
+      ++job.next;
+      job.attempt = 1;
+    } else {
+      Event("fault", {{"kind", "gesture_missed"},
+                      {"agent", "operator"},
+                      {"object", job.assignment.object - 1}});
+      if (job.attempt >= config_.gesture_attempts) {
+        const planning::Assignment a = job.assignment;
+        const double duration = loop_.time() - job.started;
+        operator_jobs_.pop_front();
+        Finish(a, false, "gesture not recognised", duration);
+      } else {
+        ++job.attempt;  // the operator repeats the gesture
+      }
+    }
+    AdvanceOperator();
+  }
+
+  // --- the end ----------------------------------------------------------------------------
+
+  void AccountObjects() {
+    const mjData& d = *loop_.data();
+    for (std::size_t i = 0; i < cell_.objects().size(); ++i) {
+      const twin::CellObject& object = cell_.objects()[i];
+      const Eigen::Vector3d p(d.xpos[3 * object.body], d.xpos[3 * object.body + 1],
+                              d.xpos[3 * object.body + 2]);
+      std::string where = "operator", why;
+      for (const twin::BoxConfig& box : cell_.config().boxes) {
+        if (std::abs(p.x() - box.position.x()) < box.size.x() / 2 &&
+            std::abs(p.y() - box.position.y()) < box.size.y() / 2 && p.z() < box.size.z()) {
+          where = box.name;
+        }
+      }
+      if (where == "operator") {
+        why = "left with the operator: not in a box at the end of the run (at " +
+              std::to_string(p.x()).substr(0, 5) + ", " + std::to_string(p.y()).substr(0, 5) + ")";
+      } else if ((where == "faulty_box") != (object.label == "FAULTY") && object.label != "NA") {
+        why = "in the wrong box";
+      }
+      Event("object_final", {{"object", static_cast<int>(i)},
+                             {"label", object.label},
+                             {"where", where},
+                             {"why", why}});
+    }
+  }
+
+  const twin::Cell& cell_;
+  const ScenarioConfig& config_;
+  std::uint64_t seed_;
+  std::string mode_;
+  report::RunRecorder& recorder_;
+  ProgressFn progress_;
+  twin::PhysicsLoop loop_;
+  CellPlaces places_;
+  std::mt19937_64 operator_rng_, fault_rng_, judgement_rng_;
+  std::shared_ptr<const planning::Model> model_;
+  std::unique_ptr<planning::Engine> engine_;
+  std::unique_ptr<planning::TaskPlanner> planner_;
+  twin::OperatorModel* operator_ = nullptr;
+  std::unique_ptr<RobotAgents> robots_;
+  std::unique_ptr<twin::ImuSampler> imu_;
+  std::unique_ptr<perception::StreamingGestureClassifier> classifier_;
+  std::unique_ptr<perception::DefectInspector> inspector_;
+  std::unique_ptr<twin::EglContext> context_;
+  std::unique_ptr<twin::OffscreenRenderer> renderer_;
+  std::deque<OperatorJob> operator_jobs_;
+  std::vector<RobotJob> robot_jobs_;
+  std::deque<perception::GestureEvent> recognised_;
+  std::vector<std::optional<std::string>> results_;
+  int inspecting_ = -1;
+  int next_task_id_ = 0;
+  bool progress_made_ = false;
+};
+
+}  // namespace
+
+RunOutcome RunScenario(const twin::Cell& cell, const ScenarioConfig& config, std::uint64_t seed,
+                       const std::string& mode, report::RunRecorder& recorder,
+                       const ProgressFn& progress) {
+  recorder.SetModelHash(cell.ModelHash());
+  ScenarioRun run(cell, config, seed, mode, recorder, progress);
+  return run.Run();
+}
+
+}  // namespace conchrc::app

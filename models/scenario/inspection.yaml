@@ -1,0 +1,39 @@
+# The defect-inspection scenario of the ConcHRC paper (Section V), as `conchrc run` plays it.
+# Paths are relative to this file. Every key is optional (defaults in
+# app/scenario/scenario_config.h); unknown keys are errors. Override any key from the command
+# line, e.g. `conchrc run --set faults.youbot_drop=0.3 --set objects.count=2`.
+
+mode: concurrent                 # concurrent | sequential (the FlexHRC-equivalent single graph)
+cell: ../cell/inspection_cell.yaml
+graph: ../graphs/inspection.yaml
+sequential_graph: ../graphs/inspection_sequential.yaml
+har_models: ../har/gestures.txt  # trained from the twin operator's trials (see models/README.md)
+control_period: 0.01             # planners and controllers tick every 10 ms of simulated time
+max_time: 3600                   # a run that has not finished by then ends as stalled
+stall_time: 300                  # so does one that makes no progress for this long
+
+faults:                          # probabilities per attempt; each fault is detected and recovered
+  youbot_grasp_failure: 0.1      # the paper's youBot sometimes failed to grasp...
+  youbot_drop: 0.05              # ...or dropped the object before the hand-over
+  sloppy_gesture: 0.05           # a gesture too small to be recognised: the operator repeats it
+  misclassification: 0.0         # a wrong inspection answer
+
+gestures:
+  attempts: 4                    # repeats before a gesture action fails
+  recognition_window: 1.5        # [s] after the gesture within which HAR must recognise it
+
+inspection:
+  camera: inspection_camera
+  width: 640
+  height: 480
+  views: 6                       # views while the right arm rotates the object
+  min_confidence: 0.7            # below: na, the object goes to the operator
+
+operator:
+  reaction_median: 0.5           # [s]
+  walk_speed: 1.0                # [m/s]
+  deviation: 0.05                # probability of not following a suggestion at once
+
+scene:                           # the motion-capture stand-in
+  position_noise: 0.002          # [m]
+  dropout: 0.0

@@ -1,0 +1,124 @@
+// Strict reading of a YAML mapping for configuration files: every key read is remembered so
+// that unknown keys can be reported, and every mistake names the file, the line and the dotted
+// key with what was expected (ConfigError, a std::invalid_argument: exit code 2 in the CLI).
+#ifndef CONCHRC_TWIN_YAML_READER_H_
+#define CONCHRC_TWIN_YAML_READER_H_
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace conchrc::twin {
+
+class ConfigError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// Walks a YAML mapping, remembering which keys were read so unknown ones can be reported.
+class YamlReader {
+ public:
+  YamlReader(const YAML::Node& node, std::string source, std::string path)
+      : node_(node), source_(std::move(source)), path_(std::move(path)) {
+    if (node_ && !node_.IsNull() && !node_.IsMap()) Fail(node_, path_, "expected a mapping");
+  }
+
+  [[noreturn]] void Fail(const YAML::Node& at, const std::string& key,
+                         const std::string& what) const {
+    std::ostringstream message;
+    message << source_;
+    if (at && at.Mark().line >= 0) message << ':' << at.Mark().line + 1;
+    message << ": " << key << ": " << what;
+    throw ConfigError(message.str());
+  }
+
+  std::string Key(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+  YAML::Node Get(const std::string& key) {
+    seen_.insert(key);
+    return node_ ? node_[key] : YAML::Node();
+  }
+
+  template <typename T>
+  void Read(const std::string& key, T* value) {
+    const YAML::Node child = Get(key);
+    if (!child) return;
+    try {
+      *value = child.as<T>();
+    } catch (const YAML::Exception&) {
+      Fail(child, Key(key), "expected " + TypeName(value));
+    }
+  }
+
+  void ReadNumber(const std::string& key, double* value, double low, double high) {
+    Read(key, value);
+    if (!(*value >= low && *value <= high)) {
+      Fail(Get(key), Key(key),
+           "expected a number in [" + std::to_string(low) + ", " + std::to_string(high) + "]");
+    }
+  }
+
+  void ReadInt(const std::string& key, int* value, int low, int high) {
+    Read(key, value);
+    if (*value < low || *value > high) {
+      Fail(Get(key), Key(key),
+           "expected an integer in [" + std::to_string(low) + ", " + std::to_string(high) + "]");
+    }
+  }
+
+  template <int N>
+  void ReadVector(const std::string& key, Eigen::Matrix<double, N, 1>* value) {
+    const YAML::Node child = Get(key);
+    if (!child) return;
+    if (!child.IsSequence() || static_cast<int>(child.size()) != N) {
+      Fail(child, Key(key), "expected a list of " + std::to_string(N) + " numbers");
+    }
+    for (int i = 0; i < N; ++i) {
+      try {
+        (*value)(i) = child[static_cast<std::size_t>(i)].as<double>();
+      } catch (const YAML::Exception&) {
+        Fail(child, Key(key), "expected a list of " + std::to_string(N) + " numbers");
+      }
+    }
+  }
+
+  // Every key of the mapping must have been read.
+  void Finish() const {
+    if (!node_ || node_.IsNull()) return;
+    for (const auto& entry : node_) {
+      const std::string key = entry.first.as<std::string>();
+      if (!seen_.count(key)) {
+        std::string known;
+        for (const std::string& name : seen_) known += (known.empty() ? "" : ", ") + name;
+        Fail(entry.first, Key(key), "unknown key (expected one of: " + known + ")");
+      }
+    }
+  }
+
+  const std::string& source() const { return source_; }
+
+ private:
+  static std::string TypeName(const double*) { return "a number"; }
+  static std::string TypeName(const int*) { return "an integer"; }
+  static std::string TypeName(const bool*) { return "true or false"; }
+  static std::string TypeName(const std::string*) { return "a string"; }
+  static std::string TypeName(const std::uint64_t*) { return "a non-negative integer"; }
+  template <typename T>
+  static std::string TypeName(const T*) {
+    return "a value of the right type";
+  }
+
+  YAML::Node node_;
+  std::string source_;
+  std::string path_;
+  std::set<std::string> seen_;
+};
+
+}  // namespace conchrc::twin
+
+#endif  // CONCHRC_TWIN_YAML_READER_H_
