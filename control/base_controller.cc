@@ -69,10 +69,12 @@ void BaseController::Hold() {
 
 UpdateResult BaseController::Update(double t, double dt, const mjModel& /*model*/, mjData* data) {
   if (!goal_valid_) {
+    group_.StopVelocity();
     group_.Write(data);
     return {Status::kFailed, FailureReason::kInvalidGoal};
   }
   if (failed_ || !moving_) {
+    group_.StopVelocity();
     group_.Write(data);
     return failed_ ? UpdateResult{Status::kFailed, FailureReason::kStalled}
                    : UpdateResult{Status::kDone, FailureReason::kNone};

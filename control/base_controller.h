@@ -35,7 +35,7 @@ struct BaseControllerConfig {
   double linear_speed_limit = kBaseLinearSpeedLimit;
   double angular_speed_limit = kBaseAngularSpeedLimit;
   // Fraction of the limits the reference may use, (0, 1] (servo tracking headroom).
-  double speed_margin = 0.97;
+  double speed_margin = 0.95;
   // Time from rest to full speed, s, > 0.
   double ramp_time = 0.3;
   // Braking decelerations, m/s^2 and rad/s^2, > 0.

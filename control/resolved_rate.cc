@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <utility>
 
 namespace conchrc::control {
@@ -41,6 +42,8 @@ ArmController::ArmController(ArmControllerConfig config) : config_(std::move(con
           "tolerances must be > 0");
   Require(c.settle_speed > 0.0, c, "settle_speed must be > 0");
   Require(c.stall_time > 0.0, c, "stall_time must be > 0");
+  Require(c.handover_distance > 0.0, c, "handover_distance must be > 0");
+  Require(c.ik_iterations >= 1, c, "ik_iterations must be >= 1");
 }
 
 void ArmController::Start(const mjModel& model, const mjData& data) {
@@ -55,7 +58,9 @@ void ArmController::Start(const mjModel& model, const mjData& data) {
   jacr_.assign(static_cast<size_t>(3 * model.nv), 0.0);
   jacobian_.setZero(6, n);
   masked_.setZero(6, n);
-  for (GroupVector* v : {&q_, &qvel_, &offset_, &qdot_, &null_, &gradient_, &goal_q_}) {
+  scratch_.reset(mj_makeData(&model));
+  if (!scratch_) throw std::runtime_error("arm controller: mj_makeData failed");
+  for (GroupVector* v : {&q_, &qvel_, &offset_, &qdot_, &null_, &gradient_, &goal_q_, &ik_q_}) {
     v->setZero(n);
   }
   gram_.setZero(n, n);
@@ -66,7 +71,15 @@ void ArmController::Start(const mjModel& model, const mjData& data) {
 }
 
 void ArmController::SetPoseGoal(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation) {
+  SetPoseGoal(position, rotation, config_.pose_motion);
+}
+
+void ArmController::SetPoseGoal(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation,
+                                PoseMotion motion) {
   mode_ = Mode::kPose;
+  motion_ = motion;
+  ik_pending_ = motion == PoseMotion::kJointInterpolated;
+  joint_phase_ = false;
   goal_position_ = position;
   goal_rotation_ = rotation;
   // a rotation matrix: finite and orthonormal with determinant +1
@@ -105,9 +118,9 @@ void ArmController::Hold() {
   speed_fraction_ = 0.0;
 }
 
-void ArmController::SolveJointVelocities(const Eigen::Matrix<double, 6, 1>& twist) {
+void ArmController::SolveJointVelocities(const Eigen::Matrix<double, 6, 1>& twist,
+                                         const GroupVector& ref, double null_scale) {
   const int n = group_.size();
-  const GroupVector& ref = group_.reference();
   const bool redundant = n > 6;
   std::fill(locked_.begin(), locked_.end(), false);
 
@@ -122,7 +135,7 @@ void ArmController::SolveJointVelocities(const Eigen::Matrix<double, 6, 1>& twis
       double g = 0.0;
       if (ref[i] < lo + zone) g = (ref[i] - (lo + zone)) / zone;
       if (ref[i] > hi - zone) g = (ref[i] - (hi - zone)) / zone;
-      null_[i] = -config_.null_space_gain * g;
+      null_[i] = -null_scale * config_.null_space_gain * g;
     }
   }
 
@@ -207,6 +220,53 @@ void ArmController::LimitAndIntegrate(double dt) {
   group_.Integrate(qdot_, dt);
 }
 
+bool ArmController::SolveInverseKinematics(const mjModel& model, const mjData& data) {
+  mjData* scratch = scratch_.get();
+  // the rest of the model as it is now; the arm where it comes to rest
+  std::copy(data.qpos, data.qpos + model.nq, scratch->qpos);
+  ik_q_ = group_.reference() - offset_;
+  constexpr double kMaxStep = 0.2;  // rad per iteration, scaled as a whole
+  for (int iteration = 0; iteration < config_.ik_iterations; ++iteration) {
+    for (int i = 0; i < group_.size(); ++i) scratch->qpos[group_.qpos_address(i)] = ik_q_[i];
+    mj_kinematics(&model, scratch);
+    mj_comPos(&model, scratch);
+    GetSiteJacobian(model, *scratch, site_, group_, jacp_, jacr_, &jacobian_);
+    const SitePose pose = GetSitePose(*scratch, site_);
+    Eigen::Matrix<double, 6, 1> error;
+    error << goal_position_ - pose.position, RotationError(goal_rotation_, pose.rotation);
+    if (error.head<3>().norm() < 1e-5 && error.tail<3>().norm() < 1e-5) {
+      goal_q_ = ik_q_;
+      return true;
+    }
+    // a gentle null-space push: the iteration's steps are radians, not rad/s
+    SolveJointVelocities(error, ik_q_, 0.05);
+    if (!qdot_.allFinite()) return false;
+    double scale = WholeVectorScale(qdot_, kMaxStep);
+    for (int i = 0; i < group_.size(); ++i) {
+      const double step = scale * qdot_[i];
+      const double lo = group_.lower(i) + config_.limit_margin;
+      const double hi = group_.upper(i) - config_.limit_margin;
+      if (step > 0.0 && ik_q_[i] + step > hi) scale *= std::max(0.0, hi - ik_q_[i]) / step;
+      if (step < 0.0 && ik_q_[i] + step < lo) scale *= std::max(0.0, ik_q_[i] - lo) / -step;
+    }
+    ik_q_ += scale * qdot_;
+  }
+  return false;
+}
+
+double ArmController::JointLineVelocities() {
+  gradient_ = goal_q_ - (group_.reference() - offset_);
+  const double lead = MaxAbs(gradient_);
+  double rate = config_.gain;
+  if (lead > 1e-12) {
+    const double limit = config_.joint_speed_limit * config_.speed_margin;
+    rate =
+        std::min(rate, ProfileSpeed(lead, limit, config_.joint_deceleration, config_.gain) / lead);
+  }
+  qdot_ = rate * gradient_;
+  return lead;
+}
+
 UpdateResult ArmController::Progress(double t, double error) {
   if (fresh_goal_) {
     fresh_goal_ = false;
@@ -228,10 +288,12 @@ UpdateResult ArmController::Progress(double t, double error) {
 
 UpdateResult ArmController::Update(double t, double dt, const mjModel& model, mjData* data) {
   if (!goal_valid_) {
+    group_.StopVelocity();
     group_.Write(data);
     return {Status::kFailed, FailureReason::kInvalidGoal};
   }
   if (failed_) {
+    group_.StopVelocity();
     group_.Write(data);
     return {Status::kFailed, failure_};
   }
@@ -243,11 +305,16 @@ UpdateResult ArmController::Update(double t, double dt, const mjModel& model, mj
   const GroupVector delta = group_.reference() - q_ - offset_;
 
   if (mode_ == Mode::kHold) {
+    group_.StopVelocity();
     group_.Write(data);
     return {Status::kDone, FailureReason::kNone};
   }
 
   bool converged = false;
+  if (mode_ == Mode::kPose && ik_pending_) {
+    ik_pending_ = false;
+    joint_phase_ = SolveInverseKinematics(model, *data);
+  }
   if (mode_ == Mode::kPose) {
     GetSiteJacobian(model, *data, site_, group_, jacp_, jacr_, &jacobian_);
     const SitePose pose = GetSitePose(*data, site_);
@@ -273,22 +340,19 @@ UpdateResult ArmController::Update(double t, double dt, const mjModel& model, mj
                                          config_.angular_deceleration, config_.gain) /
                                 dr);
     }
-    Eigen::Matrix<double, 6, 1> twist;
-    twist << rate * position_error, rate * orientation_error;
-    SolveJointVelocities(twist);
+    if (joint_phase_ && JointLineVelocities() < config_.handover_distance) {
+      joint_phase_ = false;  // close to the solution: the Cartesian law finishes
+    }
+    if (!joint_phase_) {
+      Eigen::Matrix<double, 6, 1> twist;
+      twist << rate * position_error, rate * orientation_error;
+      SolveJointVelocities(twist, group_.reference(), 1.0);
+    }
     converged = position_error_ <= config_.position_tolerance &&
                 orientation_error_ <= config_.orientation_tolerance;
   } else {
     // joint goal: straight line in joint space towards the predicted rest position
-    gradient_ = goal_q_ - (group_.reference() - offset_);
-    const double lead = MaxAbs(gradient_);
-    double rate = config_.gain;
-    if (lead > 1e-12) {
-      const double limit = config_.joint_speed_limit * config_.speed_margin;
-      rate = std::min(rate,
-                      ProfileSpeed(lead, limit, config_.joint_deceleration, config_.gain) / lead);
-    }
-    qdot_ = rate * gradient_;
+    JointLineVelocities();
     joint_error_ = MaxAbs(goal_q_ - q_);
     converged = joint_error_ <= config_.joint_tolerance;
   }
@@ -296,6 +360,7 @@ UpdateResult ArmController::Update(double t, double dt, const mjModel& model, mj
   if (!qdot_.allFinite()) {
     failed_ = true;
     failure_ = FailureReason::kNumerical;
+    group_.StopVelocity();
     group_.Write(data);
     return {Status::kFailed, failure_};
   }

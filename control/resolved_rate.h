@@ -20,6 +20,16 @@
 //     the acceleration ramp, and so no reference leaves the joint range shrunk by the margin;
 //  6. q_ref += qdot * dt; ctrl = gear * q_ref.
 // Joint goals use steps 1, 3, 5, 6 in joint space: a straight line in joint space.
+//
+// Pose goals move one of two ways (PoseMotion). kStraightLine runs the steps above from the
+// start. kJointInterpolated (the default) is faster under per-joint speed limits: a straight
+// line in Cartesian space can need far more joint travel than the joints' net displacement (2x
+// on average, up to 3.7x for Baxter in the benchmark), so at the first Update after the goal
+// the controller solves the inverse kinematics with the same damped least-squares step
+// (iterated on a private mjData, bounded by ik_iterations, no allocation), moves on a straight
+// line in joint space to that solution, and hands over to the Cartesian law above when every
+// joint is within handover_distance of it, which then converges on the measured pose. If the
+// inverse kinematics does not converge the motion falls back to kStraightLine.
 // Done when the MEASURED pose (or joint) error is within tolerance and every joint is slower
 // than settle_speed. Failed (kStalled) when the measured error has not improved for stall_time.
 #ifndef CONCHRC_CONTROL_RESOLVED_RATE_H_
@@ -30,6 +40,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -40,6 +51,11 @@
 #include "control/velocity_limits.h"
 
 namespace conchrc::control {
+
+enum class PoseMotion {
+  kJointInterpolated,  // inverse kinematics, joint-space line, Cartesian final approach
+  kStraightLine,       // the site moves on a straight line in Cartesian space
+};
 
 struct ArmControllerConfig {
   std::string name = "arm";
@@ -52,9 +68,9 @@ struct ArmControllerConfig {
   double joint_speed_limit = kArmJointSpeedLimit;
   // Fraction of the limit the reference may use, in (0, 1]: headroom for the servo's tracking
   // transients so the measured joint speed stays under the limit too.
-  double speed_margin = 0.97;
+  double speed_margin = 0.95;
   // Time to ramp from rest to full speed, s, > 0 (limits the reference's acceleration).
-  double ramp_time = 0.15;
+  double ramp_time = 0.1;
 
   // Twist caps (the feed-forward saturation), m/s and rad/s, > 0. Set above what the joints
   // can deliver so the joint limit, not the twist, binds during the cruise.
@@ -62,10 +78,17 @@ struct ArmControllerConfig {
   double angular_speed_cap = 2.0;
   // Braking decelerations, m/s^2, rad/s^2 (task space) and rad/s^2 (joint goals), > 0.
   double linear_deceleration = 1.5;
-  double angular_deceleration = 4.0;
-  double joint_deceleration = 2.0;
+  double angular_deceleration = 3.0;
+  double joint_deceleration = 4.0;
   // Proportional gain of the final approach, 1/s, > 0 (gain * control period < 1).
   double gain = 20.0;
+
+  // How pose goals move (see the file comment).
+  PoseMotion pose_motion = PoseMotion::kJointInterpolated;
+  // kJointInterpolated: joint distance (rad) to the IK solution at which the Cartesian law takes
+  // over, > 0; inverse-kinematics iterations at most, >= 1.
+  double handover_distance = 0.02;
+  int ik_iterations = 200;
 
   // Damped least squares: damping l (m or rad) reached at zero manipulability, >= 0, and the
   // manipulability sqrt(det(Gram)) below which damping starts, > 0.
@@ -101,6 +124,8 @@ class ArmController final : public Controller {
   // kInvalidGoal. Preconditions: Start has run.
   // World pose of the site: position (m) and rotation (site axes in world coordinates).
   void SetPoseGoal(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation);
+  void SetPoseGoal(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation,
+                   PoseMotion motion);
   // Joint positions, one per actuator (rad or m), inside the joint ranges.
   void SetJointGoal(const Eigen::Ref<const Eigen::VectorXd>& q);
   // Stops where the reference is (with the ramp-down skipped) and reports done.
@@ -120,8 +145,17 @@ class ArmController final : public Controller {
   using Gram =
       Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxGroupJoints, kMaxGroupJoints>;
 
-  // Damped least squares with limit locking and null-space avoidance: fills qdot_.
-  void SolveJointVelocities(const Eigen::Matrix<double, 6, 1>& twist);
+  // Damped least squares with limit locking and null-space avoidance at configuration q (the
+  // reference, or the inverse-kinematics iterate), from jacobian_: fills qdot_.
+  // null_scale multiplies the null-space gain.
+  void SolveJointVelocities(const Eigen::Matrix<double, 6, 1>& twist, const GroupVector& q,
+                            double null_scale);
+  // Inverse kinematics of the pose goal from the predicted rest configuration, on scratch_.
+  // On success stores the solution in goal_q_ and returns true.
+  bool SolveInverseKinematics(const mjModel& model, const mjData& data);
+  // Joint-space line towards goal_q_: fills qdot_ (not yet limited); returns the largest
+  // predicted joint error.
+  double JointLineVelocities();
   // Scales qdot_ as a whole to the speed limit, the ramp and the joint ranges; integrates.
   void LimitAndIntegrate(double dt);
   UpdateResult Progress(double t, double error);
@@ -135,7 +169,16 @@ class ArmController final : public Controller {
   Eigen::Matrix3d goal_rotation_ = Eigen::Matrix3d::Identity();
   GroupVector goal_q_;
 
+  struct DataDeleter {
+    void operator()(mjData* data) const { mj_deleteData(data); }
+  };
+  PoseMotion motion_ = PoseMotion::kJointInterpolated;
+  bool ik_pending_ = false;   // solve the inverse kinematics at the next Update
+  bool joint_phase_ = false;  // kJointInterpolated: still on the joint-space line
+
   // buffers sized at Start
+  std::unique_ptr<mjData, DataDeleter> scratch_;
+  GroupVector ik_q_;
   std::vector<mjtNum> jacp_;
   std::vector<mjtNum> jacr_;
   SiteJacobian jacobian_;

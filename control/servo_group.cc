@@ -63,11 +63,16 @@ void ServoGroup::Resolve(const mjModel& model, std::span<const std::string> actu
     dof_[k] = model.jnt_dofadr[joint];
     gear_[k] = gear;
     stiffness_[k] = kp * gear * gear;
+    // joint torque per joint speed: the servo's -biasprm[2] (through the gear twice) + damping
+    inertia_address_[k] = model.dof_Madr[model.jnt_dofadr[joint]];
+    lead_[k] =
+        (-bias[2] * gear * gear + model.dof_damping[model.jnt_dofadr[joint]]) / stiffness_[k];
     constexpr double kInf = std::numeric_limits<double>::infinity();
     lower_[k] = model.jnt_limited[joint] ? model.jnt_range[2 * joint] : -kInf;
     upper_[k] = model.jnt_limited[joint] ? model.jnt_range[2 * joint + 1] : kInf;
   }
   reference_.setZero(size_);
+  StopVelocity();
 }
 
 void ServoGroup::Positions(const mjData& data, GroupVector* q) const {
@@ -96,12 +101,15 @@ void ServoGroup::HoldCurrent(const mjData& data) {
   Positions(data, &q);
   StaticOffset(data, &offset);
   reference_ = q + offset;
+  StopVelocity();
 }
 
 void ServoGroup::Write(mjData* data) const {
   for (int i = 0; i < size_; ++i) {
     const auto k = static_cast<size_t>(i);
-    data->ctrl[actuator_[k]] = gear_[k] * reference_[i];
+    const double inertia = data->qM[inertia_address_[k]];
+    data->ctrl[actuator_[k]] = gear_[k] * (reference_[i] + lead_[k] * velocity_[i] +
+                                           inertia * acceleration_[i] / stiffness_[k]);
   }
 }
 

@@ -9,6 +9,16 @@
 // into the servo reference q_ref (ctrl = gear * q_ref), so the velocity limits act on the
 // reference; the servo follows it with a small lag.
 //
+// A plain position reference lags a moving servo by (kv + damping) / kp * qdot and then creeps
+// in on the servo's slow pole after the reference stops. Write therefore adds velocity
+// and acceleration feed-forward through the position input,
+//   ctrl = gear * (q_ref + ((kv + damping) * v_ref + M_ii * a_ref) / kp),
+// which cancels the damping force at the reference velocity and the inertial force of the
+// reference acceleration (M_ii: the joint's diagonal of the joint-space inertia, armature
+// included, from the last forward pass; coupling between joints is left to the servo): the
+// joint tracks without that lag, does not overshoot the reference speed after a ramp, and is at
+// the reference when the reference stops.
+//
 // Under load the servo settles short of its reference by the static offset
 // (gravity + Coriolis - applied - constraint forces) / (kp * gear^2) per joint. StaticOffset
 // estimates it from mjData, so a controller can predict where the joint will come to rest
@@ -64,13 +74,28 @@ class ServoGroup {
 
   // The servo reference (joint coordinates).
   const GroupVector& reference() const { return reference_; }
-  void SetReference(const GroupVector& reference) { reference_ = reference; }
+  void SetReference(const GroupVector& reference) {
+    reference_ = reference;
+    StopVelocity();
+  }
   // Starts holding the present configuration: q_ref = q + static offset.
   void HoldCurrent(const mjData& data);
-  // q_ref += qdot * dt.
-  void Integrate(const GroupVector& qdot, double dt) { reference_ += qdot * dt; }
-  // Writes ctrl = gear * q_ref for every actuator of the group.
+  // q_ref += qdot * dt; qdot becomes the reference velocity (feed-forward).
+  // The acceleration feed-forward is (qdot - previous qdot) / dt.
+  void Integrate(const GroupVector& qdot, double dt) {
+    reference_ += qdot * dt;
+    acceleration_ = (qdot - velocity_) / dt;
+    velocity_ = qdot;
+  }
+  // Sets the reference velocity and acceleration to zero (holding).
+  void StopVelocity() {
+    velocity_.setZero(size_);
+    acceleration_.setZero(size_);
+  }
+  // Writes the ctrl of the file comment for every actuator of the group.
   void Write(mjData* data) const;
+  // The feed-forward lead time (kv + damping) / kp of joint i, s.
+  double lead_time(int i) const { return lead_[static_cast<size_t>(i)]; }
 
  private:
   int size_ = 0;
@@ -82,7 +107,11 @@ class ServoGroup {
   std::array<double, kMaxGroupJoints> stiffness_{};
   std::array<double, kMaxGroupJoints> lower_{};
   std::array<double, kMaxGroupJoints> upper_{};
+  std::array<double, kMaxGroupJoints> lead_{};
+  std::array<int, kMaxGroupJoints> inertia_address_{};  // of the joint's diagonal in qM
   GroupVector reference_;
+  GroupVector velocity_;
+  GroupVector acceleration_;
 };
 
 }  // namespace conchrc::control

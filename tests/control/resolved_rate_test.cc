@@ -60,8 +60,10 @@ class ResolvedRateTest : public conchrc::testing::MujocoTest {
     return GetSitePose(*scratch_, arm_->site());
   }
 
-  // Drives to random reachable pose targets, checking limits and overshoot at every step.
-  void ReachRandomTargets(uint64_t seed, int targets, double spread) {
+  // Drives to random reachable pose targets, checking limits and overshoot at every step. A
+  // straight-line motion must not pass the goal along its line; any motion, once within 5 mm
+  // of the goal, must stay within 5 mm (it converges without overshooting out of the ball).
+  void ReachRandomTargets(uint64_t seed, int targets, double spread, PoseMotion motion) {
     std::mt19937_64 rng(seed);
     for (int k = 0; k < targets; ++k) {
       const SitePose goal = PoseAt(RandomConfiguration(&rng, spread));
@@ -69,12 +71,17 @@ class ResolvedRateTest : public conchrc::testing::MujocoTest {
       const Eigen::Vector3d path = goal.position - start;
       const Eigen::Vector3d direction = path.normalized();
       double furthest = 0.0;
-      arm_->SetPoseGoal(goal.position, goal.rotation);
+      bool inside = false;
+      double worst_after_entry = 0.0;
+      arm_->SetPoseGoal(goal.position, goal.rotation, motion);
       const RunStats stats =
           RunUntilFinished(manager_.get(), 0, *model_, data_.get(), arm_->group(), 15.0, [&] {
             mj_kinematics(model_.get(), data_.get());
             const Eigen::Vector3d p = GetSitePose(*data_, arm_->site()).position;
             furthest = std::max(furthest, (p - start).dot(direction));
+            const double error = (p - goal.position).norm();
+            inside = inside || error < 0.005;
+            if (inside) worst_after_entry = std::max(worst_after_entry, error);
           });
       SCOPED_TRACE(::testing::Message() << "target " << k << " at " << goal.position.transpose()
                                         << ", distance " << path.norm());
@@ -84,8 +91,11 @@ class ResolvedRateTest : public conchrc::testing::MujocoTest {
       const SitePose reached = GetSitePose(*data_, arm_->site());
       EXPECT_LT((reached.position - goal.position).norm(), 0.005);
       EXPECT_LT(RotationError(goal.rotation, reached.rotation).norm(), 1.0 * kDegree);
+      EXPECT_LT(worst_after_entry, 0.005);
       // no overshoot along the line of motion (1 mm of slack)
-      EXPECT_LE(furthest, path.norm() + 0.001);
+      if (motion == PoseMotion::kStraightLine) {
+        EXPECT_LE(furthest, path.norm() + 0.001);
+      }
     }
   }
 
@@ -98,12 +108,22 @@ class ResolvedRateTest : public conchrc::testing::MujocoTest {
 
 TEST_F(ResolvedRateTest, BaxterArmReachesRandomTargetsWithinLimits) {
   Load(control::testing::kBaxterArmMjcf, control::testing::kBaxterActuators);
-  ReachRandomTargets(21, 4, 0.8);
+  ReachRandomTargets(21, 4, 0.8, PoseMotion::kJointInterpolated);
+}
+
+TEST_F(ResolvedRateTest, BaxterArmStraightLineMotionsStayOnTheLine) {
+  Load(control::testing::kBaxterArmMjcf, control::testing::kBaxterActuators);
+  ReachRandomTargets(24, 3, 0.6, PoseMotion::kStraightLine);
 }
 
 TEST_F(ResolvedRateTest, YoubotArmReachesRandomTargetsWithinLimits) {
   Load(control::testing::kYoubotArmMjcf, control::testing::kYoubotActuators);
-  ReachRandomTargets(22, 4, 0.5);
+  ReachRandomTargets(22, 4, 0.5, PoseMotion::kJointInterpolated);
+}
+
+TEST_F(ResolvedRateTest, YoubotArmStraightLineMotionsStayOnTheLine) {
+  Load(control::testing::kYoubotArmMjcf, control::testing::kYoubotActuators);
+  ReachRandomTargets(25, 3, 0.4, PoseMotion::kStraightLine);
 }
 
 TEST_F(ResolvedRateTest, JointGoalsConvergeOnAStraightLineWithinLimits) {
