@@ -29,8 +29,7 @@ TEST(HarEvaluation, DatasetFolderEndToEnd) {
       // (snprintf: g++ 12 warns falsely (-Wrestrict) on "t" + std::to_string(i) at -O3.)
       char name[24];
       std::snprintf(name, sizeof name, "t%d.txt", i);
-      WriteAccelTrialFile(root / folder / name,
-                          MakeWristTrial(motion, rng));
+      WriteAccelTrialFile(root / folder / name, MakeWristTrial(motion, rng));
     }
   };
   write(WristMotion::kPickUp, "pick_up_MODEL", 15);
