@@ -2,7 +2,9 @@
 // cell exists. Numbers from robot-facts.md (baxter_common 1.2.0, youbot_description): joint
 // origins, axes, ranges, masses, COM and principal inertias; geometry is primitive and does not
 // collide (contacts matter only in the gripper model). Actuators are position servos, `general`
-// with affine bias, with gains in the range the cell uses (kp 100..2000).
+// with affine bias, with the gains of the cell (models/cell/inspection_cell.yaml: Baxter
+// shoulder/elbow kp 1500 kv 80, wrist kp 400 kv 15; youBot joints 1-3 kp 300 kv 15, joints 4-5
+// kp 60 kv 3), which leave the servos underdamped: the speed checks see their transients.
 #ifndef CONCHRC_TESTS_CONTROL_TEST_MODELS_H_
 #define CONCHRC_TESTS_CONTROL_TEST_MODELS_H_
 
@@ -22,10 +24,10 @@ inline const char* kBaxterArmMjcf = R"(
     <joint damping="0.7" armature="0.05" limited="true"/>
     <geom type="capsule" size="0.04" contype="0" conaffinity="0"/>
     <default class="big">
-      <general gainprm="1500" biastype="affine" biasprm="0 -1500 -150"/>
+      <general gainprm="1500" biastype="affine" biasprm="0 -1500 -80"/>
     </default>
     <default class="small">
-      <general gainprm="400" biastype="affine" biasprm="0 -400 -20"/>
+      <general gainprm="400" biastype="affine" biasprm="0 -400 -15"/>
     </default>
   </default>
   <worldbody>
@@ -102,10 +104,10 @@ inline const char* kYoubotArmMjcf = R"(
     <joint damping="0.5" armature="0.05" limited="true"/>
     <geom type="capsule" size="0.03" contype="0" conaffinity="0"/>
     <default class="big">
-      <general gainprm="300" biastype="affine" biasprm="0 -300 -30"/>
+      <general gainprm="300" biastype="affine" biasprm="0 -300 -15"/>
     </default>
     <default class="small">
-      <general gainprm="100" biastype="affine" biasprm="0 -100 -8"/>
+      <general gainprm="60" biastype="affine" biasprm="0 -60 -3"/>
     </default>
   </default>
   <worldbody>
