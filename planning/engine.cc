@@ -599,7 +599,7 @@ std::vector<Step> Engine::Suggest(GraphId g, std::size_t limit) const {
   return steps;
 }
 
-std::vector<Step> Engine::Suggest(std::size_t limit) const {
+std::vector<Step> Engine::SuggestUpTo(std::size_t limit) const {
   std::vector<Step> steps;
   for (GraphId g : model_->concurrent()) {
     if (steps.size() >= limit) break;

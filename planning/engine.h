@@ -192,7 +192,8 @@ class Engine {
   // At most `limit` steps are returned (the walk stops there), in the order of a depth-first
   // walk of the cheapest derivation (children in declaration order).
   std::vector<Step> Suggest(GraphId graph, std::size_t limit = kAllSteps) const;
-  std::vector<Step> Suggest(std::size_t limit = kAllSteps) const;
+  std::vector<Step> Suggest() const { return SuggestUpTo(kAllSteps); }
+  std::vector<Step> SuggestUpTo(std::size_t limit) const;
   static constexpr std::size_t kAllSteps = static_cast<std::size_t>(-1);
   // The solution graph the engine follows from `graph`'s root, with its distinct-element cost.
   PathSummary SelectedPath(GraphId graph) const;

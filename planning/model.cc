@@ -72,7 +72,6 @@ int ValidateGraphSpec(const ModelSpec& model, const GraphSpec& graph) {
     if (arc.children.empty()) {
       throw GraphError(arc.where, "hyper-arc '" + arc.name + "' has no children");
     }
-    std::unordered_set<std::string> seen;
     for (std::size_t c = 0; c < arc.children.size(); ++c) {
       const SourceLocation& where = c < arc.child_where.size() ? arc.child_where[c] : arc.where;
       auto child = node_index.find(arc.children[c]);
@@ -80,7 +79,8 @@ int ValidateGraphSpec(const ModelSpec& model, const GraphSpec& graph) {
         throw GraphError(where, "hyper-arc '" + arc.name + "': unknown child node '" +
                                     arc.children[c] + "' in graph '" + graph.name + "'");
       }
-      if (!seen.insert(arc.children[c]).second) {
+      if (std::find(arc_children[a].begin(), arc_children[a].end(), child->second) !=
+          arc_children[a].end()) {
         throw GraphError(
             where, "hyper-arc '" + arc.name + "' lists child '" + arc.children[c] + "' twice");
       }
@@ -91,6 +91,7 @@ int ValidateGraphSpec(const ModelSpec& model, const GraphSpec& graph) {
     in[static_cast<std::size_t>(parent->second)].push_back(static_cast<int>(a));
 
     // Actions and precedence.
+    if (arc.actions.empty() && arc.lower.empty()) continue;
     std::unordered_map<std::string, int> action_index;
     for (std::size_t i = 0; i < arc.actions.size(); ++i) {
       const ActionSpec& action = arc.actions[i];
@@ -551,8 +552,10 @@ class ModelBuilder {
       arc.action_count = static_cast<int>(spec_arc.actions.size());
       const ArcId aid = static_cast<ArcId>(model_.arcs_.size());
       std::unordered_map<std::string, int> index;
-      for (std::size_t i = 0; i < spec_arc.actions.size(); ++i)
-        index[spec_arc.actions[i].name] = static_cast<int>(i);
+      if (!spec_arc.actions.empty()) {
+        for (std::size_t i = 0; i < spec_arc.actions.size(); ++i)
+          index[spec_arc.actions[i].name] = static_cast<int>(i);
+      }
       for (std::size_t i = 0; i < spec_arc.actions.size(); ++i) {
         const ActionSpec& s = spec_arc.actions[i];
         Action action;

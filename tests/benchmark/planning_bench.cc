@@ -49,7 +49,7 @@ Script MakeScript(const Engine& start, std::size_t limit) {
   while (script.events.size() < limit && !e.solved()) {
     // prefer steps that move the frontier (arcs, actions, reached states) over meeting leaves,
     // so that the script exercises cost propagation, not only leaf events
-    const std::vector<Step> steps = e.Suggest(64);
+    const std::vector<Step> steps = e.SuggestUpTo(64);
     if (steps.empty()) break;
     const Step* pick = &steps.front();
     for (const Step& s : steps) {
@@ -123,7 +123,7 @@ void BM_Suggest(benchmark::State& state) {
   const std::size_t limit = static_cast<std::size_t>(state.range(2));
   std::size_t steps = 0;
   for (auto _ : state) {
-    const std::vector<Step> suggested = e.Suggest(limit == 0 ? Engine::kAllSteps : limit);
+    const std::vector<Step> suggested = e.SuggestUpTo(limit == 0 ? Engine::kAllSteps : limit);
     steps = suggested.size();
     benchmark::DoNotOptimize(suggested.data());
   }
