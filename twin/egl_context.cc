@@ -150,23 +150,14 @@ std::optional<std::string> CreateOnDisplay(EGLDisplay display, Handles* out) {
 
   // MuJoCo renders into its own framebuffer object (mjFB_OFFSCREEN), so the config only needs
   // desktop OpenGL; a pbuffer bit keeps a 1x1 pbuffer possible where surfaceless contexts are not.
-  const EGLint config_attributes[] = {EGL_SURFACE_TYPE,
-                                      EGL_PBUFFER_BIT,
-                                      EGL_RENDERABLE_TYPE,
-                                      EGL_OPENGL_BIT,
-                                      EGL_RED_SIZE,
-                                      8,
-                                      EGL_GREEN_SIZE,
-                                      8,
-                                      EGL_BLUE_SIZE,
-                                      8,
-                                      EGL_ALPHA_SIZE,
-                                      8,
-                                      EGL_DEPTH_SIZE,
-                                      24,
-                                      EGL_STENCIL_SIZE,
-                                      8,
-                                      EGL_NONE};
+  // clang-format off
+  const EGLint config_attributes[] = {
+      EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
+      EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+      EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
+      EGL_DEPTH_SIZE, 24, EGL_STENCIL_SIZE, 8,
+      EGL_NONE};
+  // clang-format on
   EGLConfig config = nullptr;
   EGLint config_count = 0;
   if (eglChooseConfig(display, config_attributes, &config, 1, &config_count) != EGL_TRUE) {
