@@ -296,7 +296,7 @@ Assembly Assemble(const CellConfig& config) {
     spec.radius_m = objects.radius;
     spec.height_m = objects.height;
     spec.wood_seed = objects.seed * 1000 + static_cast<std::uint64_t>(i);
-    const std::array<cv::Mat, 6> faces = MakeTagCubeFaces(spec, 256);
+    const std::array<cv::Mat, 6> faces = MakeTagCubeFaces(spec, 512);
     static const char* const kFaceAttributes[] = {"fileright", "fileleft",  "fileup",
                                                   "filedown",  "filefront", "fileback"};
     static const char* const kFaceNames[] = {"px", "nx", "py", "ny", "pz", "nz"};

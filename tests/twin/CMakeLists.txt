@@ -4,7 +4,8 @@ conchrc_add_test(twin_tests
     urdf_to_mjcf_test.cc
     cell_config_test.cc
     cell_test.cc
+    cell_render_test.cc
     egl_context_test.cc
     offscreen_renderer_test.cc
     video_writer_test.cc
-  LIBS conchrc::twin)
+  LIBS conchrc::twin conchrc::perception)
