@@ -199,7 +199,14 @@ void ArmController::LimitAndIntegrate(double dt) {
   double scale = WholeVectorScale(qdot_, limit);
   double fraction = scale * MaxAbs(qdot_) / limit;
   // acceleration ramp on the fraction of the limit in use (scaling, so direction is kept)
-  const double allowed = speed_fraction_ + dt / config_.ramp_time;
+  double allowed = speed_fraction_ + dt / config_.ramp_time;
+  // governor: a servo transient pushing a measured joint speed near the limit itself slows the
+  // reference down in proportion (the limit holds for the real joints, not only the reference)
+  const double measured = MaxAbs(qvel_) / config_.joint_speed_limit;
+  constexpr double kGovernorThreshold = 0.98;
+  if (measured > kGovernorThreshold) {
+    allowed = std::min(allowed, speed_fraction_ * kGovernorThreshold / measured);
+  }
   if (fraction > allowed) {
     scale *= allowed / fraction;
   }
