@@ -17,3 +17,26 @@ target_link_libraries(conchrc PRIVATE conchrc::perception)
 target_compile_definitions(conchrc PRIVATE
   CONCHRC_VERSION="${PROJECT_VERSION}"
   CONCHRC_DEFAULT_MODELS_DIR="${CONCHRC_MODELS_DIR}")
+
+# Run reports and the multi-run machinery (events.jsonl, summary.json and Table I, timeline.svg,
+# manifest.json, run folders, `conchrc merge`, --runs/--jobs/--shard): a library so that
+# tests/app can test it.
+find_package(mujoco REQUIRED)
+add_library(conchrc_report
+  report/event_log.cc
+  report/action_intervals.cc
+  report/run_summary.cc
+  report/run_recorder.cc
+  report/table_one.cc
+  report/timeline_svg.cc
+  report/manifest.cc
+  report/run_folder.cc
+  merge_command.cc
+  batch.cc
+)
+add_library(conchrc::report ALIAS conchrc_report)
+target_link_libraries(conchrc_report
+  PUBLIC conchrc::options CLI11::CLI11 nlohmann_json::nlohmann_json
+  PRIVATE mujoco::mujoco)
+target_compile_definitions(conchrc_report PRIVATE CONCHRC_VERSION="${PROJECT_VERSION}")
+target_link_libraries(conchrc PRIVATE conchrc::report)

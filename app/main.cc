@@ -9,6 +9,7 @@
 #include "app/cell_commands.h"
 #include "app/graph_command.h"
 #include "app/har_command.h"
+#include "app/merge_command.h"
 #include "app/run_command.h"
 
 namespace {
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   conchrc::app::RegisterRenderCommand(app);
   conchrc::app::RegisterGraphCommand(app);
   conchrc::app::RegisterHarCommand(app);
+  conchrc::app::RegisterMergeCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,84 @@
+#include "app/report/manifest.h"
+
+#include <mujoco/mujoco.h>
+
+#include <fstream>
+#include <set>
+
+#include "app/report/event_log.h"
+
+#ifndef CONCHRC_VERSION
+#error "CONCHRC_VERSION must be defined by the build"
+#endif
+
+namespace conchrc::report {
+namespace {
+
+using nlohmann::json;
+
+json ComparableConfig(const json& manifest) {
+  json config = manifest.contains("config") ? manifest.at("config") : json();
+  if (config.is_object()) config.erase("seed");
+  return config;
+}
+
+}  // namespace
+
+std::string ProjectVersion() { return CONCHRC_VERSION; }
+
+std::string MujocoVersion() { return mj_versionString(); }
+
+json MakeManifest(const json& config, const std::vector<RunRecord>& runs, const json& batch) {
+  json run_list = json::array();
+  std::set<std::string> hashes;
+  for (const RunRecord& run : runs) {
+    run_list.push_back({{"seed", run.seed},
+                        {"mode", run.mode},
+                        {"model_hash", run.model_hash},
+                        {"events", run.events_file}});
+    hashes.insert(run.model_hash);
+  }
+  return {{"format", "conchrc-manifest/1"},
+          {"project_version", ProjectVersion()},
+          {"mujoco_version", MujocoVersion()},
+          {"mujoco_version_number", mj_version()},
+          {"config", config},
+          {"batch", batch},
+          {"model_hash", hashes.size() == 1 ? json(*hashes.begin()) : json()},
+          {"runs", run_list}};
+}
+
+json ReadManifest(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ReportFileError("cannot read " + path.string());
+  json manifest;
+  try {
+    manifest = json::parse(in);
+  } catch (const json::parse_error& error) {
+    throw ReportFileError(path.string() + ": not JSON: " + error.what());
+  }
+  const auto format = manifest.find("format");
+  if (!manifest.is_object() || format == manifest.end() || *format != "conchrc-manifest/1") {
+    throw ReportFileError(path.string() + ": expected \"format\": \"conchrc-manifest/1\"");
+  }
+  return manifest;
+}
+
+void RequireSameConfiguration(const json& first, const std::string& first_name, const json& other,
+                              const std::string& other_name) {
+  const auto differ = [&](const char* what) {
+    throw ReportFileError(other_name + " and " + first_name + " differ in " + what +
+                          ": runs of different configurations cannot share one summary");
+  };
+  if (ComparableConfig(first) != ComparableConfig(other)) differ("`config`");
+  for (const char* key : {"project_version", "mujoco_version"}) {
+    if (first.value(key, json()) != other.value(key, json())) differ(key);
+  }
+  // A per-run model (e.g. placement drawn from the seed) has no single hash: compare only
+  // when both folders have one.
+  const json a = first.value("model_hash", json());
+  const json b = other.value("model_hash", json());
+  if (!a.is_null() && !b.is_null() && a != b) differ("model_hash");
+}
+
+}  // namespace conchrc::report

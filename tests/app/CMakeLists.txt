@@ -1,0 +1,22 @@
+find_package(EXPAT REQUIRED)
+
+# The child process of the --jobs tests: synthetic runs through app::RunBatch.
+add_executable(app_batch_child batch_child.cc)
+target_link_libraries(app_batch_child PRIVATE conchrc::options conchrc::report)
+target_include_directories(app_batch_child PRIVATE ${PROJECT_SOURCE_DIR}/tests/include)
+
+conchrc_add_test(app_tests
+  SOURCES
+    event_log_test.cc
+    run_summary_test.cc
+    table_one_test.cc
+    timeline_svg_test.cc
+    run_folder_test.cc
+    manifest_test.cc
+    batch_test.cc
+    merge_test.cc
+  LIBS conchrc::report EXPAT::EXPAT
+)
+add_dependencies(app_tests app_batch_child)
+target_compile_definitions(app_tests PRIVATE
+  CONCHRC_BATCH_CHILD="$<TARGET_FILE:app_batch_child>")
