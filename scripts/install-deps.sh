@@ -12,6 +12,7 @@ packages=(
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   graphviz
   xvfb  # xvfb-run: Debian's mujoco-record uses GLFW and needs an X server (render benchmark)
+  libexpat1-dev  # app_tests parse timeline.svg with expat
 )
 
 missing=()
