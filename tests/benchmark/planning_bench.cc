@@ -62,7 +62,8 @@ Script MakeScript(const Engine& start, std::size_t limit) {
     EventResult result;
     if (s.kind == StepKind::kMeetNode) result = e.MeetNode(s.node);
     if (s.kind == StepKind::kSolveArc) result = e.SolveArc(s.arc);
-    if (s.kind == StepKind::kDoAction) result = e.DoAction(s.action, s.agents.front().agent);
+    if (s.kind == StepKind::kDoAction)
+      result = e.DoAction(s.action, s.agents.empty() ? kNone : s.agents.front().agent);
     if (s.kind == StepKind::kWait || !result.ok()) break;
     script.events.push_back(s);
   }
@@ -73,7 +74,8 @@ void Apply(Engine& e, const Step& s) {
   if (s.kind == StepKind::kMeetNode) benchmark::DoNotOptimize(e.MeetNode(s.node));
   if (s.kind == StepKind::kSolveArc) benchmark::DoNotOptimize(e.SolveArc(s.arc));
   if (s.kind == StepKind::kDoAction)
-    benchmark::DoNotOptimize(e.DoAction(s.action, s.agents.front().agent));
+    benchmark::DoNotOptimize(
+        e.DoAction(s.action, s.agents.empty() ? kNone : s.agents.front().agent));
 }
 
 void BM_Load(benchmark::State& state) {
