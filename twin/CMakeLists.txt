@@ -18,10 +18,13 @@ add_library(conchrc_twin
   physics_loop.cc
   tag_texture.cc
   surface_texture.cc
+  operator_model.cc
+  imu_sampler.cc
+  operator_trials.cc
 )
 add_library(conchrc::twin ALIAS conchrc_twin)
 target_link_libraries(conchrc_twin
-  PUBLIC conchrc::options conchrc::control mujoco::mujoco Eigen3::Eigen ${OpenCV_LIBS}
+  PUBLIC conchrc::options conchrc::control conchrc::perception mujoco::mujoco Eigen3::Eigen ${OpenCV_LIBS}
   PUBLIC yaml-cpp
   PRIVATE ${urdfdom_LIBRARIES} PkgConfig::EGL)
 target_include_directories(conchrc_twin SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})

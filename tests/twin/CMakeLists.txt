@@ -8,4 +8,7 @@ conchrc_add_test(twin_tests
     egl_context_test.cc
     offscreen_renderer_test.cc
     video_writer_test.cc
+    operator_model_test.cc
+    operator_trials_test.cc
+    ../control/allocation_counter.cc
   LIBS conchrc::twin conchrc::perception)

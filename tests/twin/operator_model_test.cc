@@ -1,0 +1,342 @@
+// The simulated operator in the real cell: each behaviour completes and moves the body where
+// intended, a held object follows the hand and is released where it is put down, the watch reads
+// 1 g at rest, one seed gives one run, and the operator's loop does not allocate.
+#include "twin/operator_model.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "tests/control/allocation_counter.h"
+#include "tests/mujoco_fixture.h"
+#include "twin/cell.h"
+#include "twin/imu_sampler.h"
+#include "twin/operator_body.h"
+#include "twin/physics_loop.h"
+
+namespace conchrc::twin {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+class OperatorModelTest : public conchrc::testing::MujocoTest {
+ protected:
+  static void SetUpTestSuite() { cell_ = new Cell(Cell::Build(LoadCellConfig(DefaultCellPath()))); }
+  static void TearDownTestSuite() {
+    delete cell_;
+    cell_ = nullptr;
+  }
+
+  void SetUp() override {
+    MujocoTest::SetUp();
+    loop_ = std::make_unique<PhysicsLoop>(*cell_);
+    // the welds switch in the loop's own model (MuJoCo 2.2.2 keeps eq_active there)
+    welds_ = MakeOperatorWelds(*cell_, loop_->mutable_model());
+    op_ = &loop_->controllers().Add(std::make_unique<OperatorModel>(config_, rng_, welds_),
+                                    loop_->model(), *loop_->data());
+  }
+
+  // Runs `request` to its acknowledgement (or `limit` simulated seconds).
+  OperatorAck Run(const OperatorRequest& request, double limit = 30.0) {
+    const StartResult start = op_->Start(request, *loop_->data());
+    EXPECT_TRUE(start.accepted) << start.reason;
+    const double end = loop_->time() + limit;
+    while (loop_->time() < end) {
+      EXPECT_TRUE(loop_->Step()) << loop_->warnings();
+      if (auto ack = op_->PopAck()) return *ack;
+    }
+    ADD_FAILURE() << "no acknowledgement within " << limit << " s";
+    return {};
+  }
+
+  // Puts object `i` upright at `position` (world, centre), at rest.
+  void PlaceObject(int i, const Eigen::Vector3d& position) {
+    const CellObject& object = cell_->objects()[static_cast<std::size_t>(i)];
+    const mjModel& m = loop_->model();
+    mjData* d = loop_->data();
+    const int q = m.jnt_qposadr[object.joint], v = m.jnt_dofadr[object.joint];
+    for (int k = 0; k < 3; ++k) d->qpos[q + k] = position[k];
+    d->qpos[q + 3] = 1, d->qpos[q + 4] = d->qpos[q + 5] = d->qpos[q + 6] = 0;
+    for (int k = 0; k < 6; ++k) d->qvel[v + k] = 0;
+    mj_forward(&m, d);
+  }
+  Eigen::Vector3d ObjectPosition(int i) const {
+    const int body = cell_->objects()[static_cast<std::size_t>(i)].body;
+    const mjData& d = *loop_->data();
+    return Eigen::Vector3d(d.xpos[3 * body], d.xpos[3 * body + 1], d.xpos[3 * body + 2]);
+  }
+
+  static Cell* cell_;
+  OperatorModelConfig config_;
+  std::mt19937_64 rng_{7};
+  OperatorWelds welds_;
+  std::unique_ptr<PhysicsLoop> loop_;
+  OperatorModel* op_ = nullptr;
+};
+
+Cell* OperatorModelTest::cell_ = nullptr;
+
+TEST_F(OperatorModelTest, WalksToAPlaceAroundTheTable) {
+  OperatorRequest walk;
+  walk.behaviour = Behaviour::kWalk;
+  walk.base = Eigen::Vector3d(1.45, 0.7, kPi / 2);
+  OperatorAck ack = Run(walk);
+  EXPECT_EQ(ack.result, AckResult::kDone) << ack.reason;
+  Eigen::Vector3d base = op_->BasePose(*loop_->data());
+  EXPECT_LT((base.head<2>() - walk.base.head<2>()).norm(), 0.02);
+  EXPECT_NEAR(base.z(), walk.base.z(), 0.03);
+  // about 0.7 m at ~1 m/s with turns and a reaction time: seconds, not tens of seconds
+  EXPECT_GT(ack.duration, 1.0);
+  EXPECT_LT(ack.duration, 6.0);
+  EXPECT_GT(ack.motion_start, ack.start_time);  // a reaction time came first
+
+  // to the other side of the table: the path goes around it, never across the table top
+  walk.base = Eigen::Vector3d(0.45, -1.2, kPi / 2);
+  const StartResult start = op_->Start(walk, *loop_->data());
+  ASSERT_TRUE(start.accepted) << start.reason;
+  double closest = 1e9;
+  while (op_->busy()) {
+    ASSERT_TRUE(loop_->Step()) << loop_->warnings();
+    const Eigen::Vector3d here = op_->BasePose(*loop_->data());
+    const double dx = std::max(std::abs(here.x() - 0.85) - 0.3, 0.0);
+    const double dy = std::max(std::abs(here.y()) - 0.6, 0.0);
+    closest = std::min(closest, std::hypot(dx, dy));
+  }
+  ack = *op_->PopAck();
+  EXPECT_EQ(ack.result, AckResult::kDone) << ack.reason;
+  base = op_->BasePose(*loop_->data());
+  EXPECT_LT((base.head<2>() - walk.base.head<2>()).norm(), 0.02);
+  EXPECT_GT(closest, 0.15);  // the body's centre stayed off the table's edge
+}
+
+TEST_F(OperatorModelTest, ReachesAPointWithEitherHand) {
+  for (const Side side : {Side::kRight, Side::kLeft}) {
+    OperatorRequest reach;
+    reach.behaviour = Behaviour::kReach;
+    reach.side = side;
+    // the operator faces -x: their right hand is on the +y side
+    reach.point = Eigen::Vector3d(1.1, side == Side::kRight ? 0.2 : -0.2, 0.95);
+    const OperatorAck ack = Run(reach);
+    EXPECT_EQ(ack.result, AckResult::kDone) << ack.reason;
+    loop_->StepFor(0.3);
+    EXPECT_LT((op_->HandPosition(*loop_->data(), side) - reach.point).norm(), 0.03);
+  }
+  // the floor of the warehouse is beyond a standing person's hand: rejected with the reason
+  OperatorRequest far;
+  far.behaviour = Behaviour::kReach;
+  far.point = Eigen::Vector3d(1.2, 0.0, 0.1);
+  const StartResult start = op_->Start(far, *loop_->data());
+  EXPECT_FALSE(start.accepted);
+  EXPECT_NE(start.reason.find("out of reach"), std::string::npos) << start.reason;
+}
+
+TEST_F(OperatorModelTest, TakesAnObjectAndPutsItDownWhereAsked) {
+  PlaceObject(0, Eigen::Vector3d(1.1, 0.2, 0.8));
+  loop_->StepFor(0.2);
+  OperatorRequest take;
+  take.behaviour = Behaviour::kTake;
+  take.object = 0;
+  OperatorAck ack = Run(take);
+  ASSERT_EQ(ack.result, AckResult::kDone) << ack.reason;
+  EXPECT_EQ(op_->held(Side::kRight), 0);
+  // carried: off the table, and it keeps its place in the hand
+  const Eigen::Vector3d offset =
+      ObjectPosition(0) - op_->HandPosition(*loop_->data(), Side::kRight);
+  EXPECT_GT(ObjectPosition(0).z(), 0.85);
+  EXPECT_LT(offset.norm(), 0.05);
+  OperatorRequest walk;
+  walk.behaviour = Behaviour::kWalk;
+  walk.base = Eigen::Vector3d(1.45, 0.3, kPi);
+  ASSERT_EQ(Run(walk).result, AckResult::kDone);
+  const Eigen::Vector3d carried =
+      ObjectPosition(0) - op_->HandPosition(*loop_->data(), Side::kRight);
+  EXPECT_LT((carried - offset).norm(), 0.01);
+
+  OperatorRequest put;
+  put.behaviour = Behaviour::kPutDown;
+  // in front of the right shoulder (body at y 0.3, right shoulder at y 0.49), on the table
+  put.point = Eigen::Vector3d(1.12, 0.5, 0.8);
+  ack = Run(put);
+  ASSERT_EQ(ack.result, AckResult::kDone) << ack.reason;
+  EXPECT_EQ(op_->held(Side::kRight), -1);
+  loop_->StepFor(0.5);
+  // within the reach tolerance (3 cm) plus the settling of the released object
+  EXPECT_LT((ObjectPosition(0) - put.point).norm(), 0.07);
+  // the hand went away and the object stayed
+  EXPECT_GT((op_->HandPosition(*loop_->data(), Side::kRight) - ObjectPosition(0)).norm(), 0.1);
+}
+
+TEST_F(OperatorModelTest, GesturesMoveTheWristUpAndDown) {
+  const int site = cell_->SiteId(kOperatorWristSite);
+  for (const Behaviour gesture : {Behaviour::kPickUpGesture, Behaviour::kPutDownGesture}) {
+    OperatorRequest request;
+    request.behaviour = gesture;
+    ASSERT_TRUE(op_->Start(request, *loop_->data()).accepted);
+    double lowest = 1e9, highest = -1e9, at_start = 0;
+    bool started = false;
+    while (op_->busy()) {
+      ASSERT_TRUE(loop_->Step());
+      const double z = loop_->data()->site_xpos[3 * site + 2];
+      if (!started && loop_->time() > 0) at_start = z;
+      started = true;
+      lowest = std::min(lowest, z);
+      highest = std::max(highest, z);
+    }
+    const OperatorAck ack = *op_->PopAck();
+    EXPECT_EQ(ack.result, AckResult::kDone);
+    EXPECT_GT(ack.gesture_end, ack.gesture_start);
+    EXPECT_GT(ack.gesture_start, ack.motion_start);
+    (void)at_start;
+    // the stroke: up by tens of centimetres above the ready pose, or down below it
+    if (gesture == Behaviour::kPickUpGesture) {
+      EXPECT_GT(highest, 1.45) << "wrist height " << highest;
+    } else {
+      EXPECT_LT(lowest, 0.95) << "wrist height " << lowest;
+    }
+  }
+  OperatorRequest left;
+  left.behaviour = Behaviour::kPickUpGesture;
+  left.side = Side::kLeft;
+  EXPECT_FALSE(op_->Start(left, *loop_->data()).accepted);
+}
+
+TEST_F(OperatorModelTest, BusyRejectsHaltStopsAndAcknowledges) {
+  OperatorRequest walk;
+  walk.behaviour = Behaviour::kWalk;
+  walk.base = Eigen::Vector3d(1.45, 1.0, kPi);
+  ASSERT_TRUE(op_->Start(walk, *loop_->data()).accepted);
+  loop_->StepFor(1.0);
+  const StartResult second = op_->Start(walk, *loop_->data());
+  EXPECT_FALSE(second.accepted);
+  EXPECT_NE(second.reason.find("busy"), std::string::npos);
+  op_->Halt(*loop_->data());
+  op_->Halt(*loop_->data());  // safe twice
+  const auto ack = op_->PopAck();
+  ASSERT_TRUE(ack.has_value());
+  EXPECT_EQ(ack->result, AckResult::kFailed);
+  EXPECT_EQ(ack->reason, "halted");
+  EXPECT_FALSE(op_->PopAck().has_value());
+  // it holds where it stopped
+  const Eigen::Vector3d stopped = op_->BasePose(*loop_->data());
+  loop_->StepFor(1.0);
+  EXPECT_LT((op_->BasePose(*loop_->data()) - stopped).head<2>().norm(), 0.25);
+  EXPECT_LT(op_->BasePose(*loop_->data()).y(), 0.9);
+  // holding needs welds; a take without them is rejected
+  std::mt19937_64 rng(1);
+  OperatorModel bare(config_, rng);
+  OperatorRequest take;
+  take.behaviour = Behaviour::kTake;
+  take.object = 0;
+  EXPECT_FALSE(bare.Start(take, *loop_->data()).accepted);
+}
+
+TEST_F(OperatorModelTest, InspectsAndPutsIntoTheBox) {
+  PlaceObject(1, Eigen::Vector3d(1.1, 0.2, 0.8));
+  loop_->StepFor(0.2);
+  OperatorRequest take;
+  take.behaviour = Behaviour::kTake;
+  take.object = 1;
+  ASSERT_EQ(Run(take).result, AckResult::kDone);
+  OperatorRequest inspect;
+  inspect.behaviour = Behaviour::kInspect;
+  const OperatorAck inspected = Run(inspect, 40.0);
+  EXPECT_EQ(inspected.result, AckResult::kDone);
+  EXPECT_GT(inspected.duration, 1.5);
+  EXPECT_EQ(op_->held(Side::kRight), 1);
+  const Eigen::Vector3d box = cell_->config().boxes[0].position;  // faulty box
+  OperatorRequest into;
+  into.behaviour = Behaviour::kPutIntoBox;
+  into.point = Eigen::Vector3d(box.x(), box.y(), cell_->config().boxes[0].size.z());
+  const OperatorAck ack = Run(into, 60.0);
+  ASSERT_EQ(ack.result, AckResult::kDone) << ack.reason;
+  loop_->StepFor(1.0);
+  const Eigen::Vector3d object = ObjectPosition(1);
+  EXPECT_LT(std::abs(object.x() - box.x()), 0.15);
+  EXPECT_LT(std::abs(object.y() - box.y()), 0.15);
+  EXPECT_LT(object.z(), cell_->config().boxes[0].size.z() + 0.05);
+  // and back at the station
+  EXPECT_LT((op_->BasePose(*loop_->data()).head<2>() - Eigen::Vector2d(1.45, 0)).norm(), 0.02);
+}
+
+TEST_F(OperatorModelTest, WatchAtRestReadsOneG) {
+  ImuSamplerConfig quiet;
+  quiet.accel_noise_sd_g = quiet.accel_bias_sd_g = 0;
+  ImuSampler imu(cell_->model(), quiet, loop_->time());
+  loop_->StepFor(0.5);
+  const Eigen::Vector3d a = imu.AccelG(*loop_->data());
+  EXPECT_NEAR(a.norm(), 1.0, 0.01);
+  // the arm hangs (forearm 0.5 rad off vertical at home): the watch's x axis points to the hand,
+  // down, and reads -cos(0.5) g: the floor's push is up
+  EXPECT_NEAR(a.x(), -std::cos(0.5), 0.03);
+  EXPECT_LT(imu.Gyro(*loop_->data()).norm(), 0.01);
+  // 32 Hz on simulated time
+  std::vector<perception::ImuSample> samples;
+  ImuSampler noisy(cell_->model(), {}, loop_->time());
+  const double from = loop_->time();
+  while (loop_->time() < from + 2.0) {
+    loop_->Step();
+    if (auto s = noisy.Poll(*loop_->data())) samples.push_back(*s);
+  }
+  ASSERT_GE(samples.size(), 63u);
+  ASSERT_LE(samples.size(), 65u);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    EXPECT_NEAR(samples[i].time_s - samples[i - 1].time_s, 1.0 / 32.0, 1e-9);
+  }
+  for (const auto& s : samples) mean += s.accel_g;
+  mean /= static_cast<double>(samples.size());
+  EXPECT_NEAR(mean.norm(), 1.0, 0.08);  // bias ~0.02 g per axis
+}
+
+TEST_F(OperatorModelTest, OneSeedGivesIdenticalSamples) {
+  const auto run = [&](std::uint64_t seed) {
+    PhysicsLoop loop(*cell_);
+    std::mt19937_64 rng(seed);
+    auto& op = loop.controllers().Add(std::make_unique<OperatorModel>(config_, rng), loop.model(),
+                                      *loop.data());
+    ImuSamplerConfig imu_config;
+    imu_config.seed = seed;
+    ImuSampler imu(loop.model(), imu_config, loop.time());
+    std::vector<double> values;
+    OperatorRequest request;
+    request.behaviour = Behaviour::kPickUpGesture;
+    EXPECT_TRUE(op.Start(request, *loop.data()).accepted);
+    while (op.busy()) {
+      loop.Step();
+      if (auto s = imu.Poll(*loop.data())) {
+        for (int k = 0; k < 3; ++k) values.push_back(s->accel_g[k]);
+      }
+    }
+    return values;
+  };
+  const std::vector<double> a = run(3), b = run(3), c = run(4);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+TEST_F(OperatorModelTest, OperatorLoopDoesNotAllocate) {
+  ImuSampler imu(cell_->model(), {}, loop_->time());
+  OperatorRequest walk;
+  walk.behaviour = Behaviour::kWalk;
+  walk.base = Eigen::Vector3d(1.45, 0.6, kPi);
+  ASSERT_TRUE(op_->Start(walk, *loop_->data()).accepted);
+  long allocations = 0;
+  int samples = 0;
+  {
+    control::testing::ScopedAllocationCounter counter;
+    for (int i = 0; i < 2000 && op_->busy(); ++i) {
+      loop_->Step();
+      if (imu.Poll(*loop_->data())) ++samples;
+      if (auto ack = op_->PopAck()) (void)ack;
+    }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_GT(samples, 50);
+}
+
+}  // namespace
+}  // namespace conchrc::twin

@@ -1,0 +1,269 @@
+// The simulated human operator: a behaviour model that drives the operator's body
+// (twin/operator_body.h) through its position servos, inside the physics loop.
+//
+// The planner (through app/scenario) asks for a behaviour with Start; the model plans it at once
+// (walking path, inverse kinematics of the reaches, every duration drawn from the seed) into a
+// short list of motion segments, which Update plays with smooth profiles: minimum-jerk joint
+// motions for the arms and the yaw, trapezoidal speed profiles (walking speed and acceleration
+// limited) for the base. When a behaviour ends, an acknowledgement (done or failed, a reason, the
+// simulated duration) is queued for the caller to poll.
+//
+// Frames and units: world frame of the cell (x from Baxter towards the operator, z up), metres,
+// radians, seconds of simulated time. A "base pose" is the operator's floor position (x, y) and
+// facing direction yaw (0: facing +x). The servo references of the base joints are relative to
+// the operator body's position in the model (operator_x = world x - body x).
+//
+// Natural variability (all drawn from the caller's std::mt19937_64, so one seed gives one run):
+// - reaction time before every behaviour: log-normal, median 0.5 s, log-sigma 0.35, clamped to
+//   0.15 .. 2.0 s (simple reaction times of adults are ~0.2-0.3 s; choice reactions to a
+//   suggestion on a screen are slower, around half a second, with a right-skewed distribution);
+// - walking speed: normal, mean 1.0 m/s, sd 0.1, clamped 0.6 .. 1.4 m/s (preferred human walking
+//   speed is ~1.2-1.4 m/s outdoors, slower in a small cell), acceleration 0.8 m/s^2;
+// - arm motion durations: a nominal duration per motion times a log-normal factor (median 1,
+//   log-sigma 0.15);
+// - gestures: amplitude factor normal(1, 0.08), stroke duration normal(0.55, 0.07) s, hold at
+//   the end of the stroke normal(0.3, 0.08) s; with probability sloppy_gesture_probability the
+//   amplitude factor is 0.15 .. 0.3 instead (a gesture too small to be recognised);
+// - inspection by hand: log-normal, median 6 s, log-sigma 0.3; final check: log-normal, median
+//   12 s, log-sigma 0.25;
+// - deviation from a suggestion: DrawDeviation() is true with deviation_probability; what the
+//   operator does instead is the application's choice.
+//
+// Update never allocates, throws or reads the wall clock; Start and Halt are called between
+// physics steps from the thread that owns mjData (they may allocate: Start plans).
+#ifndef CONCHRC_TWIN_OPERATOR_MODEL_H_
+#define CONCHRC_TWIN_OPERATOR_MODEL_H_
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+#include <random>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "control/controller.h"
+#include "twin/cell.h"
+#include "twin/mujoco_handles.h"
+
+namespace conchrc::twin {
+
+enum class Side { kRight, kLeft };
+
+enum class Behaviour {
+  kIdle,            // hold still for `duration` (unrelated motion for HAR, waiting)
+  kWalk,            // walk to `base` (x, y, yaw)
+  kReach,           // move the `side` hand to `point`, and stay there
+  kRetract,         // bring the arms back to the carrying pose (in front of the belly)
+  kTake,            // reach the object `object`, attach it to the hand, retract
+  kPutDown,         // reach `point` (where the object's centre goes), release, retract
+  kPickUpGesture,   // the `pick_up` gesture: the right forearm moves upward, then back
+  kPutDownGesture,  // the `put_down` gesture: the right arm moves downward, then back
+  kInspect,         // hold the object in front of the chest and turn it (duration drawn)
+  kPutIntoBox,      // walk next to the box at `point` (its top centre), drop the object into it
+  kFetch,       // walk to the object `object` on the floor, bend-reach, take, walk back to `base`
+  kFinalCheck,  // look over the table and both boxes (duration drawn)
+};
+std::string_view ToString(Behaviour behaviour);
+
+struct OperatorRequest {
+  Behaviour behaviour = Behaviour::kIdle;
+  Side side = Side::kRight;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // world [m]
+  Eigen::Vector3d base = Eigen::Vector3d::Zero();   // (x, y, yaw) world [m, m, rad]
+  int object = -1;                                  // index into Cell::objects()
+  double duration = 1.0;                            // kIdle only [s]
+  bool react = true;                                // wait a drawn reaction time first
+};
+
+enum class AckResult { kDone, kFailed };
+std::string_view ToString(AckResult result);
+
+struct OperatorAck {
+  int id = 0;  // the id Start returned
+  Behaviour behaviour = Behaviour::kIdle;
+  AckResult result = AckResult::kDone;
+  std::string_view reason;    // "" when done; a static string otherwise
+  double start_time = 0.0;    // when Start was called [s]
+  double motion_start = 0.0;  // end of the reaction time (start of the motion) [s]
+  double end_time = 0.0;      // [s]
+  double duration = 0.0;      // end_time - start_time [s]
+  bool sloppy = false;        // gestures: performed too small to be recognised
+  double gesture_start = 0.0, gesture_end = 0.0;  // gestures: the stroke and return [s]
+};
+
+struct StartResult {
+  bool accepted = false;
+  int id = 0;          // the behaviour's id when accepted
+  std::string reason;  // why it was rejected
+};
+
+// Variability and limits of the operator; defaults as documented in the file comment.
+// Valid values: probabilities 0 .. 1, durations and speeds > 0, sigmas >= 0.
+struct OperatorModelConfig {
+  double reaction_median_s = 0.5;
+  double reaction_log_sigma = 0.35;
+  double reaction_min_s = 0.15, reaction_max_s = 2.0;
+  double walk_speed_mean = 1.0, walk_speed_sd = 0.1;  // m/s
+  double walk_speed_min = 0.6, walk_speed_max = 1.4;
+  double walk_acceleration = 0.8;  // m/s^2
+  double turn_speed = 2.0;         // peak-ish yaw rate, rad/s (the turn lasts |dyaw| / this + 0.3)
+  double arm_duration_log_sigma = 0.15;
+  double gesture_amplitude_sd = 0.08;
+  double gesture_stroke_mean_s = 0.55, gesture_stroke_sd_s = 0.07;
+  double gesture_hold_mean_s = 0.3, gesture_hold_sd_s = 0.08;
+  double sloppy_gesture_probability = 0.05;
+  double deviation_probability = 0.1;
+  double inspect_median_s = 6.0, inspect_log_sigma = 0.3;
+  double final_check_median_s = 12.0, final_check_log_sigma = 0.25;
+  // A reach is accepted when the inverse kinematics brings the hand this close [m].
+  double reach_tolerance = 0.03;
+  // A walk ends when the base is this close to its goal (and nearly still) [m].
+  double walk_tolerance = 0.02;
+  // The operator walks around this floor rectangle (the table), inflated by body_radius:
+  // centre (x, y) and half sizes [m]. Zero half sizes: no obstacle.
+  Eigen::Vector2d obstacle_center{0.85, 0.0};
+  Eigen::Vector2d obstacle_half_size{0.3, 0.6};
+  double body_radius = 0.2;
+  // A reach, take or put-down out of the arm's reach from where the operator stands makes them
+  // step up to this far towards the point first (and back afterwards for take/put-down) [m].
+  double max_step = 0.4;
+};
+
+// The operator's weld switchboard: how Take and PutDown attach an object to a hand and release
+// it. The cell's welds live in the model (MuJoCo 2.2.2 keeps eq_active in mjModel), so the
+// caller passes the model the loop steps, mutable, or leaves it null (then Take, PutDown,
+// PutIntoBox and Fetch are rejected).
+struct OperatorWelds {
+  static constexpr int kMaxObjects = 32;
+  mjModel* model = nullptr;
+  // weld equality id per [side][object] (Cell::WeldId of the hand site), -1 if none
+  std::array<std::array<int, kMaxObjects>, 2> weld{};
+  std::array<int, kMaxObjects> object_body{};
+  int objects = 0;
+};
+
+// The welds of the cell's operator hands. `model` is the model the physics loop steps (the
+// cell's, which the caller owns mutably). Throws std::invalid_argument for more than
+// kMaxObjects objects.
+OperatorWelds MakeOperatorWelds(const Cell& cell, mjModel* model);
+
+class OperatorModel : public control::Controller {
+ public:
+  static constexpr int kMaxSegments = 24;
+  static constexpr int kAckCapacity = 16;
+  static constexpr int kJoints = 11;  // x, y, yaw, right flex/abd/elbow/wrist, left ditto
+
+  // `rng` is the caller's generator (kept by reference; it must outlive the model).
+  OperatorModel(OperatorModelConfig config, std::mt19937_64& rng, OperatorWelds welds = {});
+  ~OperatorModel() override;
+
+  std::string_view name() const override { return "operator"; }
+  std::span<const std::string> claimed_actuators() const override;
+  void Start(const mjModel& model, const mjData& data) override;
+  control::UpdateResult Update(double t, double dt, const mjModel& model, mjData* data) override;
+
+  // Plans `request` from the present state in `data` (kinematics current, e.g. after mj_forward
+  // or a step) at simulated time data.time. Rejected (with a reason) when a behaviour is running,
+  // the request is invalid (NaN, unknown object, no welds), or a reach is out of the arm's reach.
+  StartResult Start(const OperatorRequest& request, const mjData& data);
+  // Cancels the running behaviour (its ack: failed, "halted"), holding the present pose. Safe to
+  // call twice or when idle.
+  void Halt(const mjData& data);
+
+  bool busy() const { return active_; }
+  std::optional<OperatorAck> PopAck();
+
+  // A draw of the deviation probability (true: the operator does not follow the suggestion).
+  bool DrawDeviation();
+  // A reaction time as the model draws them [s].
+  double DrawReactionTime();
+
+  // Present hand site position (world) and base pose (x, y, yaw world).
+  Eigen::Vector3d HandPosition(const mjData& data, Side side) const;
+  Eigen::Vector3d BasePose(const mjData& data) const;
+  // The object held by `side`, or -1.
+  int held(Side side) const { return held_[static_cast<std::size_t>(side)]; }
+  const OperatorModelConfig& config() const { return config_; }
+
+ private:
+  enum class SegmentKind { kWait, kJoints, kBase, kSettleBase, kAttach, kRelease, kMark };
+  struct Segment {
+    SegmentKind kind = SegmentKind::kWait;
+    double duration = 0.0;  // planned [s] (kSettleBase: timeout)
+    // kJoints: target of joints [first, first + count) of the 11; min-jerk from the present ref
+    int first = 0, count = 0;
+    std::array<double, kJoints> target{};
+    // kBase: straight line to target[0..1] with a trapezoidal profile at speed / acceleration
+    double speed = 1.0, acceleration = 0.8;
+    // kAttach / kRelease
+    int side = 0, object = -1;
+    // kMark: 0 motion starts, 1 gesture starts, 2 gesture ends
+    int mark = 0;
+  };
+
+  // planning helpers (Start only)
+  bool PlanReach(const mjData& data, Side side, const Eigen::Vector3d& base,
+                 const Eigen::Vector3d& point, double wrist, std::array<double, 4>* arm,
+                 double* residual);
+  void AddWait(double seconds);
+  void AddArm(Side side, const std::array<double, 4>& q, double seconds);
+  void AddYaw(double yaw, double seconds);
+  void AddWalk(const Eigen::Vector3d& from, const Eigen::Vector3d& to);
+  void AddBaseLine(double x, double y, double speed);
+  void AddMark(int mark);
+  Segment& Push(SegmentKind kind);
+  double ArmSeconds(double nominal);
+  double LogNormal(double median, double log_sigma);
+  double Normal(double mean, double sd, double lo, double hi);
+  Eigen::Vector3d JointBase(const Eigen::Vector3d& world) const;  // world pose -> base refs
+  // Whether a base position (joint coordinates) is clear of the obstacle grown by body_radius.
+  bool StandClear(const Eigen::Vector2d& base) const;
+  // A base pose (joint coordinates) from which `side` reaches `point` (the present one if it
+  // does, else a step of at most max_step towards it), with the arm pose; false if none.
+  bool FindStand(const mjData& data, Side side, const Eigen::Vector3d& base,
+                 const Eigen::Vector3d& point, Eigen::Vector3d* stand, std::array<double, 4>* arm,
+                 double* residual);
+  void Finish(double t, AckResult result, std::string_view reason);
+  void BeginSegment(double t);
+
+  OperatorModelConfig config_;
+  std::mt19937_64& rng_;
+  OperatorWelds welds_;
+  std::array<std::string, kJoints> actuator_names_;
+
+  // resolved at Start(model, data)
+  std::array<int, kJoints> actuator_{};
+  std::array<int, kJoints> qpos_{};
+  std::array<int, kJoints> dof_{};
+  std::array<double, kJoints> kp_{}, kv_{};
+  std::array<double, kJoints> lower_{}, upper_{};
+  std::array<int, 2> hand_site_{};
+  Eigen::Vector3d body_origin_ = Eigen::Vector3d::Zero();
+  const mjModel* model_ = nullptr;
+  MjDataPtr scratch_;  // for planning the inverse kinematics without touching the twin
+
+  // the servo references and their velocities (feed-forward)
+  std::array<double, kJoints> ref_{}, ref_velocity_{};
+
+  // the plan
+  std::array<Segment, kMaxSegments> plan_{};
+  int plan_size_ = 0, segment_ = 0;
+  bool active_ = false, segment_started_ = false;
+  double segment_start_ = 0.0;
+  std::array<double, kJoints> segment_from_{};
+  Eigen::Vector2d line_from_ = Eigen::Vector2d::Zero();
+  OperatorAck current_{};
+  int next_id_ = 1;
+  std::array<int, 2> held_{-1, -1};
+  std::string_view failure_;  // set by a segment that fails
+
+  std::array<OperatorAck, kAckCapacity> acks_{};
+  int ack_head_ = 0, ack_count_ = 0;
+};
+
+}  // namespace conchrc::twin
+
+#endif  // CONCHRC_TWIN_OPERATOR_MODEL_H_

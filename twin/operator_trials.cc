@@ -1,0 +1,215 @@
+#include "twin/operator_trials.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <optional>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include "twin/physics_loop.h"
+
+namespace conchrc::twin {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Session {
+  Session(const Cell& cell, const OperatorTrialsConfig& config)
+      : rng(config.seed),
+        loop(cell),
+        imu(
+            loop.model(),
+            [&] {
+              ImuSamplerConfig imu_config = config.imu;
+              imu_config.seed = config.imu.seed ^ (config.seed * 0x9E3779B97F4A7C15ull);
+              return imu_config;
+            }(),
+            loop.time()) {
+    OperatorModelConfig operator_config = config.operator_config;
+    operator_config.sloppy_gesture_probability = 0.0;
+    op = &loop.controllers().Add(std::make_unique<OperatorModel>(operator_config, rng),
+                                 loop.model(), *loop.data());
+  }
+
+  // Steps until the running behaviour is acknowledged; returns the ack (none if rejected and
+  // `may_reject`).
+  std::optional<OperatorAck> TryRun(const OperatorRequest& request) {
+    if (!op->Start(request, *loop.data()).accepted) return std::nullopt;
+    for (;;) {
+      Step();
+      if (auto ack = op->PopAck()) return *ack;
+    }
+  }
+  OperatorAck Run(const OperatorRequest& request) {
+    const StartResult start = op->Start(request, *loop.data());
+    if (!start.accepted) {
+      std::fprintf(stderr, "operator trials: %s rejected: %s\n",
+                   std::string(ToString(request.behaviour)).c_str(), start.reason.c_str());
+      std::abort();
+    }
+    for (;;) {
+      Step();
+      if (auto ack = op->PopAck()) return *ack;
+    }
+  }
+
+  void Step() {
+    if (!loop.Step()) {
+      std::fprintf(stderr, "operator trials: MuJoCo warning: %s\n", loop.warnings().c_str());
+      std::abort();
+    }
+    if (auto sample = imu.Poll(*loop.data())) samples.push_back(*sample);
+  }
+
+  // The recorded samples with time in [from, to], as one trial.
+  perception::AccelTrial Cut(double from, double to, const std::string& source) const {
+    std::vector<const perception::ImuSample*> picked;
+    for (const auto& s : samples) {
+      if (s.time_s >= from - 1e-9 && s.time_s <= to + 1e-9) picked.push_back(&s);
+    }
+    perception::AccelTrial trial;
+    trial.sample_rate_hz = imu.period() > 0 ? 1.0 / imu.period() : 32.0;
+    trial.source = source;
+    trial.accel_g.resize(3, static_cast<Eigen::Index>(picked.size()));
+    trial.gyro_rad_s.resize(3, static_cast<Eigen::Index>(picked.size()));
+    for (std::size_t i = 0; i < picked.size(); ++i) {
+      trial.accel_g.col(static_cast<Eigen::Index>(i)) = picked[i]->accel_g;
+      trial.gyro_rad_s.col(static_cast<Eigen::Index>(i)) = *picked[i]->gyro_rad_s;
+    }
+    return trial;
+  }
+
+  double Uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  }
+
+  std::mt19937_64 rng;
+  PhysicsLoop loop;
+  ImuSampler imu;
+  OperatorModel* op = nullptr;
+  std::vector<perception::ImuSample> samples;
+};
+
+}  // namespace
+
+std::vector<perception::ActivityTrials> RecordOperatorTrials(const Cell& cell,
+                                                             const OperatorTrialsConfig& config) {
+  if (config.model_trials < 0 || config.test_trials < 0 || !(config.lead_s >= 0) ||
+      !(config.tail_s >= 0)) {
+    throw std::invalid_argument("operator trials: trial counts and lead/tail must be >= 0");
+  }
+  Session session(cell, config);
+  std::vector<perception::ActivityTrials> out(5);
+  out[0].activity = "idle";
+  out[1].activity = "pick_up";
+  out[2].activity = "put_down";
+  out[3].activity = "reach";
+  out[4].activity = "walk";
+  const Eigen::Vector3d station = session.op->BasePose(*session.loop.data());
+  const double facing = station.z();
+
+  const auto pause = [&] {
+    OperatorRequest idle;
+    idle.behaviour = Behaviour::kIdle;
+    idle.react = false;
+    idle.duration = session.Uniform(0.3, 1.0);
+    session.Run(idle);
+  };
+  const auto gesture = [&](int activity, bool model) {
+    OperatorRequest request;
+    request.behaviour = activity == 1 ? Behaviour::kPickUpGesture : Behaviour::kPutDownGesture;
+    const OperatorAck ack = session.Run(request);
+    const double lead = session.Uniform(0.0, config.lead_s);
+    // let the tail be recorded
+    while (session.loop.time() < ack.gesture_end + config.tail_s + 0.05) session.Step();
+    auto& trials = model ? out[static_cast<std::size_t>(activity)].model_trials
+                         : out[static_cast<std::size_t>(activity)].test_trials;
+    trials.push_back(session.Cut(ack.gesture_start - lead, ack.gesture_end + config.tail_s,
+                                 "twin operator " +
+                                     out[static_cast<std::size_t>(activity)].activity + " " +
+                                     std::to_string(trials.size())));
+    pause();
+  };
+
+  // the gestures, interleaved so both see the same range of starting states
+  for (int i = 0; i < config.model_trials + config.test_trials; ++i) {
+    const bool model = i < config.model_trials;
+    gesture(1, model);
+    gesture(2, model);
+  }
+  for (int i = 0; i < config.test_trials; ++i) {
+    // idle: standing with the arm where the last motion left it
+    {
+      const double from = session.loop.time();
+      OperatorRequest idle;
+      idle.behaviour = Behaviour::kIdle;
+      idle.react = false;
+      idle.duration = session.Uniform(2.0, 3.5);
+      session.Run(idle);
+      out[0].test_trials.push_back(
+          session.Cut(from, session.loop.time(), "twin operator idle " + std::to_string(i)));
+    }
+    // reach to a point on the table in front of the operator, and back
+    {
+      const Eigen::Vector3d base = session.op->BasePose(*session.loop.data());
+      std::optional<OperatorAck> there;
+      for (int attempt = 0; attempt < 20 && !there; ++attempt) {
+        // a point on the right-hand side of the table edge (a draw out of reach is drawn again)
+        const double ahead = session.Uniform(0.2, 0.4), aside = session.Uniform(-0.3, -0.1);
+        OperatorRequest reach;
+        reach.behaviour = Behaviour::kReach;
+        reach.point =
+            Eigen::Vector3d(base.x() + ahead * std::cos(facing) - aside * std::sin(facing),
+                            base.y() + ahead * std::sin(facing) + aside * std::cos(facing),
+                            session.Uniform(0.85, 1.1));
+        there = session.TryRun(reach);
+      }
+      if (!there) {
+        std::fprintf(stderr, "operator trials: no reachable reach target drawn\n");
+        std::abort();
+      }
+      OperatorRequest back;
+      back.behaviour = Behaviour::kRetract;
+      const OperatorAck end = session.Run(back);
+      out[3].test_trials.push_back(session.Cut(there->motion_start, end.end_time,
+                                               "twin operator reach " + std::to_string(i)));
+    }
+    // walk sideways along the table edge and back
+    {
+      const double side = session.Uniform(0.5, 1.0) * (i % 2 == 0 ? 1.0 : -1.0);
+      OperatorRequest walk;
+      walk.behaviour = Behaviour::kWalk;
+      walk.base = Eigen::Vector3d(station.x(), station.y() + side, facing);
+      const OperatorAck there = session.Run(walk);
+      walk.base = station;
+      const OperatorAck end = session.Run(walk);
+      out[4].test_trials.push_back(
+          session.Cut(there.motion_start, end.end_time, "twin operator walk " + std::to_string(i)));
+    }
+    pause();
+  }
+  (void)kPi;
+  return out;
+}
+
+void WriteOperatorTrials(const std::vector<perception::ActivityTrials>& trials,
+                         const std::string& root) {
+  char name[32];
+  for (const auto& activity : trials) {
+    for (std::size_t i = 0; i < activity.model_trials.size(); ++i) {
+      std::snprintf(name, sizeof name, "model_%03zu.txt", i);
+      perception::WriteAccelTrialFile(
+          std::filesystem::path(root) / (activity.activity + "_MODEL") / name,
+          activity.model_trials[i]);
+    }
+    for (std::size_t i = 0; i < activity.test_trials.size(); ++i) {
+      std::snprintf(name, sizeof name, "test_%03zu.txt", i);
+      perception::WriteAccelTrialFile(std::filesystem::path(root) / activity.activity / name,
+                                      activity.test_trials[i]);
+    }
+  }
+}
+
+}  // namespace conchrc::twin
