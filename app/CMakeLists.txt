@@ -9,6 +9,7 @@ add_executable(conchrc
   cell_commands.cc
   run_command.cc
   har_command.cc
+  har_record.cc
 )
 target_link_libraries(conchrc PRIVATE conchrc::options CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_link_libraries(conchrc PRIVATE conchrc::planning)

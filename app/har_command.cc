@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/har_record.h"
 #include "perception/accel_dataset.h"
 #include "perception/gesture_model.h"
 #include "perception/har_evaluation.h"
@@ -101,6 +102,8 @@ void RegisterHarCommand(CLI::App& app) {
   eval->add_option("MODELS", options->models, "model file (from `har train`)")->required();
   eval->add_option("DIR", options->dataset, "dataset folder")->required();
   eval->callback([options] { Eval(*options); });
+
+  RegisterHarRecordCommand(har);
 }
 
 }  // namespace conchrc::app
