@@ -3,11 +3,15 @@ find_package(mujoco REQUIRED)
 # Controllers that run inside the physics loop: they read and write mjData on simulated time
 # and know nothing of the planner or the twin.
 add_library(conchrc_control
+  attachment.cc
   base_controller.cc
   controller.cc
   controller_manager.cc
+  execution_manager.cc
   finger_contact.cc
   gripper_controller.cc
+  knowledge.cc
+  predictor.cc
   resolved_rate.cc
   servo_group.cc
   site_kinematics.cc

@@ -2,8 +2,10 @@ conchrc_add_test(control_tests
   SOURCES
     allocation_counter.cc
     allocation_test.cc
+    attachment_test.cc
     base_controller_test.cc
     controller_manager_test.cc
+    execution_manager_test.cc
     gripper_controller_test.cc
     resolved_rate_test.cc
     site_kinematics_test.cc

@@ -1,0 +1,73 @@
+#include "control/knowledge.h"
+
+#include <numbers>
+#include <stdexcept>
+
+namespace conchrc::control {
+namespace {
+
+int Require(const mjModel& model, mjtObj type, const std::string& name, const char* what) {
+  const int id = mj_name2id(&model, type, name.c_str());
+  if (id < 0) {
+    throw std::invalid_argument("knowledge base: the model has no " + std::string(what) +
+                                " named '" + name + "'");
+  }
+  return id;
+}
+
+Eigen::Vector3d Vec(const mjtNum* p) { return {p[0], p[1], p[2]}; }
+
+}  // namespace
+
+KnowledgeBase DefaultKnowledge(const mjModel& model, const mjData& data,
+                               const KnowledgeNames& names) {
+  KnowledgeBase kb;
+  for (int i = 0; i < kMaxObjects; ++i) {
+    const std::string name = names.object_prefix + std::to_string(i);
+    const int body = mj_name2id(&model, mjOBJ_BODY, name.c_str());
+    if (body < 0) break;
+    kb.objects[static_cast<size_t>(i)].body = body;
+    kb.objects[static_cast<size_t>(i)].position = Vec(data.xpos + 3 * body);
+    kb.object_count = i + 1;
+    // the cylinder's size from its first geom (size = radius, half height)
+    if (i == 0 && model.body_geomnum[body] > 0) {
+      const int geom = model.body_geomadr[body];
+      if (model.geom_type[geom] == mjGEOM_CYLINDER) {
+        kb.object_radius = model.geom_size[3 * geom];
+        kb.object_height = 2 * model.geom_size[3 * geom + 1];
+      }
+    }
+  }
+  const int faulty = Require(model, mjOBJ_SITE, names.faulty_box_drop_site, "site");
+  const int non_faulty = Require(model, mjOBJ_SITE, names.non_faulty_box_drop_site, "site");
+  const int camera = Require(model, mjOBJ_CAMERA, names.inspection_camera, "camera");
+  const int hand = Require(model, mjOBJ_SITE, names.operator_hand_site, "site");
+  kb.faulty_box_drop = Vec(data.site_xpos + 3 * faulty);
+  kb.non_faulty_box_drop = Vec(data.site_xpos + 3 * non_faulty);
+  // a MuJoCo camera looks along its -z axis; the object is presented 0.45 m in front of it,
+  // where the 50 degree view is about 0.4 m wide
+  const mjtNum* cam = data.cam_xmat + 9 * camera;
+  const Eigen::Vector3d view(-cam[2], -cam[5], -cam[8]);
+  kb.inspection_point = Vec(data.cam_xpos + 3 * camera) + 0.45 * view;
+  // Tuned for the inspection cell (Baxter at the origin facing +x, table at x 0.85): in front
+  // of Baxter's chest, reachable by both arms (the right presents from above, the left takes
+  // from its side).
+  kb.handover_point = Eigen::Vector3d(0.72, 0.05, 1.0);
+  kb.operator_hand = Vec(data.site_xpos + 3 * hand);
+  // towards the operator (standing at x 1.45) at the edge of the right arm's reach
+  kb.operator_handback_point = Eigen::Vector3d(0.95, -0.15, 1.0);
+  // the youBot beside the operator, facing them (-y), arm up in the candle pose
+  kb.youbot_handover_spot = {1.45, 0.85, -std::numbers::pi / 2};
+  kb.youbot_carry_joints = {2.96706, 1.13446, -2.54818, 1.78896, 2.92343};
+  kb.youbot_handover_joints = {2.96706, 1.13446, -2.54818, 1.78896, 2.92343};
+  return kb;
+}
+
+void UpdateObjectPositions(const mjData& data, KnowledgeBase* knowledge) {
+  for (int i = 0; i < knowledge->object_count; ++i) {
+    ObjectKnowledge& object = knowledge->objects[static_cast<size_t>(i)];
+    if (object.body >= 0) object.position = Vec(data.xpos + 3 * object.body);
+  }
+}
+
+}  // namespace conchrc::control

@@ -1,0 +1,91 @@
+// The knowledge base the execution manager grounds symbolic actions in: where things are in the
+// cell, as the app knows them (scene perception for the objects, the cell layout for the rest).
+//
+// Frames and units: every position is in the world frame (x from Baxter towards the table, z
+// up, origin on the floor under Baxter's torso), metres; rotations are the axes of a gripper
+// site frame in world coordinates (columns: x, y, z; z points out of the gripper between the
+// fingers, y is the fingers' closing axis). youBot base poses are planar world poses (x, y in m,
+// yaw in rad about world z, 0 = facing +x). Fixed capacity (no allocation when the manager
+// reads it inside the loop); the app fills it between steps.
+#ifndef CONCHRC_CONTROL_KNOWLEDGE_H_
+#define CONCHRC_CONTROL_KNOWLEDGE_H_
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+
+namespace conchrc::control {
+
+inline constexpr int kMaxObjects = 16;
+
+// A world pose of a gripper site (see the file comment for the frame).
+struct SiteGoal {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+};
+
+// A planar world pose of the youBot base.
+struct PlanarPose {
+  double x = 0.0, y = 0.0, yaw = 0.0;  // m, m, rad
+};
+
+struct ObjectKnowledge {
+  int body = -1;  // MuJoCo body id of the object (a free body)
+  // Centre of the standing cylinder, world, m (from scene perception; the manager reads it when
+  // an action on the object starts).
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+};
+
+struct KnowledgeBase {
+  std::array<ObjectKnowledge, kMaxObjects> objects{};
+  int object_count = 0;
+  // The objects' cylinder: radius and height, m (the cell's objects: 0.02 x 0.10).
+  double object_radius = 0.02;
+  double object_height = 0.10;
+
+  // Baxter. Where the held object's centre goes (the manager derives the gripper pose from
+  // these points and the grasp it holds the object with):
+  Eigen::Vector3d faulty_box_drop = Eigen::Vector3d::Zero();      // above the faulty box
+  Eigen::Vector3d non_faulty_box_drop = Eigen::Vector3d::Zero();  // above the non-faulty box
+  // Before the head's inspection camera (the point the camera looks at).
+  Eigen::Vector3d inspection_point = Eigen::Vector3d::Zero();
+  // Where the right arm presents the object to the left arm.
+  Eigen::Vector3d handover_point = Eigen::Vector3d::Zero();
+  // The operator's right hand (live, from the operator model) and where the right arm offers an
+  // object back to the operator (within the arm's reach, towards the hand).
+  Eigen::Vector3d operator_hand = Eigen::Vector3d::Zero();
+  Eigen::Vector3d operator_handback_point = Eigen::Vector3d::Zero();
+
+  // youBot: the base pose for handing over to the operator, and the arm's carry and hand-over
+  // configurations (joint positions of arm_joint_1..5, rad).
+  PlanarPose youbot_handover_spot;
+  std::array<double, 5> youbot_carry_joints{};
+  std::array<double, 5> youbot_handover_joints{};
+};
+
+// Names the defaults are read from (the cell's sites, cameras and bodies).
+struct KnowledgeNames {
+  std::string faulty_box_drop_site = "faulty_box_drop";
+  std::string non_faulty_box_drop_site = "non_faulty_box_drop";
+  std::string inspection_camera = "inspection_camera";
+  std::string operator_hand_site = "operator_right_hand_site";
+  std::string object_prefix = "object_";  // bodies object_0, object_1, ... while they exist
+};
+
+// A knowledge base with the cell's layout: objects at their present positions in `data`, the
+// box drop points from the drop sites, the inspection point 0.45 m along the inspection camera's
+// view axis, the hand-over and hand-back points and the youBot's spot and arm configurations
+// (fixed values tuned for the inspection cell, documented in knowledge.cc). Throws
+// std::invalid_argument naming a missing site or camera. Allocates: call between steps.
+KnowledgeBase DefaultKnowledge(const mjModel& model, const mjData& data,
+                               const KnowledgeNames& names = {});
+
+// Refreshes the positions of the known objects from `data` (the twin's scene perception is
+// exact). Does not allocate.
+void UpdateObjectPositions(const mjData& data, KnowledgeBase* knowledge);
+
+}  // namespace conchrc::control
+
+#endif  // CONCHRC_CONTROL_KNOWLEDGE_H_
