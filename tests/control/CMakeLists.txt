@@ -7,6 +7,7 @@ conchrc_add_test(control_tests
     controller_manager_test.cc
     execution_manager_test.cc
     gripper_controller_test.cc
+    predictor_test.cc
     resolved_rate_test.cc
     site_kinematics_test.cc
     velocity_limits_test.cc
