@@ -41,3 +41,17 @@ target_link_libraries(conchrc_report
   PRIVATE mujoco::mujoco)
 target_compile_definitions(conchrc_report PRIVATE CONCHRC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(conchrc PRIVATE conchrc::report)
+
+# The inspection scenario (`conchrc run`): composition of planning, control, perception and the
+# twin; a library so that tests/scenario can run it end to end.
+add_library(conchrc_scenario
+  scenario/scenario_config.cc
+  scenario/cell_places.cc
+  scenario/execution_adapter.cc
+  scenario/scenario_run.cc
+)
+add_library(conchrc::scenario ALIAS conchrc_scenario)
+target_link_libraries(conchrc_scenario
+  PUBLIC conchrc::options conchrc::report conchrc::twin conchrc::perception conchrc::planning
+         conchrc::control nlohmann_json::nlohmann_json)
+target_link_libraries(conchrc PRIVATE conchrc::scenario)

@@ -5,6 +5,8 @@
 #include <exception>
 #include <iostream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "app/cell_commands.h"
 #include "app/graph_command.h"
@@ -23,7 +25,7 @@ int main(int argc, char** argv) {
   CLI::App app{"conchrc: digital twin for concurrent human-robot collaboration (ConcHRC)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", CONCHRC_VERSION);
-  conchrc::app::RegisterRunCommand(app);
+  conchrc::app::RegisterRunCommand(app, std::vector<std::string>(argv + 1, argv + argc));
   conchrc::app::RegisterModelCommand(app);
   conchrc::app::RegisterRenderCommand(app);
   conchrc::app::RegisterGraphCommand(app);

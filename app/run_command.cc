@@ -1,12 +1,20 @@
 #include "app/run_command.h"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "app/batch.h"
 #include "app/cell_options.h"
+#include "app/scenario/scenario_config.h"
+#include "app/scenario/scenario_run.h"
 #include "twin/cell.h"
 #include "twin/physics_loop.h"
 
@@ -15,9 +23,18 @@ namespace {
 
 struct RunOptions {
   CellOptions cell;
+  std::string scenario_file;
+  std::string mode = "concurrent";
+  BatchOptions batch;
+  std::vector<std::string> arguments;
   double duration = 10.0;  // simulated seconds (physics-only run)
   bool physics_only = false;
 };
+
+// Cell keys go to the cell, every other key to the scenario.
+bool IsCellKey(const std::string& assignment) {
+  return assignment.rfind("objects.", 0) == 0 || assignment.rfind("timestep=", 0) == 0;
+}
 
 // Steps the assembled cell at its home keyframe and reports the physics speed: the baseline every
 // scenario run builds on.
@@ -42,17 +59,87 @@ void RunPhysics(const RunOptions& options) {
   if (!clean) throw std::runtime_error("MuJoCo warning during the run: " + loop.warnings());
 }
 
+void RunScenarios(const RunOptions& options) {
+  ScenarioConfig scenario = LoadScenarioConfig(options.scenario_file);
+  CellOptions cell_options = options.cell;
+  cell_options.overrides.clear();
+  for (const std::string& assignment : options.cell.overrides) {
+    if (IsCellKey(assignment)) {
+      cell_options.overrides.push_back(assignment);
+    } else {
+      ApplyScenarioOverride(&scenario, assignment);
+    }
+  }
+  if (cell_options.cell_file.empty()) cell_options.cell_file = scenario.cell;
+  const twin::CellConfig base_cell = ResolveCellConfig(cell_options);
+  const bool explicit_seed =
+      std::any_of(options.cell.overrides.begin(), options.cell.overrides.end(),
+                  [](const std::string& a) { return a.rfind("objects.seed=", 0) == 0; });
+
+  BatchSetup setup;
+  if (options.mode == "both") {
+    setup.modes = {"concurrent", "sequential"};
+  } else {
+    setup.modes = {options.mode};
+  }
+  setup.config = {{"scenario", ToJson(scenario)},
+                  {"cell", base_cell.source},
+                  {"cell_overrides", cell_options.overrides},
+                  {"mode", options.mode}};
+  setup.arguments = options.arguments;
+  const bool terminal = isatty(STDOUT_FILENO) != 0;
+  RunBatch(
+      options.batch, setup,
+      [&](std::uint64_t seed, const std::string& mode, report::RunRecorder& recorder) {
+        twin::CellConfig cell_config = base_cell;
+        // One seed drives every random choice, the objects' placement included (unless
+        // the placement seed was set explicitly).
+        if (!explicit_seed) cell_config.objects.seed = seed;
+        const twin::Cell cell = twin::Cell::Build(cell_config);
+        const ProgressFn progress = [&](int done, int total, double t, double rtf) {
+          if (terminal) {
+            std::printf("\r%s seed %llu: %d/%d objects, %.0f s simulated, %.1fx real time ",
+                        mode.c_str(), static_cast<unsigned long long>(seed), done, total, t, rtf);
+          } else {
+            std::printf("%s seed %llu: %d/%d objects, %.0f s simulated, %.1fx real time\n",
+                        mode.c_str(), static_cast<unsigned long long>(seed), done, total, t, rtf);
+          }
+          std::fflush(stdout);
+        };
+        const RunOutcome outcome = RunScenario(cell, scenario, seed, mode, recorder, progress);
+        std::printf(
+            "%s%s seed %llu: %s after %.2f s simulated (%.1f s wall, %.1fx real "
+            "time)%s%s\n",
+            terminal ? "\r" : "", mode.c_str(), static_cast<unsigned long long>(seed),
+            outcome.status.c_str(), outcome.total, outcome.wall,
+            outcome.wall > 0 ? outcome.total / outcome.wall : 0.0,
+            outcome.reason.empty() ? "" : ": ", outcome.reason.c_str());
+      });
+}
+
 }  // namespace
 
-void RegisterRunCommand(CLI::App& app) {
+void RegisterRunCommand(CLI::App& app, std::vector<std::string> arguments) {
   auto options = std::make_shared<RunOptions>();
+  options->arguments = std::move(arguments);
   CLI::App* command = app.add_subcommand("run", "run the headless full-cell simulation");
   AddCellOptions(command, &options->cell);
+  command->add_option("--scenario", options->scenario_file,
+                      "scenario file (YAML); default: the shipped inspection scenario");
+  command->add_option("--mode", options->mode, "concurrent, sequential or both")
+      ->check(CLI::IsMember({"concurrent", "sequential", "both"}));
+  AddBatchOptions(command, &options->batch);
   command->add_option("--duration", options->duration, "simulated seconds of a physics-only run")
       ->check(CLI::PositiveNumber);
   command->add_flag("--physics-only", options->physics_only,
                     "step the cell at its home pose and report the physics speed");
-  command->callback([options] { RunPhysics(*options); });
+  command->callback([options] {
+    if (options->physics_only) {
+      RunPhysics(*options);
+    } else {
+      RunScenarios(*options);
+    }
+  });
 }
 
 }  // namespace conchrc::app

@@ -14,7 +14,8 @@ TaskPlanner::TaskPlanner(Engine* engine, TaskPlannerOptions options, ActionCostF
     : engine_(engine),
       options_(options),
       base_cost_(std::move(base_cost)),
-      blocked_(engine->model().actions().size(), false) {
+      blocked_(engine->model().actions().size(), false),
+      action_failures_(engine->model().actions().size(), 0) {
   engine_->SetActionCostFn(
       [this](const Model& model, ActionId action, AgentId agent) -> std::optional<double> {
         if (blocked_[Index(action)]) return kInfinity;
@@ -197,6 +198,9 @@ void TaskPlanner::Failed(const Assignment& assignment) {
     return a.action == assignment.action && a.agent == assignment.agent;
   });
   ++failures_[{assignment.action, assignment.agent}];
+  if (++action_failures_[Index(assignment.action)] >= options_.max_failures) {
+    blocked_[Index(assignment.action)] = true;
+  }
   engine_->RefreshCosts();
 }
 

@@ -46,6 +46,9 @@ struct Assignment {
 struct TaskPlannerOptions {
   bool sequential = false;
   double failure_penalty = 30.0;  // added to an action's cost per failure [cost units]
+  // After this many failures of one action (by any agent) it is blocked for the rest of the
+  // run: a collaboration that keeps failing ends (no path left) instead of retrying forever.
+  int max_failures = 5;
 };
 
 class TaskPlanner {
@@ -88,7 +91,8 @@ class TaskPlanner {
   ActionCostFn base_cost_;
   std::vector<Assignment> in_flight_;
   std::map<std::pair<ActionId, AgentId>, int> failures_;
-  std::vector<bool> blocked_;  // per action
+  std::vector<bool> blocked_;         // per action
+  std::vector<int> action_failures_;  // per action, any agent
 };
 
 }  // namespace conchrc::planning

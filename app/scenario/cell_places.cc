@@ -14,8 +14,8 @@ CellPlaces MakeCellPlaces(const twin::Cell& cell) {
   places.operator_base = {human.x(), human.y(), config.human.yaw};
   // The youBot stops beside the table on the operator's left (seen from Baxter: +y), its arm
   // towards the operator; the operator turns left to take the object.
-  places.youbot_handover = {human.x() + 0.05, human.y() + 0.85, -M_PI / 2};
-  places.operator_at_youbot = {human.x(), human.y() + 0.25, M_PI / 2};
+  places.youbot_handover = {human.x(), human.y() + 0.85, -M_PI / 2};  // control/knowledge.cc
+  places.operator_at_youbot = {human.x(), human.y() + 0.40, M_PI / 2};
   for (const twin::BoxConfig& box : config.boxes) {
     const Eigen::Vector3d top = box.position + Eigen::Vector3d(0, 0, box.size.z());
     if (box.name == "faulty_box") places.faulty_box_top = top;

@@ -174,8 +174,13 @@ class ScenarioRun {
                          " s reached; " + DescribeState();
         break;
       }
-      if (engine_->failed() && planner_->in_flight() == 0 && operator_jobs_.empty()) {
-        outcome.reason = "no feasible node or hyper-arc is left; " + DescribeState();
+      if (planner_->in_flight() == 0 && operator_jobs_.empty() &&
+          (engine_->failed() || !(engine_->remaining_cost() < planning::kInfinity))) {
+        outcome.reason =
+            engine_->failed()
+                ? "no feasible node or hyper-arc is left; " + DescribeState()
+                : "no cooperation path is left (every alternative failed too often); " +
+                      DescribeState();
         break;
       }
       if (progress_ && loop_.time() - last_report >= 10.0) {
@@ -299,7 +304,8 @@ class ScenarioRun {
     }
     AddModuleTime(SideOf(planner_->group(a.graph)), report::Module::kTaskRepresentation,
                   Since(start));
-    progress_made_ = true;
+    // Only a step forward is progress: a collaboration that keeps failing must stall out.
+    if (done) progress_made_ = true;
   }
 
   // --- robots -----------------------------------------------------------------------------
