@@ -343,7 +343,7 @@ void ExecutionManager::Reset(const mjData& data) {
   for (Running& run : running_) run = Running{};
   queue_head_ = queue_size_ = 0;
   for (ArmSlot& arm : arms_) {
-    arm.arm->Start(*model_, data);
+    arm.arm->HoldCurrent(data);  // Start would make a new scratch mjData (slow)
     arm.gripper->Start(*model_, data);
   }
   base_->Start(*model_, data);

@@ -228,7 +228,7 @@ class ExecutionManager {
   // Copies what agents hold from `other` (a manager of the same layout): for predictions.
   void CopyHoldingFrom(const ExecutionManager& other);
   // Forgets running actions and pending acknowledgements and restarts every controller holding
-  // the configuration in `data` (kinematics current). For predictions; allocates a little.
+  // the configuration in `data` (kinematics current). For predictions.
   void Reset(const mjData& data);
 
   const ExecutionConfig& config() const { return config_; }

@@ -110,6 +110,11 @@ void ArmController::SetJointGoal(const Eigen::Ref<const Eigen::VectorXd>& q) {
   }
 }
 
+void ArmController::HoldCurrent(const mjData& data) {
+  group_.HoldCurrent(data);
+  Hold();
+}
+
 void ArmController::Hold() {
   mode_ = Mode::kHold;
   goal_valid_ = true;

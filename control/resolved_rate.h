@@ -130,6 +130,10 @@ class ArmController final : public Controller {
   void SetJointGoal(const Eigen::Ref<const Eigen::VectorXd>& q);
   // Stops where the reference is (with the ramp-down skipped) and reports done.
   void Hold();
+  // Starts holding the configuration in `data` (q_ref = q + static offset), like Start but
+  // without resolving names or sizing buffers: Start must have run with this model layout.
+  // Does not allocate. For a predictor that copies the twin's state into its own data.
+  void HoldCurrent(const mjData& data);
 
   const ArmControllerConfig& config() const { return config_; }
   const ServoGroup& group() const { return group_; }
