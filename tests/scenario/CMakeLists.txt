@@ -1,0 +1,4 @@
+conchrc_add_test(scenario_tests
+  SOURCES
+    scenario_test.cc
+  LIBS conchrc::scenario)
