@@ -369,13 +369,14 @@ class ScenarioRun {
 
   // --- perception -------------------------------------------------------------------------
 
+  // Runs inside the physics step (the execution manager's tick, after mj_step1): the kinematics
+  // the renderer draws are current, no mj_forward needed.
   bool TakeView(int view) {
     if (inspecting_ < 0) return true;
     if (!renderer_) {
       context_ = std::make_unique<twin::EglContext>();
       renderer_ = std::make_unique<twin::OffscreenRenderer>(*context_, loop_.model());
     }
-    mj_forward(&loop_.model(), loop_.data());
     const twin::Frame frame = renderer_->Render(loop_.data(), config_.inspection_camera,
                                                 config_.view_width, config_.view_height);
     inspector_->AddView(frame.bgr, view);

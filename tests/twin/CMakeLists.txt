@@ -5,6 +5,8 @@ conchrc_add_test(twin_tests
     cell_config_test.cc
     cell_test.cc
     cell_render_test.cc
+    tag_texture_test.cc
+    surface_texture_test.cc
     egl_context_test.cc
     offscreen_renderer_test.cc
     video_writer_test.cc
