@@ -238,6 +238,15 @@ bool ArmController::SolveInverseKinematics(const mjModel& model, const mjData& d
   std::copy(data.qpos, data.qpos + model.nq, scratch->qpos);
   ik_q_ = group_.reference() - offset_;
   constexpr double kMaxStep = 0.2;  // rad per iteration, scaled as a whole
+  // An arm with fewer than 6 joints (the youBot's 5) reaches a 6-d pose only on its 5-d
+  // manifold: a goal a fraction of a millimetre off it (taken with the base where it was, the
+  // base since pushed by the arm's reaction) leaves a least-squares floor the strict test
+  // below never passes (a cell reach stopped at 1.06e-4 m, fell back to the straight line and
+  // stalled 50 mm short). A stationary iterate within a quarter of the completion tolerances
+  // is accepted: the Cartesian law finishes from there on the measured pose.
+  const double position_floor = 0.25 * config_.position_tolerance;
+  const double orientation_floor = 0.25 * config_.orientation_tolerance;
+  double previous_error = std::numeric_limits<double>::infinity();
   for (int iteration = 0; iteration < config_.ik_iterations; ++iteration) {
     for (int i = 0; i < group_.size(); ++i) scratch->qpos[group_.qpos_address(i)] = ik_q_[i];
     mj_kinematics(&model, scratch);
@@ -249,7 +258,12 @@ bool ArmController::SolveInverseKinematics(const mjModel& model, const mjData& d
     // 0.1 mm / 0.1 mrad is close enough: the Cartesian law finishes on the measured pose (near
     // a singularity the damped iteration creeps, and a 1e-5 test failed far targets after 200
     // iterations at 4e-5, sending them on the slower straight line)
-    if (error.head<3>().norm() < 1e-4 && error.tail<3>().norm() < 1e-4) {
+    const double position_error = error.head<3>().norm();
+    const double orientation_error = error.tail<3>().norm();
+    const bool stationary = error.norm() > (1.0 - 1e-3) * previous_error;
+    previous_error = error.norm();
+    if ((position_error < 1e-4 && orientation_error < 1e-4) ||
+        (stationary && position_error < position_floor && orientation_error < orientation_floor)) {
       goal_q_ = ik_q_;
       return true;
     }
