@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <string>
 
 #include "tests/mujoco_fixture.h"
@@ -68,6 +69,62 @@ TEST_F(SceneObserverTest, UnknownBodyOrBadConfigIsBadInputNamingIt) {
   perception::ScenePerceptionConfig bad;
   bad.drop_probability = 2.0;
   EXPECT_THROW(SceneObserver(*model, {"box"}, bad, 1), perception::ScenePerceptionConfigError);
+}
+
+// A free body gliding at 1 m/s along x without gravity: its true x at any time is that time.
+constexpr char kGlidingModel[] = R"(
+<mujoco>
+  <option timestep="0.002" gravity="0 0 0"/>
+  <worldbody>
+    <body name="puck" pos="0 0 1">
+      <freejoint/>
+      <geom type="sphere" size="0.02"/>
+    </body>
+  </worldbody>
+</mujoco>)";
+
+TEST_F(SceneObserverTest, PollSamplesAtTheRateStampedWithTheTimeOfTheKinematics) {
+  const MjModelPtr model = LoadModelFromString(kGlidingModel);
+  const MjDataPtr data = MakeData(*model);
+  data->qvel[0] = 1.0;
+  SceneObserver observer(*model, {"puck"}, perception::ScenePerceptionConfig{}, 1, 120.0);
+  EXPECT_DOUBLE_EQ(observer.rate_hz(), 120.0);
+  int samples = 0;
+  double last_stamp = -1.0;
+  for (int step = 0; step < 500; ++step) {  // 1 s of simulated time
+    mj_step(model.get(), data.get());
+    if (!observer.Poll(*data)) continue;
+    const perception::PoseObservation& seen = observer.observations()[0];
+    // the k-th sample at the first step at or after k / 120 s
+    const double due = samples / 120.0;
+    EXPECT_GE(seen.stamp_s, due - 1e-9) << "sample " << samples;
+    EXPECT_LT(seen.stamp_s, due + model->opt.timestep) << "sample " << samples;
+    // after mj_step the kinematics are one step old: the stamp is their time
+    EXPECT_NEAR(seen.pose.position.x(), seen.stamp_s, 1e-9) << "sample " << samples;
+    EXPECT_GT(seen.stamp_s, last_stamp);
+    last_stamp = seen.stamp_s;
+    ++samples;
+  }
+  // the kinematics' times run 0 .. 0.998 s: samples 0/120 .. 119/120
+  EXPECT_EQ(samples, 120);
+
+  // a caller that skipped 50 ms of steps gets one sample, not a burst
+  for (int step = 0; step < 25; ++step) mj_step(model.get(), data.get());
+  EXPECT_TRUE(observer.Poll(*data));
+  EXPECT_FALSE(observer.Poll(*data));  // the other missed samples are not delivered late
+}
+
+TEST_F(SceneObserverTest, RateNotPositiveOrAboveThePhysicsRateIsBadInputNamingIt) {
+  const MjModelPtr model = LoadModelFromString(kGlidingModel);  // 500 Hz physics
+  for (const double rate : {0.0, -10.0, 501.0, std::numeric_limits<double>::quiet_NaN()}) {
+    try {
+      SceneObserver observer(*model, {"puck"}, perception::ScenePerceptionConfig{}, 1, rate);
+      ADD_FAILURE() << "no throw for " << rate;
+    } catch (const perception::ScenePerceptionConfigError& error) {
+      EXPECT_NE(std::string(error.what()).find("rate_hz"), std::string::npos) << error.what();
+    }
+  }
+  EXPECT_NO_THROW(SceneObserver(*model, {"puck"}, perception::ScenePerceptionConfig{}, 1, 500.0));
 }
 
 }  // namespace
