@@ -1,5 +1,8 @@
 #include "app/scenario/execution_adapter.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <deque>
 #include <map>
 #include <memory>
@@ -7,16 +10,194 @@
 
 #include "control/execution_manager.h"
 #include "control/knowledge.h"
+#include "perception/scene_perception.h"
 #include "twin/operator_body.h"
+#include "twin/yaml_reader.h"
 
 namespace conchrc::app {
 namespace {
 
-// control::ExecutionManager behind the scenario's RobotAgents interface.
+double Round6(double value) { return std::round(value * 1e6) / 1e6; }
+
+std::string Seconds(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f s", value);
+  return text;
+}
+
+perception::ScenePerceptionConfig PerceptionConfig(const ScenarioConfig& config) {
+  perception::ScenePerceptionConfig scene;
+  scene.position_std_m = config.position_noise;
+  scene.orientation_std_rad = config.orientation_noise;
+  scene.drop_probability = config.dropout;
+  return scene;
+}
+
+// The object an action is grounded in by its pose: an approach of it or a move to it (a grasp
+// closes on whatever the preceding approach reached; other targets are places).
+bool UsesObjectPose(const control::ActionRequest& request) {
+  return (request.kind == control::ActionKind::kApproach ||
+          request.kind == control::ActionKind::kMoveTo) &&
+         request.target == control::Target::kObject;
+}
+
+// The heading of a body's x axis about world z [rad] (as control::UpdateObjectPositions reads
+// it from xmat).
+double Yaw(const Eigen::Quaterniond& orientation) {
+  const Eigen::Matrix3d r = orientation.toRotationMatrix();
+  return std::atan2(r(1, 0), r(0, 0));
+}
+
+// A box's drop point from its pose: the box stands on the floor, so only its position and
+// heading are taken from the observation. Its observed tilt is noise, which the drop site's
+// lever (about 0.3 m above the box's origin) would turn into centimetres (0.04 rad, a 2.5 sd
+// draw at 0.01 rad per axis, moved it 14 mm).
+Eigen::Vector3d DropPoint(const perception::Pose& box, const Eigen::Vector3d& drop) {
+  return box.position + Eigen::AngleAxisd(Yaw(box.orientation), Eigen::Vector3d::UnitZ()) * drop;
+}
+
+// scene.rate, at most one sample per physics step (the observer's limit, named by the
+// scenario's key)
+double SceneRate(const mjModel& model, const ScenarioConfig& config) {
+  const double physics_rate = 1.0 / model.opt.timestep;
+  if (config.scene_rate > physics_rate * (1.0 + 1e-9)) {
+    throw twin::ConfigError("scene.rate: expected at most the physics rate " +
+                            std::to_string(physics_rate) + " Hz (1 / the cell's timestep), got " +
+                            std::to_string(config.scene_rate));
+  }
+  return config.scene_rate;
+}
+
+}  // namespace
+
+std::vector<std::string> SceneFeed::Bodies(const mjModel& model, int* objects,
+                                           std::vector<Box>* boxes) {
+  const control::KnowledgeNames names;
+  std::vector<std::string> bodies;
+  // the objects as control::DefaultKnowledge numbers them: object_0, object_1, ... while they
+  // exist
+  for (int i = 0; i < control::kMaxObjects; ++i) {
+    const std::string name = names.object_prefix + std::to_string(i);
+    if (mj_name2id(&model, mjOBJ_BODY, name.c_str()) < 0) break;
+    bodies.push_back(name);
+  }
+  *objects = static_cast<int>(bodies.size());
+  for (auto [site_name, slot] :
+       {std::pair{names.faulty_box_drop_site, &control::KnowledgeBase::faulty_box_drop},
+        std::pair{names.non_faulty_box_drop_site, &control::KnowledgeBase::non_faulty_box_drop}}) {
+    const int site = mj_name2id(&model, mjOBJ_SITE, site_name.c_str());
+    if (site < 0 || model.site_bodyid[site] <= 0) {
+      throw std::invalid_argument("scene perception: the box drop site '" + site_name +
+                                  "' is missing or not on a box body (nothing to track)");
+    }
+    Box box;
+    box.index = static_cast<int>(bodies.size());
+    // MuJoCo's site_pos is the site's position in its body's frame
+    box.drop = Eigen::Vector3d(model.site_pos + 3 * site);
+    box.slot = slot;
+    boxes->push_back(box);
+    bodies.push_back(mj_id2name(&model, mjOBJ_BODY, model.site_bodyid[site]));
+  }
+  return bodies;
+}
+
+SceneFeed::SceneFeed(const mjModel& model, const ScenarioConfig& config, std::uint64_t seed)
+    : observer_(model, Bodies(model, &objects_, &boxes_), PerceptionConfig(config), seed,
+                SceneRate(model, config)),
+      max_age_(config.max_age),
+      max_wait_(config.max_wait) {
+  // between two samples every observation ages by up to one period: a shorter max_age would
+  // make every pose stale most of the time
+  if (config.max_age * config.scene_rate < 1.0) {
+    throw twin::ConfigError(
+        "scene.max_age: expected at least one sample period (1 / scene.rate = " +
+        Seconds(1.0 / config.scene_rate) + "), got " + Seconds(config.max_age));
+  }
+}
+
+bool SceneFeed::Poll(const mjData& data) { return observer_.Poll(data); }
+
+std::string SceneFeed::StaleAt(int index, double now) const {
+  const perception::PoseObservation& seen =
+      observer_.observations()[static_cast<std::size_t>(index)];
+  const std::string& name = observer_.bodies()[static_cast<std::size_t>(index)];
+  if (!seen.valid) return name + " never observed";
+  const double age = now - seen.stamp_s;
+  if (age > max_age_) {
+    return name + " last observed " + Seconds(age) + " ago (scene.max_age " + Seconds(max_age_) +
+           ")";
+  }
+  return "";
+}
+
+const SceneFeed::Box* SceneFeed::BoxFor(control::Target target) const {
+  if (target == control::Target::kFaultyBox) return &boxes_[0];
+  if (target == control::Target::kNonFaultyBox) return &boxes_[1];
+  return nullptr;
+}
+
+std::string SceneFeed::Stale(const control::ActionRequest& request, double now) const {
+  if (UsesObjectPose(request) && request.object >= 0 && request.object < objects_) {
+    return StaleAt(request.object, now);
+  }
+  if (const Box* box = BoxFor(request.target)) return StaleAt(box->index, now);
+  return "";
+}
+
+void SceneFeed::Ground(const control::ActionRequest& request, const mjData& truth,
+                       control::KnowledgeBase* knowledge) {
+  const std::span<const perception::PoseObservation> seen = observer_.observations();
+  for (int i = 0; i < objects_ && i < knowledge->object_count; ++i) {
+    const perception::PoseObservation& o = seen[static_cast<std::size_t>(i)];
+    if (!o.valid) continue;
+    control::ObjectKnowledge& object = knowledge->objects[static_cast<std::size_t>(i)];
+    object.position = o.pose.position;
+    object.yaw = Yaw(o.pose.orientation);
+  }
+  for (const Box& box : boxes_) {
+    const perception::PoseObservation& o = seen[static_cast<std::size_t>(box.index)];
+    if (o.valid) knowledge->*box.slot = DropPoint(o.pose, box.drop);
+  }
+  // the grounding error of the pose this action uses, against the truth now (for a box, of
+  // its drop point)
+  const std::span<const perception::Pose> exact = observer_.TruePoses(truth);
+  double error = -1.0;
+  if (UsesObjectPose(request) && request.object >= 0 && request.object < objects_) {
+    const auto i = static_cast<std::size_t>(request.object);
+    if (seen[i].valid) error = (seen[i].pose.position - exact[i].position).norm();
+  } else if (const Box* box = BoxFor(request.target)) {
+    const auto i = static_cast<std::size_t>(box->index);
+    if (seen[i].valid) {
+      error = (DropPoint(seen[i].pose, box->drop) - DropPoint(exact[i], box->drop)).norm();
+    }
+  }
+  if (error < 0.0) return;
+  ++groundings_;
+  squared_error_ += error * error;
+  max_error_ = std::max(max_error_, error);
+}
+
+nlohmann::json SceneFeed::Summary() const {
+  const perception::ScenePerception& p = observer_.perception();
+  return {{"samples", p.samples()},
+          {"dropped", p.dropped()},
+          {"grounded", groundings_},
+          {"position_error_rms",
+           Round6(groundings_ > 0 ? std::sqrt(squared_error_ / groundings_) : 0.0)},
+          {"position_error_max", Round6(max_error_)},
+          {"waited", waits_},
+          {"wait_failed", wait_failures_}};
+}
+
+namespace {
+
+// control::ExecutionManager behind the scenario's RobotAgents interface, its knowledge base
+// grounded through the SceneFeed.
 class ExecutionAgents : public RobotAgents {
  public:
-  ExecutionAgents(twin::PhysicsLoop& loop, const ScenarioConfig& config, std::mt19937_64& faults)
-      : loop_(loop) {
+  ExecutionAgents(twin::PhysicsLoop& loop, const ScenarioConfig& config, std::mt19937_64& faults,
+                  SceneFeed& scene)
+      : loop_(loop), scene_(scene) {
     control::ExecutionConfig execution;
     execution.youbot_grasp_failure = config.youbot_grasp_failure;
     execution.youbot_drop = config.youbot_drop;
@@ -24,6 +205,8 @@ class ExecutionAgents : public RobotAgents {
     manager_ = std::make_unique<control::ExecutionManager>(
         execution, loop.mutable_model(), *loop.data(), &loop.controllers(), &faults);
     control::KnowledgeBase& knowledge = manager_->knowledge();
+    // The cell's layout. Its object and box poses are the exact initial ones, but no action is
+    // grounded in them: SceneFeed::Stale holds an action until the scene has observed them.
     knowledge = control::DefaultKnowledge(loop.model(), *loop.data());
     // the places that depend on where the cell file puts the operator
     const CellPlaces places = MakeCellPlaces(loop.cell());
@@ -48,49 +231,121 @@ class ExecutionAgents : public RobotAgents {
       *reason = task.agent + " cannot do '" + task.action + "'";
       return false;
     }
-    // Scene perception: the objects where they are now, the operator's hand where it is now.
-    control::KnowledgeBase& knowledge = manager_->knowledge();
-    control::UpdateObjectPositions(*loop_.data(), &knowledge);
-    if (hand_site_ >= 0) {
-      knowledge.operator_hand = Eigen::Vector3d(loop_.data()->site_xpos + 3 * hand_site_);
+    const auto waiting = std::find_if(pending_.begin(), pending_.end(),
+                                      [&](const Pending& p) { return p.agent == *agent; });
+    if (waiting != pending_.end()) {
+      if (request->kind != control::ActionKind::kStop) {
+        *reason = "busy (waiting for scene perception)";
+        return false;
+      }
+      // a stop cancels the waiting action, as it would a running one
+      acks_.push_back({waiting->id, false, "stopped", loop_.time() - waiting->since});
+      pending_.erase(waiting);
     }
-    const control::StartResult started = manager_->Start(*agent, *request, loop_.time());
-    if (!started) {
-      *reason = std::string(control::ToString(started.reason));
-      return false;
+    const std::string stale = scene_.Stale(*request, loop_.time());
+    if (!stale.empty()) {
+      if (scene_.max_wait() <= 0.0) {
+        *reason = "scene perception: " + stale;
+        return false;
+      }
+      // Accepted, started once the scene has a usable observation (PopAck).
+      pending_.push_back({task.id, *agent, *request, loop_.time()});
+      scene_.CountWait(false);
+      return true;
     }
-    running_[static_cast<int>(*agent)] = task.id;
-    return true;
+    return StartNow(task.id, *agent, *request, 0.0, reason);
   }
 
   std::optional<RobotAck> PopAck() override {
+    StartOrFailWaiting();
+    if (!acks_.empty()) {
+      RobotAck ack = acks_.front();
+      acks_.pop_front();
+      return ack;
+    }
     control::Acknowledgement ack;
     if (!manager_->PollAcknowledgement(&ack)) return std::nullopt;
     RobotAck result;
     const auto it = running_.find(static_cast<int>(ack.agent));
-    result.id = it == running_.end() ? -1 : it->second;
+    result.id = it == running_.end() ? -1 : it->second.id;
+    // the time the action waited for the scene is part of it
+    result.duration = ack.duration + (it == running_.end() ? 0.0 : it->second.waited);
     if (it != running_.end()) running_.erase(it);
     result.done = ack.result == control::ActionResult::kDone;
     result.reason = std::string(control::ToString(ack.reason));
-    result.duration = ack.duration;
     return result;
   }
 
   void SetViewCallback(ViewCallback callback) override { callback_ = std::move(callback); }
 
  private:
+  struct Pending {
+    int id = 0;
+    control::Agent agent = control::Agent::kBaxterLeft;
+    control::ActionRequest request;
+    double since = 0.0;  // when it was accepted, simulated s
+  };
+  struct Running {
+    int id = 0;
+    double waited = 0.0;  // s waited for the scene before the manager started it
+  };
+
+  // Grounds `request` in the scene's latest observations and starts it.
+  bool StartNow(int id, control::Agent agent, const control::ActionRequest& request, double waited,
+                std::string* reason) {
+    control::KnowledgeBase& knowledge = manager_->knowledge();
+    scene_.Ground(request, *loop_.data(), &knowledge);
+    // the operator's hand where the operator model has it (not a motion-capture pose)
+    if (hand_site_ >= 0) {
+      knowledge.operator_hand = Eigen::Vector3d(loop_.data()->site_xpos + 3 * hand_site_);
+    }
+    const control::StartResult started = manager_->Start(agent, request, loop_.time());
+    if (!started) {
+      *reason = std::string(control::ToString(started.reason));
+      return false;
+    }
+    running_[static_cast<int>(agent)] = {id, waited};
+    return true;
+  }
+
+  // The actions waiting for the scene: started once their poses are usable, failed after
+  // scene.max_wait. Cheap (a few comparisons per waiting action) when nothing changes.
+  void StartOrFailWaiting() {
+    for (auto it = pending_.begin(); it != pending_.end();) {
+      const double waited = loop_.time() - it->since;
+      const std::string stale = scene_.Stale(it->request, loop_.time());
+      if (stale.empty()) {
+        std::string reason;
+        if (!StartNow(it->id, it->agent, it->request, waited, &reason)) {
+          acks_.push_back({it->id, false, "rejected: " + reason, waited});
+        }
+      } else if (waited >= scene_.max_wait()) {
+        scene_.CountWait(true);
+        acks_.push_back(
+            {it->id, false, "scene perception: " + stale + ", waited " + Seconds(waited), waited});
+      } else {
+        ++it;
+        continue;
+      }
+      it = pending_.erase(it);
+    }
+  }
+
   twin::PhysicsLoop& loop_;
+  SceneFeed& scene_;
   std::unique_ptr<control::ExecutionManager> manager_;
   ViewCallback callback_;
-  std::map<int, int> running_;  // agent -> task id
+  std::map<int, Running> running_;  // agent -> the manager's running action
+  std::vector<Pending> pending_;    // accepted, waiting for the scene
+  std::deque<RobotAck> acks_;       // acknowledgements of actions the manager never ran
   int hand_site_ = -1;
 };
 
 }  // namespace
 
 std::unique_ptr<RobotAgents> MakeRobotAgents(twin::PhysicsLoop& loop, const ScenarioConfig& config,
-                                             std::mt19937_64& faults) {
-  return std::make_unique<ExecutionAgents>(loop, config, faults);
+                                             std::mt19937_64& faults, SceneFeed& scene) {
+  return std::make_unique<ExecutionAgents>(loop, config, faults, scene);
 }
 
 }  // namespace conchrc::app

@@ -68,7 +68,12 @@ void Parse(const YAML::Node& root, const std::string& source, const std::string&
   if (const YAML::Node scene = reader.Get("scene")) {
     twin::YamlReader s(scene, source, "scene");
     s.ReadNumber("position_noise", &config->position_noise, 0, 0.1);
-    s.ReadNumber("dropout", &config->dropout, 0, 0.9);
+    s.ReadNumber("orientation_noise", &config->orientation_noise, 0, 0.5);
+    s.ReadNumber("dropout", &config->dropout, 0, 1);
+    // at least 1 Hz; the physics rate bounds it from above (twin::SceneObserver checks)
+    s.ReadNumber("rate", &config->scene_rate, 1, 1000);
+    s.ReadNumber("max_age", &config->max_age, 0.001, 60);
+    s.ReadNumber("max_wait", &config->max_wait, 0, 600);
     s.Finish();
   }
   reader.Finish();
@@ -153,7 +158,13 @@ nlohmann::json ToJson(const ScenarioConfig& c) {
            {{"reaction_median", c.reaction_median},
             {"walk_speed", c.walk_speed},
             {"deviation", c.deviation}}},
-          {"scene", {{"position_noise", c.position_noise}, {"dropout", c.dropout}}}};
+          {"scene",
+           {{"position_noise", c.position_noise},
+            {"orientation_noise", c.orientation_noise},
+            {"dropout", c.dropout},
+            {"rate", c.scene_rate},
+            {"max_age", c.max_age},
+            {"max_wait", c.max_wait}}}};
 }
 
 }  // namespace conchrc::app

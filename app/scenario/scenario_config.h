@@ -41,9 +41,16 @@ struct ScenarioConfig {
   double reaction_median = 0.5;  // [s]
   double walk_speed = 1.0;       // [m/s]
   double deviation = 0.0;        // probability of not following a suggestion
-  // Scene perception (the motion-capture stand-in): position noise sd [m] and dropped samples.
-  double position_noise = 0.002;
-  double dropout = 0.0;
+  // Scene perception: the motion-capture stand-in that grounds the robots' knowledge base
+  // (app/scenario/execution_adapter.h, SceneFeed; docs/scenario.md). The noise defaults are of
+  // the order of an eight-camera OptiTrack system's sub-millimetre precision; at 2 mm the
+  // default run stalls (docs/scenario.md, measured).
+  double position_noise = 0.0005;   // sd per axis of the observed positions [m]
+  double orientation_noise = 0.01;  // sd per axis of the observed rotation vector [rad]
+  double dropout = 0.0;             // probability that one pose's sample is dropped
+  double scene_rate = 120.0;        // samples per second of simulated time [Hz]
+  double max_age = 0.25;            // oldest observation an action is grounded in [s]
+  double max_wait = 2.0;            // how long an action waits for a fresher one, then fails [s]
 };
 
 // Reads a scenario file (`path` empty: defaults with the shipped files). Throws

@@ -121,7 +121,9 @@ class ScenarioRun {
         std::make_unique<twin::OperatorModel>(human, operator_rng_,
                                               twin::MakeOperatorWelds(cell, loop_.mutable_model())),
         loop_.model(), *loop_.data());
-    robots_ = MakeRobotAgents(loop_, config, fault_rng_);
+    // Scene perception (the motion-capture stand-in) on its own stream: stream 5.
+    scene_ = std::make_unique<SceneFeed>(loop_.model(), config, SubSeed(seed, 5));
+    robots_ = MakeRobotAgents(loop_, config, fault_rng_, *scene_);
     robots_->SetViewCallback([this](int view) { return TakeView(view); });
 
     // The smartwatch and the gesture recogniser.
@@ -157,6 +159,7 @@ class ScenarioRun {
         break;
       }
       PollImu();
+      scene_->Poll(*loop_.data());
       progress_made_ = false;
       HandleOperatorAcks();
       HandleRobotAcks();
@@ -193,6 +196,7 @@ class ScenarioRun {
                   wall > 0 ? loop_.time() / wall : 0.0);
       }
     }
+    Event("scene_perception", scene_->Summary());
     AccountObjects();
     outcome.status = outcome.completed ? "completed" : "stalled";
     outcome.total = loop_.time();
@@ -641,6 +645,7 @@ class ScenarioRun {
   std::unique_ptr<planning::Engine> engine_;
   std::unique_ptr<planning::TaskPlanner> planner_;
   twin::OperatorModel* operator_ = nullptr;
+  std::unique_ptr<SceneFeed> scene_;
   std::unique_ptr<RobotAgents> robots_;
   std::unique_ptr<twin::ImuSampler> imu_;
   std::unique_ptr<perception::StreamingGestureClassifier> classifier_;

@@ -34,6 +34,12 @@ operator:
   walk_speed: 1.0                # [m/s]
   deviation: 0.05                # probability of not following a suggestion at once
 
-scene:                           # the motion-capture stand-in
-  position_noise: 0.002          # [m]
-  dropout: 0.0
+scene:                           # the motion-capture stand-in (paper: 8 OptiTrack Flex 13 cameras)
+  # The robots' actions are grounded in these observations of the objects and boxes, never in
+  # the simulation's exact poses (docs/scenario.md, "Scene perception").
+  position_noise: 0.0005         # [m] sd per axis, 0 .. 0.1 (sub-millimetre, as OptiTrack; 2 mm stalls the default run)
+  orientation_noise: 0.01        # [rad] sd per axis of the rotation vector, 0 .. 0.5 (turns an object's heading)
+  dropout: 0.0                   # probability that one pose's sample is dropped (occluded), 0 .. 1
+  rate: 120                      # [Hz] samples on simulated time, 1 .. 1000 and at most the physics rate
+  max_age: 0.25                  # [s] oldest observation an action is grounded in, at least 1 / rate
+  max_wait: 2.0                  # [s] an action whose poses are older waits this long for a sample, then fails
