@@ -115,7 +115,62 @@ void ServoGroup::HoldCurrent(const mjData& data) {
   StopVelocity();
 }
 
+GroupVector ServoGroup::PositionAt(double time) const {
+  if (time >= ramp_end_) {
+    return ramp_position_ + (0.5 * (ramp_end_ - ramp_start_)) * (ramp_velocity_ + velocity_) +
+           (time - ramp_end_) * velocity_;
+  }
+  // the ramp's velocity, ramp_velocity_ + (velocity_ - ramp_velocity_) * t / ramp, integrated
+  const double t = std::max(0.0, time - ramp_start_);
+  return ramp_position_ + t * ramp_velocity_ +
+         (0.5 * t * t / (ramp_end_ - ramp_start_)) * (velocity_ - ramp_velocity_);
+}
+
+GroupVector ServoGroup::VelocityAt(double time) const {
+  if (time >= ramp_end_) return velocity_;
+  if (time <= ramp_start_) return ramp_velocity_;
+  return ramp_velocity_ +
+         ((time - ramp_start_) / (ramp_end_ - ramp_start_)) * (velocity_ - ramp_velocity_);
+}
+
+void ServoGroup::Rebase(const GroupVector& velocity) {
+  ramp_position_ = PositionAt(elapsed_);
+  ramp_velocity_ = velocity;
+  ramp_start_ = elapsed_;
+}
+
+void ServoGroup::Integrate(const GroupVector& qdot, double dt) {
+  Rebase(VelocityAt(elapsed_));
+  velocity_ = qdot;
+  period_ = dt;
+  ramp_start_ = 0.0;  // the new period's clock
+  ramp_end_ = std::min(dt, kVelocityRampTime);
+  elapsed_ = std::min(dt, timestep_);
+  reference_ = PositionAt(period_);
+}
+
+void ServoGroup::StopVelocity() {
+  velocity_.setZero(size_);
+  ramp_velocity_.setZero(size_);
+  ramp_position_ = reference_;
+  period_ = elapsed_ = ramp_start_ = ramp_end_ = 0.0;
+}
+
+void ServoGroup::ScaleVelocity(double s) {
+  // the rest of the period's profile, from the reference written last, times s
+  const bool ramping = elapsed_ < ramp_end_;
+  Rebase(s * VelocityAt(elapsed_));
+  velocity_ *= s;
+  if (!ramping) ramp_end_ = elapsed_;
+  reference_ = PositionAt(period_);
+}
+
 void ServoGroup::Write(mjData* data) const {
+  const GroupVector position = PositionAt(elapsed_);
+  const GroupVector velocity = VelocityAt(elapsed_);
+  // the mean acceleration over the physics step that ends at elapsed_
+  const GroupVector acceleration =
+      (velocity - VelocityAt(std::max(0.0, elapsed_ - timestep_))) / timestep_;
   for (int i = 0; i < size_; ++i) {
     const auto k = static_cast<size_t>(i);
     // (M a)_i over the group: M(i, j) is stored in row i when j is an ancestor, else in row j
@@ -124,11 +179,10 @@ void ServoGroup::Write(mjData* data) const {
       const auto l = static_cast<size_t>(j);
       const int address =
           inertia_address_[k][l] >= 0 ? inertia_address_[k][l] : inertia_address_[l][k];
-      if (address >= 0) inertial += data->qM[address] * acceleration_[j];
+      if (address >= 0) inertial += data->qM[address] * acceleration[j];
     }
-    const double reference = reference_[i] - remaining_ * velocity_[i];
     data->ctrl[actuator_[k]] =
-        gear_[k] * (reference + lead_[k] * velocity_[i] + inertial / stiffness_[k]);
+        gear_[k] * (position[i] + lead_[k] * velocity[i] + inertial / stiffness_[k]);
   }
 }
 

@@ -29,6 +29,22 @@
 // speed ripples about the commanded one, and in the twin the wrist joints ran 10 % over the
 // 0.6 rad/s the reference kept (0.628 rad/s). Interpolated at the physics rate the ripple is gone.
 //
+// The reference VELOCITY is continuous too: a new command does not replace the old one at once;
+// the reference velocity ramps linearly from the one being written to the new command over
+// kVelocityRampTime (the twin's whole control period), then holds it, and the acceleration
+// feed-forward is that ramp's (the mean over each physics step). A reference velocity that
+// stepped at a tick made the damping feed-forward (kv + damping) * v_ref and the acceleration
+// feed-forward (sized for a change spread over the period) push in one physics step what the
+// period should have spread out, and light joints overshot the new reference speed by more
+// than the change (Baxter's e0 then rings at the physics rate, as explicit actuator damping
+// near its stability edge does). Where a behaviour changed its command with the arm moving
+// (Baxter: the joint-space line handing over to the Cartesian law, right_e0's command changing
+// by 0.44 rad/s in a tick; the youBot: arm_joint_4 locked at its range margin, arm_joint_3's
+// command stepping by 0.28 rad/s) one physics step measured 0.687 and 0.699 rad/s (issue 4).
+// A ramp is a blend of two commands that each keep the limits, so the reference keeps them at
+// every step. It delays the reference by half its length (5 ms); a fixed length, not the
+// period, gives a coarser period (the predictor's kinematic tier) the same motion.
+//
 // Under load the servo settles short of its reference by the static offset
 // (gravity + Coriolis - applied - constraint forces) / (kp * gear^2) per joint. StaticOffset
 // estimates it from mjData, so a controller can predict where the joint will come to rest
@@ -52,6 +68,9 @@ namespace conchrc::control {
 // Largest number of joints one controller drives (a 7-joint arm, with room for one more). All
 // per-joint buffers are fixed-capacity so nothing allocates in the loop.
 inline constexpr int kMaxGroupJoints = 8;
+// Length of the reference velocity's ramp from one command to the next, s (see the file
+// comment): the twin's control period, so the twin's reference velocity is continuous.
+inline constexpr double kVelocityRampTime = 0.01;
 using GroupVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxGroupJoints, 1>;
 
 class ServoGroup {
@@ -91,38 +110,25 @@ class ServoGroup {
   }
   // Starts holding the present configuration: q_ref = q + static offset.
   void HoldCurrent(const mjData& data);
-  // q_ref += qdot * dt (the reference at the end of the control period dt); qdot becomes the
-  // reference velocity (feed-forward). The acceleration feed-forward is (qdot - previous qdot)
-  // / dt. Until Advance moves it on, the written reference trails q_ref by qdot * (dt - the
-  // physics timestep): it is the reference at the end of the coming physics step.
-  void Integrate(const GroupVector& qdot, double dt) {
-    reference_ += qdot * dt;
-    acceleration_ = (qdot - velocity_) / dt;
-    velocity_ = qdot;
-    remaining_ = std::max(0.0, dt - timestep_);
-  }
-  // Sets the reference velocity and acceleration to zero (holding).
-  void StopVelocity() {
-    velocity_.setZero(size_);
-    acceleration_.setZero(size_);
-    remaining_ = 0.0;
-  }
+  // Starts a control period of length dt (> 0) with the command qdot: the reference velocity
+  // ramps from the one written last to qdot over min(dt, kVelocityRampTime), then holds qdot
+  // to the end of the period, where q_ref (reference()) is. The written reference is the one
+  // at the end of the coming physics step until Advance moves it on.
+  void Integrate(const GroupVector& qdot, double dt);
+  // Sets the reference velocity and acceleration to zero, the reference at q_ref (holding).
+  void StopVelocity();
   // Scales the reference velocity for the rest of the period by s in [0, 1], as a whole (the
   // direction is kept); q_ref, the end of the period, moves back accordingly.
-  void ScaleVelocity(double s) {
-    reference_ -= (1.0 - s) * remaining_ * velocity_;
-    velocity_ *= s;
-    acceleration_ *= s;
-  }
-  // The reference velocity of the present period.
+  void ScaleVelocity(double s);
+  // The command of the present period (the reference velocity at the end of its ramp).
   const GroupVector& velocity() const { return velocity_; }
-  // Writes the ctrl of the file comment for every actuator of the group, for the reference
-  // q_ref - velocity * remaining time.
+  // Writes the ctrl of the file comment for every actuator of the group, for the reference,
+  // its velocity and its mean acceleration over the coming physics step.
   void Write(mjData* data) const;
-  // One physics step later, between control ticks: the reference moves on by velocity * the
-  // physics timestep (never past q_ref) and Write runs.
+  // One physics step later, between control ticks: the reference moves on along the period's
+  // profile by the physics timestep (never past q_ref) and Write runs.
   void Advance(mjData* data) {
-    remaining_ = std::max(0.0, remaining_ - timestep_);
+    elapsed_ = std::min(period_, elapsed_ + timestep_);
     Write(data);
   }
   // The feed-forward lead time (kv + damping) / kp of joint i, s.
@@ -142,11 +148,24 @@ class ServoGroup {
   // qM address of M(dof i, dof j) of the group when dof j is dof i or one of its ancestors,
   // else -1 (MuJoCo stores row i from the diagonal up the parent chain)
   std::array<std::array<int, kMaxGroupJoints>, kMaxGroupJoints> inertia_address_{};
-  double timestep_ = 0.0;   // physics timestep of the model, s
-  double remaining_ = 0.0;  // time until the written reference reaches reference_, s
-  GroupVector reference_;
+  // The reference over the present period, from its start (time 0) to period_: it leaves
+  // ramp_position_ at ramp_start_ with ramp_velocity_, whose velocity ramps linearly to
+  // velocity_ by ramp_end_ and holds it after. elapsed_ is the time of the reference written
+  // last (the end of the physics step it was written for).
+  GroupVector PositionAt(double time) const;
+  GroupVector VelocityAt(double time) const;
+  // Starts the rest of the period at the reference written last, with `velocity` there.
+  void Rebase(const GroupVector& velocity);
+
+  double timestep_ = 0.0;  // physics timestep of the model, s
+  double period_ = 0.0;
+  double elapsed_ = 0.0;
+  double ramp_start_ = 0.0;
+  double ramp_end_ = 0.0;
+  GroupVector ramp_position_;
+  GroupVector ramp_velocity_;
+  GroupVector reference_;  // at the end of the period
   GroupVector velocity_;
-  GroupVector acceleration_;
 };
 
 }  // namespace conchrc::control
