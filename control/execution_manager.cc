@@ -424,9 +424,18 @@ void ExecutionManager::AddApproachSteps(Agent agent, Target target, int object, 
     step = Step{};
     step.kind = StepKind::kPose;
     step.pose = pre;
+    if (target == Target::kObject) {
+      // an object standing free can have moved by the time the step starts (pushed, or
+      // creeping on the table after the operator put it down): the step reads where it is then
+      step.object = object;
+      step.from_object = pre.position - knowledge_.objects[static_cast<size_t>(object)].position;
+    }
     AddStep(run, step);
     step.pose = grasp;
     step.straight = true;
+    if (step.object >= 0) {
+      step.from_object = grasp.position - knowledge_.objects[static_cast<size_t>(object)].position;
+    }
     AddStep(run, step);
     return;
   }
@@ -710,10 +719,16 @@ void ExecutionManager::EnterStep(Agent agent, const Step& step, double t, const 
   run.ticks = 0;
   run.still_since = -1.0;
   switch (step.kind) {
-    case StepKind::kPose:
+    case StepKind::kPose: {
+      const Eigen::Vector3d position =
+          step.object >= 0
+              ? Eigen::Vector3d(knowledge_.objects[static_cast<size_t>(step.object)].position +
+                                step.from_object)
+              : step.pose.position;
       // (the arm's default motion; short final approaches come out nearly straight)
-      slot(agent).arm->SetPoseGoal(step.pose.position, step.pose.rotation);
+      slot(agent).arm->SetPoseGoal(position, step.pose.rotation);
       break;
+    }
     case StepKind::kRetreat:
     case StepKind::kShift: {
       const SitePose here = GetSitePose(*data, slot(agent).arm->site());

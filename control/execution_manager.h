@@ -265,6 +265,10 @@ class ExecutionManager {
     double angle = 0.0;
     int index = 0;
     PlanarPose planar;
+    // kPose on an object (pre-grasp, grasp): the object, and the pose's position relative to
+    // its centre; the position is taken from the knowledge when the step starts. -1: fixed.
+    int object = -1;
+    Eigen::Vector3d from_object = Eigen::Vector3d::Zero();
   };
   static constexpr int kMaxSteps = 16;
   struct Running {
