@@ -28,6 +28,7 @@ ArmController::ArmController(ArmControllerConfig config) : config_(std::move(con
   Require(c.joint_speed_limit > 0.0, c, "joint_speed_limit must be > 0");
   Require(c.speed_margin > 0.0 && c.speed_margin <= 1.0, c, "speed_margin must be in (0, 1]");
   Require(c.ramp_time > 0.0, c, "ramp_time must be > 0");
+  Require(c.joint_acceleration_limit > 0.0, c, "joint_acceleration_limit must be > 0");
   Require(c.governor_threshold >= c.speed_margin && c.governor_threshold <= 1.0, c,
           "governor_threshold must be in [speed_margin, 1]");
   Require(c.governor_gain >= 0.0, c, "governor_gain must be >= 0");
@@ -209,6 +210,11 @@ void ArmController::LimitAndIntegrate(double dt) {
   qdot_ *= RampedLimitScale(MaxAbs(qdot_) / limit, speed_fraction_,
                             governed_ ? 0.0 : dt / config_.ramp_time);
   governed_ = false;
+  // from the last command towards this one, the change scaled as a whole: both keep the limit,
+  // so every blend of them does
+  const GroupVector& previous = group_.velocity();
+  const GroupVector change = qdot_ - previous;
+  qdot_ = previous + WholeVectorScale(change, config_.joint_acceleration_limit * dt) * change;
   // the limit holds for the measured joints, not only the reference
   const double governor =
       GovernorScale(qdot_, qvel_, group_.velocity(),
@@ -332,29 +338,25 @@ void ArmController::Substep(const mjModel& /*model*/, mjData* data) {
   group_.Advance(data);
 }
 
+void ArmController::Brake(double dt) {
+  qdot_.setZero(group_.size());
+  LimitAndIntegrate(dt);
+}
+
 UpdateResult ArmController::Update(double t, double dt, const mjModel& model, mjData* data) {
-  if (!goal_valid_) {
-    group_.StopVelocity();
+  group_.Velocities(*data, &qvel_);
+  if (!goal_valid_ || failed_ || mode_ == Mode::kHold) {
+    Brake(dt);
     group_.Write(data);
-    return {Status::kFailed, FailureReason::kInvalidGoal};
-  }
-  if (failed_) {
-    group_.StopVelocity();
-    group_.Write(data);
-    return {Status::kFailed, failure_};
+    if (!goal_valid_) return {Status::kFailed, FailureReason::kInvalidGoal};
+    if (failed_) return {Status::kFailed, failure_};
+    return {Status::kDone, FailureReason::kNone};
   }
   group_.Positions(*data, &q_);
-  group_.Velocities(*data, &qvel_);
   group_.StaticOffset(*data, &offset_);
   const bool settled = MaxAbs(qvel_) < config_.settle_speed;
   // where the joints come to rest if the reference stopped now
   const GroupVector delta = group_.reference() - q_ - offset_;
-
-  if (mode_ == Mode::kHold) {
-    group_.StopVelocity();
-    group_.Write(data);
-    return {Status::kDone, FailureReason::kNone};
-  }
 
   bool converged = false;
   if (mode_ == Mode::kPose && ik_pending_) {
@@ -406,7 +408,7 @@ UpdateResult ArmController::Update(double t, double dt, const mjModel& model, mj
   if (!qdot_.allFinite()) {
     failed_ = true;
     failure_ = FailureReason::kNumerical;
-    group_.StopVelocity();
+    Brake(dt);
     group_.Write(data);
     return {Status::kFailed, failure_};
   }

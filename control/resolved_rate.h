@@ -16,9 +16,13 @@
 //     (more than 6 joints) a null-space term pushes joints out of the zone near their limits;
 //     a joint whose reference sits at its limit and would be pushed further is locked (its
 //     column removed) and the solution recomputed;
-//  5. the whole vector is scaled (direction kept) to the joint speed limit times the margin, to
-//     the acceleration ramp, and so no reference leaves the joint range shrunk by the margin;
-//  6. q_ref += qdot * dt; ctrl = gear * q_ref.
+//  5. the whole vector is scaled (direction kept) to the joint speed limit times the margin and
+//     to the acceleration ramp; its change from the last command is scaled as a whole to the
+//     acceleration limit (a switch of goal or law blends into the new command); the governor
+//     scales it for the measured speeds, and so no reference leaves the joint range shrunk by
+//     the margin;
+//  6. q_ref += qdot * dt, the servo reference velocity ramping to qdot (servo_group.h);
+//     ctrl = gear * q_ref plus feed-forward.
 // Joint goals use steps 1, 3, 5, 6 in joint space: a straight line in joint space.
 //
 // Pose goals move one of two ways (PoseMotion). kStraightLine runs the steps above from the
@@ -76,6 +80,17 @@ struct ArmControllerConfig {
   double governor_gain = 2.0;
   // Time to ramp from rest to full speed, s, > 0 (limits the reference's acceleration).
   double ramp_time = 0.1;
+  // How fast the joint velocity command may change, rad/s^2, > 0: from one tick to the next the
+  // change of the command is scaled as a whole to at most this times the control period (every
+  // component by one factor, so it is a blend from the old command to the new one, never a
+  // per-joint clip). A behaviour that switches its goal or its law with the arm moving (the
+  // joint-space line handing over to the Cartesian law, a new goal) asked for the new command
+  // at once: a reversal at full speed is 114 rad/s^2 for one tick, more than the servos' effort
+  // limits follow, and the joints overshot the limit (goals reversed at full speed in the cell,
+  // tests/control/resolved_rate_test.cc: 0.66 to 0.77 rad/s). Above the ramp's (0.57 rad/s per
+  // ramp_time: 5.7 rad/s^2) and the braking profiles' (4 rad/s^2, the proportional tail at most
+  // 8) accelerations, so only switches are slowed.
+  double joint_acceleration_limit = 10.0;
 
   // Twist caps (the feed-forward saturation), m/s and rad/s, > 0. Set above what the joints
   // can deliver so the joint limit, not the twist, binds during the cruise.
@@ -134,7 +149,10 @@ class ArmController final : public Controller {
                    PoseMotion motion);
   // Joint positions, one per actuator (rad or m), inside the joint ranges.
   void SetJointGoal(const Eigen::Ref<const Eigen::VectorXd>& q);
-  // Stops where the reference is (with the ramp-down skipped) and reports done.
+  // Stops and reports done: the command brakes to zero at joint_acceleration_limit (from full
+  // speed in 57 ms, the reference 16 mrad on), as after a failure, since a reference stopped
+  // at once is a step the servos overshoot (Baxter's arm stopped at full speed in the cell:
+  // 0.62 rad/s). A later goal ramps up from where the command is.
   void Hold();
   // Starts holding the configuration in `data` (q_ref = q + static offset), like Start but
   // without resolving names or sizing buffers: Start must have run with this model layout.
@@ -166,8 +184,11 @@ class ArmController final : public Controller {
   // Joint-space line towards goal_q_: fills qdot_ (not yet limited); returns the largest
   // predicted joint error.
   double JointLineVelocities();
-  // Scales qdot_ as a whole to the speed limit, the ramp and the joint ranges; integrates.
+  // Scales qdot_ as a whole to the speed limit, the ramp and the joint ranges, and its change
+  // to the acceleration limit; integrates.
   void LimitAndIntegrate(double dt);
+  // LimitAndIntegrate towards a zero command (holding, failed).
+  void Brake(double dt);
   UpdateResult Progress(double t, double error);
 
   ArmControllerConfig config_;

@@ -25,14 +25,14 @@ void ExpectDone(const std::optional<Acknowledgement>& ack, const char* what) {
   std::printf("  %-28s %6.2f s\n", what, ack->duration);
 }
 
-// `arm_bound`: the arm joint speed allowed, the paper's limit unless a test says otherwise.
-void ExpectLimits(const Twin& twin, double arm_bound = kArmJointSpeedLimit) {
-  // The MEASURED speeds at every physics step hold the paper's limits (1e-3 numerical slack).
-  EXPECT_LE(twin.speeds.arm_joint, arm_bound + 1e-3);
+void ExpectLimits(const Twin& twin) {
+  // The MEASURED speeds at every physics step (Twin::Track keeps the largest) hold the paper's
+  // limits, with no numerical slack: the governors hold them near 0.97 x the limits.
   std::printf("  max speeds: arm joint %.3f rad/s, base %.3f m/s %.3f rad/s\n",
               twin.speeds.arm_joint, twin.speeds.base_linear, twin.speeds.base_angular);
-  EXPECT_LE(twin.speeds.base_linear, kBaseLinearSpeedLimit + 1e-3);
-  EXPECT_LE(twin.speeds.base_angular, kBaseAngularSpeedLimit + 1e-3);
+  EXPECT_LE(twin.speeds.arm_joint, kArmJointSpeedLimit);
+  EXPECT_LE(twin.speeds.base_linear, kBaseLinearSpeedLimit);
+  EXPECT_LE(twin.speeds.base_angular, kBaseAngularSpeedLimit);
 }
 
 TEST_F(ExecutionManagerTest, RightInspectsHandsOverAndLeftPlacesInNonFaultyBox) {
@@ -72,10 +72,11 @@ TEST_F(ExecutionManagerTest, RightInspectsHandsOverAndLeftPlacesInNonFaultyBox) 
   EXPECT_LT(std::abs(p.x() - box.position.x()), box.size.x() / 2);
   EXPECT_LT(std::abs(p.y() - box.position.y()), box.size.y() / 2);
   EXPECT_LT(p.z(), box.position.z() + box.size.z());
-  // KNOWN DEFECT (issue 4): one physics step at 0.687 rad/s on right_e0 while the right arm turns
-  // the object to the camera (t 6.47 s, inside `check object status`); every other step of the
-  // sequence holds 0.6. Same one-step spike as the youBot's below; bounded, not hidden.
-  ExpectLimits(twin, 0.70);
+  // Every step, the turn of the object to the camera included (`check object status`, where
+  // the joint-space line hands over to the Cartesian law with the arm moving: one step measured
+  // 0.687 rad/s on right_e0 before the command and the servo reference were made continuous
+  // across such switches).
+  ExpectLimits(twin);
 }
 
 TEST_F(ExecutionManagerTest, YoubotFetchesAnObjectAndCarriesItToTheOperator) {
@@ -108,10 +109,11 @@ TEST_F(ExecutionManagerTest, YoubotFetchesAnObjectAndCarriesItToTheOperator) {
   const Eigen::Vector3d carried = twin.ObjectPosition(k);
   EXPECT_LT((carried.head<2>() - Eigen::Vector2d(spot.x, spot.y)).norm(), 0.6);
   EXPECT_GT(carried.z(), 0.3);
-  // KNOWN DEFECT (issue 4): one physics step at 0.699 rad/s on arm_joint_3 during the approach
-  // (t 6.2 s, the switch from the pre-grasp pose to the straight-in motion; no contact involved);
-  // every other step of this sequence holds 0.6. Bounded here, not hidden; to be fixed.
-  ExpectLimits(twin, 0.70);
+  // Every step, the approach to the pre-grasp pose included (on the Cartesian law, its inverse
+  // kinematics unsolved, arm_joint_4 reaches its range margin and is locked: the re-solved
+  // command stepped arm_joint_3 from 0.13 to 0.41 rad/s and one step measured 0.699 rad/s
+  // before the command and the servo reference were made continuous across such switches).
+  ExpectLimits(twin);
 }
 
 TEST_F(ExecutionManagerTest, InjectedGraspFailureIsAcknowledged) {

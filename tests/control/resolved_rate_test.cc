@@ -325,7 +325,96 @@ class CellArmTest : public conchrc::testing::MujocoTest {
     EXPECT_LE(check.base_angular, kBaseAngularSpeedLimit + 1e-3);
     EXPECT_LE(check.range_excess, 0.0);
   }
+
+  enum class Switch { kPoseGoalBack, kJointGoalBack, kStop };
+
+  // The arm cruises towards a target 0.6 rad away on every joint (up or down, seeded); at full
+  // speed its goal switches back to where it started (a reversal in joint space: the worst case of
+  // a behaviour switching goals with the arm moving), as a pose goal or a joint goal, or it is
+  // stopped (Hold). Returns the largest measured arm joint speed at any physics step until the
+  // switched goal is reached and 0.5 s after the switch.
+  double SwitchAtFullSpeed(const testing::CellArmNames& names, Switch what, uint64_t seed) {
+    const twin::Cell& cell = testing::SharedCell(0.02);
+    twin::PhysicsLoop loop(cell);
+    const mjModel& model = loop.model();
+    ArmControllerConfig config;
+    config.name = names.label;
+    config.actuators = names.actuators;
+    config.site = names.site;
+    auto& arm =
+        loop.controllers().Add(std::make_unique<ArmController>(config), model, *loop.data());
+    const ServoGroup& group = arm.group();
+    Eigen::VectorXd start_q(group.size()), goal_q(group.size());
+    twin::MjDataPtr scratch = twin::MakeData(model, cell.home_key());
+    std::mt19937_64 rng(seed);
+    for (int i = 0; i < group.size(); ++i) {
+      // 0.6 rad up or down (seeded), inside the range
+      start_q[i] = loop.data()->qpos[group.qpos_address(i)];
+      const double up = start_q[i] + 0.6, down = start_q[i] - 0.6;
+      const bool fits_up = up <= group.upper(i) - 0.1, fits_down = down >= group.lower(i) + 0.1;
+      goal_q[i] = fits_up && (!fits_down || std::bernoulli_distribution(0.5)(rng)) ? up : down;
+      scratch->qpos[group.qpos_address(i)] = goal_q[i];
+    }
+    mj_kinematics(&model, scratch.get());
+    const SitePose start = GetSitePose(*loop.data(), arm.site());
+    const SitePose goal = GetSitePose(*scratch, arm.site());
+    if (what == Switch::kJointGoalBack) {
+      arm.SetJointGoal(goal_q);
+    } else {
+      arm.SetPoseGoal(goal.position, goal.rotation);
+    }
+    double fastest = 0.0;
+    double switched = -1.0;
+    UpdateResult result{Status::kRunning, FailureReason::kNone};
+    while (loop.time() < 15.0) {
+      EXPECT_TRUE(loop.Step()) << loop.warnings();
+      for (int i = 0; i < group.size(); ++i) {
+        fastest = std::max(fastest, std::abs(loop.data()->qvel[group.dof_address(i)]));
+      }
+      // cruising at the limit (the command at 0.95 x 0.6 rad/s, 0.3 s after the start)
+      if (switched < 0 && loop.time() > 0.3 &&
+          group.velocity().cwiseAbs().maxCoeff() >= 0.95 * 0.6 - 1e-9) {
+        switched = loop.time();
+        if (what == Switch::kStop) {
+          arm.Hold();
+        } else if (what == Switch::kJointGoalBack) {
+          arm.SetJointGoal(start_q);
+        } else {
+          arm.SetPoseGoal(start.position, start.rotation);
+        }
+        continue;
+      }
+      result = loop.controllers().last_result(0);
+      if (switched >= 0 && result.status != Status::kRunning && loop.time() - switched > 0.5) {
+        break;
+      }
+    }
+    EXPECT_GE(switched, 0.0) << names.label << ": never at full speed";
+    EXPECT_EQ(result.status, Status::kDone) << names.label << " " << ToString(result.reason);
+    return fastest;
+  }
 };
+
+// A goal switched with the arm at full speed, the other way, or a stop (issue 4: Baxter's right
+// arm turning to the camera and the youBot's pre-grasp to straight-in switch each measured one
+// step over the limit, 0.687 and 0.699 rad/s, where the reference velocity jumped at a switch;
+// before the fix this test measured 0.66 to 0.77 rad/s after the reversals and 0.62 after the
+// stop): the command's change is limited as a whole and the servo reference velocity ramps, so
+// no arm joint is measured over 0.6 rad/s at any physics step. No numerical slack: the governor
+// holds the measured speeds near 0.97 x the limit (0.584 rad/s at most here).
+TEST_F(CellArmTest, AGoalSwitchedAtFullSpeedKeepsTheLimitAtEveryStep) {
+  for (const testing::CellArmNames& names : testing::CellArms()) {
+    for (const Switch what : {Switch::kPoseGoalBack, Switch::kJointGoalBack, Switch::kStop}) {
+      const char* label = what == Switch::kStop            ? "stop"
+                          : what == Switch::kJointGoalBack ? "joint goal back"
+                                                           : "pose goal back";
+      const double fastest = SwitchAtFullSpeed(names, what, 44);
+      std::printf("  %-12s %-15s at full speed: max arm joint speed %.4f rad/s\n", names.label,
+                  label, fastest);
+      EXPECT_LE(fastest, kArmJointSpeedLimit) << names.label << " " << label;
+    }
+  }
+}
 
 TEST_F(CellArmTest, BaxterLeftArmReachesRandomTargetsWithinLimitsAtEveryStep) {
   ReachInTheCell(testing::CellArms()[0], 41, 5, 0.6);
