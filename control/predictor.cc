@@ -136,8 +136,10 @@ void Predictor::CopyKinematicState(const mjModel& twin_model, const mjData& twin
   mjModel* m = k_->model.get();
   mjData* d = k_->data.get();
   CopyWelds(twin_model, m);
-  // the configuration only, at rest; the tier keeps its own clock (time is only ever used
-  // relative to the action's start), so its control ticks stay in phase with its steps
+  // the configuration only, at rest, on the tier's own clock from zero (time is only ever used
+  // relative to the action's start; the controllers' tick clock restarts when time goes back),
+  // so that a prediction depends on the state it starts from, not on earlier predictions
+  d->time = 0.0;
   mju_copy(d->qpos, twin_data.qpos, m->nq);
   mju_zero(d->qvel, m->nv);
   mju_copy(d->mocap_pos, twin_data.mocap_pos, 3 * m->nmocap);
@@ -261,14 +263,13 @@ void Predictor::AdvanceKinematics(double dt, bool contacts) {
 }
 
 double Predictor::FaultProbability(Agent agent, const ActionRequest& request,
-                                   const ExecutionManager& twin) const {
-  const ExecutionConfig& c = twin.config();
+                                   const ExecutionConfig& faults, const ExecutionManager& holding) {
   if (agent == Agent::kYoubotArm && request.kind == ActionKind::kGrasp) {
-    return c.youbot_grasp_failure;
+    return faults.youbot_grasp_failure;
   }
   if (agent == Agent::kYoubotBase && request.kind == ActionKind::kMoveTo &&
-      twin.held_object(Agent::kYoubotArm) >= 0) {
-    return c.youbot_drop;
+      holding.held_object(Agent::kYoubotArm) >= 0) {
+    return faults.youbot_drop;
   }
   return 0.0;
 }
@@ -287,33 +288,36 @@ bool Predictor::TakeAcknowledgement(ExecutionManager* manager, Agent agent,
   return false;
 }
 
-void Predictor::Finalise(Agent agent, const ActionRequest& request, const ExecutionManager& twin,
-                         double elapsed, Prediction* prediction) const {
+void Predictor::Finalise(double fault_probability, double elapsed, Prediction* prediction) {
   if (!prediction->finished) {
     prediction->reason = FailReason::kTimedOut;
     prediction->duration = elapsed;
   }
   const double success = prediction->finished && prediction->result == ActionResult::kDone;
-  prediction->success_probability = success * (1.0 - FaultProbability(agent, request, twin));
+  prediction->success_probability = success * (1.0 - fault_probability);
 }
 
-Prediction Predictor::Predict(const mjModel& twin_model, const mjData& twin_data,
-                              const ExecutionManager& twin, Agent agent,
-                              const ActionRequest& request, const KnowledgeBase* knowledge) {
-  Prediction prediction;
-  // gripper actions are short: the fine tier keeps their quantisation small
-  const bool gripper = request.kind == ActionKind::kGrasp || request.kind == ActionKind::kUngrasp;
-  k_ = gripper ? &gripper_ : &motion_;
-  CopyKinematicState(twin_model, twin_data);
+void Predictor::BeginKinematic(Tier* tier, const mjModel& from_model, const mjData& from_data,
+                               const ExecutionManager& from, const KnowledgeBase& knowledge) {
+  k_ = tier;
+  CopyKinematicState(from_model, from_data);
   ExecutionManager& manager = *k_->manager;
-  manager.knowledge() = knowledge ? *knowledge : twin.knowledge();
-  manager.CopyHoldingFrom(twin);
+  if (&manager.knowledge() != &knowledge) manager.knowledge() = knowledge;
+  manager.CopyHoldingFrom(from);
   manager.Reset(*k_->data);
-  const mjModel* m = k_->model.get();
   mjData* d = k_->data.get();
   for (const int dof : finger_dofs_) {
     d->qfrc_bias[dof] = d->qfrc_applied[dof] = d->qfrc_constraint[dof] = 0.0;
   }
+}
+
+Prediction Predictor::RunKinematic(Agent agent, const ActionRequest& request,
+                                   const ExecutionConfig& faults) {
+  Prediction prediction;
+  ExecutionManager& manager = *k_->manager;
+  const double fault_probability = FaultProbability(agent, request, faults, manager);
+  const mjModel* m = k_->model.get();
+  mjData* d = k_->data.get();
   if (!manager.Start(agent, request, d->time)) return prediction;
   prediction.accepted = true;
   // contacts matter to a grasp only (fingers stop on the object; both must touch it)
@@ -329,8 +333,46 @@ Prediction Predictor::Predict(const mjModel& twin_model, const mjData& twin_data
     AdvanceKinematics(dt, contacts);
     d->time += dt;
   }
-  Finalise(agent, request, twin, d->time - start, &prediction);
+  Finalise(fault_probability, d->time - start, &prediction);
   return prediction;
+}
+
+Predictor::Tier* Predictor::KinematicTierFor(const ActionRequest& request) {
+  // gripper actions are short: the fine tier keeps their quantisation small
+  const bool gripper = request.kind == ActionKind::kGrasp || request.kind == ActionKind::kUngrasp;
+  return gripper ? &gripper_ : &motion_;
+}
+
+Prediction Predictor::Predict(const mjModel& twin_model, const mjData& twin_data,
+                              const ExecutionManager& twin, Agent agent,
+                              const ActionRequest& request, const KnowledgeBase* knowledge) {
+  BeginKinematic(KinematicTierFor(request), twin_model, twin_data, twin,
+                 knowledge ? *knowledge : twin.knowledge());
+  return RunKinematic(agent, request, twin.config());
+}
+
+std::size_t Predictor::PredictSequence(const mjModel& twin_model, const mjData& twin_data,
+                                       const ExecutionManager& twin,
+                                       std::span<const PlannedAction> actions,
+                                       std::span<Prediction> out, const KnowledgeBase* knowledge) {
+  const std::size_t count = std::min(actions.size(), out.size());
+  Tier* previous = nullptr;
+  for (std::size_t i = 0; i < count; ++i) {
+    const PlannedAction& action = actions[i];
+    Tier* tier = KinematicTierFor(action.request);
+    if (previous == nullptr) {
+      BeginKinematic(tier, twin_model, twin_data, twin, knowledge ? *knowledge : twin.knowledge());
+    } else if (tier != previous) {
+      // the other tier takes over the predicted world: configuration, welds, what is held
+      BeginKinematic(tier, *previous->model, *previous->data, *previous->manager,
+                     previous->manager->knowledge());
+    }
+    // (same tier: the manager goes on from where its last action left it, as the twin's does)
+    out[i] = RunKinematic(action.agent, action.request, twin.config());
+    previous = tier;
+    if (!out[i].accepted || out[i].result != ActionResult::kDone) return i + 1;
+  }
+  return count;
 }
 
 Prediction Predictor::Simulate(const mjModel& twin_model, const mjData& twin_data,
@@ -341,6 +383,7 @@ Prediction Predictor::Simulate(const mjModel& twin_model, const mjData& twin_dat
   ExecutionManager& manager = *exact_.manager;
   manager.knowledge() = twin.knowledge();
   manager.CopyHoldingFrom(twin);
+  const double fault_probability = FaultProbability(agent, request, twin.config(), twin);
   manager.Reset(*exact_.data);
   const mjModel* m = exact_.model.get();
   mjData* d = exact_.data.get();
@@ -357,7 +400,7 @@ Prediction Predictor::Simulate(const mjModel& twin_model, const mjData& twin_dat
     ++prediction.steps;
     if (TakeAcknowledgement(&manager, agent, &prediction)) break;
   }
-  Finalise(agent, request, twin, d->time - start, &prediction);
+  Finalise(fault_probability, d->time - start, &prediction);
   return prediction;
 }
 

@@ -43,6 +43,7 @@
 
 #include <memory>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "control/controller_manager.h"
@@ -76,6 +77,12 @@ struct Prediction {
   long long steps = 0;               // physics steps (Simulate) or control ticks (Predict)
 };
 
+// One step of a plan to predict: an agent and its request.
+struct PlannedAction {
+  Agent agent = Agent::kBaxterRight;
+  ActionRequest request;
+};
+
 class Predictor {
  public:
   // Copies `model` (the twin's: same layout) twice and makes each tier's data and controllers.
@@ -91,6 +98,17 @@ class Predictor {
   Prediction Predict(const mjModel& twin_model, const mjData& twin_data,
                      const ExecutionManager& twin, Agent agent, const ActionRequest& request,
                      const KnowledgeBase* knowledge = nullptr);
+
+  // Fast kinematic prediction of a plan: `actions` one after another, the first from the twin's
+  // state, each next one from where the previous left the predicted world (what was grasped is
+  // held, the base is where it drove, arms stay where they went), as the twin would run them
+  // back to back; for the time a whole operation would take. Fills out[i] for each predicted
+  // action and returns how many were predicted: the sequence ends early after the first action
+  // not accepted or not done (the rest depends on it), and at out.size(). Reads the twin, never
+  // writes it. Does not allocate.
+  std::size_t PredictSequence(const mjModel& twin_model, const mjData& twin_data,
+                              const ExecutionManager& twin, std::span<const PlannedAction> actions,
+                              std::span<Prediction> out, const KnowledgeBase* knowledge = nullptr);
 
   // Full closed-loop prediction, same arguments (see the file comment).
   Prediction Simulate(const mjModel& twin_model, const mjData& twin_data,
@@ -133,11 +151,19 @@ class Predictor {
   void AdvanceKinematics(double dt, bool contacts);
   void AdvanceFingers(const PlantGroup& plant, double dt, bool contacts);
   bool FingerBlocked(const PlantGroup& plant, int finger) const;
-  double FaultProbability(Agent agent, const ActionRequest& request,
-                          const ExecutionManager& twin) const;
+  // The configured fault probability of the action given what `holding` holds at its start.
+  static double FaultProbability(Agent agent, const ActionRequest& request,
+                                 const ExecutionConfig& faults, const ExecutionManager& holding);
   static bool TakeAcknowledgement(ExecutionManager* manager, Agent agent, Prediction* prediction);
-  void Finalise(Agent agent, const ActionRequest& request, const ExecutionManager& twin,
-                double elapsed, Prediction* prediction) const;
+  static void Finalise(double fault_probability, double elapsed, Prediction* prediction);
+  // The kinematic tier for the request, made the present one (k_) by BeginKinematic, which
+  // copies the world of `from_*` (the twin, or the other tier) into it.
+  Tier* KinematicTierFor(const ActionRequest& request);
+  void BeginKinematic(Tier* tier, const mjModel& from_model, const mjData& from_data,
+                      const ExecutionManager& from, const KnowledgeBase& knowledge);
+  // Runs `request` in the present kinematic tier from its present state until acknowledged or
+  // the horizon; `faults` gives the fault probabilities.
+  Prediction RunKinematic(Agent agent, const ActionRequest& request, const ExecutionConfig& faults);
 
   PredictorConfig config_;
   std::mt19937_64 random_{0};

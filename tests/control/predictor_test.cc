@@ -157,6 +157,70 @@ TEST_F(PredictorTest, YoubotArmOutcomeMatchesTheTwin) {
   }
 }
 
+// The whole-operation prediction the planner ranks objects by: the youBot's fetch of an object,
+// predicted as one sequence from the present state, then run in the twin action by action.
+TEST_F(PredictorTest, YoubotFetchSequenceMatchesTheTwinRunBackToBack) {
+  ExecutionConfig faults;
+  faults.youbot_drop = 1e-6;  // reported by the prediction, (practically) never drawn in the twin
+  Twin twin(SharedCell(0.02), faults);
+  Predictor predictor(*twin.model, *twin.loop.data(), ConfigFor(twin.cell));
+  const std::vector<PlannedAction> plan = {
+      {Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kObject, 1}},
+      {Agent::kYoubotArm, {ActionKind::kApproach, Target::kObject, 1}},
+      {Agent::kYoubotArm, {ActionKind::kGrasp, Target::kObject, 1}},
+      {Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kOperator, 1}},
+  };
+  std::vector<Prediction> predicted(plan.size());
+  const TwinSnapshot before(twin);
+  const std::size_t count =
+      predictor.PredictSequence(*twin.model, *twin.loop.data(), *twin.manager, plan, predicted);
+  EXPECT_TRUE(before == TwinSnapshot(twin)) << "the prediction moved the twin";
+  ASSERT_EQ(count, plan.size());
+  // its first action is the single prediction from the same state
+  const Prediction first = predictor.Predict(*twin.model, *twin.loop.data(), *twin.manager,
+                                             plan[0].agent, plan[0].request);
+  EXPECT_EQ(predicted[0].duration, first.duration);
+  // only the drive back carries the object (grasped in the predicted world): it may drop it
+  EXPECT_EQ(predicted[0].success_probability, 1.0);
+  EXPECT_EQ(predicted[3].success_probability, 1.0 - 1e-6);
+  double predicted_total = 0.0, measured_total = 0.0;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const std::string name =
+        std::string(ToString(plan[i].agent)) + " " + std::string(ToString(plan[i].request.kind));
+    EXPECT_EQ(predicted[i].result, ActionResult::kDone) << name;
+    const auto ack = twin.Run(plan[i].agent, plan[i].request);
+    ASSERT_TRUE(ack.has_value()) << name;
+    ASSERT_EQ(ack->result, ActionResult::kDone) << name << ": " << ToString(ack->reason);
+    std::printf("  %-24s measured %6.2f s  sequence %6.2f s\n", name.c_str(), ack->duration,
+                predicted[i].duration);
+    // each within 10 % plus the fast tier's two-tick granularity
+    EXPECT_NEAR(predicted[i].duration, ack->duration,
+                0.1 * ack->duration + 2 * predictor.config().kinematic_period)
+        << name;
+    predicted_total += predicted[i].duration;
+    measured_total += ack->duration;
+  }
+  EXPECT_NEAR(predicted_total, measured_total, 0.1 * measured_total);
+  EXPECT_EQ(twin.manager->held_object(Agent::kYoubotArm), 1);
+}
+
+// A sequence ends at its first failure: what follows depends on it.
+TEST_F(PredictorTest, SequenceStopsAtTheFirstFailure) {
+  Twin twin(SharedCell(0.02));
+  twin.PlaceObject(0, Eigen::Vector3d(2.2, -0.9, 0.80));  // beyond the right arm's reach
+  Predictor predictor(*twin.model, *twin.loop.data(), ConfigFor(twin.cell));
+  const std::vector<PlannedAction> plan = {
+      {Agent::kBaxterRight, {ActionKind::kApproach, Target::kObject, 0}},
+      {Agent::kBaxterRight, {ActionKind::kGrasp, Target::kObject, 0}},
+  };
+  std::vector<Prediction> predicted(plan.size());
+  EXPECT_EQ(
+      predictor.PredictSequence(*twin.model, *twin.loop.data(), *twin.manager, plan, predicted),
+      1u);
+  EXPECT_EQ(predicted[0].reason, FailReason::kUnreachable);
+  EXPECT_FALSE(predicted[1].accepted);
+}
+
 TEST_F(PredictorTest, UnreachableTargetIsPredictedToFail) {
   Twin twin(SharedCell(0.02));
   // far beyond the right arm's reach (about 1.2 m from its shoulder), on the table's far side
@@ -225,11 +289,17 @@ TEST_F(PredictorTest, PredictDoesNotAllocate) {
   const std::vector<std::pair<Agent, ActionRequest>> actions = {
       {Agent::kBaxterRight, {ActionKind::kApproach, Target::kObject, 0}},
       {Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kObject, 1}}};
+  const std::vector<PlannedAction> plan = {
+      {Agent::kBaxterRight, {ActionKind::kApproach, Target::kObject, 0}},
+      {Agent::kBaxterRight, {ActionKind::kGrasp, Target::kObject, 0}}};
+  std::vector<Prediction> predicted(plan.size());
   for (const auto& [agent, request] : actions) {
     predictor.Predict(*twin.model, *twin.loop.data(), *twin.manager, agent, request);
   }
+  predictor.PredictSequence(*twin.model, *twin.loop.data(), *twin.manager, plan, predicted);
   long allocations = 0;
   int done = 0;
+  std::size_t sequence = 0;
   {
     testing::ScopedAllocationCounter counter;
     for (const auto& [agent, request] : actions) {
@@ -237,10 +307,13 @@ TEST_F(PredictorTest, PredictDoesNotAllocate) {
           predictor.Predict(*twin.model, *twin.loop.data(), *twin.manager, agent, request);
       done += p.result == ActionResult::kDone ? 1 : 0;
     }
+    sequence =
+        predictor.PredictSequence(*twin.model, *twin.loop.data(), *twin.manager, plan, predicted);
     allocations = counter.count();
   }
   EXPECT_EQ(allocations, 0);
   EXPECT_EQ(done, 2);
+  EXPECT_EQ(sequence, plan.size());
 }
 
 TEST_F(PredictorTest, ExecutionLoopDoesNotAllocate) {
