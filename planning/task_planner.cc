@@ -111,8 +111,21 @@ void TaskPlanner::MeetReachedNodes() {
   }
 }
 
+bool TaskPlanner::MayStart(GraphId instance) const {
+  if (Started(instance)) return false;
+  const Model& model = engine_->model();
+  const std::string& name = group(instance);
+  for (const GraphId other : model.concurrent()) {
+    if (other != instance && group(other) == name && Started(other) && NeedsRobot(other)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 std::vector<Assignment> TaskPlanner::Assign() {
   MeetReachedNodes();
+  if (before_allocation_ && before_allocation_()) engine_->RefreshCosts();
   std::vector<Assignment> assigned;
   if (options_.sequential && !in_flight_.empty()) return assigned;
   const Model& model = engine_->model();
@@ -152,15 +165,7 @@ std::vector<Assignment> TaskPlanner::Assign() {
           groups_starting.end()) {
         continue;
       }
-      bool group_busy = false;
-      for (const GraphId other : model.concurrent()) {
-        if (other != candidate.instance && group(other) == name && Started(other) &&
-            NeedsRobot(other)) {
-          group_busy = true;
-          break;
-        }
-      }
-      if (group_busy) continue;
+      if (!MayStart(candidate.instance)) continue;
     }
     AgentId chosen = kNone;
     double chosen_cost = kInfinity;

@@ -24,6 +24,7 @@
 #ifndef CONCHRC_PLANNING_TASK_PLANNER_H_
 #define CONCHRC_PLANNING_TASK_PLANNER_H_
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -61,6 +62,11 @@ class TaskPlanner {
   // Returns the new assignments (their agents are now busy), in a deterministic order.
   std::vector<Assignment> Assign();
 
+  // Called by Assign once the reached nodes are met and before anything is allocated: the place
+  // to update the cost hook's answers from the settled state (the simulator's predictions).
+  // Returns true when they changed; the engine's costs are then recomputed.
+  void SetBeforeAllocation(std::function<bool()> update) { before_allocation_ = std::move(update); }
+
   // The agent finished the action: reports it to the engine and frees the agent.
   EventResult Done(const Assignment& assignment);
   // The agent gave up: frees it, keeps the action undone, raises its cost for that agent.
@@ -74,21 +80,27 @@ class TaskPlanner {
   EventResult Resolve(ArcId arc);
 
   bool busy(AgentId agent) const;
+  // A top-level instance has started: an action of it is done or in flight, or an arc solved.
+  bool Started(GraphId instance) const;
+  // An unstarted instance may start now: no other started instance of its group still needs a
+  // robot agent of the group.
+  bool MayStart(GraphId instance) const;
+  // An arc whose outcome the world decides (see the policy above).
+  bool IsChoice(ArcId arc) const;
   int in_flight() const { return static_cast<int>(in_flight_.size()); }
   const std::vector<Assignment>& assignments_in_flight() const { return in_flight_; }
   // The planner group of a top-level instance (its spec name, e.g. "youbot").
   const std::string& group(GraphId graph) const;
 
  private:
-  bool Started(GraphId graph) const;
   bool NeedsRobot(GraphId graph) const;
-  bool IsChoice(ArcId arc) const;
   void MeetReachedNodes();
   GraphId TopInstance(GraphId graph) const;
 
   Engine* engine_;
   TaskPlannerOptions options_;
   ActionCostFn base_cost_;
+  std::function<bool()> before_allocation_;
   std::vector<Assignment> in_flight_;
   std::map<std::pair<ActionId, AgentId>, int> failures_;
   std::vector<bool> blocked_;         // per action

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -112,6 +115,50 @@ TEST(TaskPlannerTest, BlockedActionsAreNeverAssigned) {
   }
   for (const Assignment& a : planner.Assign()) {
     EXPECT_NE(model.action(a.action).name, "move to object");
+  }
+}
+
+// The simulator's predictions arrive through the cost hook once the state is settled (the
+// reached nodes met, so the fetches are feasible) and decide which object the youBot takes next.
+TEST(TaskPlannerTest, CostsUpdatedBeforeAllocationChooseTheNextObject) {
+  Engine engine(Inspection(3));
+  const Model& model = engine.model();
+  std::map<ActionId, double> predicted;
+  TaskPlanner planner(&engine, {},
+                      [&](const Model&, ActionId action, AgentId) -> std::optional<double> {
+                        const auto it = predicted.find(action);
+                        if (it == predicted.end()) return std::nullopt;
+                        return it->second;
+                      });
+  int updates = 0;
+  bool fetches_feasible = true;
+  planner.SetBeforeAllocation([&] {
+    ++updates;
+    if (!predicted.empty()) return false;
+    for (ActionId action = 0; action < static_cast<ActionId>(model.actions().size()); ++action) {
+      if (model.action(action).name != "move to object") continue;
+      const ArcId arc = model.action(action).arc;
+      fetches_feasible = fetches_feasible && engine.arc_feasible(arc);
+      // object 3 is the quickest to fetch
+      predicted[action] = model.graph(model.arc(arc).graph).object == 3 ? 5.0 : 50.0;
+    }
+    return true;
+  });
+  const std::vector<Assignment> first = planner.Assign();
+  EXPECT_EQ(updates, 1);
+  EXPECT_TRUE(fetches_feasible);
+  const auto fetch = std::find_if(first.begin(), first.end(), [&](const Assignment& a) {
+    return model.action(a.action).name == "move to object";
+  });
+  ASSERT_NE(fetch, first.end());
+  EXPECT_EQ(fetch->object, 3);
+  EXPECT_EQ(fetch->cost, 5.0);
+  EXPECT_TRUE(planner.Started(model.arc(fetch->arc).graph));
+  // while object 3's fetch needs the youBot, no other youBot instance may start
+  for (const GraphId g : model.concurrent()) {
+    if (planner.group(g) == "youbot" && model.graph(g).object != 3) {
+      EXPECT_FALSE(planner.MayStart(g));
+    }
   }
 }
 
