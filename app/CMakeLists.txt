@@ -49,6 +49,7 @@ add_library(conchrc_scenario
   scenario/scenario_config.cc
   scenario/cell_places.cc
   scenario/execution_adapter.cc
+  scenario/predicted_costs.cc
   scenario/scenario_run.cc
 )
 add_library(conchrc::scenario ALIAS conchrc_scenario)

@@ -87,6 +87,8 @@ class TaskPlanner {
   bool MayStart(GraphId instance) const;
   // An arc whose outcome the world decides (see the policy above).
   bool IsChoice(ArcId arc) const;
+  // The top-level instance a graph (instance or refinement) belongs to.
+  GraphId TopInstance(GraphId graph) const;
   int in_flight() const { return static_cast<int>(in_flight_.size()); }
   const std::vector<Assignment>& assignments_in_flight() const { return in_flight_; }
   // The planner group of a top-level instance (its spec name, e.g. "youbot").
@@ -95,7 +97,6 @@ class TaskPlanner {
  private:
   bool NeedsRobot(GraphId graph) const;
   void MeetReachedNodes();
-  GraphId TopInstance(GraphId graph) const;
 
   Engine* engine_;
   TaskPlannerOptions options_;

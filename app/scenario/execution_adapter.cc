@@ -10,6 +10,7 @@
 
 #include "control/execution_manager.h"
 #include "control/knowledge.h"
+#include "control/predictor.h"
 #include "perception/scene_perception.h"
 #include "twin/operator_body.h"
 #include "twin/yaml_reader.h"
@@ -144,8 +145,7 @@ std::string SceneFeed::Stale(const control::ActionRequest& request, double now) 
   return "";
 }
 
-void SceneFeed::Ground(const control::ActionRequest& request, const mjData& truth,
-                       control::KnowledgeBase* knowledge) {
+void SceneFeed::WriteObservations(control::KnowledgeBase* knowledge) const {
   const std::span<const perception::PoseObservation> seen = observer_.observations();
   for (int i = 0; i < objects_ && i < knowledge->object_count; ++i) {
     const perception::PoseObservation& o = seen[static_cast<std::size_t>(i)];
@@ -158,6 +158,12 @@ void SceneFeed::Ground(const control::ActionRequest& request, const mjData& trut
     const perception::PoseObservation& o = seen[static_cast<std::size_t>(box.index)];
     if (o.valid) knowledge->*box.slot = DropPoint(o.pose, box.drop);
   }
+}
+
+void SceneFeed::Ground(const control::ActionRequest& request, const mjData& truth,
+                       control::KnowledgeBase* knowledge) {
+  WriteObservations(knowledge);
+  const std::span<const perception::PoseObservation> seen = observer_.observations();
   // the grounding error of the pose this action uses, against the truth now (for a box, of
   // its drop point)
   const std::span<const perception::Pose> exact = observer_.TruePoses(truth);
@@ -217,6 +223,48 @@ class ExecutionAgents : public RobotAgents {
     manager_->SetViewCallback([this](const control::InspectionView& view) {
       if (callback_) callback_(view.index);
     });
+    control::PredictorConfig prediction;
+    prediction.control_period = config.control_period;
+    prediction.gravity_compensated_dofs = loop.cell().gravity_compensated_dofs();
+    prediction.execution = execution;
+    predictor_ = std::make_unique<control::Predictor>(loop.model(), *loop.data(), prediction);
+  }
+
+  std::vector<RobotForecast> Forecast(const std::vector<RobotTask>& plan) override {
+    std::vector<RobotForecast> forecasts;
+    planned_.clear();
+    for (const RobotTask& task : plan) {
+      const std::optional<control::Agent> agent = control::AgentFromName(task.agent);
+      if (!agent) break;
+      const std::optional<control::ActionRequest> request =
+          control::RequestFromGraphAction(*agent, task.action, task.object);
+      if (!request) break;
+      planned_.push_back({*agent, *request});
+    }
+    predicted_.resize(planned_.size());
+    // grounded in what scene perception says now, as the tasks would be when started
+    forecast_knowledge_ = manager_->knowledge();
+    scene_.WriteObservations(&forecast_knowledge_);
+    if (hand_site_ >= 0) {
+      forecast_knowledge_.operator_hand = Eigen::Vector3d(loop_.data()->site_xpos + 3 * hand_site_);
+    }
+    const std::size_t count = predictor_->PredictSequence(
+        loop_.model(), *loop_.data(), *manager_, planned_, predicted_, &forecast_knowledge_);
+    for (std::size_t i = 0; i < count; ++i) {
+      const control::Prediction& p = predicted_[i];
+      RobotForecast forecast;
+      forecast.accepted = p.accepted;
+      forecast.done = p.result == control::ActionResult::kDone;
+      forecast.reason = std::string(control::ToString(p.reason));
+      forecast.duration = p.duration;
+      forecast.success_probability = p.success_probability;
+      forecasts.push_back(std::move(forecast));
+    }
+    // a task the agents cannot run at all (no such agent or action) ends the plan unforecast
+    if (count == planned_.size() && planned_.size() < plan.size()) {
+      forecasts.push_back(RobotForecast{});
+    }
+    return forecasts;
   }
 
   bool Start(const RobotTask& task, std::string* reason) override {
@@ -334,6 +382,10 @@ class ExecutionAgents : public RobotAgents {
   twin::PhysicsLoop& loop_;
   SceneFeed& scene_;
   std::unique_ptr<control::ExecutionManager> manager_;
+  std::unique_ptr<control::Predictor> predictor_;
+  std::vector<control::PlannedAction> planned_;  // Forecast's scratch
+  std::vector<control::Prediction> predicted_;
+  control::KnowledgeBase forecast_knowledge_;
   ViewCallback callback_;
   std::map<int, Running> running_;  // agent -> the manager's running action
   std::vector<Pending> pending_;    // accepted, waiting for the scene

@@ -59,8 +59,10 @@ class SceneFeed {
   std::string Stale(const control::ActionRequest& request, double now) const;
 
   // Writes the latest observations into `knowledge` (every object and box observed so far; the
-  // others keep what the knowledge base had) and, for the poses `request` uses, records the
-  // grounding error against the true poses in `truth` (the summary's statistics).
+  // others keep what the knowledge base had), e.g. for a forecast. Records nothing.
+  void WriteObservations(control::KnowledgeBase* knowledge) const;
+  // WriteObservations, then, for the poses `request` uses, records the grounding error against
+  // the true poses in `truth` (the summary's statistics).
   void Ground(const control::ActionRequest& request, const mjData& truth,
               control::KnowledgeBase* knowledge);
 

@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace conchrc::app {
 
@@ -26,6 +27,15 @@ struct RobotAck {
   double duration = 0.0;
 };
 
+// The simulator's forecast of one planned task.
+struct RobotForecast {
+  bool accepted = false;  // the agent could start it
+  bool done = false;      // predicted to end done (else: failed, with `reason`)
+  std::string reason;
+  double duration = 0.0;             // predicted simulated seconds
+  double success_probability = 0.0;  // done, times 1 - the task's configured fault probability
+};
+
 // Called at each settled view of `check object status` with the view index; the scenario renders
 // the inspection camera and feeds the inspector. Returns true when no more views are needed.
 using ViewCallback = std::function<bool(int view_index)>;
@@ -37,6 +47,11 @@ class RobotAgents {
   virtual bool Start(const RobotTask& task, std::string* reason) = 0;
   virtual std::optional<RobotAck> PopAck() = 0;
   virtual void SetViewCallback(ViewCallback callback) = 0;
+  // The paper's Simulator: predicts `plan` run back to back from the present state, without
+  // disturbing the robots (agents busy now are taken as idle where they are). One forecast per
+  // predicted task, in order; fewer than the plan's tasks when one cannot start or is predicted
+  // to fail (what follows depends on it); empty when these agents cannot predict.
+  virtual std::vector<RobotForecast> Forecast(const std::vector<RobotTask>& plan) = 0;
 };
 
 }  // namespace conchrc::app

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "app/scenario/execution_adapter.h"
+#include "app/scenario/predicted_costs.h"
 #include "app/scenario/robot_agents.h"
 #include "perception/defect_inspector.h"
 #include "perception/gesture_classifier.h"
@@ -103,8 +104,15 @@ class ScenarioRun {
     model_ = std::make_shared<const planning::Model>(planning::LoadModel(
         mode == "sequential" ? config.sequential_graph : config.graph, objects));
     engine_ = std::make_unique<planning::Engine>(model_);
+    const planning::TaskPlannerOptions planning_options{.sequential = mode == "sequential"};
+    // the simulator's predictions, once the robots exist (until then: the file's costs)
     planner_ = std::make_unique<planning::TaskPlanner>(
-        engine_.get(), planning::TaskPlannerOptions{.sequential = mode == "sequential"});
+        engine_.get(), planning_options,
+        [this](const planning::Model&, planning::ActionId action,
+               planning::AgentId agent) -> std::optional<double> {
+          return predicted_ ? predicted_->cost(action, agent) : std::nullopt;
+        });
+    planner_->SetBeforeAllocation([this] { return UpdatePredictions(); });
     AddModuleTime(report::Side::kBaxter, report::Module::kTaskRepresentation, Since(start) / 2);
     AddModuleTime(report::Side::kYoubot, report::Module::kTaskRepresentation, Since(start) / 2);
 
@@ -125,6 +133,7 @@ class ScenarioRun {
     scene_ = std::make_unique<SceneFeed>(loop_.model(), config, SubSeed(seed, 5));
     robots_ = MakeRobotAgents(loop_, config, fault_rng_, *scene_);
     robots_->SetViewCallback([this](int view) { return TakeView(view); });
+    predicted_ = std::make_unique<PredictedCosts>(robots_.get(), planning_options.failure_penalty);
 
     // The smartwatch and the gesture recogniser.
     twin::ImuSamplerConfig watch;
@@ -268,14 +277,17 @@ class ScenarioRun {
         const std::string wanted = "classified " + label;
         if (model_->arc(arc).name == wanted && planner_->Resolve(arc).ok()) {
           progress_made_ = true;
+          forecast_due_ = true;
           Event("graph", {{"graph", graph.name}, {"kind", "arc_solved"}, {"name", wanted}});
         }
       }
       AddModuleTime(report::Side::kBaxter, report::Module::kTaskRepresentation, Since(start));
     }
     const auto start = Clock::now();
+    const double simulator_before = simulator_seconds_;
     std::vector<planning::Assignment> assignments = planner_->Assign();
-    const double seconds = Since(start);
+    // the simulator's forecasts ran inside Assign: they count in their own row
+    const double seconds = Since(start) - (simulator_seconds_ - simulator_before);
     AddModuleTime(report::Side::kBaxter, report::Module::kTaskPlanner, seconds / 2);
     AddModuleTime(report::Side::kYoubot, report::Module::kTaskPlanner, seconds / 2);
     for (const planning::Assignment& a : assignments) {
@@ -290,8 +302,39 @@ class ScenarioRun {
     }
   }
 
+  // The planner's before-allocation hook: new forecasts when the state changed since the last.
+  bool UpdatePredictions() {
+    if (!forecast_due_) return false;
+    forecast_due_ = false;
+    std::vector<InstanceForecast> forecasts;
+    const bool changed = predicted_->Update(*engine_, *planner_, &forecasts);
+    for (const InstanceForecast& f : forecasts) {
+      simulator_seconds_ += f.seconds;
+      // each forecast action's share counts for its robot's side (a sequential instance has
+      // both robots' actions)
+      for (const InstanceForecast::Entry& e : f.entries) {
+        AddModuleTime(SideOf(AgentName(e.agent).starts_with("youbot") ? "youbot" : "baxter"),
+                      report::Module::kSimulator,
+                      f.seconds / static_cast<double>(f.entries.size()));
+      }
+      json entries = json::array();
+      for (const InstanceForecast::Entry& e : f.entries) {
+        entries.push_back({{"agent", AgentName(e.agent)},
+                           {"action", model_->action(e.action).name},
+                           {"arc", model_->arc(model_->action(e.action).arc).name},
+                           {"duration", Round6(e.forecast.duration)},
+                           {"result", e.forecast.done ? "done" : e.forecast.reason},
+                           {"success_probability", Round6(e.forecast.success_probability)},
+                           {"cost", Round6(e.cost)}});
+      }
+      Event("prediction", {{"graph", model_->graph(f.instance).name}, {"actions", entries}});
+    }
+    return changed;
+  }
+
   void Finish(const planning::Assignment& a, bool done, const std::string& reason,
               double duration) {
+    forecast_due_ = true;
     json fields = AssignmentFields(a);
     fields["result"] = done ? "done" : "failed";
     fields["reason"] = reason;
@@ -644,6 +687,9 @@ class ScenarioRun {
   std::shared_ptr<const planning::Model> model_;
   std::unique_ptr<planning::Engine> engine_;
   std::unique_ptr<planning::TaskPlanner> planner_;
+  std::unique_ptr<PredictedCosts> predicted_;
+  bool forecast_due_ = true;        // the state changed since the last forecasts
+  double simulator_seconds_ = 0.0;  // wall-clock time of the forecasts so far
   twin::OperatorModel* operator_ = nullptr;
   std::unique_ptr<SceneFeed> scene_;
   std::unique_ptr<RobotAgents> robots_;

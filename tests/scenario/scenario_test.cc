@@ -73,6 +73,37 @@ bool HasEvent(const Outcome& outcome, const std::string& type, const std::string
   });
 }
 
+// The simulator's forecasts (prediction events) against what the twin then measured: every
+// robot action that ran to done was forecast before it started, within 10 % plus the fast
+// tier's two-tick granularity. Returns how many were compared.
+int ExpectForecastsMatchTheTwin(const Outcome& outcome) {
+  std::map<std::string, double> forecast, at_start;
+  auto key = [](const nlohmann::json& e) {
+    return e["graph"].get<std::string>() + "/" + e["agent"].get<std::string>() + "/" +
+           e["action"].get<std::string>();
+  };
+  int compared = 0;
+  for (const nlohmann::json& e : outcome.events) {
+    if (e["type"] == "prediction") {
+      for (nlohmann::json a : e["actions"]) {
+        a["graph"] = e["graph"];
+        forecast[key(a)] = a["duration"].get<double>();
+      }
+    } else if (e["type"] == "action_started" && forecast.count(key(e))) {
+      at_start[key(e)] = forecast[key(e)];
+    } else if (e["type"] == "action_finished" && e["result"] == "done" &&
+               e["agent"] != "operator") {
+      const auto it = at_start.find(key(e));
+      EXPECT_NE(it, at_start.end()) << key(e) << " ran without a forecast";
+      if (it == at_start.end()) continue;
+      const double measured = e["duration"].get<double>();
+      EXPECT_NEAR(it->second, measured, 0.1 * measured + 0.08) << key(e);
+      ++compared;
+    }
+  }
+  return compared;
+}
+
 TEST(ScenarioTest, AFaultyAndANonFaultyObjectEndInTheirBoxes) {
   const Outcome outcome = RunInspection({"FAULTY", "NON_FAULTY"}, 1, "concurrent");
   ASSERT_TRUE(outcome.run.completed) << outcome.run.reason;
@@ -84,6 +115,25 @@ TEST(ScenarioTest, AFaultyAndANonFaultyObjectEndInTheirBoxes) {
   EXPECT_TRUE(HasEvent(outcome, "perception", "result", "faulty"));
   std::printf("  two objects: %.1f s simulated, %.1f s wall\n", outcome.run.total,
               outcome.run.wall);
+  // the planner's costs were the simulator's: forecasts close to what then happened
+  EXPECT_GT(ExpectForecastsMatchTheTwin(outcome), 15);
+  // the youBot first fetched the object whose fetch was forecast quickest (same operator work)
+  std::map<std::string, double> fetch;
+  std::string first_fetch;
+  for (const nlohmann::json& e : outcome.events) {
+    if (e["type"] == "prediction" && e["t"].get<double>() < 0.05) {
+      for (const nlohmann::json& a : e["actions"]) fetch[e["graph"]] += a["cost"].get<double>();
+    }
+    if (e["type"] == "action_started" && e["action"] == "move to object" && first_fetch.empty()) {
+      first_fetch = e["graph"];
+    }
+  }
+  for (const auto& [graph, cost] : fetch)
+    std::printf("  fetch %s forecast %.2f\n", graph.c_str(), cost);
+  ASSERT_EQ(fetch.size(), 2u);
+  const auto quickest = std::min_element(fetch.begin(), fetch.end(),
+                                         [](auto& a, auto& b) { return a.second < b.second; });
+  EXPECT_EQ(first_fetch, quickest->first);
 }
 
 TEST(ScenarioTest, AnNaObjectEndsWithTheOperatorsCheck) {

@@ -1,0 +1,119 @@
+#include "app/scenario/predicted_costs.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace conchrc::app {
+namespace {
+
+using planning::ActionId;
+using planning::AgentId;
+using planning::ArcId;
+using planning::GraphId;
+
+bool PredecessorsDone(const planning::Engine& engine, ActionId action) {
+  const planning::Model& model = engine.model();
+  const planning::Action& spec = model.action(action);
+  const ActionId first = model.arc(spec.arc).first_action;
+  return std::all_of(spec.predecessors.begin(), spec.predecessors.end(),
+                     [&](int index) { return engine.done(first + index); });
+}
+
+}  // namespace
+
+PredictedCosts::PredictedCosts(RobotAgents* robots, double failure_penalty)
+    : robots_(robots), failure_penalty_(failure_penalty) {}
+
+planning::ActionCostFn PredictedCosts::CostFn() const {
+  return [this](const planning::Model&, ActionId action, AgentId agent) {
+    return cost(action, agent);
+  };
+}
+
+std::optional<double> PredictedCosts::cost(ActionId action, AgentId agent) const {
+  const auto it = costs_.find({action, agent});
+  if (it == costs_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::vector<std::pair<ActionId, AgentId>> PredictedCosts::Chain(
+    const planning::Engine& engine, const planning::TaskPlanner& planner, GraphId instance) const {
+  const planning::Model& model = engine.model();
+  std::vector<std::pair<ActionId, AgentId>> chain;
+  if (engine.met(model.graph(instance).root)) return chain;
+  if (!planner.Started(instance) && !planner.MayStart(instance)) return chain;
+  const planning::PathSummary path = engine.SelectedPath(instance);
+  if (!(path.cost < planning::kInfinity)) return chain;
+  std::vector<ArcId> arcs = path.arcs;
+  std::stable_sort(arcs.begin(), arcs.end(), [&](ArcId a, ArcId b) {
+    return model.rank(model.arc(a).parent) < model.rank(model.arc(b).parent);
+  });
+  for (const ArcId arc : arcs) {
+    const planning::Arc& spec = model.arc(arc);
+    // the path runs on through entangled sources: their instances forecast their own work
+    if (planner.TopInstance(spec.graph) != instance) continue;
+    if (spec.action_count == 0) {
+      if (planner.IsChoice(arc)) break;  // what follows depends on perception
+      continue;
+    }
+    for (int i = 0; i < spec.action_count; ++i) {
+      const ActionId action = spec.first_action + i;
+      if (engine.done(action)) continue;
+      AgentId agent = planning::kNone;
+      double best = planning::kInfinity;
+      for (const AgentId allowed : model.action(action).agents) {
+        const double cost = engine.ActionCost(action, allowed);
+        if (cost < best) {
+          best = cost;
+          agent = allowed;
+        }
+      }
+      if (agent == planning::kNone || model.agent(agent).human) continue;
+      if (planner.busy(agent)) return chain;  // mid-action: the rest would start from a guess
+      if (chain.empty() && !(engine.arc_feasible(arc) && PredecessorsDone(engine, action))) {
+        return chain;  // the instance cannot act now
+      }
+      chain.emplace_back(action, agent);
+    }
+  }
+  return chain;
+}
+
+bool PredictedCosts::Update(const planning::Engine& engine, const planning::TaskPlanner& planner,
+                            std::vector<InstanceForecast>* forecasts) {
+  const planning::Model& model = engine.model();
+  bool changed = false;
+  for (const GraphId instance : model.concurrent()) {
+    const std::vector<std::pair<ActionId, AgentId>> chain = Chain(engine, planner, instance);
+    if (chain.empty()) continue;
+    std::vector<RobotTask> plan;
+    for (const auto& [action, agent] : chain) {
+      RobotTask task;
+      task.agent = model.agent(agent).name;
+      task.action = model.action(action).name;
+      task.arc = model.arc(model.action(action).arc).name;
+      task.object = model.graph(instance).object - 1;
+      plan.push_back(std::move(task));
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<RobotForecast> predicted = robots_->Forecast(plan);
+    InstanceForecast record;
+    record.instance = instance;
+    record.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (std::size_t i = 0; i < predicted.size() && i < chain.size(); ++i) {
+      const RobotForecast& forecast = predicted[i];
+      if (!forecast.accepted) break;
+      const double cost =
+          forecast.duration + (1.0 - forecast.success_probability) * failure_penalty_;
+      const auto [it, inserted] = costs_.try_emplace(chain[i], cost);
+      if (inserted || it->second != cost) changed = true;
+      it->second = cost;
+      record.entries.push_back({chain[i].first, chain[i].second, forecast, cost});
+    }
+    if (forecasts) forecasts->push_back(std::move(record));
+  }
+  return changed;
+}
+
+}  // namespace conchrc::app
