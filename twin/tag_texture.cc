@@ -59,7 +59,7 @@ cv::Mat MakeTagTexture(const TagTextureSpec& spec) {
   const int share = width / spec.tags;
   const int side = spec.tag_side_m > 0.0
                        ? static_cast<int>(std::lround(spec.tag_side_m * spec.pixels_per_metre))
-                       : static_cast<int>(std::min(0.7 * share, 0.8 * height));
+                       : static_cast<int>(std::min(0.62 * share, 0.8 * height));
   Require(side <= share, "tags overlap: " + std::to_string(spec.tags) + " tags of " +
                              std::to_string(spec.tag_side_m) + " m do not fit the circumference");
   Require(side <= height, "tag taller than the cylinder");

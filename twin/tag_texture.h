@@ -39,9 +39,17 @@
 // primitive cylinder decodes at none of them. Note zbar 0.23 also decodes mirrored codes, so a
 // decode alone would not prove the orientation: the comparison with the helper does.
 //
-// Sizing: with the defaults (4 tags on a 3 cm radius, 4-module quiet zone) a module is 1.2 mm;
-// zbar needs about 2 image pixels per module or more (a 480 px focal length at 0.25 m gives
-// 2.3 px and reads 20 of 24 rotations 15 degrees apart in the tests' helper).
+// Sizing: the defaults (3 tags each filling 62 % of its share of the circumference, a 2-module
+// quiet zone, 8100 px/m) were measured on the cell's 2 cm x 10 cm cylinders seen by the
+// inspection camera (fovy 20) from 0.3 m, 48 objects, 6 views each
+// (`conchrc perception eval-tags --objects 48 --seed 9 --views 6 --distance 0.3 --max-tilt 0.1
+// --max-offset 0.01 --width 1280 --height 960`, 2026-12-14): the former layout (4 tags filling
+// 70 %, 4-module quiet zone, 5400 px/m: 0.76 mm modules of 4 texture pixels) answered right for
+// 56 % of the objects (40 % at 640x480); this one (1.04 mm modules of 8 texture pixels, so the
+// cube faces' resampling keeps their edges sharp) for 96 %. zbar needs a few sharp image pixels
+// per module, and fails on tags that wrap too far round the cylinder: filling 70 % (84 degrees
+// of arc) read the synthetic views of tests/twin/tag_texture_test.cc less well, 55 % gave
+// smaller modules and 85 % in the twin.
 #pragma once
 
 #include <array>
@@ -59,15 +67,16 @@ struct TagTextureSpec {
   double radius_m = 0.03;
   double height_m = 0.10;
   // Tags evenly spaced around the circumference, >= 1.
-  int tags = 4;
+  int tags = 3;
   // Printed side of one tag including its quiet zone, metres around the circumference (arc
-  // length) and along the axis; 0 picks the largest that leaves 30% of each tag's share of the
-  // circumference as wood and fits 80% of the height.
+  // length) and along the axis; 0 picks 62 % of each tag's share of the circumference (the
+  // rest is wood), at most 80 % of the height.
   double tag_side_m = 0.0;
   // Texture resolution, pixels per metre of surface; >= 1000.
-  double pixels_per_metre = 5400.0;
-  // White quiet zone around the code, in modules (the QR standard asks for 4), >= 1.
-  int quiet_zone_modules = 4;
+  double pixels_per_metre = 8100.0;
+  // White quiet zone around the code, in modules, >= 1 (the QR standard asks for 4; zbar reads
+  // the cell's tags with 2, and the modules get larger for it).
+  int quiet_zone_modules = 2;
   // Seed of the wood grain behind the tags.
   std::uint64_t wood_seed = 1;
 };

@@ -125,7 +125,8 @@ cv::Mat BenchWood(int width, int height) {
   return wood;
 }
 
-// Unwrapped texture of a 3 cm x 10 cm cylinder at 5400 px/m with 4 tags (as twin/tag_texture.h).
+// Unwrapped texture of a 3 cm x 10 cm cylinder at 5400 px/m with 4 tags (the layout of
+// twin/tag_texture.h before 2026-12-14; a fixed input keeps the benchmark comparable).
 cv::Mat BenchTagTexture(const std::string& payload) {
   cv::Mat wood = BenchWood(1018, 540);
   cv::Mat code;

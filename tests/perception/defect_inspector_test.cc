@@ -24,6 +24,13 @@ std::vector<cv::Mat> RotationViews(const std::string& payload, int views, bool c
                                    int render = 1000) {
   twin::TagTextureSpec spec;
   spec.payload = payload;
+  // four tags 90 degrees apart on the helper's 3 cm cylinder: a tag faces the camera within 40
+  // degrees at every view of the rotation, which the early-stop and voting cases rely on (the
+  // cell's own layout, three tags, reads at every other view)
+  spec.tags = 4;
+  spec.quiet_zone_modules = 4;
+  spec.pixels_per_metre = 5400.0;
+  spec.tag_side_m = 0.7 * 2.0 * kPi * spec.radius_m / spec.tags;
   const cv::Mat texture = twin::MakeTagTexture(spec);
   const auto faces = twin::CylinderCubeFaces(texture);
   testing::CylinderViewParams p;

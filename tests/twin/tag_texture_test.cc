@@ -131,8 +131,9 @@ TEST(TagTextureTest, DecodesOnACylinderAtSeveralRotations) {
     const cv::Mat texture = MakeTagTexture(spec);
     const auto faces = CylinderCubeFaces(texture);
     testing::CylinderViewParams view;
-    // tag centres (every 90 degrees) within 6 degrees of the camera
-    for (double spin : {0.1, 0.5 * kPi - 0.05, kPi, 1.5 * kPi + 0.08}) {
+    // tag centres (every 360 / tags degrees) within 6 degrees of the camera
+    const double step = 2.0 * kPi / spec.tags;
+    for (double spin : {0.1, step - 0.05, 2 * step, 3 * step + 0.08}) {
       view.spin_rad = spin;
       EXPECT_TRUE(DecodesTo(decoder, testing::RenderCylinderView(texture, view), payload))
           << payload << " mesh layout, spin " << spin;
@@ -141,7 +142,7 @@ TEST(TagTextureTest, DecodesOnACylinderAtSeveralRotations) {
     }
     // tag centres 20 to 35 degrees off the camera
     perception::DefectInspector inspector;
-    for (double spin : {0.45, 0.5 * kPi - 0.6, kPi + 0.35}) {
+    for (double spin : {0.45, step - 0.6, 2 * step + 0.35}) {
       view.spin_rad = spin;
       for (bool cube : {false, true}) {
         const cv::Mat image = cube ? testing::RenderCylinderViewCube(faces, view)
