@@ -407,13 +407,21 @@ void ExecutionManager::AddApproachSteps(Agent agent, Target target, int object, 
         // (two symmetric fingers), but with arm_joint_5 mid-range instead of at its end stop.
         forward = -Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0);
       } else {
-        // Baxter's fingers between the object's tags (at 45 degrees to its faces), so the
-        // inspection camera sees every tag between them: of the four such headings the one
-        // nearest the arm's own forward direction
-        const double quarter = std::numbers::pi / 2;
-        const double between = knowledge_.objects[static_cast<size_t>(object)].yaw + quarter / 2;
+        // Baxter's fingers (closing along the gripper's y, across `forward`) where they hide the
+        // least of the object's tags from the inspection camera: with an even number of tags
+        // the finger axis passes between tags at both ends; with an odd number one end is
+        // bound to meet a tag, so the axis passes through a tag's centre and the other end
+        // between two tags, clear of the rest. Of those headings the one nearest the arm's own
+        // forward direction.
+        const int tags = std::max(1, knowledge_.object_tags);
+        const double share = 2.0 * std::numbers::pi / tags;
+        const double yaw = knowledge_.objects[static_cast<size_t>(object)].yaw;
+        const double axis = yaw + (tags % 2 == 0 ? share / 2 : 0.0);
+        // a half turn swaps the fingers: for an odd count it gives the headings half-way
+        const double spacing = tags % 2 == 0 ? share : share / 2;
+        const double first = axis - std::numbers::pi / 2;
         const double base_yaw = std::atan2(forward.y(), forward.x());
-        const double best = between + quarter * std::round((base_yaw - between) / quarter);
+        const double best = first + spacing * std::round((base_yaw - first) / spacing);
         forward = Eigen::Vector3d(std::cos(best), std::sin(best), 0);
       }
       grasp.rotation = pre.rotation = TopDown(forward);

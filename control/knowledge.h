@@ -46,6 +46,9 @@ struct KnowledgeBase {
   // The objects' cylinder: radius and height, m (the cell's objects: 0.02 x 0.10).
   double object_radius = 0.02;
   double object_height = 0.10;
+  // QR tags evenly spaced round each object, the first centred on its body x axis (the cell's
+  // textures: twin::TagTextureSpec::tags); where Baxter's fingers may hold it.
+  int object_tags = 3;
 
   // Baxter. Where the held object's centre goes (the manager derives the gripper pose from
   // these points and the grasp it holds the object with):

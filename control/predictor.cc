@@ -367,7 +367,8 @@ std::size_t Predictor::PredictSequence(const mjModel& twin_model, const mjData& 
       BeginKinematic(tier, *previous->model, *previous->data, *previous->manager,
                      previous->manager->knowledge());
     }
-    // (same tier: the manager goes on from where its last action left it, as the twin's does)
+    // (same tier: the manager goes on from where its last action left it, as the twin's does;
+    // restarting its controllers there shortened a youBot approach after a drive by a third)
     out[i] = RunKinematic(action.agent, action.request, twin.config());
     previous = tier;
     if (!out[i].accepted || out[i].result != ActionResult::kDone) return i + 1;

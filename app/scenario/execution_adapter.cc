@@ -13,6 +13,7 @@
 #include "control/predictor.h"
 #include "perception/scene_perception.h"
 #include "twin/operator_body.h"
+#include "twin/tag_texture.h"
 #include "twin/yaml_reader.h"
 
 namespace conchrc::app {
@@ -214,6 +215,7 @@ class ExecutionAgents : public RobotAgents {
     // The cell's layout. Its object and box poses are the exact initial ones, but no action is
     // grounded in them: SceneFeed::Stale holds an action until the scene has observed them.
     knowledge = control::DefaultKnowledge(loop.model(), *loop.data());
+    knowledge.object_tags = twin::TagTextureSpec{}.tags;  // as the cell printed them
     // the places that depend on where the cell file puts the operator
     const CellPlaces places = MakeCellPlaces(loop.cell());
     knowledge.youbot_handover_spot = {places.youbot_handover.x(), places.youbot_handover.y(),

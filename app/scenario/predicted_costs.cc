@@ -104,6 +104,9 @@ bool PredictedCosts::Update(const planning::Engine& engine, const planning::Task
     for (std::size_t i = 0; i < predicted.size() && i < chain.size(); ++i) {
       const RobotForecast& forecast = predicted[i];
       if (!forecast.accepted) break;
+      // a failure forecast from a forecast world (not the first step) is not charged: such
+      // chains have predicted a youBot approach unreachable that the twin then reached
+      if (i > 0 && !forecast.done) break;
       const double cost =
           forecast.duration + (1.0 - forecast.success_probability) * failure_penalty_;
       const auto [it, inserted] = costs_.try_emplace(chain[i], cost);

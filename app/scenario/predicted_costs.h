@@ -17,8 +17,11 @@
 // A forecast action costs its predicted duration plus (1 - its predicted success probability)
 // times the planner's failure penalty: the expected time when a failure costs what the planner
 // charges for one (a predicted failure, e.g. an unreachable object, costs the whole penalty
-// rather than +inf, so a wrong prediction cannot end the run). Actions never forecast keep the
-// graph file's costs.
+// rather than +inf, so a wrong prediction cannot end the run). Only the first action of a chain,
+// forecast from the real state, is charged for a predicted failure: a failure forecast from the
+// forecast world further down the chain (seen: a youBot approach after the drive, predicted
+// unreachable, which the twin then reached) leaves that action's cost as it was. Actions never
+// forecast keep the graph file's costs.
 #ifndef CONCHRC_APP_SCENARIO_PREDICTED_COSTS_H_
 #define CONCHRC_APP_SCENARIO_PREDICTED_COSTS_H_
 
