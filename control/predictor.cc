@@ -23,8 +23,8 @@ Predictor::Predictor(const mjModel& model, const mjData& data, PredictorConfig c
     }
   }
   servo_step_ = model.opt.timestep;
-  MakeTier(model, data, model.opt.timestep, config_.control_period, &exact_);
-  CopyState(model, data);
+  // (the exact tier is made at the first Simulate: a model copy and an mjData of the cell are
+  // tens of MB, and the planner's forecasts use the kinematic tiers only)
 
   // the kinematic tiers: one "physics step" per control tick, no dynamics
   MakeKinematicTier(model, data, config_.kinematic_period, &motion_);
@@ -380,6 +380,9 @@ Prediction Predictor::Simulate(const mjModel& twin_model, const mjData& twin_dat
                                const ExecutionManager& twin, Agent agent,
                                const ActionRequest& request) {
   Prediction prediction;
+  if (!exact_.model) {
+    MakeTier(twin_model, twin_data, twin_model.opt.timestep, config_.control_period, &exact_);
+  }
   CopyState(twin_model, twin_data);
   ExecutionManager& manager = *exact_.manager;
   manager.knowledge() = twin.knowledge();

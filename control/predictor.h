@@ -110,11 +110,13 @@ class Predictor {
                               const ExecutionManager& twin, std::span<const PlannedAction> actions,
                               std::span<Prediction> out, const KnowledgeBase* knowledge = nullptr);
 
-  // Full closed-loop prediction, same arguments (see the file comment).
+  // Full closed-loop prediction, same arguments (see the file comment). The first call copies
+  // the model once more (allocates).
   Prediction Simulate(const mjModel& twin_model, const mjData& twin_data,
                       const ExecutionManager& twin, Agent agent, const ActionRequest& request);
 
-  const mjModel& model() const { return *exact_.model; }
+  // The fast tier's model copy (the same layout as the twin's).
+  const mjModel& model() const { return *motion_.model; }
   const PredictorConfig& config() const { return config_; }
 
  private:
