@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "twin/operator_body.h"
+#include "twin/surface_texture.h"
 #include "twin/tag_texture.h"
 #include "twin/urdf_to_mjcf.h"
 
@@ -77,7 +78,8 @@ std::string OpenBox(const BoxConfig& box) {
 std::vector<std::string> DrawLabels(const ObjectsConfig& objects, std::mt19937_64& random) {
   if (!objects.labels.empty()) return objects.labels;
   static const char* const kChoices[] = {"FAULTY", "NON_FAULTY", "NA"};
-  std::uniform_int_distribution<int> pick(0, 2);
+  // a visual surface shows a defect or none (no NA)
+  std::uniform_int_distribution<int> pick(0, objects.surface == "visual" ? 1 : 2);
   std::vector<std::string> labels;
   for (int i = 0; i < objects.count; ++i) labels.emplace_back(kChoices[pick(random)]);
   return labels;
@@ -298,7 +300,20 @@ Assembly Assemble(const CellConfig& config) {
     spec.radius_m = objects.radius;
     spec.height_m = objects.height;
     spec.wood_seed = objects.seed * 1000 + static_cast<std::uint64_t>(i);
-    const std::array<cv::Mat, 6> faces = MakeTagCubeFaces(spec, 512);
+    cv::Mat surface;
+    if (objects.surface == "visual") {
+      // the visual evaluation's texture density (twin/inspection_evaluation.h: 640 px round)
+      const int width = 640;
+      const int height = std::max(
+          64, static_cast<int>(std::lround(width * objects.height / (2 * M_PI * objects.radius))));
+      // FAULTY: one or two defects of random kinds; NON_FAULTY: sound wood
+      const SurfaceTextureSpec visual = RandomSurfaceSpec(
+          spec.wood_seed, assembly.labels[i] == "FAULTY" ? 1.0 : 0.0, width, height);
+      surface = GenerateSurfaceTexture(visual, spec.wood_seed).image;
+    } else {
+      surface = MakeTagTexture(spec);
+    }
+    const std::array<cv::Mat, 6> faces = CylinderCubeFaces(surface, 512);
     static const char* const kFaceAttributes[] = {"fileright", "fileleft",  "fileup",
                                                   "filedown",  "filefront", "fileback"};
     static const char* const kFaceNames[] = {"px", "nx", "py", "ny", "pz", "nz"};
@@ -380,6 +395,13 @@ MjModelPtr Compile(const AssembledCell& cell, const std::string& mjcf, const std
 Cell Cell::Build(const CellConfig& config) {
   if (config.robots.empty()) {
     throw CellConfigError(config.source + ": robots: expected at least one robot");
+  }
+  if (config.objects.surface == "visual" &&
+      std::find(config.objects.labels.begin(), config.objects.labels.end(), "NA") !=
+          config.objects.labels.end()) {
+    throw CellConfigError(config.source +
+                          ": objects.labels: NA has no visual meaning with objects.surface visual "
+                          "(expected FAULTY or NON_FAULTY)");
   }
   Assembly assembly = Assemble(config);
   // First pass: compile without the keyframe to learn qpos addresses.

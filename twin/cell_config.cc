@@ -85,6 +85,15 @@ void ParseCamera(const YAML::Node& node, const std::string& source, const std::s
   reader.Finish();
 }
 
+// Visual surfaces show a defect or none: an NA label cannot be rendered.
+template <typename Fail>
+void CheckSurfaceLabels(const ObjectsConfig& objects, Fail fail) {
+  if (objects.surface != "visual") return;
+  for (const std::string& label : objects.labels) {
+    if (label == "NA") fail("NA has no visual meaning with objects.surface visual");
+  }
+}
+
 void ParseObjects(const YAML::Node& node, const std::string& source, ObjectsConfig* objects) {
   YamlReader reader(node, source, "objects");
   reader.ReadInt("count", &objects->count, 1, kMaxObjects);
@@ -104,7 +113,15 @@ void ParseObjects(const YAML::Node& node, const std::string& source, ObjectsConf
   reader.ReadNumber("height", &objects->height, 0.01, 0.5);
   reader.ReadNumber("mass", &objects->mass, 0.001, 10);
   reader.ReadNumber("min_separation", &objects->min_separation, 0, 10);
+  reader.Read("surface", &objects->surface);
+  if (objects->surface != "tag" && objects->surface != "visual") {
+    reader.Fail(reader.Get("surface"), "objects.surface",
+                "expected tag or visual, got '" + objects->surface + "'");
+  }
   reader.Finish();
+  CheckSurfaceLabels(*objects, [&](const std::string& message) {
+    reader.Fail(reader.Get("labels") ? reader.Get("labels") : node, "objects.labels", message);
+  });
   if (!objects->labels.empty() && static_cast<int>(objects->labels.size()) != objects->count) {
     reader.Fail(node, "objects.labels",
                 "expected " + std::to_string(objects->count) + " labels (objects.count), got " +
@@ -234,10 +251,12 @@ void ApplyOverride(CellConfig* config, const std::string& assignment) {
     config->objects.count = static_cast<int>(parsed.objects.labels.size());
   } else if (key == "objects.seed") {
     config->objects.seed = parsed.objects.seed;
+  } else if (key == "objects.surface") {
+    config->objects.surface = parsed.objects.surface;
   } else {
     throw CellConfigError("override '" + assignment +
                           "': this key cannot be overridden (expected timestep, objects.count, "
-                          "objects.labels or objects.seed)");
+                          "objects.labels, objects.seed or objects.surface)");
   }
 }
 

@@ -66,6 +66,10 @@ struct ObjectsConfig {
   double height = 0.10;          // [m]
   double mass = 0.08;            // [kg]
   double min_separation = 0.25;  // between object centres in the warehouse area [m]
+  // What the inspection looks at: "tag", QR tags carrying the label (the paper's surrogate), or
+  // "visual", a wood surface with rendered defects (cracks, knots, stains; FAULTY) or without
+  // (NON_FAULTY), from the seed; NA has no visual meaning there and is rejected.
+  std::string surface = "tag";
 };
 
 struct OperatorConfig {

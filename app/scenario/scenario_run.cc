@@ -6,6 +6,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <random>
 #include <stdexcept>
@@ -47,6 +48,11 @@ std::uint64_t SubSeed(std::uint64_t seed, std::uint64_t stream) {
 }
 
 double Round6(double value) { return std::round(value * 1e6) / 1e6; }
+
+// Where the right arm presents an object to the inspection camera (control/knowledge.cc: 0.3 m
+// along its line of sight) and the depth band taken as the object's, m.
+constexpr double kPresentingDepth = 0.3;
+constexpr double kDepthBand = 0.12;
 
 enum class Gesture { kNone, kPickUp, kPutDown };
 const char* GestureName(Gesture gesture) {
@@ -143,6 +149,10 @@ class ScenarioRun {
         perception::LoadGestureModels(config.har_models));
 
     perception::DefectInspectorConfig inspection;
+    // tagged objects are read by their QR tags, visual ones classified from their surface
+    inspection.mode = cell.config().objects.surface == "visual"
+                          ? perception::InspectionMode::kVisual
+                          : perception::InspectionMode::kTag;
     inspection.max_views = config.views;
     inspection.min_confidence = config.min_confidence;
     inspector_ = std::make_unique<perception::DefectInspector>(inspection);
@@ -431,9 +441,21 @@ class ScenarioRun {
       context_ = std::make_unique<twin::EglContext>();
       renderer_ = std::make_unique<twin::OffscreenRenderer>(*context_, loop_.model());
     }
+    const bool visual = cell_.config().objects.surface == "visual";
     const twin::Frame frame = renderer_->Render(loop_.data(), config_.inspection_camera,
-                                                config_.view_width, config_.view_height);
-    inspector_->AddView(frame.bgr, view);
+                                                config_.view_width, config_.view_height, visual);
+    cv::Mat mask;
+    if (visual) {
+      // the object alone: coloured pixels (not the gripper's grey fingers) near the presenting
+      // distance (not the wooden table behind, which is further than 0.5 m from the camera)
+      cv::Mat near, hsv, coloured;
+      cv::inRange(frame.depth, kPresentingDepth - kDepthBand, kPresentingDepth + kDepthBand, near);
+      // the fingers are grey: wood has colour (saturation above about 15 %)
+      cv::cvtColor(frame.bgr, hsv, cv::COLOR_BGR2HSV);
+      cv::inRange(hsv, cv::Scalar(0, 40, 0), cv::Scalar(180, 255, 255), coloured);
+      mask = near & coloured;
+    }
+    inspector_->AddView(frame.bgr, view, mask);
     return inspector_->Done();
   }
 

@@ -85,6 +85,7 @@ objects:
   height: 0.10
   mass: 0.08
   min_separation: 0.25
+  surface: tag             # tag: QR tags carry the label; visual: rendered defects (FAULTY) or none
 
 render:
   offscreen_width: 1280

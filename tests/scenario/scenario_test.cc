@@ -31,11 +31,14 @@ struct Outcome {
 };
 
 Outcome RunInspection(const std::vector<std::string>& labels, std::uint64_t seed,
-                      const std::string& mode, const std::vector<std::string>& overrides = {}) {
+                      const std::string& mode, const std::vector<std::string>& overrides = {},
+                      const std::vector<std::string>& cell_overrides = {}) {
   twin::CellConfig cell_config = twin::LoadCellConfig(twin::DefaultCellPath());
   std::string list;
   for (const std::string& label : labels) list += (list.empty() ? "" : ",") + label;
   twin::ApplyOverride(&cell_config, "objects.labels=" + list);
+  for (const std::string& assignment : cell_overrides)
+    twin::ApplyOverride(&cell_config, assignment);
   cell_config.objects.seed = seed;
   const twin::Cell cell = twin::Cell::Build(cell_config);
   ScenarioConfig config = LoadScenarioConfig("");
@@ -144,6 +147,22 @@ TEST(ScenarioTest, AnNaObjectEndsWithTheOperatorsCheck) {
   EXPECT_TRUE(HasEvent(outcome, "action_finished", "action", "put into box"));
   const std::string& where = outcome.where.at("object_0");
   EXPECT_TRUE(where == "faulty_box" || where == "non_faulty_box") << where;
+}
+
+// Beyond the paper: the object carries rendered defects instead of a tag, and the inspection
+// classifies its surface from the views (object masked by depth and colour, the fingers out).
+// The classifier's accuracy is measured in docs/benchmarks.md; this run checks the wiring.
+TEST(ScenarioTest, AVisuallyFaultyObjectIsClassifiedFromItsSurface) {
+  const Outcome outcome =
+      RunInspection({"FAULTY"}, 1, "concurrent", {}, {"objects.surface=visual"});
+  ASSERT_TRUE(outcome.run.completed) << outcome.run.reason;
+  const auto inspection =
+      std::find_if(outcome.events.begin(), outcome.events.end(),
+                   [](const nlohmann::json& e) { return e["type"] == "perception"; });
+  ASSERT_NE(inspection, outcome.events.end());
+  EXPECT_EQ((*inspection)["result"], "faulty");
+  EXPECT_FALSE((*inspection)["views"].empty());
+  EXPECT_EQ(outcome.where.at("object_0"), "faulty_box");
 }
 
 TEST(ScenarioTest, SequentialModeTakesLongerThanConcurrentMode) {

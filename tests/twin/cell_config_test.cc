@@ -75,5 +75,19 @@ TEST(CellConfigTest, OverridesGoThroughTheSameValidation) {
   EXPECT_THROW(ApplyOverride(&config, "novalue"), CellConfigError);
 }
 
+// The objects' surface: QR tags (the default) or a rendered wood surface with or without
+// defects, where an NA label means nothing.
+TEST(CellConfigTest, SurfaceIsTagOrVisualAndVisualRejectsNa) {
+  EXPECT_EQ(ParseCellConfig("{}", "cell.yaml", "").objects.surface, "tag");
+  CellConfig config = ParseCellConfig("{}", "cell.yaml", "");
+  ApplyOverride(&config, "objects.surface=visual");
+  EXPECT_EQ(config.objects.surface, "visual");
+  EXPECT_NE(ErrorOf("objects: {surface: paint}").find("objects.surface: expected tag or visual"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("objects: {surface: visual, count: 2, labels: [FAULTY, NA]}")
+                .find("objects.labels: NA has no visual meaning"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace conchrc::twin
