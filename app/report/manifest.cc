@@ -74,11 +74,20 @@ void RequireSameConfiguration(const json& first, const std::string& first_name, 
   for (const char* key : {"project_version", "mujoco_version"}) {
     if (first.value(key, json()) != other.value(key, json())) differ(key);
   }
-  // A per-run model (e.g. placement drawn from the seed) has no single hash: compare only
-  // when both folders have one.
-  const json a = first.value("model_hash", json());
-  const json b = other.value("model_hash", json());
-  if (!a.is_null() && !b.is_null() && a != b) differ("model_hash");
+  // Model hashes are compared run by run for the same seed and mode only: the seed draws the
+  // objects' placement and labels, so runs of different seeds of one configuration have
+  // different models (comparing the folders' single hashes made `conchrc run --runs 4 --jobs 2`
+  // refuse its own shards).
+  const json none = json::array();
+  for (const json& x : first.value("runs", none)) {
+    for (const json& y : other.value("runs", none)) {
+      if (x.value("seed", json()) == y.value("seed", json()) &&
+          x.value("mode", json()) == y.value("mode", json()) &&
+          x.value("model_hash", json()) != y.value("model_hash", json())) {
+        differ("model_hash");
+      }
+    }
+  }
 }
 
 }  // namespace conchrc::report

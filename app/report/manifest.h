@@ -28,8 +28,9 @@ nlohmann::json ReadManifest(const std::filesystem::path& path);
 
 // Throws ReportFileError naming both manifests when they describe different configurations:
 // `config` (without a top-level "seed", which differs between shards by design), project
-// version, MuJoCo version, or model hash differ. Statistics over different configurations
-// would mean nothing.
+// version or MuJoCo version, or the model hash of a run of the same seed and mode (each seed
+// draws its own placement, so runs of different seeds may have different models). Statistics
+// over different configurations would mean nothing.
 void RequireSameConfiguration(const nlohmann::json& first, const std::string& first_name,
                               const nlohmann::json& other, const std::string& other_name);
 

@@ -45,6 +45,9 @@ TEST(Manifest, SameConfigurationIgnoresOnlyTheSeed) {
   EXPECT_THROW(RequireSameConfiguration(a, "a", c, "c"), ReportFileError);
   const json d = MakeManifest({{"objects", 4}, {"seed", 1}}, {TestRun(1, "other")}, {});
   EXPECT_THROW(RequireSameConfiguration(a, "a", d, "d"), ReportFileError);
+  // another seed draws another placement: its model may differ
+  const json e = MakeManifest({{"objects", 4}, {"seed", 2}}, {TestRun(2, "other")}, {});
+  EXPECT_NO_THROW(RequireSameConfiguration(a, "a", e, "e"));
 }
 
 }  // namespace
