@@ -330,7 +330,7 @@ Assembly Assemble(const CellConfig& config) {
           << "      <geom name=\"" << name << "_geom\" type=\"cylinder\" size=\""
           << FormatNumbers({objects.radius, objects.height / 2}) << "\" mass=\""
           << FormatNumbers({objects.mass}) << "\" material=\"" << name
-          << "_mat\" condim=\"4\" friction=\"1 0.02 0.001\" contype=\"" << kObjectContype
+          << "_mat\" condim=\"6\" friction=\"1 0.02 0.001\" contype=\"" << kObjectContype
           << "\" conaffinity=\"" << kObjectConaffinity << "\"/>\n"
           << "    </body>\n";
     // MuJoCo 2.2.2 welds bodies, not sites: body1 is the site's body; the execution manager

@@ -792,6 +792,7 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
       Segment& attach = Push(SegmentKind::kAttach);
       attach.side = side_index;
       attach.object = request.object;
+      attach.upright = true;
       AddWait(0.15);
       AddArm(side, kCarry, ArmSeconds(1.0));
       stand_up();
@@ -954,6 +955,15 @@ control::UpdateResult OperatorModel::Update(double t, double /*dt*/, const mjMod
           failure_ = "the object is not at the hand (moved away?)";
         } else if (control::Attach(welds_.model, *data, weld)) {
           held_[s] = segment.object;
+          if (segment.upright) {
+            // an object from the floor may lie on its side: the operator takes it upright, so
+            // that it is put down standing (the weld's relative orientation: object axis up)
+            mjtNum holder_inverse[4];
+            mju_negQuat(holder_inverse, data->xquat + 4 * welds_.model->eq_obj1id[weld]);
+            const mjtNum up[4] = {1, 0, 0, 0};
+            mju_mulQuat(welds_.model->eq_data + mjNEQDATA * weld + control::kWeldRelQuat,
+                        holder_inverse, up);
+          }
         } else {
           failure_ = "no weld between that hand and the object";
         }

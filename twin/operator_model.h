@@ -199,8 +199,9 @@ class OperatorModel : public control::Controller {
     std::array<double, kJoints> target{};
     // kBase: straight line to target[0..1] with a trapezoidal profile at speed / acceleration
     double speed = 1.0, acceleration = 0.8;
-    // kAttach / kRelease
+    // kAttach / kRelease; kAttach with `upright`: the hand rights the object as it takes it
     int side = 0, object = -1;
+    bool upright = false;
     // kMark: 0 motion starts, 1 gesture starts, 2 gesture ends
     int mark = 0;
   };

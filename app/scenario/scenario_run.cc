@@ -52,6 +52,9 @@ double Round6(double value) { return std::round(value * 1e6) / 1e6; }
 // Where the right arm presents an object to the inspection camera (control/knowledge.cc: 0.3 m
 // along its line of sight) and the depth band taken as the object's, m.
 constexpr double kPresentingDepth = 0.3;
+// A dropped object is at rest below this speed, m/s; the operator waits at most this long, s.
+constexpr double kRestSpeed = 0.01;
+constexpr double kSettleTimeout = 8.0;
 constexpr double kDepthBand = 0.12;
 
 enum class Gesture { kNone, kPickUp, kPutDown };
@@ -583,6 +586,16 @@ class ScenarioRun {
     AdvanceOperator();
   }
 
+  // Linear speed of object `index`'s free body, m/s.
+  double ObjectSpeed(int index) const {
+    const mjModel& m = loop_.model();
+    const std::string joint = cell_.objects()[static_cast<std::size_t>(index)].name + "_free";
+    const int id = mj_name2id(&m, mjOBJ_JOINT, joint.c_str());
+    if (id < 0) return 0.0;
+    const mjtNum* v = loop_.data().qvel + m.jnt_dofadr[id];
+    return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  }
+
   // Starts the next step of the front job when the body is free.
   void AdvanceOperator() {
     while (!operator_jobs_.empty() && !operator_->busy()) {
@@ -594,6 +607,13 @@ class ScenarioRun {
         operator_jobs_.pop_front();
         Finish(a, true, "", duration);
         continue;
+      }
+      // A dropped object first comes to rest (it falls, bounces and rolls): the operator
+      // watches it settle, up to kSettleTimeout, before going for it.
+      const twin::OperatorRequest& next = job.steps[job.next].request;
+      if (next.behaviour == twin::Behaviour::kFetch && next.object >= 0 &&
+          ObjectSpeed(next.object) > kRestSpeed && loop_.time() - job.started < kSettleTimeout) {
+        return;
       }
       const twin::StartResult started =
           operator_->Start(job.steps[job.next].request, *loop_.data());
