@@ -882,9 +882,26 @@ void OperatorModel::BeginSegment(double t) {
   }
 }
 
+void OperatorModel::KeepUpright(const mjData& data) {
+  // An object from the floor may lie on its side. The operator rights it as they take it and keeps
+  // it upright however the arm turns while carrying it (a wrist this arm model does not have), so
+  // that it is put down standing: the weld's relative orientation is renewed from the hand's
+  // present one, the object's axis vertical.
+  for (std::size_t s = 0; s < 2; ++s) {
+    if (!keep_upright_[s] || held_[s] < 0) continue;
+    const int weld = welds_.weld[s][static_cast<std::size_t>(held_[s])];
+    mjtNum holder_inverse[4];
+    mju_negQuat(holder_inverse, data.xquat + 4 * welds_.model->eq_obj1id[weld]);
+    const mjtNum up[4] = {1, 0, 0, 0};
+    mju_mulQuat(welds_.model->eq_data + mjNEQDATA * weld + control::kWeldRelQuat, holder_inverse,
+                up);
+  }
+}
+
 control::UpdateResult OperatorModel::Update(double t, double /*dt*/, const mjModel& model,
                                             mjData* data) {
   control::UpdateResult status;
+  KeepUpright(*data);
   // play segments; instantaneous and finished ones hand over to the next within this tick
   int guard = 0;
   while (active_ && guard++ < kMaxSegments + 1) {
@@ -955,15 +972,8 @@ control::UpdateResult OperatorModel::Update(double t, double /*dt*/, const mjMod
           failure_ = "the object is not at the hand (moved away?)";
         } else if (control::Attach(welds_.model, *data, weld)) {
           held_[s] = segment.object;
-          if (segment.upright) {
-            // an object from the floor may lie on its side: the operator takes it upright, so
-            // that it is put down standing (the weld's relative orientation: object axis up)
-            mjtNum holder_inverse[4];
-            mju_negQuat(holder_inverse, data->xquat + 4 * welds_.model->eq_obj1id[weld]);
-            const mjtNum up[4] = {1, 0, 0, 0};
-            mju_mulQuat(welds_.model->eq_data + mjNEQDATA * weld + control::kWeldRelQuat,
-                        holder_inverse, up);
-          }
+          keep_upright_[s] = segment.upright;
+          KeepUpright(*data);
         } else {
           failure_ = "no weld between that hand and the object";
         }
@@ -975,6 +985,7 @@ control::UpdateResult OperatorModel::Update(double t, double /*dt*/, const mjMod
         if (held_[s] >= 0) {
           control::Detach(welds_.model, welds_.weld[s][static_cast<std::size_t>(held_[s])]);
           held_[s] = -1;
+          keep_upright_[s] = false;
         }
         finished = true;
         break;

@@ -238,6 +238,7 @@ class OperatorModel : public control::Controller {
                  std::array<double, 2>* posture, double* residual);
   void Finish(double t, AckResult result, std::string_view reason);
   void BeginSegment(double t);
+  void KeepUpright(const mjData& data);
 
   OperatorModelConfig config_;
   std::mt19937_64& rng_;
@@ -269,6 +270,8 @@ class OperatorModel : public control::Controller {
   OperatorAck current_{};
   int next_id_ = 1;
   std::array<int, 2> held_{-1, -1};
+  // per hand: the held object is kept upright (see KeepUpright)
+  std::array<bool, 2> keep_upright_{false, false};
   std::string_view failure_;  // set by a segment that fails
 
   std::array<OperatorAck, kAckCapacity> acks_{};

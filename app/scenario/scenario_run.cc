@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <map>
 #include <memory>
@@ -705,8 +706,13 @@ class ScenarioRun {
         }
       }
       if (where == "operator") {
-        why = "left with the operator: not in a box at the end of the run (at " +
-              std::to_string(p.x()).substr(0, 5) + ", " + std::to_string(p.y()).substr(0, 5) + ")";
+        // the axis's tilt from the vertical tells a fallen object from one standing
+        const double tilt =
+            std::acos(std::clamp(d.xmat[9 * object.body + 8], -1.0, 1.0)) * 180.0 / M_PI;
+        char at[96];
+        std::snprintf(at, sizeof(at), "(at %.3f, %.3f, %.3f, tilted %.0f deg)", p.x(), p.y(), p.z(),
+                      tilt);
+        why = std::string("left with the operator: not in a box at the end of the run ") + at;
       } else if ((where == "faulty_box") != (object.label == "FAULTY") && object.label != "NA") {
         why = "in the wrong box";
       }

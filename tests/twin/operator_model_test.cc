@@ -54,15 +54,22 @@ class OperatorModelTest : public conchrc::testing::MujocoTest {
   }
 
   // Puts object `i` upright at `position` (world, centre), at rest.
-  void PlaceObject(int i, const Eigen::Vector3d& position) {
+  // `lying`: on its side, the axis along the world's y
+  void PlaceObject(int i, const Eigen::Vector3d& position, bool lying = false) {
     const CellObject& object = cell_->objects()[static_cast<std::size_t>(i)];
     const mjModel& m = loop_->model();
     mjData* d = loop_->data();
     const int q = m.jnt_qposadr[object.joint], v = m.jnt_dofadr[object.joint];
     for (int k = 0; k < 3; ++k) d->qpos[q + k] = position[k];
     d->qpos[q + 3] = 1, d->qpos[q + 4] = d->qpos[q + 5] = d->qpos[q + 6] = 0;
+    if (lying) d->qpos[q + 3] = d->qpos[q + 4] = std::sqrt(0.5);
     for (int k = 0; k < 6; ++k) d->qvel[v + k] = 0;
     mj_forward(&m, d);
+  }
+  // The object's axis from the vertical, degrees.
+  double ObjectTilt(int i) const {
+    const int body = cell_->objects()[static_cast<std::size_t>(i)].body;
+    return std::acos(std::clamp(loop_->data()->xmat[9 * body + 8], -1.0, 1.0)) * 180.0 / M_PI;
   }
   Eigen::Vector3d ObjectPosition(int i) const {
     const int body = cell_->objects()[static_cast<std::size_t>(i)].body;
@@ -207,6 +214,28 @@ TEST_F(OperatorModelTest, FetchesAnObjectFromTheFloorAndComesBack) {
   EXPECT_NEAR(loop_->data()->qpos[crouch], 0.0, 0.01);
   EXPECT_NEAR(loop_->data()->qpos[bend], 0.0, 0.02);
   std::printf("  fetch from the floor: %.2f s, lowest hand %.3f m\n", ack.duration, lowest_hand);
+}
+
+TEST_F(OperatorModelTest, AnObjectLyingOnTheFloorIsCarriedAndPutDownStanding) {
+  PlaceObject(0, Eigen::Vector3d(1.9, 0.9, 0.025), /*lying=*/true);
+  loop_->StepFor(0.3);
+  ASSERT_GT(ObjectTilt(0), 80.0);
+  OperatorRequest fetch;
+  fetch.behaviour = Behaviour::kFetch;
+  fetch.object = 0;
+  fetch.base = op_->BasePose(*loop_->data());
+  OperatorAck ack = Run(fetch);
+  ASSERT_EQ(ack.result, AckResult::kDone) << ack.reason;
+  EXPECT_LT(ObjectTilt(0), 10.0) << "carried upright";
+  OperatorRequest put;
+  put.behaviour = Behaviour::kPutDown;
+  put.object = 0;
+  put.point = Eigen::Vector3d(1.02, 0.5, 0.8);
+  ack = Run(put);
+  ASSERT_EQ(ack.result, AckResult::kDone) << ack.reason;
+  loop_->StepFor(1.0);
+  EXPECT_LT(ObjectTilt(0), 10.0) << "standing on the table";
+  EXPECT_LT((ObjectPosition(0) - put.point).norm(), 0.07);
 }
 
 TEST_F(OperatorModelTest, GesturesMoveTheWristUpAndDown) {
