@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -309,24 +310,35 @@ bool OperatorModel::FindStand(const mjData& data, Side side, const Eigen::Vector
                               const Eigen::Vector3d& point, Eigen::Vector3d* stand, ArmPose* arm,
                               Posture* posture, double* residual) {
   // A person steps closer before bending over, and bends before squatting: for each posture in
-  // order of effort, the present place, then steps of 5 cm towards the point.
+  // order of effort, the present place, then steps of 5 cm towards the point or, where the table
+  // is in the way, sideways along it (bringing the other shoulder in line with a point off to
+  // one side).
   const Eigen::Vector2d target = point.head<2>() - body_origin_.head<2>();
   Eigen::Vector2d toward = target - base.head<2>();
   const bool can_step = toward.norm() >= 1e-6;
   if (can_step) toward.normalize();
+  const Eigen::Vector2d sideways(-std::sin(base.z()), std::cos(base.z()));
   double best = 1e300;
   for (const Posture& candidate : kPostures) {
+    bool toward_blocked = !can_step;
     for (double step = 0.0; step <= config_.max_step + 1e-9; step += 0.05) {
-      if (step > 0.0 && !can_step) break;
-      const Eigen::Vector2d xy = base.head<2>() + step * toward;
-      if (step > 0.0 && !StandClear(xy)) break;
-      const Eigen::Vector3d place(xy.x(), xy.y(), base.z());
-      if (PlanReach(data, side, place, point, 0.0, arm, residual, candidate)) {
-        *stand = place;
-        *posture = candidate;
-        return true;
+      const std::array<Eigen::Vector2d, 3> directions = {toward, sideways, -sideways};
+      for (std::size_t k = 0; k < directions.size(); ++k) {
+        if (step == 0.0 && k > 0) break;
+        if (k == 0 && step > 0.0 && toward_blocked) continue;
+        const Eigen::Vector2d xy = base.head<2>() + step * directions[k];
+        if (step > 0.0 && !StandClear(xy)) {
+          if (k == 0) toward_blocked = true;
+          continue;
+        }
+        const Eigen::Vector3d place(xy.x(), xy.y(), base.z());
+        if (PlanReach(data, side, place, point, 0.0, arm, residual, candidate)) {
+          *stand = place;
+          *posture = candidate;
+          return true;
+        }
+        if (step == 0.0) best = std::min(best, *residual);
       }
-      if (step == 0.0) best = std::min(best, *residual);
     }
   }
   *stand = base;
@@ -664,6 +676,8 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
       break;
     }
     case Behaviour::kPutDown: {
+      // whatever way it was taken, an object is put down standing
+      Push(SegmentKind::kUpright).side = side_index;
       const Eigen::Vector3d hand = hand_for_object(request.point);
       if (!reach(base_now, hand, Eigen::Vector3d(0, 0, 0.08), 0.9)) return reject_reach(hand);
       Segment& release = Push(SegmentKind::kRelease);
@@ -882,6 +896,18 @@ void OperatorModel::BeginSegment(double t) {
   }
 }
 
+void OperatorModel::HoldUpright(int side, const mjData& data) {
+  // the object keeps its heading about the vertical: the horizontal direction of its x axis (of
+  // its y axis when the x axis is near the vertical, the object lying on its side)
+  const auto s = static_cast<std::size_t>(side);
+  const mjtNum* r = data.xmat + 9 * welds_.object_body[static_cast<std::size_t>(held_[s])];
+  const double heading =
+      std::abs(r[6]) < 0.9 ? std::atan2(r[3], r[0]) : std::atan2(r[4], r[1]) - std::numbers::pi / 2;
+  upright_quat_[s] = {std::cos(heading / 2), 0.0, 0.0, std::sin(heading / 2)};
+  keep_upright_[s] = true;
+  KeepUpright(data);
+}
+
 void OperatorModel::KeepUpright(const mjData& data) {
   // An object from the floor may lie on its side. The operator rights it as they take it and keeps
   // it upright however the arm turns while carrying it (a wrist this arm model does not have), so
@@ -892,9 +918,8 @@ void OperatorModel::KeepUpright(const mjData& data) {
     const int weld = welds_.weld[s][static_cast<std::size_t>(held_[s])];
     mjtNum holder_inverse[4];
     mju_negQuat(holder_inverse, data.xquat + 4 * welds_.model->eq_obj1id[weld]);
-    const mjtNum up[4] = {1, 0, 0, 0};
     mju_mulQuat(welds_.model->eq_data + mjNEQDATA * weld + control::kWeldRelQuat, holder_inverse,
-                up);
+                upright_quat_[s].data());
   }
 }
 
@@ -972,8 +997,7 @@ control::UpdateResult OperatorModel::Update(double t, double /*dt*/, const mjMod
           failure_ = "the object is not at the hand (moved away?)";
         } else if (control::Attach(welds_.model, *data, weld)) {
           held_[s] = segment.object;
-          keep_upright_[s] = segment.upright;
-          KeepUpright(*data);
+          if (segment.upright) HoldUpright(segment.side, *data);
         } else {
           failure_ = "no weld between that hand and the object";
         }
@@ -987,6 +1011,12 @@ control::UpdateResult OperatorModel::Update(double t, double /*dt*/, const mjMod
           held_[s] = -1;
           keep_upright_[s] = false;
         }
+        finished = true;
+        break;
+      }
+      case SegmentKind::kUpright: {
+        const auto s = static_cast<std::size_t>(segment.side);
+        if (held_[s] >= 0) HoldUpright(segment.side, *data);
         finished = true;
         break;
       }

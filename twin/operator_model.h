@@ -190,7 +190,7 @@ class OperatorModel : public control::Controller {
   const OperatorModelConfig& config() const { return config_; }
 
  private:
-  enum class SegmentKind { kWait, kJoints, kBase, kSettleBase, kAttach, kRelease, kMark };
+  enum class SegmentKind { kWait, kJoints, kBase, kSettleBase, kAttach, kRelease, kUpright, kMark };
   struct Segment {
     SegmentKind kind = SegmentKind::kWait;
     double duration = 0.0;  // planned [s] (kSettleBase: timeout)
@@ -199,7 +199,8 @@ class OperatorModel : public control::Controller {
     std::array<double, kJoints> target{};
     // kBase: straight line to target[0..1] with a trapezoidal profile at speed / acceleration
     double speed = 1.0, acceleration = 0.8;
-    // kAttach / kRelease; kAttach with `upright`: the hand rights the object as it takes it
+    // kAttach / kRelease / kUpright; kAttach with `upright` or kUpright: the hand rights the
+    // object it holds and keeps it upright from then on
     int side = 0, object = -1;
     bool upright = false;
     // kMark: 0 motion starts, 1 gesture starts, 2 gesture ends
@@ -238,6 +239,7 @@ class OperatorModel : public control::Controller {
                  std::array<double, 2>* posture, double* residual);
   void Finish(double t, AckResult result, std::string_view reason);
   void BeginSegment(double t);
+  void HoldUpright(int side, const mjData& data);
   void KeepUpright(const mjData& data);
 
   OperatorModelConfig config_;
@@ -272,7 +274,8 @@ class OperatorModel : public control::Controller {
   std::array<int, 2> held_{-1, -1};
   // per hand: the held object is kept upright (see KeepUpright)
   std::array<bool, 2> keep_upright_{false, false};
-  std::string_view failure_;  // set by a segment that fails
+  std::array<std::array<mjtNum, 4>, 2> upright_quat_{};  // the orientation kept, world frame
+  std::string_view failure_;                             // set by a segment that fails
 
   std::array<OperatorAck, kAckCapacity> acks_{};
   int ack_head_ = 0, ack_count_ = 0;
