@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -46,6 +45,8 @@ constexpr ArmPose kGestureDown = {0.05, 0.10, 0.10, -0.3};  // arm hanging strai
 
 // A hand takes an object whose centre is this close to the hand site [m].
 constexpr double kGraspReach = 0.05;
+// [m] how close a precise reach (a put-down) gets the hand to its point where it can
+constexpr double kPreciseReach = 0.005;
 
 int ArmOffset(Side side) { return side == Side::kRight ? 3 : 7; }
 constexpr int kPostureOffset = 11;  // crouch, bend
@@ -307,8 +308,9 @@ bool OperatorModel::StandClear(const Eigen::Vector2d& base) const {
 }
 
 bool OperatorModel::FindStand(const mjData& data, Side side, const Eigen::Vector3d& base,
-                              const Eigen::Vector3d& point, Eigen::Vector3d* stand, ArmPose* arm,
-                              Posture* posture, double* residual) {
+                              const Eigen::Vector3d& point, double tolerance,
+                              Eigen::Vector3d* stand, ArmPose* arm, Posture* posture,
+                              double* residual) {
   // A person steps closer before bending over, and bends before squatting: for each posture in
   // order of effort, the present place, then steps of 5 cm towards the point or, where the table
   // is in the way, sideways along it (bringing the other shoulder in line with a point off to
@@ -332,7 +334,8 @@ bool OperatorModel::FindStand(const mjData& data, Side side, const Eigen::Vector
           continue;
         }
         const Eigen::Vector3d place(xy.x(), xy.y(), base.z());
-        if (PlanReach(data, side, place, point, 0.0, arm, residual, candidate)) {
+        if (PlanReach(data, side, place, point, 0.0, arm, residual, candidate) &&
+            *residual <= tolerance) {
           *stand = place;
           *posture = candidate;
           return true;
@@ -583,10 +586,17 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
   };
   const auto stand_up = [&] { adopt(kUpright); };
   // `approach`: the hand goes to point + approach first, then straight in (zero: directly)
+  // `precise`: where the hand can, it gets within kPreciseReach of the point (a put-down lets go
+  // of the object just above the table, not a free fall of up to reach_tolerance)
   const auto reach = [&](const Eigen::Vector3d& base, const Eigen::Vector3d& point,
-                         const Eigen::Vector3d& approach, double seconds) {
+                         const Eigen::Vector3d& approach, double seconds, bool precise = false) {
     // find where to stand (a step towards the point if needed) and how to bend, then reach
-    if (!FindStand(data, side, base, point, &stand, &q, &posture, &residual)) return false;
+    if (!(precise &&
+          FindStand(data, side, base, point, kPreciseReach, &stand, &q, &posture, &residual)) &&
+        !FindStand(data, side, base, point, config_.reach_tolerance, &stand, &q, &posture,
+                   &residual)) {
+      return false;
+    }
     if ((stand - base).head<2>().norm() > 1e-6) {
       stand_up();
       AddWalk(base, stand);
@@ -679,7 +689,9 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
       // whatever way it was taken, an object is put down standing
       Push(SegmentKind::kUpright).side = side_index;
       const Eigen::Vector3d hand = hand_for_object(request.point);
-      if (!reach(base_now, hand, Eigen::Vector3d(0, 0, 0.08), 0.9)) return reject_reach(hand);
+      if (!reach(base_now, hand, Eigen::Vector3d(0, 0, 0.08), 0.9, /*precise=*/true)) {
+        return reject_reach(hand);
+      }
       Segment& release = Push(SegmentKind::kRelease);
       release.side = side_index;
       AddWait(0.15);
@@ -897,13 +909,20 @@ void OperatorModel::BeginSegment(double t) {
 }
 
 void OperatorModel::HoldUpright(int side, const mjData& data) {
-  // the object keeps its heading about the vertical: the horizontal direction of its x axis (of
-  // its y axis when the x axis is near the vertical, the object lying on its side)
+  // The least turn that brings the object's axis to the vertical, up or down, whichever is
+  // nearer (a cylinder stands either way): its heading and the side its tags face are kept.
   const auto s = static_cast<std::size_t>(side);
-  const mjtNum* r = data.xmat + 9 * welds_.object_body[static_cast<std::size_t>(held_[s])];
-  const double heading =
-      std::abs(r[6]) < 0.9 ? std::atan2(r[3], r[0]) : std::atan2(r[4], r[1]) - std::numbers::pi / 2;
-  upright_quat_[s] = {std::cos(heading / 2), 0.0, 0.0, std::sin(heading / 2)};
+  const int body = welds_.object_body[static_cast<std::size_t>(held_[s])];
+  const mjtNum* r = data.xmat + 9 * body;
+  const mjtNum axis[3] = {r[2], r[5], r[8]};
+  const mjtNum vertical[3] = {0, 0, axis[2] >= 0 ? 1.0 : -1.0};
+  mjtNum turn_axis[3];
+  mju_cross(turn_axis, axis, vertical);
+  const mjtNum sine = mju_normalize3(turn_axis);
+  const mjtNum angle = std::atan2(sine, mju_dot3(axis, vertical));
+  mjtNum turn[4] = {1, 0, 0, 0};
+  if (sine > 1e-9) mju_axisAngle2Quat(turn, turn_axis, angle);
+  mju_mulQuat(upright_quat_[s].data(), turn, data.xquat + 4 * body);
   keep_upright_[s] = true;
   KeepUpright(data);
 }
@@ -994,7 +1013,11 @@ control::UpdateResult OperatorModel::Update(double t, double /*dt*/, const mjMod
           gap += d * d;
         }
         if (gap > kGraspReach * kGraspReach) {
-          failure_ = "the object is not at the hand (moved away?)";
+          char text[96];
+          std::snprintf(text, sizeof text,
+                        "the object is %.3f m from the hand, beyond its grasp (moved away?)",
+                        std::sqrt(gap));
+          failure_ = text;
         } else if (control::Attach(welds_.model, *data, weld)) {
           held_[s] = segment.object;
           if (segment.upright) HoldUpright(segment.side, *data);

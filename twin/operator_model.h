@@ -232,11 +232,12 @@ class OperatorModel : public control::Controller {
   Eigen::Vector3d JointBase(const Eigen::Vector3d& world) const;  // world pose -> base refs
   // Whether a base position (joint coordinates) is clear of the obstacle grown by body_radius.
   bool StandClear(const Eigen::Vector2d& base) const;
-  // A base pose (joint coordinates) from which `side` reaches `point` (the present one if it
-  // does, else a step of at most max_step towards it), with the arm pose; false if none.
+  // A base pose (joint coordinates) from which `side` reaches `point` within `tolerance` (the
+  // present one if it does, else a step of at most max_step towards it or along the obstacle),
+  // with the arm pose; false if none.
   bool FindStand(const mjData& data, Side side, const Eigen::Vector3d& base,
-                 const Eigen::Vector3d& point, Eigen::Vector3d* stand, std::array<double, 4>* arm,
-                 std::array<double, 2>* posture, double* residual);
+                 const Eigen::Vector3d& point, double tolerance, Eigen::Vector3d* stand,
+                 std::array<double, 4>* arm, std::array<double, 2>* posture, double* residual);
   void Finish(double t, AckResult result, std::string_view reason);
   void BeginSegment(double t);
   void HoldUpright(int side, const mjData& data);

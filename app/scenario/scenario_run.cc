@@ -706,9 +706,10 @@ class ScenarioRun {
         }
       }
       if (where == "operator") {
-        // the axis's tilt from the vertical tells a fallen object from one standing
+        // the axis's tilt from the vertical (either way up) tells a fallen object from a standing
+        // one
         const double tilt =
-            std::acos(std::clamp(d.xmat[9 * object.body + 8], -1.0, 1.0)) * 180.0 / M_PI;
+            std::acos(std::min(std::abs(d.xmat[9 * object.body + 8]), 1.0)) * 180.0 / M_PI;
         char at[96];
         std::snprintf(at, sizeof(at), "(at %.3f, %.3f, %.3f, tilted %.0f deg)", p.x(), p.y(), p.z(),
                       tilt);

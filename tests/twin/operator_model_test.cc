@@ -66,10 +66,10 @@ class OperatorModelTest : public conchrc::testing::MujocoTest {
     for (int k = 0; k < 6; ++k) d->qvel[v + k] = 0;
     mj_forward(&m, d);
   }
-  // The object's axis from the vertical, degrees.
+  // The object's axis from the vertical (up or down: a cylinder stands either way), degrees.
   double ObjectTilt(int i) const {
     const int body = cell_->objects()[static_cast<std::size_t>(i)].body;
-    return std::acos(std::clamp(loop_->data()->xmat[9 * body + 8], -1.0, 1.0)) * 180.0 / M_PI;
+    return std::acos(std::min(std::abs(loop_->data()->xmat[9 * body + 8]), 1.0)) * 180.0 / M_PI;
   }
   Eigen::Vector3d ObjectPosition(int i) const {
     const int body = cell_->objects()[static_cast<std::size_t>(i)].body;
@@ -183,6 +183,9 @@ TEST_F(OperatorModelTest, TakesAnObjectAndPutsItDownWhereAsked) {
   EXPECT_LT((ObjectPosition(0) - put.point).norm(), 0.07);
   // the hand went away and the object stayed
   EXPECT_GT((op_->HandPosition(*loop_->data(), Side::kRight) - ObjectPosition(0)).norm(), 0.1);
+  EXPECT_LT(ObjectTilt(0), 5.0) << "standing";
+  std::printf("  put down: %.3f m from the point, tilted %.1f deg\n",
+              (ObjectPosition(0) - put.point).norm(), ObjectTilt(0));
 }
 
 TEST_F(OperatorModelTest, FetchesAnObjectFromTheFloorAndComesBack) {
