@@ -916,7 +916,12 @@ void ExecutionManager::Tick(double t, const mjModel& model, mjData* data) {
       const int site = arms_[static_cast<size_t>(ArmIndex(static_cast<Agent>(holder)))].arm->site();
       const Eigen::Vector3d d =
           Eigen::Vector3d(data->xpos + 3 * body) - Eigen::Vector3d(data->site_xpos + 3 * site);
-      if (d.norm() > config_.drop_distance) {
+      if (d.norm() > config_.drop_distance && run.request.kind == ActionKind::kUngrasp &&
+          holder == a) {
+        // letting go of an object another hand has already taken (and pulled away) is the
+        // ungrasp's outcome, not a drop
+        Release(agent);
+      } else if (d.norm() > config_.drop_distance) {
         const bool injected = run.dropped_injected;
         Release(static_cast<Agent>(holder));
         HoldAgent(agent);

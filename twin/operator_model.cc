@@ -1013,11 +1013,12 @@ control::UpdateResult OperatorModel::Update(double t, double /*dt*/, const mjMod
           gap += d * d;
         }
         if (gap > kGraspReach * kGraspReach) {
-          char text[96];
-          std::snprintf(text, sizeof text,
-                        "the object is %.3f m from the hand, beyond its grasp (moved away?)",
-                        std::sqrt(gap));
-          failure_ = text;
+          const int length = std::snprintf(
+              failure_text_.data(), failure_text_.size(),
+              "the object is %.3f m from the hand, beyond its grasp (moved away?)", std::sqrt(gap));
+          failure_ = std::string_view(
+              failure_text_.data(),
+              std::min(static_cast<std::size_t>(std::max(length, 0)), failure_text_.size() - 1));
         } else if (control::Attach(welds_.model, *data, weld)) {
           held_[s] = segment.object;
           if (segment.upright) HoldUpright(segment.side, *data);

@@ -277,6 +277,7 @@ class OperatorModel : public control::Controller {
   std::array<bool, 2> keep_upright_{false, false};
   std::array<std::array<mjtNum, 4>, 2> upright_quat_{};  // the orientation kept, world frame
   std::string_view failure_;                             // set by a segment that fails
+  std::array<char, 96> failure_text_{};  // a failure's formatted text (no allocation when stepping)
 
   std::array<OperatorAck, kAckCapacity> acks_{};
   int ack_head_ = 0, ack_count_ = 0;

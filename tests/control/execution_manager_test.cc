@@ -154,6 +154,25 @@ TEST_F(ExecutionManagerTest, ADropDuringACarryIsAcknowledged) {
   EXPECT_EQ(twin.manager->held_object(Agent::kBaxterRight), -1);
 }
 
+TEST_F(ExecutionManagerTest, AnUngraspAfterAnotherHandTookTheObjectIsNotADrop) {
+  // The hand-over: the operator takes hold and pulls the object away before the gripper opens.
+  // The ungrasp that follows finds it gone from its gripper: that is its outcome, not a drop.
+  Twin twin(SharedCell(0.02));
+  twin.PlaceObject(0, TableSpot(twin.cell));
+  ExpectDone(twin.Run(Agent::kBaxterRight, {ActionKind::kApproach, Target::kObject, 0}),
+             "right approach object");
+  ExpectDone(twin.Run(Agent::kBaxterRight, {ActionKind::kGrasp, Target::kObject, 0}),
+             "right grasp");
+  ASSERT_EQ(twin.manager->held_object(Agent::kBaxterRight), 0);
+  // another hand has it, 20 cm away (the weld off, as the other hand's weld takes over)
+  DetachObject(twin.model, twin.cell.objects()[0].body);
+  twin.PlaceObject(0, TableSpot(twin.cell) + Eigen::Vector3d(0.2, 0.0, 0.0));
+  const auto ack = twin.Run(Agent::kBaxterRight, {ActionKind::kUngrasp, Target::kNone, 0});
+  ExpectDone(ack, "right ungrasp of a taken object");
+  EXPECT_FALSE(ack->injected_fault);
+  EXPECT_EQ(twin.manager->held_object(Agent::kBaxterRight), -1);
+}
+
 TEST_F(ExecutionManagerTest, RejectsBadRequestsAndHalts) {
   Twin twin(SharedCell(0.02));
   ExecutionManager& em = *twin.manager;
