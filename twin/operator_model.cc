@@ -198,7 +198,12 @@ OperatorWelds MakeOperatorWelds(const Cell& cell, mjModel* model) {
   welds.objects = static_cast<int>(cell.objects().size());
   for (int i = 0; i < welds.objects; ++i) {
     const auto index = static_cast<std::size_t>(i);
-    welds.object_body[index] = cell.objects()[index].body;
+    const int body = cell.objects()[index].body;
+    welds.object_body[index] = body;
+    if (model != nullptr && model->body_geomnum[body] > 0) {
+      welds.object_contype[index] = model->geom_contype[model->body_geomadr[body]];
+      welds.object_conaffinity[index] = model->geom_conaffinity[model->body_geomadr[body]];
+    }
     for (int s = 0; s < 2; ++s) {
       welds.weld[static_cast<std::size_t>(s)][index] =
           cell.WeldId(kHandSites[static_cast<std::size_t>(s)], i);
@@ -298,13 +303,13 @@ Eigen::Vector3d OperatorModel::JointBase(const Eigen::Vector3d& world) const {
   return Eigen::Vector3d(world.x() - body_origin_.x(), world.y() - body_origin_.y(), world.z());
 }
 
-bool OperatorModel::StandClear(const Eigen::Vector2d& base) const {
-  if (config_.obstacle_half_size.minCoeff() <= 0.0) return true;
+double OperatorModel::Clearance(const Eigen::Vector2d& base) const {
+  if (config_.obstacle_half_size.minCoeff() <= 0.0) return 1e300;
   const Eigen::Vector2d world = base + body_origin_.head<2>();
   const Eigen::Vector2d d = (world - config_.obstacle_center).cwiseAbs() -
                             config_.obstacle_half_size -
                             Eigen::Vector2d::Constant(config_.body_radius);
-  return d.maxCoeff() >= -1e-9;
+  return d.maxCoeff();
 }
 
 bool OperatorModel::FindStand(const mjData& data, Side side, const Eigen::Vector3d& base,
@@ -320,6 +325,9 @@ bool OperatorModel::FindStand(const mjData& data, Side side, const Eigen::Vector
   const bool can_step = toward.norm() >= 1e-6;
   if (can_step) toward.normalize();
   const Eigen::Vector2d sideways(-std::sin(base.z()), std::cos(base.z()));
+  // A step may keep as close to the table as the operator already stands (a walk ends a few
+  // micrometres short of its goal, which may be on the inflated edge), never closer.
+  const double least_clearance = std::min(0.0, Clearance(base.head<2>())) - 1e-9;
   double best = 1e300;
   for (const Posture& candidate : kPostures) {
     bool toward_blocked = !can_step;
@@ -329,7 +337,7 @@ bool OperatorModel::FindStand(const mjData& data, Side side, const Eigen::Vector
         if (step == 0.0 && k > 0) break;
         if (k == 0 && step > 0.0 && toward_blocked) continue;
         const Eigen::Vector2d xy = base.head<2>() + step * directions[k];
-        if (step > 0.0 && !StandClear(xy)) {
+        if (step > 0.0 && Clearance(xy) < least_clearance) {
           if (k == 0) toward_blocked = true;
           continue;
         }
@@ -686,8 +694,8 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
       break;
     }
     case Behaviour::kPutDown: {
-      // whatever way it was taken, an object is put down standing
-      Push(SegmentKind::kUpright).side = side_index;
+      // whatever way it was taken, an object is put down standing, and it meets the table
+      Push(SegmentKind::kReadyToPlace).side = side_index;
       const Eigen::Vector3d hand = hand_for_object(request.point);
       if (!reach(base_now, hand, Eigen::Vector3d(0, 0, 0.08), 0.9, /*precise=*/true)) {
         return reject_reach(hand);
@@ -908,6 +916,23 @@ void OperatorModel::BeginSegment(double t) {
   }
 }
 
+void OperatorModel::SetCollides(int object, bool collides) {
+  // The operator's body is a ghost to the physics (it is driven by its joints and touches
+  // nothing); an object in the operator's hand joins it, or turning with one in hand (a 0.5 m
+  // sweep at chest height) knocks the object Baxter holds out to the operator from its gripper.
+  mjModel* m = welds_.model;
+  const auto k = static_cast<std::size_t>(object);
+  const int body = welds_.object_body[k];
+  for (int g = m->body_geomadr[body]; g < m->body_geomadr[body] + m->body_geomnum[body]; ++g) {
+    if (collides) {
+      m->geom_contype[g] = welds_.object_contype[k];
+      m->geom_conaffinity[g] = welds_.object_conaffinity[k];
+    } else {
+      m->geom_contype[g] = m->geom_conaffinity[g] = 0;
+    }
+  }
+}
+
 void OperatorModel::HoldUpright(int side, const mjData& data) {
   // The least turn that brings the object's axis to the vertical, up or down, whichever is
   // nearer (a cylinder stands either way): its heading and the side its tags face are kept.
@@ -1021,6 +1046,7 @@ control::UpdateResult OperatorModel::Update(double t, double /*dt*/, const mjMod
               std::min(static_cast<std::size_t>(std::max(length, 0)), failure_text_.size() - 1));
         } else if (control::Attach(welds_.model, *data, weld)) {
           held_[s] = segment.object;
+          SetCollides(segment.object, false);
           if (segment.upright) HoldUpright(segment.side, *data);
         } else {
           failure_ = "no weld between that hand and the object";
@@ -1032,15 +1058,20 @@ control::UpdateResult OperatorModel::Update(double t, double /*dt*/, const mjMod
         const auto s = static_cast<std::size_t>(segment.side);
         if (held_[s] >= 0) {
           control::Detach(welds_.model, welds_.weld[s][static_cast<std::size_t>(held_[s])]);
+          SetCollides(held_[s], true);
           held_[s] = -1;
           keep_upright_[s] = false;
         }
         finished = true;
         break;
       }
-      case SegmentKind::kUpright: {
+      case SegmentKind::kReadyToPlace: {
         const auto s = static_cast<std::size_t>(segment.side);
-        if (held_[s] >= 0) HoldUpright(segment.side, *data);
+        if (held_[s] >= 0) {
+          // solid again before it meets the table (released inside it, it would be thrown out)
+          SetCollides(held_[s], true);
+          HoldUpright(segment.side, *data);
+        }
         finished = true;
         break;
       }

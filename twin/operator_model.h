@@ -142,6 +142,8 @@ struct OperatorWelds {
   // weld equality id per [side][object] (Cell::WeldId of the hand site), -1 if none
   std::array<std::array<int, kMaxObjects>, 2> weld{};
   std::array<int, kMaxObjects> object_body{};
+  // the objects' contact bitmasks as the cell declares them (restored when a hand lets go)
+  std::array<int, kMaxObjects> object_contype{}, object_conaffinity{};
   int objects = 0;
 };
 
@@ -190,7 +192,16 @@ class OperatorModel : public control::Controller {
   const OperatorModelConfig& config() const { return config_; }
 
  private:
-  enum class SegmentKind { kWait, kJoints, kBase, kSettleBase, kAttach, kRelease, kUpright, kMark };
+  enum class SegmentKind {
+    kWait,
+    kJoints,
+    kBase,
+    kSettleBase,
+    kAttach,
+    kRelease,
+    kReadyToPlace,
+    kMark
+  };
   struct Segment {
     SegmentKind kind = SegmentKind::kWait;
     double duration = 0.0;  // planned [s] (kSettleBase: timeout)
@@ -199,8 +210,9 @@ class OperatorModel : public control::Controller {
     std::array<double, kJoints> target{};
     // kBase: straight line to target[0..1] with a trapezoidal profile at speed / acceleration
     double speed = 1.0, acceleration = 0.8;
-    // kAttach / kRelease / kUpright; kAttach with `upright` or kUpright: the hand rights the
-    // object it holds and keeps it upright from then on
+    // kAttach / kRelease / kReadyToPlace; kAttach with `upright` or kReadyToPlace: the hand
+    // rights the object it holds and keeps it upright from then on (kReadyToPlace: and the
+    // object collides again)
     int side = 0, object = -1;
     bool upright = false;
     // kMark: 0 motion starts, 1 gesture starts, 2 gesture ends
@@ -230,8 +242,9 @@ class OperatorModel : public control::Controller {
   double LogNormal(double median, double log_sigma);
   double Normal(double mean, double sd, double lo, double hi);
   Eigen::Vector3d JointBase(const Eigen::Vector3d& world) const;  // world pose -> base refs
-  // Whether a base position (joint coordinates) is clear of the obstacle grown by body_radius.
-  bool StandClear(const Eigen::Vector2d& base) const;
+  // How far a base position (joint coordinates) is outside the obstacle grown by body_radius
+  // [m] (negative: inside).
+  double Clearance(const Eigen::Vector2d& base) const;
   // A base pose (joint coordinates) from which `side` reaches `point` within `tolerance` (the
   // present one if it does, else a step of at most max_step towards it or along the obstacle),
   // with the arm pose; false if none.
@@ -240,6 +253,7 @@ class OperatorModel : public control::Controller {
                  std::array<double, 4>* arm, std::array<double, 2>* posture, double* residual);
   void Finish(double t, AckResult result, std::string_view reason);
   void BeginSegment(double t);
+  void SetCollides(int object, bool collides);
   void HoldUpright(int side, const mjData& data);
   void KeepUpright(const mjData& data);
 

@@ -56,6 +56,8 @@ constexpr double kPresentingDepth = 0.3;
 // A dropped object is at rest below this speed, m/s; the operator waits at most this long, s.
 constexpr double kRestSpeed = 0.01;
 constexpr double kSettleTimeout = 8.0;
+// [cost units] added to an operator action needing a free hand while both hold objects
+constexpr double kHandsFullCost = 1000.0;
 constexpr double kDepthBand = 0.12;
 
 enum class Gesture { kNone, kPickUp, kPutDown };
@@ -118,8 +120,9 @@ class ScenarioRun {
     // the simulator's predictions, once the robots exist (until then: the file's costs)
     planner_ = std::make_unique<planning::TaskPlanner>(
         engine_.get(), planning_options,
-        [this](const planning::Model&, planning::ActionId action,
+        [this](const planning::Model& model, planning::ActionId action,
                planning::AgentId agent) -> std::optional<double> {
+          if (model.agent(agent).human) return OperatorCost(model, action, agent);
           return predicted_ ? predicted_->cost(action, agent) : std::nullopt;
         });
     planner_->SetBeforeAllocation([this] { return UpdatePredictions(); });
@@ -317,11 +320,32 @@ class ScenarioRun {
   }
 
   // The planner's before-allocation hook: new forecasts when the state changed since the last.
+  // The operator is not forecast (the file's costs stand), but a person with both hands full
+  // takes nothing more: an action that needs a free hand then costs kHandsFullCost more, so the
+  // planner suggests putting something down first (suggested anyway, it is tried and fails).
+  std::optional<double> OperatorCost(const planning::Model& model, planning::ActionId action,
+                                     planning::AgentId agent) const {
+    if (!hands_full_ || !NeedsFreeHand(model.action(action).name)) return std::nullopt;
+    const planning::Action& a = model.action(action);
+    for (std::size_t i = 0; i < a.agents.size(); ++i) {
+      if (a.agents[i] == agent) return a.agent_costs[i] + kHandsFullCost;
+    }
+    return std::nullopt;
+  }
+
+  static bool NeedsFreeHand(const std::string& action) {
+    return action == "take object" || action == "fetch object" || action == "fetch dropped object";
+  }
+
   bool UpdatePredictions() {
-    if (!forecast_due_) return false;
+    const bool hands_full =
+        operator_->held(twin::Side::kLeft) >= 0 && operator_->held(twin::Side::kRight) >= 0;
+    const bool hands_changed = hands_full != hands_full_;
+    hands_full_ = hands_full;
+    if (!forecast_due_) return hands_changed;
     forecast_due_ = false;
     std::vector<InstanceForecast> forecasts;
-    const bool changed = predicted_->Update(*engine_, *planner_, &forecasts);
+    const bool changed = predicted_->Update(*engine_, *planner_, &forecasts) || hands_changed;
     for (const InstanceForecast& f : forecasts) {
       simulator_seconds_ += f.seconds;
       // each forecast action's share counts for its robot's side (a sequential instance has
@@ -738,6 +762,7 @@ class ScenarioRun {
   std::unique_ptr<planning::TaskPlanner> planner_;
   std::unique_ptr<PredictedCosts> predicted_;
   bool forecast_due_ = true;        // the state changed since the last forecasts
+  bool hands_full_ = false;         // the operator holds an object in each hand
   double simulator_seconds_ = 0.0;  // wall-clock time of the forecasts so far
   twin::OperatorModel* operator_ = nullptr;
   std::unique_ptr<SceneFeed> scene_;

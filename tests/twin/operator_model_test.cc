@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -163,6 +164,11 @@ TEST_F(OperatorModelTest, TakesAnObjectAndPutsItDownWhereAsked) {
       ObjectPosition(0) - op_->HandPosition(*loop_->data(), Side::kRight);
   EXPECT_GT(ObjectPosition(0).z(), 0.85);
   EXPECT_LT(offset.norm(), 0.05);
+  // in the hand it is part of the operator's body, which touches nothing
+  const int geom = loop_->model().body_geomadr[cell_->objects()[0].body];
+  const int contype = 1, conaffinity = 3;  // the cell's object bitmasks (twin/cell.cc)
+  EXPECT_EQ(loop_->model().geom_contype[geom], 0);
+  EXPECT_EQ(loop_->model().geom_conaffinity[geom], 0);
   OperatorRequest walk;
   walk.behaviour = Behaviour::kWalk;
   walk.base = Eigen::Vector3d(1.45, 0.3, kPi);
@@ -184,6 +190,8 @@ TEST_F(OperatorModelTest, TakesAnObjectAndPutsItDownWhereAsked) {
   // the hand went away and the object stayed
   EXPECT_GT((op_->HandPosition(*loop_->data(), Side::kRight) - ObjectPosition(0)).norm(), 0.1);
   EXPECT_LT(ObjectTilt(0), 5.0) << "standing";
+  EXPECT_EQ(loop_->model().geom_contype[geom], contype);
+  EXPECT_EQ(loop_->model().geom_conaffinity[geom], conaffinity);
   std::printf("  put down: %.3f m from the point, tilted %.1f deg\n",
               (ObjectPosition(0) - put.point).norm(), ObjectTilt(0));
 }
@@ -239,6 +247,37 @@ TEST_F(OperatorModelTest, AnObjectLyingOnTheFloorIsCarriedAndPutDownStanding) {
   loop_->StepFor(1.0);
   EXPECT_LT(ObjectTilt(0), 10.0) << "standing on the table";
   EXPECT_LT((ObjectPosition(0) - put.point).norm(), 0.07);
+}
+
+TEST_F(OperatorModelTest, TheLeftHandTakesAnObjectHeldOutOnTheRightBySteppingAlongTheTable) {
+  // The right hand holds an object; Baxter holds another out in front of the operator's right
+  // shoulder (the cell's hand-back point). Standing on the table's inflated edge, the operator
+  // cannot step towards it: they step sideways.
+  PlaceObject(0, Eigen::Vector3d(1.0, 0.1, 0.8));
+  loop_->StepFor(0.2);
+  OperatorRequest take;
+  take.behaviour = Behaviour::kTake;
+  take.object = 0;
+  ASSERT_EQ(Run(take).result, AckResult::kDone);
+  const Eigen::Vector3d held_out(0.80, -0.07, 1.0);
+  const Eigen::Vector3d before = op_->BasePose(*loop_->data());
+  PlaceObject(1, held_out);
+  take.object = 1;
+  take.side = Side::kLeft;
+  ASSERT_TRUE(op_->Start(take, *loop_->data()).accepted);
+  std::optional<OperatorAck> ack;
+  while (!ack && loop_->time() < 60.0) {
+    ASSERT_TRUE(loop_->Step());
+    if (op_->held(Side::kLeft) < 0) PlaceObject(1, held_out);  // the gripper holds it there
+    ack = op_->PopAck();
+  }
+  ASSERT_TRUE(ack.has_value());
+  ASSERT_EQ(ack->result, AckResult::kDone) << ack->reason;
+  EXPECT_EQ(op_->held(Side::kLeft), 1);
+  EXPECT_EQ(op_->held(Side::kRight), 0);
+  // back where they stood, never closer to the table
+  const Eigen::Vector3d after = op_->BasePose(*loop_->data());
+  EXPECT_LT((after - before).head<2>().norm(), 0.03);
 }
 
 TEST_F(OperatorModelTest, GesturesMoveTheWristUpAndDown) {
