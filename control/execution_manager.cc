@@ -12,6 +12,9 @@
 namespace conchrc::control {
 namespace {
 
+// [s] an arm over a box at rest this long within box_tolerance has arrived
+constexpr double kRestBeforeRelease = 0.2;
+
 // Runs the manager's actions at the control rate: registered first, so the goals it sets are
 // used by the controllers in the same tick.
 class Supervisor final : public Controller {
@@ -486,9 +489,8 @@ void ExecutionManager::AddApproachSteps(Agent agent, Target target, int object, 
   }
   step = Step{};
   step.kind = StepKind::kPose;
-  step.accept_within = (target == Target::kFaultyBox || target == Target::kNonFaultyBox)
-                           ? config_.box_tolerance
-                           : config_.point_tolerance;
+  step.accept_at_rest = target == Target::kFaultyBox || target == Target::kNonFaultyBox;
+  step.accept_within = step.accept_at_rest ? config_.box_tolerance : config_.point_tolerance;
   if (holding) {
     step.pose = CarryPose(agent, point, rotation);
   } else {
@@ -810,6 +812,17 @@ Status ExecutionManager::PollStep(Agent agent, const Step& step, double t, const
     case StepKind::kJoints: {
       const Status s = controller_status(slot(agent).arm_index);
       if (step.kind == StepKind::kShift && s == Status::kFailed) return Status::kDone;
+      if (step.accept_at_rest && s == Status::kRunning) {
+        const ArmController& arm = *slot(agent).arm;
+        const double error = arm.position_error();
+        if (error <= step.accept_within && arm.orientation_error() <= 0.1 && run.still_since >= 0 &&
+            std::abs(error - run.still_error) < 5e-4) {
+          if (t - run.still_since >= kRestBeforeRelease) return Status::kDone;
+        } else {
+          run.still_since = t;
+          run.still_error = error;
+        }
+      }
       if (s == Status::kFailed) {
         const ArmController& arm = *slot(agent).arm;
         if (step.accept_within > 0.0 && arm.position_error() <= step.accept_within &&

@@ -260,6 +260,11 @@ class ExecutionManager {
     // a stalled pose goal within this distance (m) and 0.1 rad counts as reached (points to
     // release or present at, where a few cm do not matter); 0: exact
     double accept_within = 0.0;
+    // over a box: the gripper come to rest within accept_within (its error steady to 0.5 mm
+    // for kRestBeforeRelease) counts at once, not only after the arm's stall time (an arm
+    // sagging under the object's weight stops short of a point the predictor's stiffer tier
+    // reaches; both now drop the object as soon as it is still)
+    bool accept_at_rest = false;
     double distance = 0.0;
     std::array<double, kMaxGroupJoints> joints{};
     double angle = 0.0;
@@ -280,8 +285,9 @@ class ExecutionManager {
     int current = -1;  // -1: not entered yet
     int ticks = 0;     // ticks since the current step was entered
     double still_since = -1.0;
-    bool fault = false;       // an injected fault is armed
-    double drop_after = 0.0;  // m of base travel before the injected drop
+    double still_error = 0.0;  // the position error when the arm was last seen moving
+    bool fault = false;        // an injected fault is armed
+    double drop_after = 0.0;   // m of base travel before the injected drop
     PlanarPose base_start;
     bool dropped_injected = false;
     double view_first = 0.0;  // wrist angle of view 0, rad
