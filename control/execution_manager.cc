@@ -239,6 +239,7 @@ ExecutionManager::ExecutionManager(ExecutionConfig config, mjModel* model, const
   };
   check_probability(config_.youbot_grasp_failure, "youbot_grasp_failure");
   check_probability(config_.youbot_drop, "youbot_drop");
+  check_probability(config_.baxter_grasp_failure, "baxter_grasp_failure");
   if (config_.inspection_views < 1) {
     throw ControllerConfigError("execution manager: inspection_views must be >= 1");
   }
@@ -339,6 +340,7 @@ bool ExecutionManager::PollAcknowledgement(Acknowledgement* out) {
 void ExecutionManager::CopyHoldingFrom(const ExecutionManager& other) {
   holding_ = other.holding_;
   retreat_first_ = other.retreat_first_;
+  regrasp_ = other.regrasp_;
   side_grasp_ = other.side_grasp_;
 }
 
@@ -529,7 +531,18 @@ bool ExecutionManager::Ground(Agent agent, const ActionRequest& request, Running
     }
     case ActionKind::kGrasp: {
       if (!object_ok || holding) return false;
-      if (youbot_arm && random_fault(config_.youbot_grasp_failure)) {
+      // after a failed grasp the gripper is not where the object is (it opened, the object may
+      // have moved or fallen): approach it again from where it is now
+      // (not in a hand-over, where the other arm holds it: that arm's pose is the approach)
+      bool held_by_other = false;
+      for (const Holding& other : holding_) held_by_other |= other.object == request.object;
+      if (regrasp_[a] && !held_by_other) {
+        AddApproachSteps(agent, Target::kObject, request.object, run);
+      }
+      const double miss = youbot_arm                     ? config_.youbot_grasp_failure
+                          : agent == Agent::kBaxterRight ? config_.baxter_grasp_failure
+                                                         : 0.0;
+      if (random_fault(miss)) {
         // the fingers miss: shift the open gripper sideways (across the fingers' faces)
         run->fault = true;
         step.kind = StepKind::kShift;
@@ -892,10 +905,12 @@ Status ExecutionManager::PollStep(Agent agent, const Step& step, double t, const
         if (run.fault) ++injected_faults_;
         arm.gripper->Open();
         retreat_first_[a] = true;
+        regrasp_[a] = true;
         *reason = FailReason::kGraspFailed;
         return Status::kFailed;
       }
       Attach(model_, *data, weld);
+      regrasp_[a] = false;
       Holding& held = holding_[a];
       held.object = run.request.object;
       held.weld = weld;

@@ -21,8 +21,9 @@
 // (farther than drop_distance from the gripper site) fails the running action with
 // kObjectDropped.
 //
-// Faults (seeded, deterministic): with probability youbot_grasp_failure the youBot's grasp first
-// shifts the open gripper sideways so the fingers miss (detected by the contact check); with
+// Faults (seeded, deterministic): with probability youbot_grasp_failure the youBot's grasp (and
+// with baxter_grasp_failure Baxter's right-arm grasp of an object) first shifts the open gripper
+// sideways so the fingers miss (detected by the contact check); with
 // probability youbot_drop a carry (youbot_base move_to with an object held) releases the object
 // part-way (weld off, fingers open), detected by the distance check.
 #ifndef CONCHRC_CONTROL_EXECUTION_MANAGER_H_
@@ -182,7 +183,8 @@ struct ExecutionConfig {
   // Fault probabilities in [0, 1].
   double youbot_grasp_failure = 0.0;
   double youbot_drop = 0.0;
-  double grasp_miss_offset = 0.045;  // m, sideways shift of a failing youBot grasp
+  double baxter_grasp_failure = 0.0;
+  double grasp_miss_offset = 0.045;  // m, sideways shift of a failing grasp
 };
 
 class ExecutionManager {
@@ -345,6 +347,7 @@ class ExecutionManager {
   std::array<Holding, kAgentCount> holding_{};
   // per agent: back off from the object before the next approach; holds by a side grasp
   std::array<bool, kAgentCount> retreat_first_{};
+  std::array<bool, kAgentCount> regrasp_{};  // the arm's last grasp failed
   std::array<bool, kAgentCount> side_grasp_{};
   PlanarPose base_now_;  // at the last tick
   std::function<void(const InspectionView&)> view_callback_;

@@ -104,6 +104,7 @@ void Predictor::MakeTier(const mjModel& model, const mjData& data, double timest
   ExecutionConfig execution = config_.execution;
   execution.youbot_grasp_failure = 0.0;  // the deterministic outcome; faults as probabilities
   execution.youbot_drop = 0.0;
+  execution.baxter_grasp_failure = 0.0;
   tier->controllers = std::make_unique<ControllerManager>(*m, control_period);
   tier->manager = std::make_unique<ExecutionManager>(std::move(execution), m, *d,
                                                      tier->controllers.get(), &random_);
@@ -266,6 +267,9 @@ double Predictor::FaultProbability(Agent agent, const ActionRequest& request,
                                    const ExecutionConfig& faults, const ExecutionManager& holding) {
   if (agent == Agent::kYoubotArm && request.kind == ActionKind::kGrasp) {
     return faults.youbot_grasp_failure;
+  }
+  if (agent == Agent::kBaxterRight && request.kind == ActionKind::kGrasp) {
+    return faults.baxter_grasp_failure;
   }
   if (agent == Agent::kYoubotBase && request.kind == ActionKind::kMoveTo &&
       holding.held_object(Agent::kYoubotArm) >= 0) {

@@ -41,4 +41,8 @@ Eigen::Vector3d CellPlaces::table_spot(int object) const {
   return {table_spot_x, y, table_top + object_height / 2};
 }
 
+Eigen::Vector3d CellPlaces::spare_table_spot() const {
+  return {table_spot_x, -0.24, table_top + object_height / 2};
+}
+
 }  // namespace conchrc::app

@@ -208,6 +208,7 @@ class ExecutionAgents : public RobotAgents {
     control::ExecutionConfig execution;
     execution.youbot_grasp_failure = config.youbot_grasp_failure;
     execution.youbot_drop = config.youbot_drop;
+    execution.baxter_grasp_failure = config.baxter_grasp_failure;
     execution.inspection_views = config.views;
     manager_ = std::make_unique<control::ExecutionManager>(
         execution, loop.mutable_model(), *loop.data(), &loop.controllers(), &faults);

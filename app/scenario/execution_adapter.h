@@ -109,7 +109,9 @@ struct CellPlaces {
   Eigen::Vector3d operator_at_youbot;  // (x, y, yaw): where the operator takes from the youBot
   Eigen::Vector3d youbot_handover;     // (x, y, yaw): the youBot's base at the hand-over
   Eigen::Vector3d table_spot(int object) const;  // object centre on the table, world [m]
-  Eigen::Vector3d faulty_box_top;                // top centre of the faulty box [m]
+  // a third spot, further to Baxter's right, for when a recovery left both others occupied
+  Eigen::Vector3d spare_table_spot() const;
+  Eigen::Vector3d faulty_box_top;  // top centre of the faulty box [m]
   Eigen::Vector3d non_faulty_box_top;
   Eigen::Vector3d baxter_hand_back;  // where Baxter's right gripper presents an na object
   double table_top = 0.75;

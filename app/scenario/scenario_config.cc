@@ -39,6 +39,7 @@ void Parse(const YAML::Node& root, const std::string& source, const std::string&
     twin::YamlReader f(faults, source, "faults");
     f.ReadNumber("youbot_grasp_failure", &config->youbot_grasp_failure, 0, 1);
     f.ReadNumber("youbot_drop", &config->youbot_drop, 0, 1);
+    f.ReadNumber("baxter_grasp_failure", &config->baxter_grasp_failure, 0, 1);
     f.ReadNumber("sloppy_gesture", &config->sloppy_gesture, 0, 1);
     f.ReadNumber("misclassification", &config->misclassification, 0, 1);
     f.Finish();
@@ -144,6 +145,7 @@ nlohmann::json ToJson(const ScenarioConfig& c) {
           {"faults",
            {{"youbot_grasp_failure", c.youbot_grasp_failure},
             {"youbot_drop", c.youbot_drop},
+            {"baxter_grasp_failure", c.baxter_grasp_failure},
             {"sloppy_gesture", c.sloppy_gesture},
             {"misclassification", c.misclassification}}},
           {"gestures",

@@ -25,6 +25,7 @@ struct ScenarioConfig {
   // Faults (probabilities per attempt, 0 .. 1).
   double youbot_grasp_failure = 0.1;
   double youbot_drop = 0.05;
+  double baxter_grasp_failure = 0.0;
   double sloppy_gesture = 0.05;
   double misclassification = 0.0;
   // Gestures: attempts before the gesture action fails; seconds after a gesture's end within

@@ -58,6 +58,8 @@ constexpr double kRestSpeed = 0.01;
 constexpr double kSettleTimeout = 8.0;
 // [cost units] added to an operator action needing a free hand while both hold objects
 constexpr double kHandsFullCost = 1000.0;
+// [m] an object this close to a table spot occupies it (two diameters)
+constexpr double kSpotClearance = 0.1;
 constexpr double kDepthBand = 0.12;
 
 enum class Gesture { kNone, kPickUp, kPutDown };
@@ -334,7 +336,8 @@ class ScenarioRun {
   }
 
   static bool NeedsFreeHand(const std::string& action) {
-    return action == "take object" || action == "fetch object" || action == "fetch dropped object";
+    return action == "take object" || action == "take from table" || action == "fetch object" ||
+           action == "fetch dropped object";
   }
 
   bool UpdatePredictions() {
@@ -559,7 +562,7 @@ class ScenarioRun {
     } else if (action == "put down") {
       steps.push_back(walk(places_.operator_base));
       OperatorStep put = step(B::kPutDown);
-      put.request.point = places_.table_spot(object);
+      put.request.point = FreeTableSpot(object);
       steps.push_back(put);
       OperatorStep s = step(B::kPutDownGesture);
       s.request.side = twin::Side::kRight;
@@ -569,8 +572,9 @@ class ScenarioRun {
       OperatorStep s = step(B::kFetch);
       s.request.base = places_.operator_base;
       steps.push_back(s);
-    } else if (action == "take object") {
-      // from Baxter's right gripper (na), which holds it out over the table: from the station
+    } else if (action == "take object" || action == "take from table") {
+      // from Baxter's right gripper (na), which holds it out over the table, or from the table
+      // where Baxter could not grasp it: from the station
       steps.push_back(walk(places_.operator_base));
       steps.push_back(step(B::kTake));
     } else if (action == "inspect by hand") {
@@ -609,6 +613,28 @@ class ScenarioRun {
     Event("action_started", AssignmentFields(a));
     operator_jobs_.push_back(std::move(job));
     AdvanceOperator();
+  }
+
+  // Where the operator puts `object` down for Baxter: its own spot (the two spots alternate by
+  // object, so the next object does not land on one Baxter has not picked yet), else the first
+  // spot clear of every other object (a recovery reorders the objects: two met on one spot and
+  // Baxter's fingers closed on both).
+  Eigen::Vector3d FreeTableSpot(int object) const {
+    const mjData& d = loop_.data();
+    const auto clear = [&](const Eigen::Vector3d& spot) {
+      for (std::size_t i = 0; i < cell_.objects().size(); ++i) {
+        if (static_cast<int>(i) == object) continue;
+        const int body = cell_.objects()[i].body;
+        const Eigen::Vector3d p(d.xpos[3 * body], d.xpos[3 * body + 1], d.xpos[3 * body + 2]);
+        if ((p - spot).norm() < kSpotClearance) return false;
+      }
+      return true;
+    };
+    for (const Eigen::Vector3d& spot :
+         {places_.table_spot(object), places_.table_spot(object + 1), places_.spare_table_spot()}) {
+      if (clear(spot)) return spot;
+    }
+    return places_.table_spot(object);
   }
 
   // Linear speed of object `index`'s free body, m/s.

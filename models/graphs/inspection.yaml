@@ -110,6 +110,14 @@ graphs:
         actions:
           - {name: approach object, agents: [baxter_right], capability: approach, cost: 8}
           - {name: grasp, agents: [baxter_right], capability: grasp, cost: 2}
+      # The operator steps in when Baxter cannot grasp the object (knocked over, say): they take
+      # it from the table and inspect it themselves.
+      - name: operator takes from table
+        children: [new object]
+        parent: obj with operator
+        cost: 5
+        actions:
+          - {name: take from table, agents: [operator], capability: pick_up, cost: 40}
       - name: check
         children: [obj grasped]
         parent: obj checked

@@ -92,6 +92,13 @@ graphs:
         actions:
           - {name: approach object, agents: [baxter_right], cost: 8}
           - {name: grasp, agents: [baxter_right], cost: 2}
+      # The operator steps in when Baxter cannot grasp the object.
+      - name: operator takes from table
+        children: [obj on table]
+        parent: obj with operator
+        cost: 5
+        actions:
+          - {name: take from table, agents: [operator], cost: 40}
       - name: check
         children: [obj grasped]
         parent: obj checked

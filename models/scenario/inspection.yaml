@@ -15,6 +15,7 @@ stall_time: 300                  # so does one that makes no progress for this l
 faults:                          # probabilities per attempt; each fault is detected and recovered
   youbot_grasp_failure: 0.1      # the paper's youBot sometimes failed to grasp...
   youbot_drop: 0.05              # ...or dropped the object before the hand-over
+  baxter_grasp_failure: 0.0      # Baxter's fingers miss the object on the table (the operator steps in)
   sloppy_gesture: 0.05           # a gesture too small to be recognised: the operator repeats it
   misclassification: 0.0         # a wrong inspection answer
 

@@ -149,6 +149,29 @@ TEST(ScenarioTest, AnNaObjectEndsWithTheOperatorsCheck) {
   EXPECT_TRUE(where == "faulty_box" || where == "non_faulty_box") << where;
 }
 
+// Baxter's fingers miss every object on the table (faults.baxter_grasp_failure = 1): the
+// operator steps in, takes each from the table, inspects it by hand and sorts it.
+TEST(ScenarioTest, WhenBaxterCannotGraspTheOperatorTakesTheObjectFromTheTable) {
+  const Outcome outcome =
+      RunInspection({"FAULTY", "NON_FAULTY"}, 1, "concurrent", {"faults.baxter_grasp_failure=1"});
+  ASSERT_TRUE(outcome.run.completed) << outcome.run.reason;
+  int misses = 0, taken = 0;
+  for (const nlohmann::json& e : outcome.events) {
+    if (e["type"] == "fault" && e["kind"] == "grasp_failed" && e["agent"] == "baxter_right") {
+      ++misses;
+    }
+    if (e["type"] == "action_finished" && e["action"] == "take from table" &&
+        e["result"] == "done") {
+      ++taken;
+    }
+  }
+  EXPECT_GE(misses, 2);
+  EXPECT_EQ(taken, 2);
+  EXPECT_FALSE(HasEvent(outcome, "action_finished", "action", "check object status"));
+  EXPECT_EQ(outcome.where.at("object_0"), "faulty_box");
+  EXPECT_EQ(outcome.where.at("object_1"), "non_faulty_box");
+}
+
 // Beyond the paper: the object carries rendered defects instead of a tag, and the inspection
 // classifies its surface from the views (object masked by depth and colour, the fingers out).
 // The classifier's accuracy is measured in docs/benchmarks.md; this run checks the wiring.
@@ -187,22 +210,22 @@ TEST(ScenarioTest, OneSeedGivesIdenticalEventLogs) {
   EXPECT_GT(first.events.size(), 10u);
 }
 
+// High fault probabilities: every fault is recovered (a retry, or the operator steps in), so
+// every run completes with every object in a box; the faults are logged.
 TEST(ScenarioTest, EveryRunEndsWithEveryObjectAccountedFor) {
   for (const std::uint64_t seed : {11u, 12u}) {
-    const Outcome outcome =
-        RunInspection({"FAULTY", "NON_FAULTY", "NA"}, seed, "concurrent",
-                      {"faults.youbot_grasp_failure=0.5", "faults.youbot_drop=0.3",
-                       "faults.sloppy_gesture=0.3", "max_time=900", "stall_time=200"});
-    EXPECT_TRUE(outcome.run.status == "completed" || outcome.run.status == "stalled");
-    if (!outcome.run.completed) {
-      EXPECT_FALSE(outcome.run.reason.empty());
-    }
+    const Outcome outcome = RunInspection(
+        {"FAULTY", "NON_FAULTY", "NA"}, seed, "concurrent",
+        {"faults.youbot_grasp_failure=0.5", "faults.youbot_drop=0.3", "faults.sloppy_gesture=0.3",
+         "faults.baxter_grasp_failure=0.3", "max_time=900", "stall_time=200"});
+    EXPECT_TRUE(outcome.run.completed) << "seed " << seed << ": " << outcome.run.reason;
     EXPECT_LE(outcome.run.total, 900.0 + 1.0);
     ASSERT_EQ(outcome.where.size(), 3u) << "seed " << seed;
     for (const auto& [object, where] : outcome.where) {
-      EXPECT_TRUE(where == "faulty_box" || where == "non_faulty_box" || where == "operator")
-          << object << ": " << where;
+      EXPECT_TRUE(where == "faulty_box" || where == "non_faulty_box") << object << ": " << where;
     }
+    EXPECT_TRUE(std::any_of(outcome.events.begin(), outcome.events.end(),
+                            [](const nlohmann::json& e) { return e["type"] == "fault"; }));
     ASSERT_FALSE(outcome.events.empty());
     EXPECT_EQ(outcome.events.front()["type"], "run_started");
     EXPECT_EQ(outcome.events.back()["type"], "run_finished");
