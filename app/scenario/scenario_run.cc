@@ -164,6 +164,9 @@ class ScenarioRun {
                           : perception::InspectionMode::kTag;
     inspection.max_views = config.views;
     inspection.min_confidence = config.min_confidence;
+    // the cylinder's proportions tell how far its axis is turned from the image plane (unwrap)
+    inspection.visual.object_aspect =
+        cell.config().objects.height / (2.0 * cell.config().objects.radius);
     inspector_ = std::make_unique<perception::DefectInspector>(inspection);
     results_.assign(cell.objects().size(), std::nullopt);
   }
@@ -474,17 +477,21 @@ class ScenarioRun {
     }
     const bool visual = cell_.config().objects.surface == "visual";
     const twin::Frame frame = renderer_->Render(loop_.data(), config_.inspection_camera,
-                                                config_.view_width, config_.view_height, visual);
-    cv::Mat mask;
-    if (visual) {
-      // the object alone: coloured pixels (not the gripper's grey fingers) near the presenting
-      // distance (not the wooden table behind, which is further than 0.5 m from the camera)
-      cv::Mat near, hsv, coloured;
-      cv::inRange(frame.depth, kPresentingDepth - kDepthBand, kPresentingDepth + kDepthBand, near);
-      // the fingers are grey: wood has colour (saturation above about 15 %)
-      cv::cvtColor(frame.bgr, hsv, cv::COLOR_BGR2HSV);
-      cv::inRange(hsv, cv::Scalar(0, 40, 0), cv::Scalar(180, 255, 255), coloured);
-      mask = near & coloured;
+                                                config_.view_width, config_.view_height,
+                                                /*with_depth=*/true);
+    // The object alone: pixels near the presenting distance (not the wooden table behind, which
+    // is further than 0.5 m from the camera) that are not the gripper's grey fingers. Wood has
+    // colour (saturation above about 15 %); a tag's modules are black or white, the fingers
+    // mid-grey.
+    cv::Mat near, hsv, coloured, tag_ink, tag_paper;
+    cv::inRange(frame.depth, kPresentingDepth - kDepthBand, kPresentingDepth + kDepthBand, near);
+    cv::cvtColor(frame.bgr, hsv, cv::COLOR_BGR2HSV);
+    cv::inRange(hsv, cv::Scalar(0, 40, 0), cv::Scalar(180, 255, 255), coloured);
+    cv::Mat mask = near & coloured;
+    if (!visual) {
+      cv::inRange(hsv, cv::Scalar(0, 0, 0), cv::Scalar(180, 255, 50), tag_ink);
+      cv::inRange(hsv, cv::Scalar(0, 0, 190), cv::Scalar(180, 255, 255), tag_paper);
+      mask |= near & (tag_ink | tag_paper);
     }
     inspector_->AddView(frame.bgr, view, mask);
     return inspector_->Done();
