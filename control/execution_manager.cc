@@ -543,10 +543,12 @@ bool ExecutionManager::Ground(Agent agent, const ActionRequest& request, Running
                           : agent == Agent::kBaxterRight ? config_.baxter_grasp_failure
                                                          : 0.0;
       if (random_fault(miss)) {
-        // the fingers miss: shift the open gripper sideways (across the fingers' faces)
+        // the fingers miss: the youBot's open gripper shifts sideways (across the fingers'
+        // faces); Baxter's closes too high (its long fingers shifted sideways knock the standing
+        // object over)
         run->fault = true;
-        step.kind = StepKind::kShift;
-        step.distance = config_.grasp_miss_offset;
+        step.kind = youbot_arm ? StepKind::kShift : StepKind::kRetreat;
+        step.distance = youbot_arm ? config_.grasp_miss_offset : config_.baxter_grasp_depth + 0.015;
         step.accept_within = 1.0;  // anywhere off the object will do
         AddStep(run, step);
       }

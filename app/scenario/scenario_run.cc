@@ -567,10 +567,16 @@ class ScenarioRun {
       steps.push_back(walk(places_.operator_at_youbot));
       steps.push_back(step(B::kTake));
     } else if (action == "put down") {
-      steps.push_back(walk(places_.operator_base));
-      OperatorStep put = step(B::kPutDown);
-      put.request.point = FreeTableSpot(object);
-      steps.push_back(put);
+      // A retry after the gesture went unrecognised finds the object already on the table:
+      // only the gesture is repeated.
+      const bool holding = object >= 0 && (operator_->held(twin::Side::kLeft) == object ||
+                                           operator_->held(twin::Side::kRight) == object);
+      if (holding) {
+        steps.push_back(walk(places_.operator_base));
+        OperatorStep put = step(B::kPutDown);
+        put.request.point = FreeTableSpot(object);
+        steps.push_back(put);
+      }
       OperatorStep s = step(B::kPutDownGesture);
       s.request.side = twin::Side::kRight;
       s.gesture = Gesture::kPutDown;
@@ -647,10 +653,9 @@ class ScenarioRun {
   // Linear speed of object `index`'s free body, m/s.
   double ObjectSpeed(int index) const {
     const mjModel& m = loop_.model();
-    const std::string joint = cell_.objects()[static_cast<std::size_t>(index)].name + "_free";
-    const int id = mj_name2id(&m, mjOBJ_JOINT, joint.c_str());
-    if (id < 0) return 0.0;
-    const mjtNum* v = loop_.data().qvel + m.jnt_dofadr[id];
+    const int joint = m.body_jntadr[cell_.objects()[static_cast<std::size_t>(index)].body];
+    if (joint < 0) return 0.0;
+    const mjtNum* v = loop_.data().qvel + m.jnt_dofadr[joint];
     return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
   }
 

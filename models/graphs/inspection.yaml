@@ -124,6 +124,17 @@ graphs:
         actions:
           - {name: approach camera, agents: [baxter_right], capability: approach, cost: 6}
           - {name: check object status, agents: [baxter_right], capability: check_status, cost: 5}
+      # Baxter cannot present the object to the camera (unreachable from how it holds it): it
+      # hands the object back to the operator unchecked.
+      - name: give back unchecked
+        children: [obj grasped]
+        parent: obj with operator
+        cost: 30
+        actions:
+          - {name: approach operator, agents: [baxter_right], capability: approach, cost: 6}
+          - {name: hold on, agents: [baxter_right], capability: hold_on, cost: 1}
+          - {name: take object, agents: [operator], capability: pick_up, cost: 2}
+          - {name: ungrasp, agents: [baxter_right], capability: ungrasp, cost: 1}
       # The classification outcome: the perception result reports which of these is solved.
       - {name: classified faulty, children: [obj checked], parent: faulty}
       - {name: classified non faulty, children: [obj checked], parent: non faulty}

@@ -128,6 +128,16 @@ graphs:
         actions:
           - {name: approach non-faulty box, agents: [baxter_left], cost: 6}
           - {name: ungrasp, agents: [baxter_left], cost: 1}
+      # Baxter cannot present the object to the camera: it hands it back unchecked.
+      - name: give back unchecked
+        children: [obj grasped]
+        parent: obj with operator
+        cost: 30
+        actions:
+          - {name: approach operator, agents: [baxter_right], cost: 6}
+          - {name: hold on, agents: [baxter_right], cost: 1}
+          - {name: take object, agents: [operator], cost: 2}
+          - {name: ungrasp, agents: [baxter_right], cost: 1}
       - name: back to operator
         children: [na]
         parent: obj with operator
