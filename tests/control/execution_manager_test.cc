@@ -79,6 +79,15 @@ TEST_F(ExecutionManagerTest, RightInspectsHandsOverAndLeftPlacesInNonFaultyBox) 
   ExpectLimits(twin);
 }
 
+// Object 0 on the table spot, grasped by Baxter's right arm.
+void GraspFromTheTable(Twin& twin) {
+  twin.PlaceObject(0, TableSpot(twin.cell));
+  ExpectDone(twin.Run(Agent::kBaxterRight, {ActionKind::kApproach, Target::kObject, 0}),
+             "right approach object");
+  ExpectDone(twin.Run(Agent::kBaxterRight, {ActionKind::kGrasp, Target::kObject, 0}),
+             "right grasp");
+}
+
 TEST_F(ExecutionManagerTest, YoubotFetchesAnObjectAndCarriesItToTheOperator) {
   Twin twin(SharedCell(0.02));
   const int k = 0;
@@ -137,11 +146,7 @@ TEST_F(ExecutionManagerTest, ADropDuringACarryIsAcknowledged) {
   // and the fingers opened, as the youBot's injected drop does): detected because the object
   // leaves the gripper.
   Twin twin(SharedCell(0.02));
-  twin.PlaceObject(0, TableSpot(twin.cell));
-  ExpectDone(twin.Run(Agent::kBaxterRight, {ActionKind::kApproach, Target::kObject, 0}),
-             "right approach object");
-  ExpectDone(twin.Run(Agent::kBaxterRight, {ActionKind::kGrasp, Target::kObject, 0}),
-             "right grasp");
+  GraspFromTheTable(twin);
   ASSERT_TRUE(twin.manager->Start(
       Agent::kBaxterRight, {ActionKind::kApproach, Target::kInspection, 0}, twin.loop.time()));
   twin.loop.StepFor(1.0);
@@ -158,11 +163,7 @@ TEST_F(ExecutionManagerTest, AnUngraspAfterAnotherHandTookTheObjectIsNotADrop) {
   // The hand-over: the operator takes hold and pulls the object away before the gripper opens.
   // The ungrasp that follows finds it gone from its gripper: that is its outcome, not a drop.
   Twin twin(SharedCell(0.02));
-  twin.PlaceObject(0, TableSpot(twin.cell));
-  ExpectDone(twin.Run(Agent::kBaxterRight, {ActionKind::kApproach, Target::kObject, 0}),
-             "right approach object");
-  ExpectDone(twin.Run(Agent::kBaxterRight, {ActionKind::kGrasp, Target::kObject, 0}),
-             "right grasp");
+  GraspFromTheTable(twin);
   ASSERT_EQ(twin.manager->held_object(Agent::kBaxterRight), 0);
   // another hand has it, 20 cm away (the weld off, as the other hand's weld takes over)
   DetachObject(twin.model, twin.cell.objects()[0].body);
