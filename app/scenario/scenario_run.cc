@@ -602,6 +602,30 @@ class ScenarioRun {
       steps.push_back(s);
       steps.push_back(walk(places_.operator_base));
     } else if (action == "final check") {
+      // The final check looks into the boxes. An object in the wrong one (a wrong reading: the
+      // operator reads the tag, or judges the surface, by eye) is taken out and put into the
+      // right one.
+      bool moved = false;
+      for (int i = 0; i < static_cast<int>(cell_.objects().size()); ++i) {
+        const std::string& truth = cell_.objects()[static_cast<std::size_t>(i)].label;
+        const std::string in = BoxHolding(i);
+        const std::string right = truth == "FAULTY"       ? "faulty_box"
+                                  : truth == "NON_FAULTY" ? "non_faulty_box"
+                                                          : in;  // na: the operator's own call
+        if (in.empty() || in == right) continue;
+        Event("fault", {{"kind", "misplaced"}, {"agent", "operator"}, {"object", i}, {"in", in}});
+        OperatorStep fetch = step(B::kFetch);
+        fetch.request.object = i;
+        fetch.request.base = places_.operator_base;
+        steps.push_back(fetch);
+        OperatorStep put = step(B::kPutIntoBox);
+        put.request.object = i;
+        put.request.point =
+            right == "faulty_box" ? places_.faulty_box_top : places_.non_faulty_box_top;
+        steps.push_back(put);
+        moved = true;
+      }
+      if (moved) steps.push_back(walk(places_.operator_base));
       steps.push_back(step(B::kFinalCheck));
     } else {
       throw std::invalid_argument(config_.graph + ": operator action '" + action +
@@ -754,19 +778,28 @@ class ScenarioRun {
 
   // --- the end ----------------------------------------------------------------------------
 
+  // The name of the box object `index` lies in, or "" when it is in none.
+  std::string BoxHolding(int index) const {
+    const mjData& d = loop_.data();
+    const int body = cell_.objects()[static_cast<std::size_t>(index)].body;
+    const Eigen::Vector3d p(d.xpos[3 * body], d.xpos[3 * body + 1], d.xpos[3 * body + 2]);
+    for (const twin::BoxConfig& box : cell_.config().boxes) {
+      if (std::abs(p.x() - box.position.x()) < box.size.x() / 2 &&
+          std::abs(p.y() - box.position.y()) < box.size.y() / 2 && p.z() < box.size.z()) {
+        return box.name;
+      }
+    }
+    return "";
+  }
+
   void AccountObjects() {
     const mjData& d = *loop_.data();
     for (std::size_t i = 0; i < cell_.objects().size(); ++i) {
       const twin::CellObject& object = cell_.objects()[i];
       const Eigen::Vector3d p(d.xpos[3 * object.body], d.xpos[3 * object.body + 1],
                               d.xpos[3 * object.body + 2]);
-      std::string where = "operator", why;
-      for (const twin::BoxConfig& box : cell_.config().boxes) {
-        if (std::abs(p.x() - box.position.x()) < box.size.x() / 2 &&
-            std::abs(p.y() - box.position.y()) < box.size.y() / 2 && p.z() < box.size.z()) {
-          where = box.name;
-        }
-      }
+      std::string where = BoxHolding(static_cast<int>(i)), why;
+      if (where.empty()) where = "operator";
       if (where == "operator") {
         // the axis's tilt from the vertical (either way up) tells a fallen object from a standing
         // one

@@ -149,6 +149,20 @@ TEST(ScenarioTest, AnNaObjectEndsWithTheOperatorsCheck) {
   EXPECT_TRUE(where == "faulty_box" || where == "non_faulty_box") << where;
 }
 
+// Every reading wrong (faults.misclassification = 1): the faulty object read non_faulty goes
+// through the hand-over into the non-faulty box; the operator's final check finds it there and
+// puts it into the faulty box.
+TEST(ScenarioTest, AWrongReadingIsCorrectedAtTheFinalCheck) {
+  const Outcome outcome =
+      RunInspection({"FAULTY"}, 1, "concurrent", {"faults.misclassification=1"});
+  ASSERT_TRUE(outcome.run.completed) << outcome.run.reason;
+  EXPECT_TRUE(HasEvent(outcome, "perception", "result", "non_faulty"));
+  EXPECT_TRUE(HasEvent(outcome, "fault", "kind", "misclassified"));
+  EXPECT_TRUE(HasEvent(outcome, "fault", "kind", "misplaced"));
+  EXPECT_TRUE(HasEvent(outcome, "action_finished", "action", "left grasp"));
+  EXPECT_EQ(outcome.where.at("object_0"), "faulty_box");
+}
+
 // Baxter's fingers miss every object on the table (faults.baxter_grasp_failure = 1): the
 // operator steps in, takes each from the table, inspects it by hand and sorts it.
 TEST(ScenarioTest, WhenBaxterCannotGraspTheOperatorTakesTheObjectFromTheTable) {
