@@ -67,6 +67,15 @@ class OperatorModelTest : public conchrc::testing::MujocoTest {
     for (int k = 0; k < 6; ++k) d->qvel[v + k] = 0;
     mj_forward(&m, d);
   }
+  // Object `i` put on the table in front of the operator's right hand, then taken with it.
+  OperatorAck TakeFromTheTable(int i) {
+    PlaceObject(i, Eigen::Vector3d(1.0, 0.1, 0.8));
+    loop_->StepFor(0.2);
+    OperatorRequest take;
+    take.behaviour = Behaviour::kTake;
+    take.object = i;
+    return Run(take);
+  }
   // The object's axis from the vertical (up or down: a cylinder stands either way), degrees.
   double ObjectTilt(int i) const {
     const int body = cell_->objects()[static_cast<std::size_t>(i)].body;
@@ -151,12 +160,7 @@ TEST_F(OperatorModelTest, ReachesAPointWithEitherHand) {
 }
 
 TEST_F(OperatorModelTest, TakesAnObjectAndPutsItDownWhereAsked) {
-  PlaceObject(0, Eigen::Vector3d(1.0, 0.1, 0.8));
-  loop_->StepFor(0.2);
-  OperatorRequest take;
-  take.behaviour = Behaviour::kTake;
-  take.object = 0;
-  OperatorAck ack = Run(take);
+  OperatorAck ack = TakeFromTheTable(0);
   ASSERT_EQ(ack.result, AckResult::kDone) << ack.reason;
   EXPECT_EQ(op_->held(Side::kRight), 0);
   // carried: off the table, and it keeps its place in the hand
@@ -253,12 +257,9 @@ TEST_F(OperatorModelTest, TheLeftHandTakesAnObjectHeldOutOnTheRightBySteppingAlo
   // The right hand holds an object; Baxter holds another out in front of the operator's right
   // shoulder (the cell's hand-back point). Standing on the table's inflated edge, the operator
   // cannot step towards it: they step sideways.
-  PlaceObject(0, Eigen::Vector3d(1.0, 0.1, 0.8));
-  loop_->StepFor(0.2);
+  ASSERT_EQ(TakeFromTheTable(0).result, AckResult::kDone);
   OperatorRequest take;
   take.behaviour = Behaviour::kTake;
-  take.object = 0;
-  ASSERT_EQ(Run(take).result, AckResult::kDone);
   const Eigen::Vector3d held_out(0.80, -0.07, 1.0);
   const Eigen::Vector3d before = op_->BasePose(*loop_->data());
   PlaceObject(1, held_out);
@@ -345,12 +346,7 @@ TEST_F(OperatorModelTest, BusyRejectsHaltStopsAndAcknowledges) {
 }
 
 TEST_F(OperatorModelTest, InspectsAndPutsIntoTheBox) {
-  PlaceObject(1, Eigen::Vector3d(1.0, 0.1, 0.8));
-  loop_->StepFor(0.2);
-  OperatorRequest take;
-  take.behaviour = Behaviour::kTake;
-  take.object = 1;
-  ASSERT_EQ(Run(take).result, AckResult::kDone);
+  ASSERT_EQ(TakeFromTheTable(1).result, AckResult::kDone);
   OperatorRequest inspect;
   inspect.behaviour = Behaviour::kInspect;
   const OperatorAck inspected = Run(inspect, 40.0);
