@@ -53,6 +53,7 @@ double Round6(double value) { return std::round(value * 1e6) / 1e6; }
 // Where the right arm presents an object to the inspection camera (control/knowledge.cc: 0.3 m
 // along its line of sight) and the depth band taken as the object's, m.
 constexpr double kPresentingDepth = 0.3;
+constexpr double kDepthBand = 0.12;
 // A dropped object is at rest below this speed, m/s; the operator waits at most this long, s.
 constexpr double kRestSpeed = 0.01;
 constexpr double kSettleTimeout = 8.0;
@@ -60,7 +61,6 @@ constexpr double kSettleTimeout = 8.0;
 constexpr double kHandsFullCost = 1000.0;
 // [m] an object this close to a table spot occupies it (two diameters)
 constexpr double kSpotClearance = 0.1;
-constexpr double kDepthBand = 0.12;
 
 enum class Gesture { kNone, kPickUp, kPutDown };
 const char* GestureName(Gesture gesture) {
