@@ -98,13 +98,15 @@ report::Side SideOf(const std::string& group) {
 class ScenarioRun {
  public:
   ScenarioRun(const twin::Cell& cell, const ScenarioConfig& config, std::uint64_t seed,
-              const std::string& mode, report::RunRecorder& recorder, const ProgressFn& progress)
+              const std::string& mode, report::RunRecorder& recorder, const ProgressFn& progress,
+              RunObserver* observer)
       : cell_(cell),
         config_(config),
         seed_(seed),
         mode_(mode),
         recorder_(recorder),
         progress_(progress),
+        observer_(observer),
         loop_(cell, config.control_period),
         places_(MakeCellPlaces(cell)),
         operator_rng_(SubSeed(seed, 1)),
@@ -184,11 +186,17 @@ class ScenarioRun {
     double last_progress = 0.0;
     double last_report = -1e9;
     RunOutcome outcome;
+    bool watching = !observer_ || observer_->OnStep(m, loop_.data());
     while (true) {
+      if (!watching) {
+        outcome.reason = "stopped by the observer";
+        break;
+      }
       if (!loop_.Step()) {
         outcome.reason = "MuJoCo warning: " + loop_.warnings();
         break;
       }
+      if (observer_) watching = observer_->OnStep(m, loop_.data());
       PollImu();
       scene_->Poll(*loop_.data());
       progress_made_ = false;
@@ -244,6 +252,7 @@ class ScenarioRun {
     fields["t"] = Round6(loop_.time());
     fields["type"] = type;
     recorder_.Event(fields);
+    if (observer_) observer_->OnEvent(fields);
   }
 
   void AddModuleTime(report::Side side, report::Module module, double seconds) {
@@ -474,6 +483,8 @@ class ScenarioRun {
     if (!renderer_) {
       context_ = std::make_unique<twin::EglContext>();
       renderer_ = std::make_unique<twin::OffscreenRenderer>(*context_, loop_.model());
+    } else if (!context_->IsCurrent()) {
+      context_->MakeCurrent();  // an observer's renderer may have its own context current
     }
     const bool visual = cell_.config().objects.surface == "visual";
     const twin::Frame frame = renderer_->Render(loop_.data(), config_.inspection_camera,
@@ -825,6 +836,7 @@ class ScenarioRun {
   std::string mode_;
   report::RunRecorder& recorder_;
   ProgressFn progress_;
+  RunObserver* observer_ = nullptr;
   twin::PhysicsLoop loop_;
   CellPlaces places_;
   std::mt19937_64 operator_rng_, fault_rng_, judgement_rng_;
@@ -856,9 +868,9 @@ class ScenarioRun {
 
 RunOutcome RunScenario(const twin::Cell& cell, const ScenarioConfig& config, std::uint64_t seed,
                        const std::string& mode, report::RunRecorder& recorder,
-                       const ProgressFn& progress) {
+                       const ProgressFn& progress, RunObserver* observer) {
   recorder.SetModelHash(cell.ModelHash());
-  ScenarioRun run(cell, config, seed, mode, recorder, progress);
+  ScenarioRun run(cell, config, seed, mode, recorder, progress, observer);
   return run.Run();
 }
 

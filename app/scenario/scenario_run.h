@@ -4,8 +4,11 @@
 #ifndef CONCHRC_APP_SCENARIO_SCENARIO_RUN_H_
 #define CONCHRC_APP_SCENARIO_SCENARIO_RUN_H_
 
+#include <mujoco/mujoco.h>
+
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "app/report/run_recorder.h"
@@ -27,12 +30,25 @@ struct RunOutcome {
 using ProgressFn =
     std::function<void(int objects_done, int objects, double sim_time, double real_time_factor)>;
 
+// Watches a run without taking part in it (a video recorder, a live viewer). Called on the run's
+// thread: OnStep once with the initial state and after every physics step, with the twin's own
+// model (the loop's copy: welds switch in it) and data, kinematics as mj_step left them (those of
+// the state before the step's integration); OnEvent with every event right after it is recorded.
+// Neither may change the run; OnStep returns false to end the run early (stalled, with the
+// reason "stopped by the observer"), e.g. when a viewer's window is closed.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual bool OnStep(const mjModel& model, const mjData& data) = 0;
+  virtual void OnEvent(const nlohmann::json& event) = 0;
+};
+
 // Runs the scenario on `cell` (whose objects and labels it inspects) in `mode` ("concurrent" or
 // "sequential"), every random choice drawn from `seed`. Bad configuration throws
 // std::invalid_argument; a run that cannot finish ends as stalled with a reason, never hangs.
 RunOutcome RunScenario(const twin::Cell& cell, const ScenarioConfig& config, std::uint64_t seed,
                        const std::string& mode, report::RunRecorder& recorder,
-                       const ProgressFn& progress = {});
+                       const ProgressFn& progress = {}, RunObserver* observer = nullptr);
 
 }  // namespace conchrc::app
 
