@@ -35,6 +35,7 @@ add_library(conchrc_report
   report/run_folder.cc
   merge_command.cc
   batch.cc
+  signals.cc
 )
 add_library(conchrc::report ALIAS conchrc_report)
 target_link_libraries(conchrc_report

@@ -19,7 +19,7 @@ namespace conchrc::app {
 
 struct RunOutcome {
   bool completed = false;  // the termination layer's root was met
-  std::string status;      // completed | stalled
+  std::string status;      // completed | stalled | interrupted (app/signals.h)
   std::string reason;      // why it stopped when stalled
   double total = 0.0;      // simulated seconds
   double wall = 0.0;       // wall-clock seconds of the whole run
