@@ -17,6 +17,7 @@
 #include "app/scenario/execution_adapter.h"
 #include "app/scenario/predicted_costs.h"
 #include "app/scenario/robot_agents.h"
+#include "app/signals.h"
 #include "perception/defect_inspector.h"
 #include "perception/gesture_classifier.h"
 #include "perception/gesture_model.h"
@@ -187,7 +188,14 @@ class ScenarioRun {
     double last_report = -1e9;
     RunOutcome outcome;
     bool watching = !observer_ || observer_->OnStep(m, *loop_.data());
+    bool interrupted = false;
     while (true) {
+      // a stop request (SIGINT, SIGTERM: app/signals.h) ends the run before the next step
+      if (StopRequested()) {
+        interrupted = true;
+        outcome.reason = "stopped by signal " + std::to_string(StopSignal());
+        break;
+      }
       if (!watching) {
         outcome.reason = "stopped by the observer";
         break;
@@ -237,7 +245,7 @@ class ScenarioRun {
     }
     Event("scene_perception", scene_->Summary());
     AccountObjects();
-    outcome.status = outcome.completed ? "completed" : "stalled";
+    outcome.status = outcome.completed ? "completed" : interrupted ? "interrupted" : "stalled";
     outcome.total = loop_.time();
     outcome.steps = loop_.steps();
     outcome.wall = Since(wall_start);
