@@ -44,8 +44,17 @@ void PrintSummary(const std::string& file, const planning::Engine& engine, std::
     layers = std::max(layers, graph.depth + 1);
     leaves += static_cast<int>(graph.leaves.size());
   }
-  out << file << ": model '" << m.name() << "'\n"
-      << "  graph instances: " << m.graphs().size() << " (concurrent " << m.concurrent().size()
+  bool refined = false;
+  for (const planning::Arc& arc : m.arcs()) refined = refined || arc.lower != planning::kNone;
+  out << file << ": model '" << m.name() << "'\n";
+  for (const std::string& warning : m.warnings()) out << "  warning: " << warning << '\n';
+  if (refined) {
+    out << "  refined hyper-arcs cost: " << planning::ToString(m.refined_arc_cost())
+        << (m.refined_arc_cost() == planning::RefinedArcCost::kSubstitute
+                ? " (the lower graph's cost replaces the arc's own)\n"
+                : " (the arc's own cost plus the lower graph's)\n");
+  }
+  out << "  graph instances: " << m.graphs().size() << " (concurrent " << m.concurrent().size()
       << ", layers " << layers << ", objects " << m.objects() << ")\n"
       << "  nodes: " << m.nodes().size() << ", hyper-arcs: " << m.arcs().size()
       << ", actions: " << m.actions().size() << ", leaves: " << leaves
@@ -80,8 +89,12 @@ void PrintSuggestions(const planning::Engine& engine, std::ostream& out) {
     out << "  suggest " << engine.Describe(step) << '\n';
 }
 
+// Loads a model and reports its warnings (nodes that cannot contribute, ...) on stderr.
 std::shared_ptr<const planning::Model> Load(const std::string& file, int objects) {
-  return std::make_shared<const planning::Model>(planning::LoadModel(file, objects));
+  auto model = std::make_shared<const planning::Model>(planning::LoadModel(file, objects));
+  for (const std::string& warning : model->warnings())
+    std::cerr << "conchrc: warning: " << warning << '\n';
+  return model;
 }
 
 void RunCheck(const GraphOptions& options) {
@@ -167,7 +180,17 @@ void RegisterGraphCommand(CLI::App& app) {
                                        "(.txt: original text format, .yaml: project's)");
   graph->require_subcommand(1);
 
-  CLI::App* check = graph->add_subcommand("check", "Validate graph files and print a summary");
+  CLI::App* check = graph->add_subcommand(
+      "check",
+      "Validate graph files and print a summary with the cheapest cost to each root.\n"
+      "Text format (.txt, the original library's): the header's declared root is taken; nodes\n"
+      "that cannot contribute to it are named in a warning (stderr and the summary). Lower-layer\n"
+      "graphs are resolved by file path (the same graph name may appear in two folders).\n"
+      "Costs of a hyper-arc refined by a lower graph: 'substitute' (the text format, and the\n"
+      "YAML default) counts the lower graph's cost (its root, internal nodes, arcs and own\n"
+      "leaves) in place of the arc's own cost, as the original library does; 'additive' (YAML\n"
+      "key `refined_arc_cost: additive`) counts the arc's cost plus the lower graph's, a mapped\n"
+      "lower leaf carrying its upper child's cost. See planning/engine.h.");
   check->add_option("files", options->files, "graph files")->required();
   check->add_option("--objects", options->objects, "instances of per-object graphs")
       ->check(CLI::PositiveNumber);

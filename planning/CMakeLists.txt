@@ -4,6 +4,7 @@ find_package(yaml-cpp REQUIRED)
 add_library(conchrc_planning
   model.cc
   engine.cc
+  cost_forest.cc
   text_format.cc
   yaml_format.cc
   events.cc

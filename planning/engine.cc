@@ -28,18 +28,9 @@ EventResult Reject(EventStatus status, std::string message) {
 
 bool SameCost(double a, double b) { return a == b || (std::isinf(a) && std::isinf(b)); }
 
-// Calls fn(d) for every node d whose remaining cost reads node n's remaining cost.
 template <typename Fn>
 void ForEachDependent(const Model& model, NodeId n, Fn&& fn) {
-  const Node& node = model.node(n);
-  for (ArcId a : node.out_arcs) {
-    const Arc& arc = model.arc(a);
-    if (arc.lower == kNone || std::find(arc.unmapped_children.begin(), arc.unmapped_children.end(),
-                                        n) != arc.unmapped_children.end())
-      fn(arc.parent);
-  }
-  if (node.refined_root_of != kNone) fn(model.arc(node.refined_root_of).parent);
-  for (NodeId mirror : node.mirrors) fn(mirror);
+  ForEachCostDependent(model, n, std::forward<Fn>(fn));
 }
 
 }  // namespace
@@ -125,6 +116,7 @@ Engine::Engine(std::shared_ptr<const Model> model, EngineOptions options)
     }
   }
   queued_.assign(nodes, 0);
+  if (options_.lazy_costs) forest_ = std::make_shared<const CostForest>(m);
   RefreshCosts();
 }
 
@@ -435,6 +427,9 @@ double Engine::ActionCost(ActionId id, AgentId agent) const {
 
 double Engine::RemainingArcCost(ArcId a) const {
   const Arc& arc = model_->arc(a);
+  // a refined arc whose lower graph's cost substitutes for its own has nothing of its own left
+  // (it holds no actions: the lower graph's arcs do)
+  if (arc.lower != kNone && model_->refined_arc_cost() == RefinedArcCost::kSubstitute) return 0.0;
   double total = arc.cost;
   for (ActionId i = arc.first_action; i < arc.first_action + arc.action_count; ++i) {
     if (state_.done[Index(i)]) continue;
@@ -446,26 +441,34 @@ double Engine::RemainingArcCost(ArcId a) const {
   return total;
 }
 
-double Engine::ArcValue(ArcId a, const std::vector<double>& cost) const {
+template <typename Cost>
+double Engine::ArcValue(ArcId a, const Cost& cost) const {
   const Arc& arc = model_->arc(a);
   double total = RemainingArcCost(a);
   if (arc.lower == kNone) {
-    for (NodeId c : arc.children) total += cost[Index(c)];
+    for (NodeId c : arc.children) total += cost(c);
+  } else if (model_->refined_arc_cost() == RefinedArcCost::kSubstitute) {
+    total += cost(model_->graph(arc.lower).root);
+    for (NodeId c : arc.children) total += cost(c);
   } else {
-    total += cost[Index(model_->graph(arc.lower).root)];
-    for (NodeId c : arc.unmapped_children) total += cost[Index(c)];
+    total += cost(model_->graph(arc.lower).root);
+    for (NodeId c : arc.unmapped_children) total += cost(c);
   }
   return total;
 }
 
-double Engine::ComputeCost(NodeId n, const std::vector<double>& cost, ArcId* best) const {
+template <typename Cost>
+double Engine::ComputeCost(NodeId n, const Cost& cost, ArcId* best) const {
   *best = kNone;
   if (state_.met[Index(n)]) return 0.0;
   const Node& node = model_->node(n);
   if (node.mirror_of != kNone) {
-    // a lower leaf carries its upper child's cost; an entangled leaf only says whether its
+    // a lower leaf counts its own cost when costs substitute (the upper child is counted by the
+    // refined arc), else carries its upper child's cost; an entangled leaf only says whether its
     // source can still be met (its source graph's planner counts that work, once)
-    const double source = cost[Index(node.mirror_of)];
+    if (!node.entangled && model_->refined_arc_cost() == RefinedArcCost::kSubstitute)
+      return node.cost;
+    const double source = cost(node.mirror_of);
     return node.entangled && !std::isinf(source) ? 0.0 : source;
   }
   if (node.leaf || state_.has_solved_in[Index(n)]) return node.cost;
@@ -484,26 +487,33 @@ double Engine::ComputeCost(NodeId n, const std::vector<double>& cost, ArcId* bes
 double Engine::remaining_cost() const {
   const Model& m = *model_;
   double total = 0.0;
-  for (GraphId g : m.concurrent()) total += cost_[Index(m.graph(g).root)];
+  for (GraphId g : m.concurrent()) total += remaining_cost(m.graph(g).root);
   if (m.graph(m.top()).role == GraphRole::kTermination)
-    total += cost_[Index(m.graph(m.top()).root)];
+    total += remaining_cost(m.graph(m.top()).root);
   return total;
 }
 
 std::vector<double> Engine::CostsFromScratch() const {
   std::vector<double> cost(model_->nodes().size(), kInfinity);
+  const auto get = [&cost](NodeId v) { return cost[Index(v)]; };
   ArcId best = kNone;
-  for (NodeId n : model_->topological_order()) cost[Index(n)] = ComputeCost(n, cost, &best);
+  for (NodeId n : model_->topological_order()) cost[Index(n)] = ComputeCost(n, get, &best);
   return cost;
 }
 
 void Engine::RefreshCosts() {
   cost_.assign(model_->nodes().size(), kInfinity);
   best_.assign(model_->nodes().size(), kNone);
+  const auto get = [this](NodeId v) { return cost_[Index(v)]; };
   for (NodeId n : model_->topological_order()) {
     ArcId best = kNone;
-    cost_[Index(n)] = ComputeCost(n, cost_, &best);
+    cost_[Index(n)] = ComputeCost(n, get, &best);
     best_[Index(n)] = best;
+  }
+  if (forest_) {
+    lazy_.Reset(*forest_, cost_);
+    cost_.clear();  // the lazy costs are the only ones from now on
+    cost_.shrink_to_fit();
   }
   heap_.clear();
   std::fill(queued_.begin(), queued_.end(), 0);
@@ -522,19 +532,72 @@ void Engine::MarkCostDirty(NodeId n) {
 }
 
 void Engine::PropagateCosts() {
+  if (forest_) {
+    PropagateLazyCosts();
+    return;
+  }
   const std::vector<NodeId>& order = model_->topological_order();
+  const auto get = [this](NodeId v) { return cost_[Index(v)]; };
   while (!heap_.empty()) {
     std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
     const NodeId n = order[Index(heap_.back())];
     heap_.pop_back();
     queued_[Index(n)] = 0;
     ArcId best = kNone;
-    const double value = ComputeCost(n, cost_, &best);
+    const double value = ComputeCost(n, get, &best);
     best_[Index(n)] = best;
     if (SameCost(value, cost_[Index(n)])) continue;
     cost_[Index(n)] = value;
     ForEachDependent(*model_, n, [&](NodeId d) { MarkCostDirty(d); });
   }
+}
+
+void Engine::PropagateLazyCosts() {
+  const std::vector<NodeId>& order = model_->topological_order();
+  const CostForest& forest = *forest_;
+  const auto get = [this, &forest](NodeId v) { return lazy_.Get(forest, v); };
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+    const NodeId x = order[Index(heap_.back())];
+    heap_.pop_back();
+    queued_[Index(x)] = 0;
+    ArcId best = kNone;
+    const double value = ComputeCost(x, get, &best);
+    best_[Index(x)] = best;
+    const double before = get(x);
+    if (SameCost(value, before)) continue;
+    // x's subtree shifts with it; what its tree paths do not carry is recomputed
+    lazy_.Set(forest, x, value);
+    if (std::isinf(before)) {
+      // back from +infinity (a lower root met by reporting its refined arc solved): the best
+      // arcs of the subtree were left when it became infinite, so recompute all of it (rare)
+      const std::vector<NodeId>& euler = forest.order();
+      for (int i = forest.begin(x) + 1; i < forest.end(x); ++i) MarkCostDirty(euler[Index(i)]);
+    }
+    if (!forest.overflow(x)) {
+      for (NodeId d : forest.notify(x)) MarkCostDirty(d);
+      continue;
+    }
+    const std::vector<NodeId>& euler = forest.order();
+    for (int i = forest.begin(x); i < forest.end(x); ++i) {
+      const NodeId y = euler[Index(i)];
+      ForEachDependent(*model_, y, [&](NodeId d) {
+        if (!forest.Carried(y, d) || !forest.InSubtree(d, x)) MarkCostDirty(d);
+      });
+    }
+  }
+}
+
+std::size_t Engine::MemoryBytes() const {
+  std::size_t bytes =
+      state_.met.capacity() + state_.node_feasible.capacity() + state_.has_solved_in.capacity() +
+      state_.solved.capacity() + state_.disabled.capacity() + state_.arc_feasible.capacity() +
+      state_.unmet_children.capacity() * sizeof(std::int32_t) + state_.done.capacity() +
+      state_.active.capacity() + state_.feasible_count.capacity() * sizeof(std::int32_t) +
+      cost_.capacity() * sizeof(double) + best_.capacity() * sizeof(ArcId) +
+      heap_.capacity() * sizeof(int) + queued_.capacity() + lazy_.MemoryBytes();
+  if (forest_) bytes += forest_->MemoryBytes();
+  return bytes;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -562,7 +625,7 @@ std::vector<Step> Engine::Suggest(GraphId g, std::size_t limit) const {
       }
       continue;
     }
-    const ArcId a = best_[Index(n)];
+    const ArcId a = best_arc(n);
     if (a == kNone) continue;  // a leaf of an inactive graph, a dead node, or fed by a solved arc
     const Arc& arc = m.arc(a);
     if (state_.arc_feasible[Index(a)]) {
@@ -626,14 +689,15 @@ PathSummary Engine::SelectedPath(GraphId g) const {
     stack.pop_back();
     if (state_.met[Index(n)] || !seen_nodes.insert(n).second) continue;
     const Node& node = m.node(n);
-    if (node.mirror_of != kNone) {
+    if (node.mirror_of != kNone &&
+        (node.entangled || m.refined_arc_cost() == RefinedArcCost::kAdditive)) {
       stack.push_back(node.mirror_of);
       continue;
     }
-    path.nodes.push_back(n);
+    path.nodes.push_back(n);  // (a lower leaf counts its own cost when costs substitute)
     path.cost += node.cost;
     if (node.leaf || state_.has_solved_in[Index(n)]) continue;
-    const ArcId a = best_[Index(n)];
+    const ArcId a = best_arc(n);
     if (a == kNone) {
       dead = true;
       continue;
@@ -644,7 +708,8 @@ PathSummary Engine::SelectedPath(GraphId g) const {
     const Arc& arc = m.arc(a);
     if (arc.lower != kNone) {
       stack.push_back(m.graph(arc.lower).root);
-      for (NodeId c : arc.unmapped_children) stack.push_back(c);
+      const bool all = m.refined_arc_cost() == RefinedArcCost::kSubstitute;
+      for (NodeId c : all ? arc.children : arc.unmapped_children) stack.push_back(c);
     } else {
       for (NodeId c : arc.children) stack.push_back(c);
     }

@@ -23,15 +23,25 @@
 //
 // Cost (what remaining_cost() returns), for node n in the current state:
 //    R(n) = 0                                      if n is met
-//         = R(source)                              if n is an unmet lower leaf mapped (M1)
-//                                                  from an upper child
+//         = c(n)                                   if n is an unmet lower leaf mapped (M1)
+//                                                  from an upper child, costs substituting
+//         = R(source)                              same, costs additive
 //         = 0, or +inf if R(source) is +inf         if n is an unmet entangled leaf: the work
 //                                                  to meet its source belongs to the source
 //                                                  graph's planner and is counted there, once
 //         = c(n)                                   if n is an unmet leaf, or a solved arc leads in
 //         = c(n) + min over arcs h into n that are not made unfeasible of V(h)   otherwise
 //    V(h) = c(h) + sum of the remaining action costs of h + sum over children m of R(m)
-//    V(h) = c(h) + R(root of the lower graph) + sum over unmapped children m of R(m)  (refined h)
+//    refined h, Model::refined_arc_cost() == kSubstitute (text format; YAML default):
+//    V(h) = R(root of the lower graph) + sum over children m of R(m)
+//    refined h, kAdditive (YAML `refined_arc_cost: additive`):
+//    V(h) = c(h) + R(root of the lower graph) + sum over unmapped children m of R(m)
+//  Substitution is the original library's rule: a refined hyper-arc costs its lower graph's
+//  minimum path cost (root, internal nodes, arcs and the lower graph's own leaves) in place of its
+//  own cost, and the arc's children are counted in the upper graph. At the start of a run R(root)
+//  then equals the original's minimum path cost; afterwards R follows the state (the original
+//  freezes a lower graph's cost at load time). A lower leaf mapped from an upper child is met when
+//  the child is, so its own cost stops counting then.
 //  (+infinity when no arc remains; the root's R is the cheapest remaining cost of the model.)
 //  The remaining cost of an action is the cheapest of its allowed agents' costs (from the cost
 //  hook when one is set, else the file's per-agent or default cost); done actions cost nothing.
@@ -60,6 +70,7 @@
 #include <string_view>
 #include <vector>
 
+#include "planning/cost_forest.h"
 #include "planning/model.h"
 
 namespace conchrc::planning {
@@ -143,6 +154,12 @@ struct EngineOptions {
   // Meet the parent of an unrefined arc as soon as the arc is solved (the paper keeps it feasible
   // until reported met; refined arcs always meet it, M2).
   bool meet_parent_on_solve = false;
+  // Keep R lazily in a shift forest (cost_forest.h): an event costs O(k log n) for the k nodes
+  // whose cost changes other than by a shift of their whole alternative set, instead of one
+  // recomputation per ancestor whose R changes. Exact for integer costs; otherwise equal to
+  // CostsFromScratch() up to rounding of reordered sums (the default keeps eager propagation,
+  // bit-identical, so the scenario's choices never depend on rounding).
+  bool lazy_costs = false;
 };
 
 // Action cost per agent: return nullopt to use the model's cost. Used for allocation and for R.
@@ -178,14 +195,21 @@ class Engine {
   std::int64_t feasible_count() const { return state_.total_feasible; }
 
   // Remaining cost R(n) (see the header comment).
-  double remaining_cost(NodeId n) const { return cost_[Index(n)]; }
+  double remaining_cost(NodeId n) const {
+    return forest_ ? lazy_.Get(*forest_, n) : cost_[Index(n)];
+  }
   // The model's remaining cost: the sum of R(root) over the top-level graph instances (the
   // concurrent graphs and the termination layer), each graph's own work counted once.
   double remaining_cost() const;
   // The arc the cheapest derivation uses into n (kNone if met, fed by a solved arc, or a leaf).
-  ArcId best_arc(NodeId n) const { return best_[Index(n)]; }
+  // (kNone when R(n) is +infinity: no arc leads anywhere; with lazy costs a node whose R became
+  // infinite by a shift keeps a stale best_ entry, never read.)
+  ArcId best_arc(NodeId n) const {
+    return remaining_cost(n) == kInfinity ? kNone : best_[Index(n)];
+  }
   double ActionCost(ActionId action, AgentId agent) const;
-  double RemainingArcCost(ArcId arc) const;  // c(h) + remaining action costs (not children)
+  // c(h) + remaining action costs (not children); 0 for a refined arc when costs substitute.
+  double RemainingArcCost(ArcId arc) const;
 
   // Next feasible steps along the cheapest path of one graph instance (from its root), or of every
   // top-level graph and the termination layer. Walks only the cheapest path's frontier.
@@ -207,6 +231,9 @@ class Engine {
 
   std::string Describe(const Step& step) const;
 
+  // Bytes held by the state, the costs and (lazy costs) the shift forest: for benchmarks.
+  std::size_t MemoryBytes() const;
+
  private:
   template <typename Id>
   static std::size_t Index(Id id) {
@@ -225,16 +252,21 @@ class Engine {
   void Drain(std::vector<NodeId>* to_meet);
   std::string WhyNodeNotFeasible(NodeId n) const;
   std::string WhyArcNotFeasible(ArcId a) const;
-  double ArcValue(ArcId a, const std::vector<double>& cost) const;
-  double ComputeCost(NodeId n, const std::vector<double>& cost, ArcId* best) const;
+  template <typename Cost>
+  double ArcValue(ArcId a, const Cost& cost) const;
+  template <typename Cost>
+  double ComputeCost(NodeId n, const Cost& cost, ArcId* best) const;
   void MarkCostDirty(NodeId n);
   void PropagateCosts();
+  void PropagateLazyCosts();
 
   std::shared_ptr<const Model> model_;
   EngineOptions options_;
   State state_;
-  std::vector<double> cost_;
+  std::vector<double> cost_;  // eager costs (empty meaning when forest_ is set: see lazy_)
   std::vector<ArcId> best_;
+  std::shared_ptr<const CostForest> forest_;  // set with EngineOptions::lazy_costs
+  LazyCosts lazy_;
   ActionCostFn cost_fn_;
   // Scratch for incremental propagation: a binary min-heap of topological ranks.
   std::vector<int> heap_;

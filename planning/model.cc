@@ -28,15 +28,23 @@ void CheckName(const std::string& name, const char* what, const SourceLocation& 
   }
 }
 
-const GraphSpec* FindSpec(const ModelSpec& spec, const std::string& name) {
-  for (const GraphSpec& graph : spec.graphs) {
-    if (graph.name == name) return &graph;
-  }
-  return nullptr;
+// Graph specs by name (the first of each name; duplicates are rejected by the builder).
+using SpecIndex = std::unordered_map<std::string_view, const GraphSpec*>;
+
+SpecIndex IndexSpecs(const ModelSpec& spec) {
+  SpecIndex index;
+  for (const GraphSpec& graph : spec.graphs) index.emplace(graph.name, &graph);
+  return index;
 }
 
-// Per-graph validation on names; returns the index of the root node.
-int ValidateGraphSpec(const ModelSpec& model, const GraphSpec& graph) {
+const GraphSpec* FindSpec(const SpecIndex& index, const std::string& name) {
+  const auto it = index.find(name);
+  return it == index.end() ? nullptr : it->second;
+}
+
+// Per-graph validation on names; returns the index of the root node. Warnings go to *warnings.
+int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const GraphSpec& graph,
+                      std::vector<std::string>* warnings) {
   CheckName(graph.name, "graph", graph.where);
   std::unordered_map<std::string, int> node_index;
   for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
@@ -171,7 +179,7 @@ int ValidateGraphSpec(const ModelSpec& model, const GraphSpec& graph) {
 
     // Lower layer.
     if (!arc.lower.empty()) {
-      const GraphSpec* lower = FindSpec(model, arc.lower);
+      const GraphSpec* lower = FindSpec(specs, arc.lower);
       if (lower == nullptr) {
         throw GraphError(arc.where, "hyper-arc '" + arc.name + "': unknown lower-layer graph '" +
                                         arc.lower + "'");
@@ -284,7 +292,41 @@ int ValidateGraphSpec(const ModelSpec& model, const GraphSpec& graph) {
   if (roots.empty()) {
     throw GraphError(graph.where, "graph '" + graph.name + "' has no root (every node is a child)");
   }
-  if (roots.size() > 1) {
+  if (roots.size() > 1 && root != kNone && graph.declared_root_wins) {
+    // The declared root is taken (the original library's rule); every node that is neither the
+    // root nor below it (through the hyper-arcs into it) cannot contribute: name them.
+    std::vector<char> below(static_cast<std::size_t>(n), 0);
+    std::vector<int> stack{root};
+    below[static_cast<std::size_t>(root)] = 1;
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      for (int a : in[static_cast<std::size_t>(v)]) {
+        for (int c : arc_children[static_cast<std::size_t>(a)]) {
+          if (below[static_cast<std::size_t>(c)]) continue;
+          below[static_cast<std::size_t>(c)] = 1;
+          stack.push_back(c);
+        }
+      }
+    }
+    std::string others, unused;
+    int count = 0;
+    for (int v = 0; v < n; ++v) {
+      if (below[static_cast<std::size_t>(v)]) continue;
+      const std::string quoted = "'" + graph.nodes[static_cast<std::size_t>(v)].name + "'";
+      ++count;
+      if (is_child[static_cast<std::size_t>(v)] == kNone) {
+        others += (others.empty() ? "" : ", ") + quoted;
+      } else {
+        unused += (unused.empty() ? "" : ", ") + quoted;
+      }
+    }
+    warnings->push_back(Where(graph.root_where.line > 0 ? graph.root_where : graph.where) +
+                        ": graph '" + graph.name + "': the declared root '" + graph.root +
+                        "' is taken; " + std::to_string(count) +
+                        " node(s) cannot contribute to it: " + others + " (no hyper-arc's child)" +
+                        (unused.empty() ? "" : ", " + unused + " (needed only by those)"));
+  } else if (roots.size() > 1) {
     std::string list;
     int other = kNone;
     for (int r : roots) {
@@ -296,8 +338,9 @@ int ValidateGraphSpec(const ModelSpec& model, const GraphSpec& graph) {
                          "' has several roots (nodes that are no hyper-arc's "
                          "child): " +
                          list);
+  } else {
+    root = roots.front();
   }
-  root = roots.front();
 
   // Entangled nodes must be leaves.
   for (int v = 0; v < n; ++v) {
@@ -315,6 +358,10 @@ int ValidateGraphSpec(const ModelSpec& model, const GraphSpec& graph) {
 
 }  // namespace
 
+const char* ToString(RefinedArcCost mode) {
+  return mode == RefinedArcCost::kAdditive ? "additive" : "substitute";
+}
+
 GraphError::GraphError(const SourceLocation& where, const std::string& message)
     : std::invalid_argument(Where(where) + ": " + message),
       file_(where.file),
@@ -324,12 +371,13 @@ GraphError::GraphError(const SourceLocation& where, const std::string& message)
 // Builds a Model from a validated spec (see BuildModel).
 class ModelBuilder {
  public:
-  ModelBuilder(const ModelSpec& spec, int objects) : spec_(spec) {
+  ModelBuilder(const ModelSpec& spec, int objects) : spec_(spec), specs_(IndexSpecs(spec)) {
     model_.objects_ = objects > 0 ? objects : std::max(1, spec.objects);
   }
 
   Model Build() {
     model_.name_ = spec_.name;
+    model_.refined_arc_cost_ = spec_.refined_arc_cost;
     ValidateModelLevel();
     for (const AgentSpec& agent : spec_.agents) {
       model_.agent_by_name_[agent.name] = static_cast<AgentId>(model_.agents_.size());
@@ -357,7 +405,7 @@ class ModelBuilder {
                                         "' has no top-level graph (every graph is a lower layer)");
     }
     if (!spec_.termination.empty()) {
-      const GraphSpec* termination = FindSpec(spec_, spec_.termination);
+      const GraphSpec* termination = FindSpec(specs_, spec_.termination);
       if (termination == nullptr) throw GraphError(spec_.where, "unknown termination graph");
       if (termination->per_object) {
         throw GraphError(termination->where, "the termination graph cannot be per_object");
@@ -387,28 +435,40 @@ class ModelBuilder {
       if (!names.insert(graph.name).second)
         throw GraphError(graph.where, "duplicate graph '" + graph.name + "'");
     }
-    if (!spec_.termination.empty() && FindSpec(spec_, spec_.termination) == nullptr) {
+    if (!spec_.termination.empty() && FindSpec(specs_, spec_.termination) == nullptr) {
       throw GraphError(spec_.where, "unknown termination graph '" + spec_.termination + "'");
     }
     for (const GraphSpec& graph : spec_.graphs)
-      roots_[graph.name] = ValidateGraphSpec(spec_, graph);
+      roots_[graph.name] = ValidateGraphSpec(spec_, specs_, graph, &model_.warnings_);
     // Refinement cycles: a graph refining itself through lower layers.
-    std::map<std::string, int> colour;
-    std::function<void(const GraphSpec&)> visit = [&](const GraphSpec& graph) {
-      colour[graph.name] = 1;
-      for (const ArcSpec& arc : graph.arcs) {
+    // (iterative depth-first search: lower graphs may nest thousands of layers deep)
+    std::unordered_map<std::string_view, int> colour;
+    std::vector<std::pair<const GraphSpec*, std::size_t>> stack;  // (graph, next arc)
+    for (const GraphSpec& start : spec_.graphs) {
+      if (colour[start.name] != 0) continue;
+      colour[start.name] = 1;
+      stack.emplace_back(&start, 0);
+      while (!stack.empty()) {
+        auto& [graph, next] = stack.back();
+        if (next == graph->arcs.size()) {
+          colour[graph->name] = 2;
+          stack.pop_back();
+          continue;
+        }
+        const ArcSpec& arc = graph->arcs[next++];
         if (arc.lower.empty()) continue;
-        if (colour[arc.lower] == 1) {
+        int& state = colour[arc.lower];
+        if (state == 1) {
           throw GraphError(arc.where, "cycle of lower layers: hyper-arc '" + arc.name +
-                                          "' of graph '" + graph.name + "' is refined by graph '" +
+                                          "' of graph '" + graph->name + "' is refined by graph '" +
                                           arc.lower + "', which contains it");
         }
-        if (colour[arc.lower] == 0) visit(SpecNamed(arc.lower));
+        if (state == 0) {
+          state = 1;
+          stack.emplace_back(&SpecNamed(arc.lower), 0);
+        }
       }
-      colour[graph.name] = 2;
-    };
-    for (const GraphSpec& graph : spec_.graphs)
-      if (colour[graph.name] == 0) visit(graph);
+    }
     // Lower mappings and entanglement targets (by name).
     for (const GraphSpec& graph : spec_.graphs) {
       for (const ArcSpec& arc : graph.arcs) {
@@ -447,7 +507,7 @@ class ModelBuilder {
       }
       for (const NodeSpec& node : graph.nodes) {
         if (node.entangled_graph.empty()) continue;
-        const GraphSpec* target = FindSpec(spec_, node.entangled_graph);
+        const GraphSpec* target = FindSpec(specs_, node.entangled_graph);
         if (target == nullptr) {
           throw GraphError(node.where, "node '" + node.name + "' is entangled with graph '" +
                                            node.entangled_graph + "', which does not exist");
@@ -470,7 +530,7 @@ class ModelBuilder {
   }
 
   const GraphSpec& SpecNamed(const std::string& name) const {
-    const GraphSpec* found = FindSpec(spec_, name);
+    const GraphSpec* found = FindSpec(specs_, name);
     if (found == nullptr) throw GraphError(spec_.where, "unknown graph '" + name + "'");
     return *found;
   }
@@ -480,9 +540,49 @@ class ModelBuilder {
                         [&](const ArcSpec& a) { return a.parent == name; });
   }
 
-  // Appends one instance of `spec` (and, recursively, of its lower graphs). Returns its id.
+  // Appends one instance of `spec` and, depth first, one instance of each of its lower graphs
+  // per use. Returns its id. Iterative: hierarchies thousands of layers deep must not overflow the
+  // call stack.
   GraphId Instantiate(const GraphSpec& spec, GraphRole role, int object, ArcId refines, int depth,
                       const std::string& instance_name) {
+    struct Frame {
+      int object, depth;
+      std::vector<std::pair<ArcId, const ArcSpec*>> refined;
+      std::size_t next = 0;
+    };
+    std::vector<Frame> stack(1);
+    const GraphId top =
+        InstantiateOne(spec, role, object, refines, depth, instance_name, &stack.back().refined);
+    stack.back().object = object;
+    stack.back().depth = depth;
+    while (!stack.empty()) {
+      Frame& frame = stack.back();
+      if (frame.next == frame.refined.size()) {
+        stack.pop_back();
+        continue;
+      }
+      const auto [aid, spec_arc] = frame.refined[frame.next++];
+      const int lower_object = frame.object, lower_depth = frame.depth + 1;
+      const GraphSpec& lower = SpecNamed(spec_arc->lower);
+      const std::string suffix = lower_object > 0 ? "#" + std::to_string(lower_object) : "";
+      std::string name = lower.name + suffix;
+      if (model_.graph_by_name_.contains(name)) name = lower.name + "@" + spec_arc->name + suffix;
+      for (int k = 2; model_.graph_by_name_.contains(name); ++k)
+        name = lower.name + "@" + spec_arc->name + "~" + std::to_string(k);
+      Frame next{lower_object, lower_depth, {}, 0};
+      const GraphId lid = InstantiateOne(lower, GraphRole::kLower, lower_object, aid, lower_depth,
+                                         name, &next.refined);
+      MapLower(aid, *spec_arc, lower, lid);
+      stack.push_back(std::move(next));  // invalidates `frame`
+    }
+    return top;
+  }
+
+  // Appends one instance of `spec` (its nodes, arcs and actions); its refined arcs are returned in
+  // *refined for the caller to instantiate their lower graphs.
+  GraphId InstantiateOne(const GraphSpec& spec, GraphRole role, int object, ArcId refines,
+                         int depth, const std::string& instance_name,
+                         std::vector<std::pair<ArcId, const ArcSpec*>>* refined_out) {
     const GraphId id = static_cast<GraphId>(model_.graphs_.size());
     if (!model_.graph_by_name_.emplace(instance_name, id).second) {
       throw GraphError(spec.where, "duplicate graph instance '" + instance_name + "'");
@@ -597,20 +697,19 @@ class ModelBuilder {
     graph.end_arc = static_cast<ArcId>(model_.arcs_.size());
     model_.graphs_.push_back(std::move(graph));
 
-    // Lower layers, one instance per use.
-    for (const auto& [aid, spec_arc] : refined) {
-      const GraphSpec& lower = SpecNamed(spec_arc->lower);
-      std::string name = lower.name + (object > 0 ? "#" + std::to_string(object) : "");
-      if (model_.graph_by_name_.contains(name))
-        name = lower.name + "@" + spec_arc->name + (object > 0 ? "#" + std::to_string(object) : "");
-      for (int suffix = 2; model_.graph_by_name_.contains(name); ++suffix)
-        name = lower.name + "@" + spec_arc->name + "~" + std::to_string(suffix);
-      const GraphId lid = Instantiate(lower, GraphRole::kLower, object, aid, depth + 1, name);
+    *refined_out = std::move(refined);
+    return id;
+  }
+
+  // M1 for the lower graph instance `lid` refining arc `aid`: explicit, else same name, else
+  // declaration order.
+  void MapLower(ArcId aid, const ArcSpec& spec_arc_ref, const GraphSpec& lower, GraphId lid) {
+    const ArcSpec* spec_arc = &spec_arc_ref;
+    {
       Arc& arc = model_.arcs_[static_cast<std::size_t>(aid)];
       arc.lower = lid;
       const Graph& lg = model_.graphs_[static_cast<std::size_t>(lid)];
       model_.nodes_[static_cast<std::size_t>(lg.root)].refined_root_of = aid;
-      // M1: explicit, else same name, else declaration order.
       std::vector<std::pair<NodeId, NodeId>> mapping;
       auto lower_node = [&](const std::string& n) {
         for (NodeId v = lg.first_node; v < lg.end_node; ++v)
@@ -622,13 +721,12 @@ class ModelBuilder {
           if (model_.nodes_[static_cast<std::size_t>(c)].name == n) return c;
         return kNone;
       };
+      std::unordered_set<std::string_view> parents;
+      for (const ArcSpec& la : lower.arcs) parents.insert(la.parent);
       std::vector<NodeId> lower_leaves;
       for (NodeId v = lg.first_node; v < lg.end_node; ++v) {
-        bool leaf = true;
-        for (const ArcSpec& la : lower.arcs)
-          if (la.parent == model_.nodes_[static_cast<std::size_t>(v)].name) leaf = false;
-        if (leaf && model_.nodes_[static_cast<std::size_t>(v)].mirror_of == kNone)
-          lower_leaves.push_back(v);
+        const Node& node = model_.nodes_[static_cast<std::size_t>(v)];
+        if (!parents.contains(node.name) && node.mirror_of == kNone) lower_leaves.push_back(v);
       }
       if (spec_arc->explicit_mapping) {
         for (const auto& [child, leaf] : spec_arc->child_to_leaf)
@@ -661,7 +759,6 @@ class ModelBuilder {
         model_.nodes_[static_cast<std::size_t>(leaf)].entangled = false;
       }
     }
-    return id;
   }
 
   void SynthesiseTermination() {
@@ -707,7 +804,7 @@ class ModelBuilder {
   void ResolveEntanglements() {
     for (const Pending& pending : pending_) {
       const NodeSpec& spec = *pending.spec;
-      const GraphSpec* target_ptr = FindSpec(spec_, spec.entangled_graph);
+      const GraphSpec* target_ptr = FindSpec(specs_, spec.entangled_graph);
       if (target_ptr == nullptr) throw GraphError(spec.where, "unknown entangled graph");
       const GraphSpec& target = *target_ptr;
       int k = 0;
@@ -771,15 +868,15 @@ class ModelBuilder {
         if (m.nodes_[static_cast<std::size_t>(v)].leaf) graph.leaves.push_back(v);
     }
     // Global topological order over cost dependencies (Kahn): child -> parent of an unrefined
-    // arc (or an unmapped child of a refined one), lower root -> parent of the refined arc,
-    // mirror source -> mirror.
+    // arc (of a refined one too when costs substitute, else only of its unmapped children),
+    // lower root -> parent of the refined arc, mirror source -> mirror.
     const std::size_t n = m.nodes_.size();
     std::vector<int> indegree(n, 0);
     auto for_each_dependent = [&](NodeId v, auto&& fn) {
       const Node& node = m.nodes_[static_cast<std::size_t>(v)];
       for (ArcId a : node.out_arcs) {
         const Arc& arc = m.arcs_[static_cast<std::size_t>(a)];
-        if (arc.lower == kNone ||
+        if (arc.lower == kNone || m.refined_arc_cost_ == RefinedArcCost::kSubstitute ||
             std::find(arc.unmapped_children.begin(), arc.unmapped_children.end(), v) !=
                 arc.unmapped_children.end())
           fn(arc.parent);
@@ -834,6 +931,7 @@ class ModelBuilder {
   };
 
   const ModelSpec& spec_;
+  SpecIndex specs_;
   Model model_;
   std::unordered_map<std::string, int> roots_;
   std::vector<Pending> pending_;

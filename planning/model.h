@@ -123,6 +123,11 @@ struct GraphSpec {
   std::string name;
   std::string root;  // declared root (empty: derived as the only node that is not a child)
   SourceLocation root_where;
+  // When true (the text format's import, as the original library does), a declared root is taken
+  // even if other nodes are no hyper-arc's child; the nodes that cannot contribute to the root
+  // (neither it nor below it) are named in a warning (Model::warnings). When false (the YAML
+  // format), several such nodes are an error.
+  bool declared_root_wins = false;
   std::vector<NodeSpec> nodes;
   std::vector<ArcSpec> arcs;
   std::vector<std::string> agents;  // the agents this graph's planner manages (empty = all)
@@ -130,8 +135,21 @@ struct GraphSpec {
   SourceLocation where;
 };
 
+// How a hyper-arc refined by a lower graph counts in the remaining cost (engine.h, "Cost").
+//  - kSubstitute: the lower graph's cost replaces the arc's own cost, and the lower graph counts
+//    its leaves with their own costs (the original library: "if a hyper-arc owns a lower level
+//    graph, the hyper-arc cost equals the min path cost of that graph"; the paper's Section IV
+//    view of a refined arc as the whole lower graph, T: h -> G^{n-1}). The text format's import
+//    and, unless the file says otherwise, the YAML format.
+//  - kAdditive: the arc's own cost plus the lower graph's, where a lower leaf mapped (M1) from an
+//    upper child carries that child's remaining cost instead of its own (YAML
+//    `refined_arc_cost: additive`).
+enum class RefinedArcCost { kSubstitute, kAdditive };
+const char* ToString(RefinedArcCost mode);
+
 struct ModelSpec {
   std::string name;
+  RefinedArcCost refined_arc_cost = RefinedArcCost::kSubstitute;
   std::vector<AgentSpec> agents;
   std::vector<GraphSpec> graphs;  // concurrent graphs, lower graphs (templates) and termination
   std::string termination;        // name of the termination graph; empty = synthesised if needed
@@ -222,6 +240,11 @@ class Model {
   const std::vector<GraphId>& concurrent() const { return concurrent_; }
   // Number of per-object instances the model was built with.
   int objects() const { return objects_; }
+  // How refined hyper-arcs count in the remaining cost (ModelSpec::refined_arc_cost).
+  RefinedArcCost refined_arc_cost() const { return refined_arc_cost_; }
+  // Warnings found while building ("FILE:LINE: message"), e.g. nodes that cannot contribute to a
+  // declared root. Callers show them (conchrc graph check prints them on stderr and stdout).
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
   // Qualified names are "graph/name"; an unqualified name is accepted when it is unique in the
   // model. Return kNone when unknown; *ambiguous (when given) is set if the name is not unique.
@@ -250,6 +273,8 @@ class Model {
   std::vector<GraphId> concurrent_;
   GraphId top_ = kNone;
   int objects_ = 1;
+  RefinedArcCost refined_arc_cost_ = RefinedArcCost::kSubstitute;
+  std::vector<std::string> warnings_;
   std::vector<NodeId> topo_;
   std::vector<int> rank_;
   std::unordered_map<std::string, NodeId> node_by_qualified_;

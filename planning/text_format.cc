@@ -1,11 +1,11 @@
 #include "planning/text_format.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -77,6 +77,7 @@ Parsed Parse(const std::vector<Line>& lines, const std::string& file, bool with_
   graph.root = header.tokens[2];
   graph.where = at(header.number);
   graph.root_where = at(header.number);
+  graph.declared_root_wins = true;  // the original takes the declared root (see model.h)
   std::size_t i = 1;
   for (int k = 0; k < node_count; ++k, ++i) {
     if (i >= lines.size()) {
@@ -186,25 +187,42 @@ ModelSpec LoadTextSpec(const std::string& path) {
   namespace fs = std::filesystem;
   ModelSpec spec;
   spec.where = SourceLocation{path, 0};
+  spec.refined_arc_cost = RefinedArcCost::kSubstitute;  // the original library's reading
   const fs::path top_dir = fs::path(path).parent_path();
-  std::map<std::string, std::string> loaded;  // canonical path -> graph name
-  std::set<std::string> in_progress;
-  std::map<std::string, std::string> graph_file;  // graph name -> file
-  std::function<std::string(const std::string&, const SourceLocation&)> load =
-      [&](const std::string& file, const SourceLocation& from) -> std::string {
+  struct Loaded {
+    std::string spec_name;  // unique in the model
+    std::string declared;   // the name on the file's header line
+  };
+  std::map<std::string, Loaded> loaded;           // canonical path -> names
+  std::set<std::string> in_progress;              // canonical paths on the stack
+  std::map<std::string, std::string> graph_file;  // spec name -> file
+  // A depth-first walk over the lower-layer files with an explicit stack (a chain of thousands of
+  // nested files must not overflow the call stack); graphs are appended after their lower graphs.
+  struct Frame {
+    std::string file, key;
+    Parsed parsed;
+    std::size_t next = 0;  // next entry of parsed.lower to resolve
+  };
+  std::vector<Frame> stack;
+  auto open_file = [&](const std::string& file, const SourceLocation& from) {
     const std::string key = fs::weakly_canonical(fs::path(file)).string();
-    if (auto it = loaded.find(key); it != loaded.end()) return it->second;
-    if (in_progress.contains(key)) {
-      throw GraphError(from, "cycle of lower layers: '" + file + "' includes itself");
-    }
+    Frame frame;
+    frame.file = file;
+    frame.key = key;
+    frame.parsed = ParseEitherVariant(ReadFile(file, from), file);
     in_progress.insert(key);
-    Parsed parsed = ParseEitherVariant(ReadFile(file, from), file);
-    const fs::path including_dir = fs::path(file).parent_path();
-    for (std::size_t k = 0; k < parsed.lower.size(); ++k) {
-      const auto& [arc_index, lower] = parsed.lower[k];
-      const SourceLocation where{file, parsed.lower_lines[k]};
+    stack.push_back(std::move(frame));
+  };
+  open_file(path, SourceLocation{path, 0});
+  std::string top_name;
+  while (!stack.empty()) {
+    Frame& frame = stack.back();
+    if (frame.next < frame.parsed.lower.size()) {
+      const auto& [arc_index, lower] = frame.parsed.lower[frame.next];
+      const SourceLocation where{frame.file, frame.parsed.lower_lines[frame.next]};
+      // like the original: relative to the top-level file's folder; then beside this file
       const fs::path first = top_dir / (lower + ".txt");
-      const fs::path second = including_dir / (lower + ".txt");
+      const fs::path second = fs::path(frame.file).parent_path() / (lower + ".txt");
       fs::path chosen;
       if (fs::is_regular_file(first)) {
         chosen = first;
@@ -214,20 +232,41 @@ ModelSpec LoadTextSpec(const std::string& path) {
         throw GraphError(where, "lower-layer file '" + lower + ".txt' not found (tried '" +
                                     first.string() + "' and '" + second.string() + "')");
       }
-      parsed.graph.arcs[arc_index].lower = load(chosen.string(), where);
+      const std::string key = fs::weakly_canonical(chosen).string();
+      const auto done = loaded.find(key);
+      if (done == loaded.end()) {
+        if (in_progress.contains(key)) {
+          throw GraphError(where,
+                           "cycle of lower layers: '" + chosen.string() + "' includes itself");
+        }
+        open_file(chosen.string(), where);  // invalidates `frame`; this entry is resolved on return
+        continue;
+      }
+      frame.parsed.graph.arcs[arc_index].lower = done->second.spec_name;
+      ++frame.next;
+      continue;
     }
-    const std::string name = parsed.graph.name;
-    if (auto it = graph_file.find(name); it != graph_file.end()) {
-      throw GraphError(parsed.graph.where,
-                       "graph name '" + name + "' is also used by '" + it->second + "'");
+    // Every lower graph is resolved: name this graph uniquely in the model (lower graphs are
+    // resolved by file path, so two folders may each hold a graph of the same declared name).
+    GraphSpec& graph = frame.parsed.graph;
+    const std::string declared = graph.name;
+    if (graph_file.contains(graph.name)) {
+      std::string folder =
+          fs::path(frame.file).parent_path().lexically_relative(top_dir).generic_string();
+      std::replace(folder.begin(), folder.end(), '/', ':');
+      if (folder.empty() || folder == ".") folder = "top";
+      graph.name = declared + "@" + folder;
+      for (int suffix = 2; graph_file.contains(graph.name); ++suffix)
+        graph.name = declared + "@" + folder + "~" + std::to_string(suffix);
     }
-    graph_file[name] = file;
-    spec.graphs.push_back(std::move(parsed.graph));
-    in_progress.erase(key);
-    loaded[key] = name;
-    return name;
-  };
-  spec.name = load(path, SourceLocation{path, 0});
+    graph_file[graph.name] = frame.file;
+    loaded[frame.key] = Loaded{graph.name, declared};
+    in_progress.erase(frame.key);
+    top_name = graph.name;
+    spec.graphs.push_back(std::move(graph));
+    stack.pop_back();
+  }
+  spec.name = top_name;
   // The top-level graph comes first (lower graphs were appended while it was being loaded).
   std::rotate(spec.graphs.rbegin(), spec.graphs.rbegin() + 1, spec.graphs.rend());
   return spec;

@@ -241,8 +241,10 @@ ModelSpec ParseYamlSpec(const std::string& text, const std::string& file) {
   }
   const Reader r(file);
   try {
-    r.ExpectKeys(root, {"conchrc_graph", "name", "objects", "termination", "agents", "graphs"},
-                 "graph file");
+    r.ExpectKeys(
+        root,
+        {"conchrc_graph", "name", "objects", "termination", "refined_arc_cost", "agents", "graphs"},
+        "graph file");
     ModelSpec spec;
     spec.where = r.At(root);
     if (!root["conchrc_graph"]) r.Fail(root, "missing 'conchrc_graph: 1' (format version)");
@@ -255,6 +257,16 @@ ModelSpec ParseYamlSpec(const std::string& text, const std::string& file) {
       if (spec.objects < 1) r.Fail(root["objects"], "objects must be at least 1");
     }
     if (root["termination"]) spec.termination = r.String(root["termination"], "termination");
+    if (const YAML::Node mode = root["refined_arc_cost"]) {
+      const std::string value = r.String(mode, "refined_arc_cost");
+      if (value == "substitute") {
+        spec.refined_arc_cost = RefinedArcCost::kSubstitute;
+      } else if (value == "additive") {
+        spec.refined_arc_cost = RefinedArcCost::kAdditive;
+      } else {
+        r.Fail(mode, "refined_arc_cost must be 'substitute' or 'additive', got '" + value + "'");
+      }
+    }
     if (const YAML::Node agents = root["agents"]) {
       if (!agents.IsSequence()) r.Fail(agents, "agents must be a list");
       for (const YAML::Node& agent : agents) spec.agents.push_back(ReadAgent(r, agent));

@@ -7,6 +7,12 @@
 //   name: inspection                  # required
 //   objects: 3                        # instances of per_object graphs (default 1)
 //   termination: end                  # optional: the termination graph (see model.h)
+//   refined_arc_cost: substitute      # optional: substitute (default) | additive, how a hyper-arc
+//                                     # refined by a lower graph counts (model.h, engine.h):
+//                                     # substitute = the lower graph's cost replaces the arc's own
+//                                     # (the original library); additive = the arc's cost plus the
+//                                     # lower graph's, mapped lower leaves carrying their upper
+//                                     # child's cost (this project's reading before 2026-12-17)
 //   agents:                           # optional
 //     - {name: operator, human: true, capabilities: [pick_up, put_down, check]}
 //   graphs:                           # required, non-empty

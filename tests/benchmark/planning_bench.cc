@@ -1,14 +1,18 @@
-// Planning engine benchmarks: load time, per-event update time and suggestion time for
-// generated graphs of 10 to 100,000 nodes (flat table assembly, wide and deep hierarchies,
-// random graphs), and the original library's 9-leg and 10-leg flat table assemblies.
+// Planning engine benchmarks: load time, per-event update time (eager and lazy costs) and
+// suggestion time for generated graphs of 10 to 1,000,000 nodes (flat table assembly, wide and
+// deep hierarchies, random graphs), with the heap held by the model and by the engine, and the
+// original library's 9-leg and 10-leg flat table assemblies.
 //
 // Run: build-planning/tests/benchmark/conchrc_planning_bench
+// (only the 10^5 and 10^6 rows: --benchmark_filter='/(100000|1000000)(/|$)')
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "planning/cost_forest.h"
 #include "planning/engine.h"
 #include "planning/generator.h"
 #include "planning/text_format.h"
@@ -38,6 +42,10 @@ ModelSpec Generate(int shape, int nodes) {
     }
   }
 }
+
+// Bytes the process's heap holds now (glibc): the difference around a construction is what it
+// keeps allocated.
+double HeapMiB() { return static_cast<double>(mallinfo2().uordblks) / (1024.0 * 1024.0); }
 
 // The first `limit` events of a run that follows the engine's first suggestion each time.
 struct Script {
@@ -82,20 +90,53 @@ void BM_Load(benchmark::State& state) {
   const ModelSpec spec =
       Generate(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   std::size_t nodes = 0;
+  double model_mib = 0, engine_mib = 0, lazy_mib = 0;
   for (auto _ : state) {
+    const double before = HeapMiB();
     auto model = std::make_shared<const Model>(BuildModel(spec));
+    const double built = HeapMiB();
     Engine engine(model);  // initial feasibility and costs from scratch
     nodes = model->nodes().size();
     benchmark::DoNotOptimize(engine.remaining_cost());
+    model_mib = built - before;
+    engine_mib = HeapMiB() - built;
+    state.PauseTiming();
+    {
+      const double start = HeapMiB();
+      const Engine lazy(model, EngineOptions{false, true});
+      lazy_mib = HeapMiB() - start;
+    }
+    state.ResumeTiming();
   }
+  state.counters["model_MiB"] = model_mib;
+  state.counters["engine_MiB"] = engine_mib;
+  state.counters["lazy_engine_MiB"] = lazy_mib;
   state.SetLabel(std::string(kShapeNames[state.range(0)]) + " nodes=" + std::to_string(nodes));
 }
 
+// The lazy engine's own construction (shift forest + costs) on top of a built model.
+void BM_LazyEngine(benchmark::State& state) {
+  const auto model = std::make_shared<const Model>(
+      BuildModel(Generate(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)))));
+  std::size_t attached = 0;
+  for (auto _ : state) {
+    const Engine engine(model, EngineOptions{false, true});
+    benchmark::DoNotOptimize(engine.remaining_cost());
+  }
+  attached = CostForest(*model).attached();
+  state.counters["attached"] = static_cast<double>(attached) / model->nodes().size();
+  state.SetLabel(std::string(kShapeNames[state.range(0)]) +
+                 " nodes=" + std::to_string(model->nodes().size()));
+}
+
+// Third argument: 1 = lazy costs (EngineOptions::lazy_costs), 0 = eager propagation.
 void BM_Event(benchmark::State& state) {
   const auto model = std::make_shared<const Model>(
       BuildModel(Generate(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)))));
-  const Engine start(model, EngineOptions{true});
-  const Script script = MakeScript(start, 200);
+  const bool lazy = state.range(2) != 0;
+  const Engine start(model, EngineOptions{true, lazy});
+  // the script is made with lazy costs (the same events: the engines agree, property_test.cc)
+  const Script script = MakeScript(Engine(model, EngineOptions{true, true}), 200);
   if (script.events.empty()) {
     state.SkipWithError("no events");
     return;
@@ -111,7 +152,7 @@ void BM_Event(benchmark::State& state) {
     }
     Apply(e, script.events[next++]);
   }
-  state.SetLabel(std::string(kShapeNames[state.range(0)]) +
+  state.SetLabel(std::string(kShapeNames[state.range(0)]) + (lazy ? " lazy" : " eager") +
                  " nodes=" + std::to_string(model->nodes().size()) +
                  " script=" + std::to_string(script.events.size()));
 }
@@ -119,7 +160,7 @@ void BM_Event(benchmark::State& state) {
 void BM_Suggest(benchmark::State& state) {
   const auto model = std::make_shared<const Model>(
       BuildModel(Generate(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)))));
-  Engine e(model, EngineOptions{true});
+  Engine e(model, EngineOptions{true, true});
   const Script script = MakeScript(e, 100);
   for (const Step& s : script.events) Apply(e, s);  // somewhere into the run
   const std::size_t limit = static_cast<std::size_t>(state.range(2));
@@ -133,17 +174,25 @@ void BM_Suggest(benchmark::State& state) {
                  std::to_string(model->nodes().size()) + " steps=" + std::to_string(steps));
 }
 
+constexpr int kSizes[] = {10, 100, 1000, 10000, 100000, 1000000};
+
 void Sizes(benchmark::internal::Benchmark* b) {
   for (int shape = 0; shape < 4; ++shape)
-    for (int nodes : {10, 100, 1000, 10000, 100000}) b->Args({shape, nodes});
+    for (int nodes : kSizes) b->Args({shape, nodes});
+}
+void EventSizes(benchmark::internal::Benchmark* b) {
+  for (int shape = 0; shape < 4; ++shape)
+    for (int nodes : kSizes)
+      for (int lazy : {0, 1}) b->Args({shape, nodes, lazy});
 }
 
 BENCHMARK(BM_Load)->Apply(Sizes)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Event)->Apply(Sizes)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LazyEngine)->Apply(Sizes)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Event)->Apply(EventSizes)->Unit(benchmark::kMicrosecond);
 // Third argument: at most that many steps (0 = every step of the cheapest path's frontier).
 void SuggestSizes(benchmark::internal::Benchmark* b) {
   for (int shape = 0; shape < 4; ++shape)
-    for (int nodes : {10, 100, 1000, 10000, 100000})
+    for (int nodes : kSizes)
       for (int limit : {8, 0}) b->Args({shape, nodes, limit});
 }
 BENCHMARK(BM_Suggest)->Apply(SuggestSizes)->Unit(benchmark::kMicrosecond);

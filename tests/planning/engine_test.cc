@@ -184,9 +184,15 @@ TEST(Definitions, NLayerArcIsFeasibleIffItsLowerGraphIsFeasible) {
   EXPECT_TRUE(e.arc_feasible(refined));  // mid is feasible
   ASSERT_TRUE(e.MeetNode("mid").ok());
   EXPECT_TRUE(e.arc_feasible(refined));  // l2 is feasible
-  // cost: refined 1 + remaining lower (l2 1) = 2 < flat 10
+  // cost (substitution): the remaining lower graph (l2 1) in place of refined's own 1, < flat 10
   EXPECT_EQ(e.best_arc(m.FindNode("t")), refined);
-  EXPECT_EQ(e.remaining_cost(m.FindNode("t")), 2.0);
+  EXPECT_EQ(e.remaining_cost(m.FindNode("t")), 1.0);
+  // the additive reading: refined 1 + remaining lower (l2 1) = 2
+  Engine additive(Yaml(std::string("refined_arc_cost: additive\n") + kTwoLayer));
+  ASSERT_TRUE(additive.MeetNode("s").ok());
+  ASSERT_TRUE(additive.SolveArc("l1").ok());
+  ASSERT_TRUE(additive.MeetNode("mid").ok());
+  EXPECT_EQ(additive.remaining_cost(additive.model().FindNode("t")), 2.0);
 }
 
 TEST(Definitions, NLayerArcIsSolvedIffItsLowerGraphIsSolved) {
@@ -226,7 +232,9 @@ TEST(Definitions, NLayerAnyDepth) {
   Engine e(Yaml(body));
   const Model& m = e.model();
   EXPECT_EQ(m.graph(m.FindGraph("L5")).depth, 5);
-  EXPECT_EQ(e.remaining_cost(), 6.0);
+  // substitution: each refined arc counts its lower graph in place of itself, down to L5's h5
+  EXPECT_EQ(e.remaining_cost(), 1.0);
+  EXPECT_EQ(Engine(Yaml("refined_arc_cost: additive\n" + body)).remaining_cost(), 6.0);
   ASSERT_TRUE(e.MeetNode("L0/a").ok());
   for (const char* layer : {"L0", "L1", "L2", "L3", "L4", "L5"})
     EXPECT_TRUE(e.active(m.FindGraph(layer))) << layer;

@@ -52,8 +52,11 @@ TEST(Generator, WideAndDeepHierarchies) {
   EXPECT_GE(wide.nodes().size(), 250u);
   EXPECT_EQ(wide.graphs().size(), 51u);
   Engine w(std::make_shared<const Model>(wide));
-  // each work item: refined 1 + lower (step 1 + mid 1 + finish 1) = 4
-  EXPECT_EQ(w.remaining_cost(), 50 * 4.0);
+  // each work item: its lower graph (step 1 + mid 1 + finish 1) = 3 in place of the arc's 1
+  EXPECT_EQ(w.remaining_cost(), 50 * 3.0);
+  ModelSpec additive = WideHierarchy(50);
+  additive.refined_arc_cost = RefinedArcCost::kAdditive;  // refined 1 + lower 3
+  EXPECT_EQ(Engine(std::make_shared<const Model>(BuildModel(additive))).remaining_cost(), 200.0);
 
   const Model deep = BuildModel(DeepHierarchy(20, 5));
   EXPECT_EQ(deep.graphs().size(), 20u);

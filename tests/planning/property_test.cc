@@ -9,7 +9,9 @@
 #include <memory>
 #include <random>
 #include <set>
+#include <string>
 
+#include "planning/cost_forest.h"
 #include "planning/engine.h"
 #include "planning/generator.h"
 
@@ -236,6 +238,107 @@ TEST(Property, LargerRandomGraphsIncrementalEqualsScratch) {
     Play(RandomModel(options, 5000 + seed), seed, false, true);
     if (HasFatalFailure()) return;
   }
+}
+
+// ---- lazy costs (EngineOptions::lazy_costs, cost_forest.h): the same random events applied to an
+// eager and a lazy engine; after each, the lazy costs equal the costs from scratch exactly (the
+// generators' costs are integers), and both engines agree on every best arc and suggestion.
+void PlayLazy(const ModelSpec& spec, std::uint64_t seed, bool meet_parent, int steps = 400) {
+  const auto model = std::make_shared<const Model>(BuildModel(spec));
+  Engine eager(model, EngineOptions{meet_parent, false});
+  Engine lazy(model, EngineOptions{meet_parent, true});
+  std::mt19937_64 rng(seed);
+  auto check = [&]() {
+    const std::vector<double> scratch = lazy.CostsFromScratch();
+    for (NodeId n = 0; n < static_cast<NodeId>(model->nodes().size()); ++n) {
+      ASSERT_EQ(lazy.remaining_cost(n), scratch[static_cast<std::size_t>(n)])
+          << model->QualifiedName(n);
+      ASSERT_EQ(lazy.best_arc(n), eager.best_arc(n)) << model->QualifiedName(n);
+    }
+    ASSERT_EQ(lazy.remaining_cost(), eager.remaining_cost());
+    const std::vector<Step> a = lazy.SuggestUpTo(16), b = eager.SuggestUpTo(16);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(lazy.Describe(a[i]), eager.Describe(b[i]));
+  };
+  check();
+  for (int step = 0; step < steps && !lazy.solved(); ++step) {
+    const std::vector<Candidate> candidates = Candidates(lazy);
+    if (candidates.empty()) break;
+    const Candidate c =
+        candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(rng)];
+    for (Engine* e : {&eager, &lazy}) {
+      EventResult result;
+      if (c.kind == 0) result = e->MeetNode(c.id);
+      if (c.kind == 1) result = e->SolveArc(c.id);
+      if (c.kind == 2) {
+        const Action& action = model->action(c.id);
+        result = e->DoAction(c.id, action.agents.empty() ? kNone : action.agents.front());
+      }
+      ASSERT_TRUE(result.ok()) << result.message;
+    }
+    check();
+    if (::testing::Test::HasFatalFailure()) return;
+  }
+}
+
+TEST(Property, LazyCostsOnRandomHierarchicalGraphs) {
+  for (std::uint64_t seed = 0; seed < 120; ++seed) {
+    RandomGraphOptions options;
+    options.nodes = 5 + static_cast<int>(seed % 20);
+    options.lower_probability = seed % 3 == 0 ? 0.0 : 0.4;
+    options.lower_nodes = 3 + static_cast<int>(seed % 4);
+    options.max_actions = seed % 4 == 0 ? 2 : 0;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    PlayLazy(RandomModel(options, 9000 + seed), seed, seed % 2 == 0);
+    if (HasFatalFailure()) return;
+  }
+}
+
+TEST(Property, LazyCostsOnDeepRandomChains) {
+  // every node hangs on one of the previous two (window 2, one child per arc): a chain hundreds of
+  // nodes deep with OR alternatives (1-3 arcs per node), actions, and random lower graphs along
+  // it; then shorter chains with AND-sharing (two children from the previous three: the per-use
+  // costs grow geometrically, so the chains stay short enough for exact sums below 2^53)
+  for (std::uint64_t seed = 0; seed < 16; ++seed) {
+    RandomGraphOptions options;
+    const bool sharing = seed >= 10;
+    options.nodes = sharing ? 30 + static_cast<int>(seed) : 150 + static_cast<int>(seed * 20);
+    options.window = sharing ? 3 : 2;
+    options.max_children = sharing ? 2 : 1;
+    options.max_arcs_per_node = 1 + static_cast<int>(seed % 3);
+    options.lower_probability = seed % 2 == 0 ? 0.2 : 0.0;
+    options.max_actions = 1;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    PlayLazy(RandomModel(options, 7000 + seed), seed, seed % 3 == 0, 600);
+    if (HasFatalFailure()) return;
+  }
+}
+
+TEST(Property, LazyCostsOnGeneratedShapes) {
+  PlayLazy(TableAssembly(12), 1, true);
+  PlayLazy(TableAssembly(12), 2, false);
+  PlayLazy(WideHierarchy(20), 3, true);
+  PlayLazy(DeepHierarchy(8, 5), 4, true);
+  PlayLazy(DeepHierarchy(8, 5), 5, false);
+  ModelSpec additive = DeepHierarchy(6, 4);
+  additive.refined_arc_cost = RefinedArcCost::kAdditive;
+  PlayLazy(additive, 6, true);
+}
+
+TEST(Property, LazyCostsShiftLongChainsWithoutRecomputingThem) {
+  // the table's stages each hang on the previous stage in every alternative: all attached
+  const auto model = std::make_shared<const Model>(BuildModel(TableAssembly(50)));
+  const CostForest forest(*model);
+  std::size_t stages = 0;
+  for (NodeId n = 0; n < static_cast<NodeId>(model->nodes().size()); ++n) {
+    const std::string& name = model->node(n).name;
+    if (name.find("_Plate_connected") == std::string::npos) continue;
+    ++stages;
+    EXPECT_NE(forest.parent(n), kNone) << name;
+    EXPECT_FALSE(forest.overflow(n)) << name;
+    EXPECT_LE(forest.notify(n).size(), 2u) << name;
+  }
+  EXPECT_EQ(stages, 50u);
 }
 
 TEST(Property, TableAssemblyPathCountAndCostAgainstEnumeration) {

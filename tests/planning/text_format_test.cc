@@ -3,10 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <string>
 
 #include "planning/engine.h"
+#include "planning/generator.h"
 #include "planning/yaml_format.h"
 
 namespace conchrc::planning {
@@ -37,8 +40,9 @@ TEST(TextFormat, LoadsTheIssueExampleWithItsHierarchicalCheck) {
 
 TEST(TextFormat, HierarchicalRunSolvesThroughTheLowerLayer) {
   Engine engine(std::make_shared<const Model>(LoadModel(kData + "inspect.txt")));
-  // Remaining cost: hPick 2 + hCheck 1 + QrCheck (hToCam 1 + hRead 1) + hPlaceRobot 2 + hDone 0.
-  EXPECT_EQ(engine.remaining_cost(), 7.0);
+  // Remaining cost: hPick 2 + QrCheck (hToCam 1 + hRead 1, in place of hCheck's own 1) +
+  // hPlaceRobot 2 + hDone 0 (the original library's substitution).
+  EXPECT_EQ(engine.remaining_cost(), 6.0);
   ASSERT_TRUE(engine.MeetNode("Part_onTable").ok());
   ASSERT_TRUE(engine.SolveArc("hPick").ok());
   const ArcId check = engine.model().FindArc("hCheck");
@@ -158,7 +162,6 @@ INSTANTIATE_TEST_SUITE_P(
                     MalformedCase{"missing_lower.txt", 5,
                                   "lower-layer file 'no_such_graph.txt' not found"},
                     MalformedCase{"self_lower.txt", 5, "cycle of lower layers"},
-                    MalformedCase{"several_roots.txt", 5, "several roots"},
                     MalformedCase{"no_root.txt", 1, "root 'B' is a child"},
                     MalformedCase{"cycle.txt", 10, "cycle"},
                     MalformedCase{"unreachable.txt", 4, "cannot be reached from the leaves"}),
@@ -166,6 +169,114 @@ INSTANTIATE_TEST_SUITE_P(
       std::string name = param_info.param.file;
       return name.substr(0, name.find('.'));
     });
+
+TEST(TextFormat, TakesTheDeclaredRootAndNamesTheNodesThatCannotContribute) {
+  const Model model = LoadModel(kData + "declared_root.txt");
+  EXPECT_EQ(model.node(model.graph(model.top()).root).name, "BallsPlaced");
+  ASSERT_EQ(model.warnings().size(), 1u);
+  const std::string& warning = model.warnings().front();
+  EXPECT_NE(warning.find(kData + "declared_root.txt:4:"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("3 node(s) cannot contribute"), std::string::npos) << warning;
+  for (const char* name : {"'Spare_Box'", "'Ball3_inBox'", "'Unused_Ball3'"})
+    EXPECT_NE(warning.find(name), std::string::npos) << name << " in " << warning;
+  const std::string named = warning.substr(warning.find("cannot contribute to it:"));
+  for (const char* name : {"'BallsPlaced'", "'Ball1_inBox'", "'Ball2_onTable'"})
+    EXPECT_EQ(named.find(name), std::string::npos) << name << " in " << warning;
+  // the root's cost ignores them: BallsPlaced 0 + h2 1 + Ball1_inBox (1 + h1 2)
+  Engine engine(std::make_shared<const Model>(model));
+  EXPECT_EQ(engine.remaining_cost(), 4.0);
+  for (const char* event : {"Ball1_onTable", "Ball2_onTable"})
+    ASSERT_TRUE(engine.MeetNode(event).ok());
+  ASSERT_TRUE(engine.SolveArc("h1").ok());
+  ASSERT_TRUE(engine.MeetNode("Ball1_inBox").ok());
+  ASSERT_TRUE(engine.SolveArc("h2").ok());
+  ASSERT_TRUE(engine.MeetNode("BallsPlaced").ok());
+  EXPECT_TRUE(engine.solved());
+}
+
+TEST(TextFormat, AGraphWithOneRootHasNoWarning) {
+  EXPECT_TRUE(LoadModel(kData + "inspect.txt").warnings().empty());
+}
+
+TEST(TextFormat, YamlStillRejectsSeveralRoots) {
+  const std::string yaml =
+      "conchrc_graph: 1\nname: m\ngraphs:\n  - name: g\n    root: B\n    nodes: [A, B, C]\n"
+      "    arcs:\n      - {name: h, children: [A], parent: B}\n";
+  EXPECT_THROW((void)BuildModel(ParseYamlSpec(yaml, "inline.yaml")), GraphError);
+}
+
+TEST(TextFormat, SameNamedLowerGraphsInTwoFoldersResolveByPath) {
+  const Model model = LoadModel(kData + "two_folders/Cabinets.txt");
+  const GraphId base = model.arc(model.FindArc("Cabinets/hBase")).lower;
+  const GraphId wall = model.arc(model.FindArc("Cabinets/hWall")).lower;
+  ASSERT_NE(base, kNone);
+  ASSERT_NE(wall, kNone);
+  EXPECT_EQ(model.graph(base).spec_name, "Plate_Assembly");
+  EXPECT_EQ(model.graph(wall).spec_name, "Plate_Assembly@Wall");
+  EXPECT_EQ(model.graph(base).end_node - model.graph(base).first_node, 2);  // Base/Plate.txt
+  EXPECT_EQ(model.graph(wall).end_node - model.graph(wall).first_node, 3);  // Wall/Plate.txt
+  // substitution: hKitchen 1 + Base's graph (hScrew 2) + Wall's (hHang 3 + hFix 4)
+  Engine engine(std::make_shared<const Model>(model));
+  EXPECT_EQ(engine.remaining_cost(), 10.0);
+  EXPECT_EQ(engine.remaining_cost(model.FindNode("Cabinets/WallDone")), 7.0);
+}
+
+// Hand-derived costs (substitution, the original library's rule: a refined hyper-arc costs its
+// lower graph's minimum path cost, the sum of the node and arc costs of its cheapest derivation,
+// lower leaves included, in place of its own cost).
+//   Low:  L_root 1 + min(hL2 1 + L_int 1 + hL1 3 + L_leaf 2, hL2alt 10 + L_leaf 2) = 1 + 7 = 8
+//   Mid:  M_root 3 + hM2 2 + M_int 2 + min(Low 8 + M_leaf 1, hM1alt 20 + M_leaf 1) = 16
+//   Nested: T_root 3 + hB 5 + T_mid 2 + Mid 16 + T_leaf 1 = 27   (hA's own 4 not counted)
+TEST(TextFormat, RefinedArcsCountTheirLowerGraphsCostInPlaceOfTheirOwn) {
+  const auto model = std::make_shared<const Model>(LoadModel(kData + "costs/Nested.txt"));
+  EXPECT_EQ(model->refined_arc_cost(), RefinedArcCost::kSubstitute);
+  Engine engine(model);
+  EXPECT_EQ(engine.remaining_cost(model->FindNode("Low/L_root")), 8.0);
+  EXPECT_EQ(engine.remaining_cost(model->FindNode("Mid/M_int")), 11.0);
+  EXPECT_EQ(engine.remaining_cost(model->FindNode("Mid/M_root")), 16.0);
+  EXPECT_EQ(engine.remaining_cost(model->FindNode("Nested/T_mid")), 19.0);
+  EXPECT_EQ(engine.remaining_cost(), 27.0);
+  EXPECT_EQ(engine.SelectedPath(model->top()).cost, 27.0);
+  // T_leaf met: its mirrors M_leaf and L_leaf are met too, their own costs stop counting:
+  // Low 1 + min(1 + 1 + 3, 10) = 6, M_int 2 + 6, M_root 3 + 2 + 8, T_mid 2 + 13, T_root 3 + 5 + 15
+  ASSERT_TRUE(engine.MeetNode("T_leaf").ok());
+  EXPECT_EQ(engine.remaining_cost(model->FindNode("Low/L_root")), 6.0);
+  EXPECT_EQ(engine.remaining_cost(), 23.0);
+  const std::vector<double> scratch = engine.CostsFromScratch();
+  for (NodeId n = 0; n < static_cast<NodeId>(model->nodes().size()); ++n)
+    EXPECT_EQ(engine.remaining_cost(n), scratch[static_cast<std::size_t>(n)]);
+}
+
+// The n-leg table assembly with a lower graph per leg connection: the flat table's cheapest cost
+// is n + 2 (TableAssemblyGraph); refining each leg's connection arc (cost 1) by a one-arc lower
+// graph of cost 1 keeps it n + 2 (the original's figure; the additive reading gave 2n + 2).
+std::string HierarchicalTable(int legs, const std::string& dir) {
+  GraphSpec graph = TableAssemblyGraph(legs);
+  for (ArcSpec& arc : graph.arcs) {
+    const std::string suffix = "_connect";
+    if (arc.name.size() > suffix.size() &&
+        arc.name.compare(arc.name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      arc.lower = "Connect";
+  }
+  std::ofstream(dir + "/Connect.txt") << "Connect 3 Connected\nLeg 0\nPlate 0\nConnected 0\n"
+                                         "hScrew 2 Connected 1 -\nLeg\nPlate\n";
+  return ToTextFormat(graph);
+}
+
+TEST(TextFormat, HierarchicalTableCostsNPlusTwo) {
+  const std::string dir = testing::TempDir() + "/conchrc_hier_table";
+  std::filesystem::create_directories(dir);
+  for (int legs = 1; legs <= 4; ++legs) {
+    const std::string path = dir + "/Table" + std::to_string(legs) + ".txt";
+    std::ofstream(path) << HierarchicalTable(legs, dir);
+    const auto model = std::make_shared<const Model>(LoadModel(path));
+    int refined = 0;
+    for (const Arc& arc : model->arcs()) refined += arc.lower != kNone ? 1 : 0;
+    EXPECT_EQ(refined, legs);
+    Engine engine(model);
+    EXPECT_EQ(engine.remaining_cost(), legs + 2.0) << legs << " legs";
+  }
+}
 
 TEST(TextFormat, ErrorsDeriveFromInvalidArgument) {
   EXPECT_THROW((void)LoadModel(kData + "malformed/unknown_child.txt"), std::invalid_argument);

@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <string>
+
+#include "planning/engine.h"
 
 namespace conchrc::planning {
 namespace {
@@ -175,6 +178,55 @@ TEST(YamlFormat, SyntaxAndTypeErrorsNameTheLine) {
     EXPECT_NE(std::string(error.what()).find("number"), std::string::npos);
   }
   EXPECT_THROW((void)Parse("name: x\ngraphs: []\n"), std::invalid_argument);
+}
+
+// The structure of tests/data/planning/costs/Nested.txt in YAML: the documented key chooses how a
+// refined hyper-arc counts (text_format_test.cc derives the substitution figures by hand).
+std::string NestedYaml(const std::string& mode_line) {
+  return "conchrc_graph: 1\nname: nested\n" + mode_line +
+         "graphs:\n"
+         "  - name: Nested\n"
+         "    nodes: [{name: T_leaf, cost: 1}, {name: T_mid, cost: 2}, {name: T_root, cost: 3}]\n"
+         "    arcs:\n"
+         "      - {name: hA, children: [T_leaf], parent: T_mid, cost: 4, lower: Mid}\n"
+         "      - {name: hB, children: [T_mid], parent: T_root, cost: 5}\n"
+         "  - name: Mid\n"
+         "    nodes: [{name: M_leaf, cost: 1}, {name: M_int, cost: 2}, {name: M_root, cost: 3}]\n"
+         "    arcs:\n"
+         "      - {name: hM1, children: [M_leaf], parent: M_int, cost: 1, lower: Low}\n"
+         "      - {name: hM1alt, children: [M_leaf], parent: M_int, cost: 20}\n"
+         "      - {name: hM2, children: [M_int], parent: M_root, cost: 2}\n"
+         "  - name: Low\n"
+         "    nodes: [{name: L_leaf, cost: 2}, {name: L_int, cost: 1}, {name: L_root, cost: 1}]\n"
+         "    arcs:\n"
+         "      - {name: hL1, children: [L_leaf], parent: L_int, cost: 3}\n"
+         "      - {name: hL2, children: [L_int], parent: L_root, cost: 1}\n"
+         "      - {name: hL2alt, children: [L_leaf], parent: L_root, cost: 10}\n";
+}
+
+TEST(YamlFormat, RefinedArcCostKeyChoosesSubstitutionOrTheAdditiveReading) {
+  const auto substitute = std::make_shared<const Model>(Parse(NestedYaml("")));
+  EXPECT_EQ(substitute->refined_arc_cost(), RefinedArcCost::kSubstitute);
+  EXPECT_EQ(Engine(substitute).remaining_cost(), 27.0);
+  EXPECT_EQ(Parse(NestedYaml("refined_arc_cost: substitute\n")).refined_arc_cost(),
+            RefinedArcCost::kSubstitute);
+  // Additive, by hand: lower leaves carry T_leaf's 1; Low: L_int 1 + 3 + 1 = 5,
+  // L_root 1 + min(1 + 5, 10 + 1) = 7; Mid: M_int 2 + (hM1 1 + 7) = 10, M_root 3 + 2 + 10 = 15;
+  // Nested: T_mid 2 + (hA 4 + 15) = 21, T_root 3 + 5 + 21 = 29.
+  const auto additive =
+      std::make_shared<const Model>(Parse(NestedYaml("refined_arc_cost: additive\n")));
+  EXPECT_EQ(additive->refined_arc_cost(), RefinedArcCost::kAdditive);
+  const Engine engine(additive);
+  EXPECT_EQ(engine.remaining_cost(additive->FindNode("Low/L_root")), 7.0);
+  EXPECT_EQ(engine.remaining_cost(additive->FindNode("Mid/M_root")), 15.0);
+  EXPECT_EQ(engine.remaining_cost(), 29.0);
+  try {
+    (void)Parse(NestedYaml("refined_arc_cost: both\n"));
+    FAIL() << "no error";
+  } catch (const GraphError& error) {
+    EXPECT_EQ(error.line(), 3);
+    EXPECT_NE(std::string(error.what()).find("'substitute' or 'additive'"), std::string::npos);
+  }
 }
 
 TEST(YamlFormat, ShippedModelsLoad) {

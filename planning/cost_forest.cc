@@ -1,0 +1,260 @@
+#include "planning/cost_forest.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace conchrc::planning {
+
+namespace {
+
+constexpr double kInfinityCost = std::numeric_limits<double>::infinity();
+
+// Calls fn(t) for every cost term t of V(a) (engine.h): the children of an unrefined arc; the
+// lower root and the children (substitution) or the unmapped children (additive) of a refined one.
+template <typename Fn>
+void ForEachTerm(const Model& model, ArcId a, Fn&& fn) {
+  const Arc& arc = model.arc(a);
+  if (arc.lower == kNone) {
+    for (NodeId c : arc.children) fn(c);
+    return;
+  }
+  fn(model.graph(arc.lower).root);
+  const bool substitute = model.refined_arc_cost() == RefinedArcCost::kSubstitute;
+  for (NodeId c : substitute ? arc.children : arc.unmapped_children) fn(c);
+}
+
+// How far up a term's tree path the parent choice looks for a candidate (bounded: the choice
+// stays O(1) per term; a candidate further up is simply not taken).
+constexpr int kWalk = 4;
+
+}  // namespace
+
+CostForest::CostForest(const Model& model) {
+  const std::size_t n = model.nodes().size();
+  parent_.assign(n, kNone);
+  auto reaches = [&](NodeId t, NodeId u) {
+    for (int step = 0; step <= kWalk && t != kNone; ++step, t = parent_[Index(t)])
+      if (t == u) return true;
+    return false;
+  };
+  // 1. shift parents, in topological order (a term's own parent is known before it is used)
+  std::vector<NodeId> candidates;
+  for (NodeId d : model.topological_order()) {
+    const Node& node = model.node(d);
+    if (node.leaf || node.mirror_of != kNone || node.in_arcs.empty()) continue;
+    candidates.clear();
+    ForEachTerm(model, node.in_arcs.front(), [&](NodeId t) {
+      for (int step = 0; step <= kWalk && t != kNone; ++step, t = parent_[Index(t)])
+        candidates.push_back(t);
+    });
+    std::sort(candidates.begin(), candidates.end(),
+              [&](NodeId a, NodeId b) { return model.rank(a) > model.rank(b); });
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    for (NodeId u : candidates) {
+      bool valid = true;
+      for (ArcId a : node.in_arcs) {
+        int carried = 0;
+        ForEachTerm(model, a, [&](NodeId t) {
+          if (reaches(t, u)) {
+            ++carried;
+          } else if (model.rank(t) > model.rank(u)) {
+            valid = false;  // it might depend on u
+          }
+        });
+        if (carried != 1) valid = false;
+        if (!valid) break;
+      }
+      if (valid) {
+        parent_[Index(d)] = u;
+        ++attached_;
+        break;
+      }
+    }
+  }
+  // 2. Euler intervals (iterative: trees can be a million nodes deep)
+  std::vector<std::size_t> child_begin(n + 1, 0);
+  for (std::size_t v = 0; v < n; ++v)
+    if (parent_[v] != kNone) ++child_begin[Index(parent_[v]) + 1];
+  for (std::size_t v = 0; v < n; ++v) child_begin[v + 1] += child_begin[v];
+  std::vector<NodeId> children(child_begin[n]);
+  {
+    std::vector<std::size_t> fill(child_begin.begin(), child_begin.end() - 1);
+    for (std::size_t v = 0; v < n; ++v)
+      if (parent_[v] != kNone) children[fill[Index(parent_[v])]++] = static_cast<NodeId>(v);
+  }
+  begin_.assign(n, 0);
+  end_.assign(n, 0);
+  order_.clear();
+  order_.reserve(n);
+  std::vector<std::pair<NodeId, std::size_t>> stack;
+  for (std::size_t root = 0; root < n; ++root) {
+    if (parent_[root] != kNone) continue;
+    stack.emplace_back(static_cast<NodeId>(root), child_begin[root]);
+    begin_[root] = static_cast<int>(order_.size());
+    order_.push_back(static_cast<NodeId>(root));
+    while (!stack.empty()) {
+      auto& [v, next] = stack.back();
+      if (next == child_begin[Index(v) + 1]) {
+        end_[Index(v)] = static_cast<int>(order_.size());
+        stack.pop_back();
+        continue;
+      }
+      const NodeId c = children[next++];
+      begin_[Index(c)] = static_cast<int>(order_.size());
+      order_.push_back(c);
+      stack.emplace_back(c, child_begin[Index(c)]);
+    }
+  }
+  // 3. notification sets, children before parents (decreasing rank). An entry (d, side): d reads
+  // a node of the subtree through an edge its tree path does not carry (side), or d is outside
+  // the subtree (its entry is dropped by the ancestor whose subtree holds d).
+  overflow_.assign(n, 0);
+  std::vector<std::vector<std::pair<NodeId, bool>>> sets(n);
+  const std::vector<NodeId>& topo = model.topological_order();
+  for (auto it = topo.rbegin(); it != topo.rend(); ++it) {
+    const NodeId x = *it;
+    std::vector<std::pair<NodeId, bool>>& set = sets[Index(x)];
+    auto add = [&](NodeId d, bool side) {
+      for (auto& entry : set) {
+        if (entry.first == d) {
+          entry.second = entry.second || side;
+          return;
+        }
+      }
+      set.emplace_back(d, side);
+    };
+    ForEachCostDependent(model, x, [&](NodeId d) {
+      if (!Carried(x, d)) {
+        add(d, true);
+      } else if (!InSubtree(d, x)) {
+        add(d, false);
+      }
+    });
+    for (std::size_t k = child_begin[Index(x)];
+         k < child_begin[Index(x) + 1] && !overflow_[Index(x)]; ++k) {
+      const NodeId c = children[k];
+      if (overflow_[Index(c)] || set.size() > kNotifyCap) {
+        overflow_[Index(x)] = 1;
+        break;
+      }
+      for (const auto& [d, side] : sets[Index(c)])
+        if (side || !InSubtree(d, x)) add(d, side);
+    }
+    if (set.size() > kNotifyCap) overflow_[Index(x)] = 1;
+    if (overflow_[Index(x)]) {
+      set.clear();
+      set.shrink_to_fit();
+    }
+  }
+  notify_begin_.assign(n + 1, 0);
+  for (std::size_t v = 0; v < n; ++v) notify_begin_[v + 1] = notify_begin_[v] + sets[v].size();
+  notify_.resize(notify_begin_[n]);
+  for (std::size_t v = 0; v < n; ++v) {
+    std::sort(sets[v].begin(), sets[v].end());
+    for (std::size_t k = 0; k < sets[v].size(); ++k)
+      notify_[notify_begin_[v] + k] = sets[v][k].first;
+  }
+}
+
+std::size_t CostForest::MemoryBytes() const {
+  return parent_.capacity() * sizeof(NodeId) + (begin_.capacity() + end_.capacity()) * sizeof(int) +
+         order_.capacity() * sizeof(NodeId) + overflow_.capacity() +
+         notify_begin_.capacity() * sizeof(std::size_t) + notify_.capacity() * sizeof(NodeId);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+// A node's R is the pair (sum of the finite parts, sum of the infinite counts) of F along its
+// tree path: +infinity when the count is positive. F of an ordinary node is (F, 0) or, for an
+// infinite F, (0, 1). A node whose R is set finite while its tree parent's is infinite (a lower
+// root met by reporting its refined arc solved, while an unmet node below it is dead) gets the
+// count that cancels its parent's; its parent never changes again (that lower graph is inactive
+// for good), so the pair stays exact.
+void LazyCosts::Reset(const CostForest& forest, const std::vector<double>& cost) {
+  const std::size_t n = cost.size();
+  own_.assign(n, 0.0);
+  own_count_.assign(n, 0);
+  sum_.assign(n + 1, 0.0);
+  inf_.assign(n + 1, 0);
+  std::vector<double> finite(n, 0.0);  // per Euler position: the path's pair
+  std::vector<std::int32_t> infinite(n, 0);
+  const std::vector<NodeId>& order = forest.order();
+  for (std::size_t i = 0; i < n; ++i) {  // parents come before their children
+    const NodeId v = order[i];
+    const std::size_t vi = static_cast<std::size_t>(v);
+    const NodeId p = forest.parent(v);
+    const double base_finite = p == kNone ? 0.0 : finite[static_cast<std::size_t>(forest.begin(p))];
+    const std::int32_t base_count =
+        p == kNone ? 0 : infinite[static_cast<std::size_t>(forest.begin(p))];
+    if (std::isinf(cost[vi])) {
+      own_[vi] = 0.0;
+      own_count_[vi] = 1;
+    } else {
+      own_[vi] = cost[vi] - base_finite;
+      own_count_[vi] = -base_count;
+    }
+    finite[i] = base_finite + own_[vi];
+    infinite[i] = base_count + own_count_[vi];
+  }
+  // Fenwick trees of the differences between consecutive positions, built in linear time
+  for (std::size_t i = 1; i <= n; ++i) {
+    sum_[i] += finite[i - 1] - (i > 1 ? finite[i - 2] : 0.0);
+    inf_[i] += infinite[i - 1] - (i > 1 ? infinite[i - 2] : 0);
+    const std::size_t up = i + (i & (~i + 1));
+    if (up <= n) {
+      sum_[up] += sum_[i];
+      inf_[up] += inf_[i];
+    }
+  }
+}
+
+std::pair<double, std::int32_t> LazyCosts::Path(const CostForest& forest, NodeId n) const {
+  double finite = 0.0;
+  std::int32_t infinite = 0;
+  for (std::size_t i = static_cast<std::size_t>(forest.begin(n)) + 1; i > 0; i &= i - 1) {
+    finite += sum_[i];
+    infinite += inf_[i];
+  }
+  return {finite, infinite};
+}
+
+double LazyCosts::Get(const CostForest& forest, NodeId n) const {
+  const auto [finite, infinite] = Path(forest, n);
+  return infinite > 0 ? kInfinityCost : finite;
+}
+
+void LazyCosts::Add(std::size_t position, double finite, std::int32_t infinite) {
+  for (std::size_t i = position + 1; i < sum_.size(); i += i & (~i + 1)) {
+    sum_[i] += finite;
+    inf_[i] += infinite;
+  }
+}
+
+void LazyCosts::Set(const CostForest& forest, NodeId x, double value) {
+  const std::size_t xi = static_cast<std::size_t>(x);
+  const NodeId p = forest.parent(x);
+  double own = 0.0;
+  std::int32_t count = 1;
+  if (!std::isinf(value)) {
+    const auto [base_finite, base_count] =
+        p == kNone ? std::pair<double, std::int32_t>{0.0, 0} : Path(forest, p);
+    own = value - base_finite;
+    count = -base_count;
+  }
+  const double finite_delta = own - own_[xi];
+  const std::int32_t count_delta = count - own_count_[xi];
+  if (finite_delta == 0.0 && count_delta == 0) return;
+  own_[xi] = own;
+  own_count_[xi] = count;
+  Add(static_cast<std::size_t>(forest.begin(x)), finite_delta, count_delta);
+  Add(static_cast<std::size_t>(forest.end(x)), -finite_delta, -count_delta);
+}
+
+std::size_t LazyCosts::MemoryBytes() const {
+  return (own_.capacity() + sum_.capacity()) * sizeof(double) +
+         (own_count_.capacity() + inf_.capacity()) * sizeof(std::int32_t);
+}
+
+}  // namespace conchrc::planning

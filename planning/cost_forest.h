@@ -1,0 +1,136 @@
+// Lazy remaining costs over a static "shift forest" of a Model (EngineOptions::lazy_costs).
+//
+// Why: an event that changes the remaining cost R (engine.h) of a node low in a long chain
+// changes R of every node above it (a 33,000-leg table assembly once its frontier moves: every
+// later stage; a deep hierarchy: every layer). Recomputing them one by one costs time
+// proportional to the number of ancestors. Most of those changes are pure shifts: every
+// alternative of the ancestor contains the changed value exactly once, so the ancestor moves by the
+// same amount and its best hyper-arc stays. This structure applies such shifts lazily.
+//
+// Shift parent p(d) of a node d: an input u of R(d) such that, for EVERY hyper-arc h into d,
+// exactly one cost term t of V(h) (a child; the lower root and children of a refined arc) is u or
+// has u on its own tree path (so R(t) = R(u) + something independent of R(u)), and every other term
+// has a lower topological rank than u (so it cannot depend on R(u)). Then
+//    R(d) = R(p(d)) + F(d),   F(d) independent of R(p(d)),
+// and R(v) is the sum of F over v's path to its tree root. Among valid inputs the one of highest
+// rank (the nearest) is taken; leaves, mirrors and nodes without a valid input are tree roots
+// (F = R). A met node, or one fed by a solved arc, has a constant R; its p(d) is met then too
+// (every alternative contains p(d), and an arc is solved only with its children met), so R(p) = 0
+// for good and F(d) = R(d) stays exact.
+//
+// R is kept in two Fenwick trees over the forest's Euler tour (range add on a subtree, point query
+// at a node: O(log n)): the finite part of the sum, and the number of +infinity F on the path.
+// When F(x) changes, every node of x's subtree shifts implicitly; what must be recomputed is
+// notify(x): the nodes d with an input y in x's subtree whose shift d's tree path does not carry
+// (y is not in the subtree of p(d), or d is outside x's subtree). These sets are precomputed,
+// bounded by kNotifyCap; beyond it (overflow(x)) the engine scans x's subtree instead.
+//
+// Cost of an event: O((k + 1) log n) where k is the number of nodes whose F changes (the nodes the
+// event touches, the alternatives whose minimum may switch, and the boundary of each subtree), NOT
+// the number of ancestors whose R shifts. Values equal the from-scratch DP exactly for costs that
+// are integers (or sums exact in binary floating point); otherwise up to rounding of the reordered
+// sums, which is why the default engine keeps eager propagation (bit-identical, engine.h).
+#ifndef CONCHRC_PLANNING_COST_FOREST_H_
+#define CONCHRC_PLANNING_COST_FOREST_H_
+
+#include <cstdint>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "planning/model.h"
+
+namespace conchrc::planning {
+
+// Calls fn(d) for every node d whose remaining cost reads node n's remaining cost (the engine's
+// cost dependencies: parents of the arcs n is a cost term of, the parent of the arc whose lower
+// root n is, the nodes mirroring n).
+template <typename Fn>
+void ForEachCostDependent(const Model& model, NodeId n, Fn&& fn) {
+  const Node& node = model.node(n);
+  const bool substitute = model.refined_arc_cost() == RefinedArcCost::kSubstitute;
+  for (ArcId a : node.out_arcs) {
+    const Arc& arc = model.arc(a);
+    if (arc.lower == kNone || substitute) {
+      fn(arc.parent);
+      continue;
+    }
+    for (NodeId c : arc.unmapped_children) {
+      if (c == n) {
+        fn(arc.parent);
+        break;
+      }
+    }
+  }
+  if (node.refined_root_of != kNone) fn(model.arc(node.refined_root_of).parent);
+  for (NodeId mirror : node.mirrors) fn(mirror);
+}
+
+// The static part: shift parents, Euler intervals and notification sets. Immutable; shared by
+// copies of an Engine.
+class CostForest {
+ public:
+  static constexpr std::size_t kNotifyCap = 32;
+
+  explicit CostForest(const Model& model);
+
+  NodeId parent(NodeId n) const { return parent_[Index(n)]; }
+  // Euler interval [begin, end) of n's subtree; order()[begin(n)] == n.
+  int begin(NodeId n) const { return begin_[Index(n)]; }
+  int end(NodeId n) const { return end_[Index(n)]; }
+  const std::vector<NodeId>& order() const { return order_; }
+  bool InSubtree(NodeId y, NodeId x) const {
+    return begin_[Index(x)] <= begin_[Index(y)] && begin_[Index(y)] < end_[Index(x)];
+  }
+  // The edge y -> d (d's cost reads y's) is carried when d's tree path shifts with y: y is in
+  // the subtree of p(d).
+  bool Carried(NodeId y, NodeId d) const {
+    const NodeId p = parent_[Index(d)];
+    return p != kNone && InSubtree(y, p);
+  }
+  bool overflow(NodeId x) const { return overflow_[Index(x)] != 0; }
+  std::span<const NodeId> notify(NodeId x) const {
+    const std::size_t from = notify_begin_[Index(x)], to = notify_begin_[Index(x) + 1];
+    return std::span<const NodeId>(notify_.data() + from, to - from);
+  }
+  // Nodes with a shift parent (statistics for benchmarks and tests).
+  std::size_t attached() const { return attached_; }
+  std::size_t MemoryBytes() const;
+
+ private:
+  template <typename Id>
+  static std::size_t Index(Id id) {
+    return static_cast<std::size_t>(id);
+  }
+  std::vector<NodeId> parent_;
+  std::vector<int> begin_, end_;
+  std::vector<NodeId> order_;
+  std::vector<std::uint8_t> overflow_;
+  std::vector<std::size_t> notify_begin_;  // CSR offsets, size n + 1
+  std::vector<NodeId> notify_;
+  std::size_t attached_ = 0;
+};
+
+// The dynamic part: R of every node as Fenwick sums of F along tree paths. Cheap to copy
+// (three vectors), so Engine copies stay cheap "what if" states.
+class LazyCosts {
+ public:
+  // Sets every node's R (cost[n]; +infinity allowed) for the given forest.
+  void Reset(const CostForest& forest, const std::vector<double>& cost);
+  double Get(const CostForest& forest, NodeId n) const;
+  // Sets F(x) so that R(x) becomes `value` (R of x's tree parent unchanged); the subtree shifts.
+  void Set(const CostForest& forest, NodeId x, double value);
+  std::size_t MemoryBytes() const;
+
+ private:
+  std::pair<double, std::int32_t> Path(const CostForest& forest, NodeId n) const;
+  void Add(std::size_t position, double finite, std::int32_t infinite);
+  std::vector<double> own_;              // F per node: finite part
+  std::vector<std::int32_t> own_count_;  // F per node: infinite count (see cost_forest.cc)
+  std::vector<double> sum_;              // Fenwick tree (1-based) of the finite parts
+  std::vector<std::int32_t> inf_;        // Fenwick tree (1-based) of the infinite counts
+};
+
+}  // namespace conchrc::planning
+
+#endif  // CONCHRC_PLANNING_COST_FOREST_H_
