@@ -1,12 +1,15 @@
 #include "app/batch.h"
 
 #include <fcntl.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <charconv>
+#include <csignal>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -17,6 +20,7 @@
 #include "app/report/manifest.h"
 #include "app/report/run_folder.h"
 #include "app/report/table_one.h"
+#include "app/signals.h"
 
 namespace conchrc::app {
 namespace {
@@ -71,9 +75,15 @@ pid_t Spawn(const fs::path& executable, const std::vector<std::string>& argument
   const int null_fd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
   std::cout.flush();
   std::cerr.flush();
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid == 0) {
     // The child: only async-signal-safe calls until exec.
+    // Its own process group: a terminal's Ctrl-C reaches the parent only, which forwards it once
+    // (app/signals.h); a second copy would end the child at once. If the parent dies, SIGTERM.
+    ::setpgid(0, 0);
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(kExitSignalBase + SIGTERM);
     if (null_fd >= 0) ::dup2(null_fd, STDIN_FILENO);
     ::dup2(log_fd, STDOUT_FILENO);
     ::dup2(log_fd, STDERR_FILENO);
@@ -99,6 +109,8 @@ report::Summary RunChildren(const BatchOptions& options, const BatchSetup& setup
   bool only_bad_input = true;
   std::size_t next = 0;
   std::size_t finished = 0;
+  bool forwarded = false;
+  std::vector<std::uint64_t> ran;  // seeds whose folders were written
   while (next < seeds.size() || !running.empty()) {
     while (next < seeds.size() && static_cast<int>(running.size()) < jobs) {
       const std::uint64_t seed = seeds[next++];
@@ -107,25 +119,53 @@ report::Summary RunChildren(const BatchOptions& options, const BatchSetup& setup
       const pid_t pid =
           Spawn(executable, ChildArguments(setup.arguments, seed, folder / name), log);
       running.emplace(pid, Child{seed, log});
+      RegisterChild(pid);
+    }
+    // A stop request (app/signals.h) starts no further seed and is forwarded to every child
+    // once; the children end their runs as interrupted and are reaped below.
+    if (StopRequested() && !forwarded) {
+      forwarded = true;
+      next = seeds.size();
+      for (const auto& [running_pid, ignored] : running) ::kill(running_pid, StopSignal());
+      if (running.empty()) break;
     }
     int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
+    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
     if (pid < 0) {
       if (errno == EINTR) continue;
       throw std::runtime_error(std::string("waitpid failed: ") + std::strerror(errno));
     }
+    if (pid == 0) {
+      // polled, so that a stop request is seen while the children run
+      const timespec pause = {0, 20'000'000};
+      ::nanosleep(&pause, nullptr);
+      continue;
+    }
     const auto child = running.find(pid);
     if (child == running.end()) continue;  // not one of ours
+    UnregisterChild(pid);
     ++finished;
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    if (code != 0) {
+    // a stalled run and a run stopped by the forwarded signal still wrote their folders
+    const bool folder_written =
+        code == kExitStalled ||
+        (forwarded && code == kExitSignalBase + StopSignal() &&
+         fs::exists(folder / ("seed-" + std::to_string(child->second.seed)) / "summary.json"));
+    if (folder_written) {
+      ran.push_back(child->second.seed);
+    } else if (code != 0) {
       if (code != 2) only_bad_input = false;
       failures.push_back("seed " + std::to_string(child->second.seed) + " exited with " +
                          std::to_string(code) + " (" + child->second.log.string() +
                          "): " + LastLine(child->second.log));
     }
+    if (code == 0) ran.push_back(child->second.seed);
     if (setup.log != nullptr) {
-      *setup.log << "batch: seed " << child->second.seed << (code == 0 ? " done" : " FAILED")
+      *setup.log << "batch: seed " << child->second.seed
+                 << (code == 0              ? " done"
+                     : code == kExitStalled ? " stalled"
+                     : folder_written       ? " interrupted"
+                                            : " FAILED")
                  << " (" << finished << "/" << seeds.size() << ")" << std::endl;
     }
     running.erase(child);
@@ -137,9 +177,22 @@ report::Summary RunChildren(const BatchOptions& options, const BatchSetup& setup
     if (only_bad_input) throw BatchOptionError(message);
     throw std::runtime_error(message);
   }
+  // stopped: the seeds that ran, in seed order (the others never started or did not finish)
+  std::vector<std::uint64_t> merged = seeds;
+  if (forwarded) {
+    merged.clear();
+    for (std::uint64_t seed : seeds) {
+      if (std::find(ran.begin(), ran.end(), seed) != ran.end()) merged.push_back(seed);
+    }
+    if (merged.empty()) {
+      throw ExitStatus(kExitSignalBase + StopSignal(),
+                       "interrupted by signal " + std::to_string(StopSignal()) +
+                           " before any seed finished; nothing merged in " + folder.string());
+    }
+  }
   std::vector<fs::path> sources;
-  for (std::uint64_t seed : seeds) sources.push_back(folder / ("seed-" + std::to_string(seed)));
-  report::Summary summary = MergeRunFolders(sources, folder, BatchJson(options, seeds));
+  for (std::uint64_t seed : merged) sources.push_back(folder / ("seed-" + std::to_string(seed)));
+  report::Summary summary = MergeRunFolders(sources, folder, BatchJson(options, merged));
   // MergeRunFolders takes the configuration from the children's manifests; the parent knows it
   // too and must agree (same executable, same arguments).
   return summary;
@@ -240,6 +293,8 @@ BatchResult RunBatch(const BatchOptions& options, const BatchSetup& setup,
     const std::size_t total = seeds.size() * setup.modes.size();
     for (std::uint64_t seed : seeds) {
       for (const std::string& mode : setup.modes) {
+        // a stop request (app/signals.h) ends the batch after the run it interrupted
+        if (StopRequested() && !records.empty()) break;
         report::RunRecorder recorder(
             result.folder,
             report::EventsFileName(mode, seed, seeds.size() > 1, setup.modes.size() > 1), seed,

@@ -1,14 +1,17 @@
 #include "app/cell_commands.h"
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "app/cell_options.h"
+#include "perception/output_file.h"
 #include "twin/cell.h"
 #include "twin/egl_context.h"
 #include "twin/offscreen_renderer.h"
@@ -43,6 +46,9 @@ void RunModel(const ModelOptions& options) {
   }
 }
 
+// [s] the longest settle before a render: an hour of simulated time (minutes of wall time)
+constexpr double kMaxSettle = 3600.0;
+
 struct RenderOptions {
   CellOptions cell;
   std::string camera;
@@ -68,6 +74,8 @@ void RunRender(const RenderOptions& options) {
   }
   if (width == 0) width = 800;  // Baxter's simulated cameras are 800 x 800 (robot-facts.md)
   if (height == 0) height = 800;
+  // the output path is checked before any work (a missing or read-only folder, a device)
+  perception::ResolveOutputPath(options.out, /*create_folders=*/true);
   twin::PhysicsLoop loop(cell);
   if (options.settle > 0 && !loop.StepFor(options.settle)) {
     throw std::runtime_error("MuJoCo warning while settling: " + loop.warnings());
@@ -75,13 +83,14 @@ void RunRender(const RenderOptions& options) {
   twin::EglContext context;
   twin::OffscreenRenderer renderer(context, loop.model());
   const twin::Frame frame = renderer.Render(loop.data(), options.camera, width, height);
-  const std::filesystem::path target(options.out);
-  const std::filesystem::path partial = target.string() + ".partial" + extension;
-  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
-  if (!cv::imwrite(partial.string(), frame.bgr)) {
-    throw std::runtime_error("cannot write " + partial.string());
+  // encoded in memory, then written all or nothing with every write checked (a full disk)
+  std::vector<unsigned char> encoded;
+  if (!cv::imencode(extension, frame.bgr, encoded)) {
+    throw std::runtime_error("cannot encode the image as " + extension);
   }
-  std::filesystem::rename(partial, target);
+  perception::WriteFileAtomically(
+      options.out, std::string_view(reinterpret_cast<const char*>(encoded.data()), encoded.size()),
+      /*create_folders=*/true);
   std::cout << "wrote " << options.out << " (" << width << "x" << height << ", camera "
             << options.camera << ", renderer " << context.gl_renderer() << ")\n";
 }
@@ -114,7 +123,16 @@ void RegisterRenderCommand(CLI::App& app) {
       ->add_option("--settle", options->settle,
                    "simulated seconds to step from the home pose before rendering")
       ->check(CLI::NonNegativeNumber);
-  command->callback([options] { RunRender(*options); });
+  command->callback([options] {
+    // NaN passes CLI11's range checks; an unbounded settle never returns (issue 20)
+    if (!(options->settle >= 0.0 && options->settle <= kMaxSettle)) {
+      std::ostringstream message;
+      message << "--settle " << options->settle << ": expected simulated seconds from 0 to "
+              << kMaxSettle;
+      throw std::invalid_argument(message.str());
+    }
+    RunRender(*options);
+  });
 }
 
 }  // namespace conchrc::app

@@ -15,6 +15,7 @@
 #include "app/merge_command.h"
 #include "app/perception_command.h"
 #include "app/run_command.h"
+#include "app/signals.h"
 
 namespace {
 
@@ -42,6 +43,10 @@ int main(int argc, char** argv) {
     // CLI11 returns 0 for --help and --version; every real parse error is bad input.
     const int code = app.exit(error);
     return code == 0 ? 0 : kExitBadInput;
+  } catch (const conchrc::app::ExitStatus& status) {
+    // The command did its work but must not exit 0 (a stalled or interrupted run: 3, 128 + N).
+    if (*status.what() != '\0') std::cerr << "conchrc: " << status.what() << '\n';
+    return status.code();
   } catch (const std::invalid_argument& error) {
     // Project convention: every bad-input error derives from std::invalid_argument and its
     // message already names the file, line or key and what was expected.

@@ -15,6 +15,7 @@
 #include "app/cell_options.h"
 #include "app/scenario/scenario_config.h"
 #include "app/scenario/scenario_run.h"
+#include "app/signals.h"
 #include "twin/cell.h"
 #include "twin/physics_loop.h"
 
@@ -88,7 +89,7 @@ void RunScenarios(const RunOptions& options) {
                   {"mode", options.mode}};
   setup.arguments = options.arguments;
   const bool terminal = isatty(STDOUT_FILENO) != 0;
-  RunBatch(
+  const BatchResult result = RunBatch(
       options.batch, setup,
       [&](std::uint64_t seed, const std::string& mode, report::RunRecorder& recorder) {
         twin::CellConfig cell_config = base_cell;
@@ -115,6 +116,8 @@ void RunScenarios(const RunOptions& options) {
             outcome.wall > 0 ? outcome.total / outcome.wall : 0.0,
             outcome.reason.empty() ? "" : ": ", outcome.reason.c_str());
       });
+  // exit 3 when a run stalled, 128 + N when signal N stopped the batch (app/signals.h)
+  ThrowUnlessEveryRunCompleted(result.summary);
 }
 
 }  // namespace
@@ -133,7 +136,14 @@ void RegisterRunCommand(CLI::App& app, std::vector<std::string> arguments) {
       ->check(CLI::PositiveNumber);
   command->add_flag("--physics-only", options->physics_only,
                     "step the cell at its home pose and report the physics speed");
+  command->footer(
+      "Exit codes: 0 every run completed; 2 bad input (a file, a key, a flag); 3 every run "
+      "ended but at least one stalled (no cooperation path left, no progress or out of "
+      "simulated time; summary.json says why); 130 / 143 stopped by SIGINT / SIGTERM: the run "
+      "ended at the next step with status interrupted and its folder written (a second signal "
+      "exits at once); 1 internal error.");
   command->callback([options] {
+    InstallStopHandlers();
     if (options->physics_only) {
       RunPhysics(*options);
     } else {

@@ -20,6 +20,8 @@ add_library(conchrc_perception
   defect_inspector.cc
   # scene perception (motion-capture-like poses for the knowledge base)
   scene_perception.cc
+  # every output file written all or nothing (also used by twin and app)
+  output_file.cc
 )
 add_library(conchrc::perception ALIAS conchrc_perception)
 target_link_libraries(conchrc_perception

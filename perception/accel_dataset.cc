@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include "perception/output_file.h"
+
 namespace conchrc::perception {
 namespace {
 
@@ -105,23 +107,11 @@ void WriteAccelTrialFile(const std::filesystem::path& path, const AccelTrial& tr
     out << EncodeAccel(trial.accel_g(0, k)) << ' ' << EncodeAccel(trial.accel_g(1, k)) << ' '
         << EncodeAccel(trial.accel_g(2, k)) << '\n';
   }
-  std::error_code error;
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), error);
-  std::filesystem::path temporary = path;
-  temporary += ".tmp";
-  {
-    std::ofstream file(temporary, std::ios::trunc);
-    file << out.str();
-    file.close();
-    if (!file) {
-      std::filesystem::remove(temporary, error);
-      Fail(path, 0, "cannot write the trial file");
-    }
-  }
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::filesystem::remove(temporary, error);
-    Fail(path, 0, "cannot write the trial file");
+  // all or nothing, every write checked, never over a device or folder
+  try {
+    WriteFileAtomically(path, out.str(), /*create_folders=*/true);
+  } catch (const OutputFileError& error) {
+    Fail(path, 0, std::string("cannot write the trial file: ") + error.what());
   }
 }
 

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "perception/gmr.h"
+#include "perception/output_file.h"
 
 namespace conchrc::perception {
 namespace {
@@ -400,23 +401,12 @@ void SaveGestureModels(const std::filesystem::path& path, const std::vector<Gest
     WriteGmm(out, "body", m.body_gmm());
     out << "end_model\n";
   }
-  std::filesystem::path temporary = path;
-  temporary += ".tmp";
-  {
-    std::ofstream file(temporary, std::ios::trunc);
-    file << out.str();
-    file.close();
-    if (!file) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw ModelFileError(path.string() + ": cannot write the model file");
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::filesystem::remove(temporary, error);
-    throw ModelFileError(path.string() + ": cannot write the model file");
+  // all or nothing, every write checked; never renamed over a device or folder (issue 20: as
+  // root `--out /dev/full` turned the device into a regular file)
+  try {
+    WriteFileAtomically(path, out.str());
+  } catch (const OutputFileError& error) {
+    throw ModelFileError(path.string() + ": cannot write the model file: " + error.what());
   }
 }
 

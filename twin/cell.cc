@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "perception/output_file.h"
 #include "twin/operator_body.h"
 #include "twin/surface_texture.h"
 #include "twin/tag_texture.h"
@@ -515,24 +516,38 @@ void Cell::Export(const std::string& directory) const {
   if (fs::exists(target) && !fs::is_directory(target)) {
     throw std::invalid_argument(directory + ": exists and is not a directory");
   }
-  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  fs::create_directories(parent);
-  const fs::path staging = parent / (target.filename().string() + ".partial");
-  fs::remove_all(staging);
-  fs::create_directories(staging);
-  const auto write = [&](const std::string& name, const void* data, std::size_t size) {
-    std::ofstream file(staging / name, std::ios::binary);
-    file.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
-    if (!file) throw std::runtime_error("cannot write " + (staging / name).string());
-  };
-  write("cell.xml", assembled_.mjcf.data(), assembled_.mjcf.size());
-  for (const auto& [name, bytes] : assembled_.assets) write(name, bytes.data(), bytes.size());
-  // Replace the files we own in the target; leave anything else the user keeps there alone.
-  fs::create_directories(target);
-  for (const auto& entry : fs::directory_iterator(staging)) {
-    fs::rename(entry.path(), target / entry.path().filename());
+  // The files are written into a staging folder beside the target, every write and close
+  // checked (perception/output_file.h); on any failure the staging folder is removed and the
+  // error names the folder (exit code 2), so nothing half-written is left.
+  std::vector<std::string> names = {"cell.xml"};
+  for (const auto& entry : assembled_.assets) names.push_back(entry.first);
+  // every file it replaces must be a regular file or absent (a folder or device is refused)
+  for (const std::string& name : names) {
+    perception::ResolveOutputPath(target / name, /*create_folders=*/true);
   }
-  fs::remove_all(staging);
+  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const fs::path staging = parent / (target.filename().string() + ".partial");
+  std::error_code ignored;
+  try {
+    fs::remove_all(staging);
+    fs::create_directories(staging);
+    perception::WriteNewFile(staging / "cell.xml", assembled_.mjcf);
+    for (const auto& [name, bytes] : assembled_.assets) {
+      perception::WriteNewFile(
+          staging / name,
+          std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+    }
+    // Replace the files we own in the target; leave anything else the user keeps there alone.
+    for (const std::string& name : names) fs::rename(staging / name, target / name);
+    fs::remove_all(staging);
+  } catch (const fs::filesystem_error& error) {
+    fs::remove_all(staging, ignored);
+    throw perception::OutputFileError("cannot export into " + directory + ": " +
+                                      error.code().message() + " (" + error.path1().string() + ")");
+  } catch (const perception::OutputFileError&) {
+    fs::remove_all(staging, ignored);
+    throw;
+  }
 }
 
 std::string Cell::ModelHash() const {

@@ -29,3 +29,16 @@ conchrc_add_test(app_bench_tests
 )
 add_dependencies(app_bench_tests conchrc)
 target_compile_definitions(app_bench_tests PRIVATE CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>")
+
+# Reliability: real signals to real child processes (app/signals.h), exit codes of `conchrc run`,
+# outputs written all or nothing (perception/output_file.h).
+add_executable(app_signal_child signal_child.cc)
+target_link_libraries(app_signal_child PRIVATE conchrc::options conchrc::report)
+conchrc_add_test(app_reliability_tests
+  SOURCES reliability_test.cc output_file_test.cc
+  LIBS conchrc::report conchrc::perception nlohmann_json::nlohmann_json
+)
+add_dependencies(app_reliability_tests app_signal_child conchrc)
+target_compile_definitions(app_reliability_tests PRIVATE
+  CONCHRC_SIGNAL_CHILD="$<TARGET_FILE:app_signal_child>"
+  CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>")

@@ -1,0 +1,283 @@
+// Stopping runs with real signals and the exit codes of `conchrc run` (app/signals.h): child
+// processes (app_signal_child, a synthetic stoppable batch, and the real `conchrc`) get real
+// SIGINT / SIGTERM, and the tests check their exit codes, their run folders and that no child
+// outlives them.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "app/report/run_summary.h"
+#include "app/signals.h"
+#include "gtest/gtest.h"
+#include "temp_folder.h"
+
+namespace conchrc::app {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using testing::ReadFile;
+using testing::TempFolder;
+
+// Starts `argv` with its standard output and error into `log`; returns its pid.
+pid_t Start(const std::vector<std::string>& argv, const fs::path& log) {
+  std::vector<std::string> strings = argv;
+  std::vector<char*> pointers;
+  for (std::string& s : strings) pointers.push_back(s.data());
+  pointers.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      ::dup2(fd, STDOUT_FILENO);
+      ::dup2(fd, STDERR_FILENO);
+    }
+    ::execv(pointers[0], pointers.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// Waits for `pid`; its exit code, or 128 + the signal that killed it.
+int Wait(pid_t pid) {
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// Polls (every 10 ms) until `ready` holds or `pid` has exited; false when it exited first.
+// Bounded by the child's life, not by a clock: the child ends on its own when it misbehaves.
+bool WaitUntil(pid_t pid, const std::function<bool()>& ready) {
+  while (!ready()) {
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid) return false;
+    const timespec pause = {0, 10'000'000};
+    ::nanosleep(&pause, nullptr);
+  }
+  return true;
+}
+
+// True once no process `pid` exists (polled: a child of a dead parent is reaped by init).
+bool Gone(pid_t pid) {
+  for (int i = 0; i < 3000; ++i) {
+    if (::kill(pid, 0) != 0 && errno == ESRCH) return true;
+    const timespec pause = {0, 10'000'000};
+    ::nanosleep(&pause, nullptr);
+  }
+  return false;
+}
+
+pid_t ReadPid(const fs::path& file) {
+  std::ifstream in(file);
+  pid_t pid = 0;
+  in >> pid;
+  return pid;
+}
+
+std::vector<std::string> Statuses(const fs::path& summary) {
+  std::vector<std::string> statuses;
+  for (const report::RunRecord& run : report::ReadSummaryRecords(summary)) {
+    statuses.push_back(run.status);
+  }
+  return statuses;
+}
+
+std::vector<fs::path> PartialFiles(const fs::path& folder) {
+  std::vector<fs::path> partial;
+  for (const auto& entry : fs::recursive_directory_iterator(folder)) {
+    if (entry.path().extension() == ".partial") partial.push_back(entry.path());
+  }
+  return partial;
+}
+
+// The last line of an events.jsonl.
+json LastEvent(const fs::path& events) {
+  std::ifstream in(events);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return json::parse(last);
+}
+
+TEST(StopSignals, FirstSignalRequestsAStopTheSecondExitsAtOnce) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    InstallStopHandlers();
+    ::raise(SIGTERM);
+    if (!StopRequested() || StopSignal() != SIGTERM) ::_exit(10);
+    ::raise(SIGINT);  // the second: _exit(128 + SIGINT) inside the handler
+    ::_exit(11);
+  }
+  EXPECT_EQ(Wait(pid), 128 + SIGINT);
+}
+
+TEST(StopSignals, RequestStopIsTheFirstSignalsPath) {
+  ClearStopRequest();
+  EXPECT_FALSE(StopRequested());
+  RequestStop(SIGTERM);
+  RequestStop(SIGINT);  // a later request keeps the first signal
+  EXPECT_TRUE(StopRequested());
+  EXPECT_EQ(StopSignal(), SIGTERM);
+  ClearStopRequest();
+  EXPECT_FALSE(StopRequested());
+  EXPECT_EQ(StopSignal(), 0);
+}
+
+report::Summary SummaryOf(const std::vector<std::string>& statuses) {
+  std::vector<report::RunRecord> runs;
+  for (std::size_t i = 0; i < statuses.size(); ++i) {
+    report::RunRecord run;
+    run.seed = i + 1;
+    run.mode = "concurrent";
+    run.status = statuses[i];
+    runs.push_back(run);
+  }
+  report::Summary summary;
+  summary.runs = runs;
+  return summary;
+}
+
+int ExitCodeOf(const report::Summary& summary) {
+  try {
+    ThrowUnlessEveryRunCompleted(summary);
+  } catch (const ExitStatus& status) {
+    return status.code();
+  }
+  return 0;
+}
+
+TEST(StopSignals, ExitCodeFollowsTheRunStatuses) {
+  ClearStopRequest();
+  EXPECT_EQ(ExitCodeOf(SummaryOf({"completed", "completed"})), kExitCompleted);
+  EXPECT_EQ(ExitCodeOf(SummaryOf({"completed", "stalled"})), kExitStalled);
+  EXPECT_EQ(ExitCodeOf(SummaryOf({"stalled", "interrupted"})), 128 + SIGINT);
+  RequestStop(SIGTERM);  // a stop between runs: nothing interrupted, still 143
+  EXPECT_EQ(ExitCodeOf(SummaryOf({"completed"})), 128 + SIGTERM);
+  ClearStopRequest();
+}
+
+TEST(BatchSignals, SigtermStopsAndReapsEveryChildAndMergesTheirFolders) {
+  TempFolder temp;
+  const fs::path out = temp / "batch";
+  const pid_t parent = Start(
+      {CONCHRC_SIGNAL_CHILD, "--runs", "2", "--jobs", "2", "--seed", "5", "--out", out.string()},
+      temp / "parent.log");
+  // both children are running their seed
+  ASSERT_TRUE(WaitUntil(parent, [&] {
+    return fs::exists(out / "seed-5" / "pid") && fs::exists(out / "seed-6" / "pid");
+  })) << ReadFile(temp / "parent.log");
+  const pid_t first = ReadPid(out / "seed-5" / "pid");
+  const pid_t second = ReadPid(out / "seed-6" / "pid");
+  ASSERT_GT(first, 0);
+  ASSERT_GT(second, 0);
+  ::kill(parent, SIGTERM);
+  EXPECT_EQ(Wait(parent), 128 + SIGTERM) << ReadFile(temp / "parent.log");
+  // the parent reaped them before it exited
+  EXPECT_TRUE(::kill(first, 0) != 0 && errno == ESRCH);
+  EXPECT_TRUE(::kill(second, 0) != 0 && errno == ESRCH);
+  EXPECT_EQ(Statuses(out / "summary.json"),
+            (std::vector<std::string>{"interrupted", "interrupted"}));
+  EXPECT_TRUE(fs::exists(out / "timeline.svg"));
+  EXPECT_TRUE(fs::exists(out / "manifest.json"));
+  EXPECT_TRUE(PartialFiles(out).empty());
+  EXPECT_EQ(LastEvent(out / "seed-5" / "events.jsonl").at("status"), "interrupted");
+}
+
+TEST(BatchSignals, ASecondSignalEndsParentAndChildrenAtOnce) {
+  TempFolder temp;
+  const fs::path out = temp / "batch";
+  const pid_t parent =
+      Start({CONCHRC_SIGNAL_CHILD, "--runs", "2", "--jobs", "2", "--out", out.string()},
+            temp / "parent.log");
+  ASSERT_TRUE(WaitUntil(parent, [&] {
+    return fs::exists(out / "seed-1" / "pid") && fs::exists(out / "seed-2" / "pid");
+  })) << ReadFile(temp / "parent.log");
+  const pid_t first = ReadPid(out / "seed-1" / "pid");
+  const pid_t second = ReadPid(out / "seed-2" / "pid");
+  ::kill(parent, SIGINT);
+  ::kill(parent, SIGINT);
+  EXPECT_EQ(Wait(parent), 128 + SIGINT);
+  EXPECT_TRUE(Gone(first));
+  EXPECT_TRUE(Gone(second));
+}
+
+TEST(BatchSignals, InProcessBatchStopsAfterTheInterruptedRun) {
+  TempFolder temp;
+  const fs::path out = temp / "batch";
+  const pid_t pid =
+      Start({CONCHRC_SIGNAL_CHILD, "--runs", "3", "--out", out.string()}, temp / "run.log");
+  ASSERT_TRUE(WaitUntil(pid, [&] { return fs::exists(out / "pid"); }))
+      << ReadFile(temp / "run.log");
+  ::kill(pid, SIGINT);
+  EXPECT_EQ(Wait(pid), 128 + SIGINT) << ReadFile(temp / "run.log");
+  // the first seed interrupted, the other two never started
+  EXPECT_EQ(Statuses(out / "summary.json"), (std::vector<std::string>{"interrupted"}));
+  EXPECT_TRUE(PartialFiles(out).empty());
+}
+
+TEST(BatchSignals, CompletedRunsExitZero) {
+  TempFolder temp;
+  const fs::path out = temp / "batch";
+  const pid_t pid = Start(
+      {CONCHRC_SIGNAL_CHILD, "--runs", "2", "--jobs", "2", "--steps", "5", "--out", out.string()},
+      temp / "run.log");
+  EXPECT_EQ(Wait(pid), 0) << ReadFile(temp / "run.log");
+  EXPECT_EQ(Statuses(out / "summary.json"), (std::vector<std::string>{"completed", "completed"}));
+}
+
+// The real scenario: SIGINT once its run has started.
+TEST(ConchrcRun, SigintEndsTheRunAtTheNextStepWithItsFolderWritten) {
+  TempFolder temp;
+  const fs::path out = temp / "run";
+  const pid_t pid = Start({CONCHRC_EXECUTABLE, "run", "--out", out.string()}, temp / "run.log");
+  ASSERT_TRUE(WaitUntil(pid, [&] {
+    return fs::exists(out / "events.jsonl.partial") &&
+           fs::file_size(out / "events.jsonl.partial") > 0;
+  })) << ReadFile(temp / "run.log");
+  ::kill(pid, SIGINT);
+  EXPECT_EQ(Wait(pid), 128 + SIGINT) << ReadFile(temp / "run.log");
+  EXPECT_EQ(Statuses(out / "summary.json"), (std::vector<std::string>{"interrupted"}));
+  const json last = LastEvent(out / "events.jsonl");
+  EXPECT_EQ(last.at("type"), "run_finished");
+  EXPECT_EQ(last.at("status"), "interrupted");
+  EXPECT_EQ(last.at("reason"), "stopped by signal 2");
+  EXPECT_TRUE(fs::exists(out / "timeline.svg"));
+  EXPECT_TRUE(PartialFiles(out).empty());
+  EXPECT_NE(ReadFile(temp / "run.log").find("interrupted by signal 2"), std::string::npos);
+}
+
+TEST(ConchrcRun, AStalledRunHasItsOwnExitCode) {
+  TempFolder temp;
+  const fs::path out = temp / "run";
+  // one simulated second is too short for any object: stalled at the time limit
+  const pid_t pid = Start({CONCHRC_EXECUTABLE, "run", "--set", "max_time=1", "--out", out.string()},
+                          temp / "run.log");
+  EXPECT_EQ(Wait(pid), kExitStalled) << ReadFile(temp / "run.log");
+  EXPECT_EQ(Statuses(out / "summary.json"), (std::vector<std::string>{"stalled"}));
+  EXPECT_NE(ReadFile(temp / "run.log").find("did not complete"), std::string::npos);
+}
+
+TEST(ConchrcRun, HelpListsTheExitCodes) {
+  TempFolder temp;
+  const pid_t pid = Start({CONCHRC_EXECUTABLE, "run", "--help"}, temp / "help.txt");
+  EXPECT_EQ(Wait(pid), 0);
+  const std::string help = ReadFile(temp / "help.txt");
+  EXPECT_NE(help.find("3 every run ended but at least one stalled"), std::string::npos) << help;
+  EXPECT_NE(help.find("130 / 143"), std::string::npos) << help;
+}
+
+}  // namespace
+}  // namespace conchrc::app
