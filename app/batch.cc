@@ -285,6 +285,7 @@ BatchResult RunBatch(const BatchOptions& options, const BatchSetup& setup,
   const std::vector<std::uint64_t> seeds = BatchSeeds(options);
   if (setup.modes.empty()) throw BatchOptionError("--mode: no mode to run");
   BatchResult result;
+  const bool folder_existed = !options.out.empty() && fs::exists(options.out);
   result.folder = report::PrepareRunFolder(options.out, options.force);
   if (options.jobs > 1 && seeds.size() > 1) {
     result.summary = RunChildren(options, setup, seeds, result.folder);
@@ -295,11 +296,23 @@ BatchResult RunBatch(const BatchOptions& options, const BatchSetup& setup,
       for (const std::string& mode : setup.modes) {
         // a stop request (app/signals.h) ends the batch after the run it interrupted
         if (StopRequested() && !records.empty()) break;
-        report::RunRecorder recorder(
-            result.folder,
-            report::EventsFileName(mode, seed, seeds.size() > 1, setup.modes.size() > 1), seed,
-            mode);
-        run_one_seed(seed, mode, recorder);
+        const std::string events_file =
+            report::EventsFileName(mode, seed, seeds.size() > 1, setup.modes.size() > 1);
+        report::RunRecorder recorder(result.folder, events_file, seed, mode);
+        try {
+          run_one_seed(seed, mode, recorder);
+        } catch (const std::invalid_argument&) {
+          // Bad input found before the run's first event (a camera, a model file): nothing of
+          // it is left, and a run folder this batch created and left empty goes too.
+          if (recorder.events().empty()) {
+            std::error_code ignored;
+            fs::remove(result.folder / (events_file + ".partial"), ignored);
+            if (records.empty() && !folder_existed && fs::is_empty(result.folder, ignored)) {
+              fs::remove(result.folder, ignored);
+            }
+          }
+          throw;
+        }
         records.push_back(recorder.Finish());
         if (setup.log != nullptr) {
           const report::RunRecord& run = records.back();

@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -32,6 +34,9 @@ struct RunOptions {
   bool physics_only = false;
 };
 
+// [s] the longest physics-only run: about 11.6 simulated days
+constexpr double kMaxDuration = 1e6;
+
 // Cell keys go to the cell, every other key to the scenario.
 bool IsCellKey(const std::string& assignment) {
   return assignment.rfind("objects.", 0) == 0 || assignment.rfind("timestep=", 0) == 0;
@@ -46,7 +51,22 @@ void RunPhysics(const RunOptions& options) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count();
   twin::PhysicsLoop loop(cell);
   const auto start = std::chrono::steady_clock::now();
-  const bool clean = loop.StepFor(options.duration);
+  // Stepped in slices of one simulated second (the same steps as one StepFor): a progress line
+  // every 10 s of wall time, and a stop request (SIGINT, SIGTERM) ends it after the slice.
+  const double end = loop.time() + options.duration - 0.5 * cell.model().opt.timestep;
+  bool clean = true;
+  auto last_line = start;
+  while (clean && loop.time() < end && !StopRequested()) {
+    while (clean && loop.time() < std::min(end, std::floor(loop.time()) + 1.0)) clean = loop.Step();
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_line >= std::chrono::seconds(10)) {
+      last_line = now;
+      const double elapsed = std::chrono::duration<double>(now - start).count();
+      std::printf("simulated %.0f of %.0f s, %.2fx real time\n", loop.time(), options.duration,
+                  loop.time() / elapsed);
+      std::fflush(stdout);
+    }
+  }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const mjModel& m = cell.model();
@@ -58,6 +78,10 @@ void RunPhysics(const RunOptions& options) {
   std::printf("steps per second %.0f, real-time factor %.2f\n",
               static_cast<double>(loop.steps()) / wall, loop.time() / wall);
   if (!clean) throw std::runtime_error("MuJoCo warning during the run: " + loop.warnings());
+  if (StopRequested()) {
+    throw ExitStatus(kExitSignalBase + StopSignal(),
+                     "interrupted by signal " + std::to_string(StopSignal()));
+  }
 }
 
 void RunScenarios(const RunOptions& options) {
@@ -97,6 +121,15 @@ void RunScenarios(const RunOptions& options) {
         // the placement seed was set explicitly).
         if (!explicit_seed) cell_config.objects.seed = seed;
         const twin::Cell cell = twin::Cell::Build(cell_config);
+        // everything the run needs is checked before its first step (issue 20: an unknown
+        // camera was found 5.7 s into the run)
+        const std::vector<std::string> cameras = cell.CameraNames();
+        if (std::find(cameras.begin(), cameras.end(), scenario.inspection_camera) ==
+            cameras.end()) {
+          throw twin::ConfigError(scenario.source + ": inspection.camera: no camera '" +
+                                  scenario.inspection_camera + "' in the cell " +
+                                  cell.config().source);
+        }
         const ProgressFn progress = [&](int done, int total, double t, double rtf) {
           if (terminal) {
             std::printf("\r%s seed %llu: %d/%d objects, %.0f s simulated, %.1fx real time ",
@@ -132,7 +165,9 @@ void RegisterRunCommand(CLI::App& app, std::vector<std::string> arguments) {
   command->add_option("--mode", options->mode, "concurrent, sequential or both")
       ->check(CLI::IsMember({"concurrent", "sequential", "both"}));
   AddBatchOptions(command, &options->batch);
-  command->add_option("--duration", options->duration, "simulated seconds of a physics-only run")
+  command
+      ->add_option("--duration", options->duration,
+                   "simulated seconds of a physics-only run (at most 1e6)")
       ->check(CLI::PositiveNumber);
   command->add_flag("--physics-only", options->physics_only,
                     "step the cell at its home pose and report the physics speed");
@@ -144,6 +179,13 @@ void RegisterRunCommand(CLI::App& app, std::vector<std::string> arguments) {
       "exits at once); 1 internal error.");
   command->callback([options] {
     InstallStopHandlers();
+    // NaN passes CLI11's PositiveNumber; 1e9 s would run for years (issue 20)
+    if (!(options->duration > 0 && options->duration <= kMaxDuration)) {
+      std::ostringstream message;
+      message << "--duration " << options->duration
+              << ": expected simulated seconds above 0 and at most " << kMaxDuration;
+      throw std::invalid_argument(message.str());
+    }
     if (options->physics_only) {
       RunPhysics(*options);
     } else {

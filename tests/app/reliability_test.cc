@@ -4,6 +4,8 @@
 // outlives them.
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -29,8 +31,10 @@ using nlohmann::json;
 using testing::ReadFile;
 using testing::TempFolder;
 
-// Starts `argv` with its standard output and error into `log`; returns its pid.
-pid_t Start(const std::vector<std::string>& argv, const fs::path& log) {
+// Starts `argv` with its standard output and error into `log`; returns its pid. A positive
+// `file_size_limit` (bytes, RLIMIT_FSIZE with SIGXFSZ ignored) makes its writes fail past it, as
+// on a full disk.
+pid_t Start(const std::vector<std::string>& argv, const fs::path& log, rlim_t file_size_limit = 0) {
   std::vector<std::string> strings = argv;
   std::vector<char*> pointers;
   for (std::string& s : strings) pointers.push_back(s.data());
@@ -41,6 +45,11 @@ pid_t Start(const std::vector<std::string>& argv, const fs::path& log) {
     if (fd >= 0) {
       ::dup2(fd, STDOUT_FILENO);
       ::dup2(fd, STDERR_FILENO);
+    }
+    if (file_size_limit > 0) {
+      ::signal(SIGXFSZ, SIG_IGN);
+      const rlimit limit = {file_size_limit, file_size_limit};
+      ::setrlimit(RLIMIT_FSIZE, &limit);
     }
     ::execv(pointers[0], pointers.data());
     ::_exit(127);
@@ -77,6 +86,35 @@ bool Gone(pid_t pid) {
     ::nanosleep(&pause, nullptr);
   }
   return false;
+}
+
+// True once `pid` catches `signal` (its handler is installed: /proc/<pid>/status, SigCgt).
+bool Catches(pid_t pid, int signal) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("SigCgt:", 0) == 0) {
+      const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+      return (mask >> (signal - 1)) & 1ULL;
+    }
+  }
+  return false;
+}
+
+struct Outcome {
+  int code = -1;
+  std::string output;  // standard output and error
+};
+
+// Runs `conchrc arguments...` to its end.
+Outcome Conchrc(const std::vector<std::string>& arguments, const fs::path& log,
+                rlim_t file_size_limit = 0) {
+  std::vector<std::string> argv = {CONCHRC_EXECUTABLE};
+  argv.insert(argv.end(), arguments.begin(), arguments.end());
+  Outcome outcome;
+  outcome.code = Wait(Start(argv, log, file_size_limit));
+  outcome.output = ReadFile(log);
+  return outcome;
 }
 
 pid_t ReadPid(const fs::path& file) {
@@ -277,6 +315,95 @@ TEST(ConchrcRun, HelpListsTheExitCodes) {
   const std::string help = ReadFile(temp / "help.txt");
   EXPECT_NE(help.find("3 every run ended but at least one stalled"), std::string::npos) << help;
   EXPECT_NE(help.find("130 / 143"), std::string::npos) << help;
+}
+
+TEST(ConchrcRun, AnUnknownInspectionCameraFailsBeforeTheFirstStep) {
+  TempFolder temp;
+  const fs::path out = temp / "run";
+  const Outcome outcome =
+      Conchrc({"run", "--set", "inspection.camera=nope", "--out", out.string()}, temp / "log");
+  EXPECT_EQ(outcome.code, kExitBadInput) << outcome.output;
+  EXPECT_NE(outcome.output.find("inspection.camera: no camera 'nope'"), std::string::npos)
+      << outcome.output;
+  EXPECT_FALSE(fs::exists(out));  // nothing partial, not even the folder
+}
+
+TEST(ConchrcRun, AMissingHarModelFailsBeforeTheFirstStep) {
+  TempFolder temp;
+  const fs::path out = temp / "run";
+  const Outcome outcome = Conchrc(
+      {"run", "--set", "har_models=" + (temp / "no-such-model").string(), "--out", out.string()},
+      temp / "log");
+  EXPECT_EQ(outcome.code, kExitBadInput) << outcome.output;
+  EXPECT_NE(outcome.output.find("no-such-model"), std::string::npos) << outcome.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(ConchrcRun, PhysicsOnlyDurationIsBoundedAndNotANumberIsRefused) {
+  TempFolder temp;
+  for (const char* duration : {"nan", "1e9"}) {
+    const Outcome outcome =
+        Conchrc({"run", "--physics-only", "--duration", duration}, temp / "log");
+    EXPECT_EQ(outcome.code, kExitBadInput) << duration << ": " << outcome.output;
+    EXPECT_NE(outcome.output.find("--duration"), std::string::npos) << outcome.output;
+    EXPECT_LT(outcome.output.size(), 300u) << outcome.output;  // no 300-digit bound
+  }
+}
+
+TEST(ConchrcRun, PhysicsOnlyStopsOnSigterm) {
+  TempFolder temp;
+  const pid_t pid =
+      Start({CONCHRC_EXECUTABLE, "run", "--physics-only", "--duration", "1e6"}, temp / "log");
+  ASSERT_TRUE(WaitUntil(pid, [&] { return Catches(pid, SIGTERM); })) << ReadFile(temp / "log");
+  ::kill(pid, SIGTERM);
+  EXPECT_EQ(Wait(pid), 128 + SIGTERM);
+  const std::string log = ReadFile(temp / "log");
+  EXPECT_NE(log.find("interrupted by signal 15"), std::string::npos) << log;
+}
+
+TEST(ConchrcRender, SettleAndOutputAreCheckedBeforeAnyWork) {
+  TempFolder temp;
+  for (const char* settle : {"nan", "1e308"}) {
+    const Outcome outcome = Conchrc({"render", "--camera", "inspection_camera", "--settle", settle,
+                                     "--out", (temp / "a.png").string()},
+                                    temp / "log");
+    EXPECT_EQ(outcome.code, kExitBadInput) << settle << ": " << outcome.output;
+    EXPECT_NE(outcome.output.find("--settle"), std::string::npos) << outcome.output;
+    EXPECT_LT(outcome.output.size(), 300u) << outcome.output;
+  }
+  // a device is never replaced (as root the rename would succeed), a file is no folder
+  const Outcome device =
+      Conchrc({"render", "--camera", "inspection_camera", "--out", "/dev/full"}, temp / "log");
+  EXPECT_EQ(device.code, kExitBadInput) << device.output;
+  EXPECT_NE(device.output.find("/dev/full"), std::string::npos) << device.output;
+  struct stat status = {};
+  ASSERT_EQ(::stat("/dev/full", &status), 0);
+  EXPECT_TRUE(S_ISCHR(status.st_mode));
+  std::ofstream(temp / "file") << "x";
+  const Outcome under_file = Conchrc(
+      {"render", "--camera", "inspection_camera", "--out", (temp / "file" / "a.png").string()},
+      temp / "log");
+  EXPECT_EQ(under_file.code, kExitBadInput) << under_file.output;
+  EXPECT_NE(under_file.output.find((temp / "file" / "a.png").string()), std::string::npos)
+      << under_file.output;
+}
+
+TEST(ConchrcModel, ExportOnAFullDiskLeavesNothingAndNamesTheFolder) {
+  TempFolder temp;
+  const fs::path out = temp / "export";
+  // 64 KiB per file: cell.xml fits, the textures do not (as on a disk filling up)
+  const Outcome full = Conchrc({"model", "--export", out.string()}, temp / "log", 64 * 1024);
+  EXPECT_EQ(full.code, kExitBadInput) << full.output;
+  EXPECT_NE(full.output.find("cannot write"), std::string::npos) << full.output;
+  EXPECT_FALSE(fs::exists(temp / "export.partial"));
+  EXPECT_FALSE(fs::exists(out / "cell.xml"));
+  const Outcome device = Conchrc({"model", "--export", "/dev/full"}, temp / "log");
+  EXPECT_EQ(device.code, kExitBadInput) << device.output;
+  // and a working export still works
+  const Outcome ok = Conchrc({"model", "--export", out.string()}, temp / "log");
+  EXPECT_EQ(ok.code, 0) << ok.output;
+  EXPECT_TRUE(fs::exists(out / "cell.xml"));
+  EXPECT_FALSE(fs::exists(temp / "export.partial"));
 }
 
 }  // namespace
