@@ -51,6 +51,11 @@ add_library(conchrc_scenario
   scenario/cell_places.cc
   scenario/execution_adapter.cc
   scenario/predicted_costs.cc
+  scenario/action_table.cc
+  scenario/object_mask.cc
+  scenario/inspection_station.cc
+  scenario/simulated_operator.cc
+  scenario/run_audit.cc
   scenario/scenario_run.cc
 )
 add_library(conchrc::scenario ALIAS conchrc_scenario)
@@ -58,6 +63,17 @@ target_link_libraries(conchrc_scenario
   PUBLIC conchrc::options conchrc::report conchrc::twin conchrc::perception conchrc::planning
          conchrc::control nlohmann_json::nlohmann_json)
 target_link_libraries(conchrc PRIVATE conchrc::scenario)
+
+# The evaluation harness of `conchrc perception` and `conchrc har record`: the inspection
+# evaluated on the twin's renders, the operator's HAR trials; measurement code, not the twin.
+add_library(conchrc_evaluation
+  evaluation/inspection_evaluation.cc
+  evaluation/operator_trials.cc
+)
+add_library(conchrc::evaluation ALIAS conchrc_evaluation)
+target_link_libraries(conchrc_evaluation
+  PUBLIC conchrc::options conchrc::twin conchrc::perception conchrc::scenario)
+target_link_libraries(conchrc PRIVATE conchrc::evaluation)
 
 # `conchrc bench` (app/bench_command.cc): the helpers that run and read MuJoCo's sample programs
 # and other child processes, a library so that tests/app can test them.

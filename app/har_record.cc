@@ -10,11 +10,11 @@
 #include <string>
 
 #include "app/cell_options.h"
+#include "app/evaluation/operator_trials.h"
 #include "perception/gesture_classifier.h"
 #include "perception/gesture_model.h"
 #include "perception/har_evaluation.h"
 #include "twin/cell.h"
-#include "twin/operator_trials.h"
 
 namespace conchrc::app {
 namespace {
@@ -42,20 +42,20 @@ void Record(const RecordOptions& options) {
     throw std::invalid_argument(options.out + ": expected a new or empty folder");
   }
   const twin::Cell cell = twin::Cell::Build(ResolveCellConfig(options.cell));
-  twin::OperatorTrialsConfig config;
+  OperatorTrialsConfig config;
   config.model_trials = options.trials;
   config.test_trials = options.test_trials;
   config.sessions = options.sessions;
   config.seed = options.seed;
   config.imu.accel_noise_sd_g = options.accel_noise_g;
   const auto start = std::chrono::steady_clock::now();
-  const auto trials = twin::RecordOperatorTrials(cell, config);
+  const auto trials = RecordOperatorTrials(cell, config);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // write into a temporary sibling folder, renamed at the end: all or nothing
   const std::filesystem::path staging = out.string() + ".partial";
   std::filesystem::remove_all(staging);
-  twin::WriteOperatorTrials(trials, staging.string());
+  WriteOperatorTrials(trials, staging.string());
   if (std::filesystem::exists(out)) std::filesystem::remove(out);  // empty (checked above)
   std::filesystem::rename(staging, out);
   double simulated = 0.0;
@@ -85,12 +85,12 @@ void Live(const LiveOptions& options) {
     throw std::invalid_argument("--sloppy: expected a probability 0 .. 1");
   perception::StreamingGestureClassifier classifier(perception::LoadGestureModels(options.models));
   const twin::Cell cell = twin::Cell::Build(ResolveCellConfig(options.cell));
-  twin::LiveSessionConfig config;
+  LiveSessionConfig config;
   config.rounds = options.rounds;
   config.seed = options.seed;
   config.operator_config.sloppy_gesture_probability = options.sloppy;
   const auto start = std::chrono::steady_clock::now();
-  const twin::LiveSession session = twin::RecordLiveSession(cell, config);
+  const LiveSession session = RecordLiveSession(cell, config);
   const auto recorded = std::chrono::steady_clock::now();
   const perception::StreamEvaluation evaluation =
       perception::EvaluateStream(classifier, session.samples, session.labels);

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "app/cell_options.h"
-#include "twin/inspection_evaluation.h"
+#include "app/evaluation/inspection_evaluation.h"
 
 namespace conchrc::app {
 namespace {
@@ -23,7 +23,7 @@ struct EvalOptions {
   int objects = 200;
   std::uint64_t seed = 1;
   bool verbose = false;
-  twin::InspectionEvaluationConfig config;
+  InspectionEvaluationConfig config;
 };
 
 double Percentile(std::vector<double> values, double p) {
@@ -43,13 +43,13 @@ void PrintLatency(const char* what, const std::vector<double>& ms) {
 }
 
 void Run(const EvalOptions& options, perception::InspectionMode mode) {
-  twin::InspectionEvaluationConfig config = options.config;
+  InspectionEvaluationConfig config = options.config;
   config.mode = mode;
   const twin::CellConfig cell = ResolveCellConfig(options.cell);
   const bool visual = mode == perception::InspectionMode::kVisual;
   const auto start = std::chrono::steady_clock::now();
-  const twin::InspectionEvaluation result = twin::EvaluateInspection(
-      cell, config, options.objects, options.seed, [&](const twin::EvaluatedObject& object) {
+  const InspectionEvaluation result = EvaluateInspection(
+      cell, config, options.objects, options.seed, [&](const EvaluatedObject& object) {
         const bool wrong = object.result.label != object.truth;
         if (!options.verbose && !wrong) return;
         std::string kinds;

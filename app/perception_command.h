@@ -1,5 +1,5 @@
 // `conchrc perception eval-visual` and `conchrc perception eval-tags`: Product Defect Detection
-// measured on the twin's own renders (twin/inspection_evaluation.h): objects with rendered
+// measured on the twin's own renders (app/evaluation/inspection_evaluation.h): objects with rendered
 // surface defects (or QR tags) presented before the inspection camera at varied poses, judged by
 // the DefectInspector; prints the confusion matrix, the accuracy and the latency per view.
 #ifndef CONCHRC_APP_PERCEPTION_COMMAND_H_

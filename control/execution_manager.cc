@@ -169,61 +169,6 @@ std::string_view ToString(FailReason reason) {
   return "?";
 }
 
-std::optional<ActionRequest> RequestFromGraphAction(Agent agent, std::string_view action,
-                                                    int object) {
-  const bool baxter = agent == Agent::kBaxterLeft || agent == Agent::kBaxterRight;
-  const bool youbot_arm = agent == Agent::kYoubotArm;
-  const bool arm = baxter || youbot_arm;
-  auto make = [&](ActionKind kind, Target target) {
-    return std::optional<ActionRequest>(ActionRequest{kind, target, object});
-  };
-  if (action == "stop") return make(ActionKind::kStop, Target::kNone);
-  if (agent == Agent::kYoubotBase) {
-    if (action == "move to object" || action == "move_base") {
-      return make(ActionKind::kMoveTo, Target::kObject);
-    }
-    if (action == "move to operator") return make(ActionKind::kMoveTo, Target::kOperator);
-    return std::nullopt;
-  }
-  if (!arm) return std::nullopt;
-  if (action == "grasp" || action == "left grasp" || action == "right grasp") {
-    return make(ActionKind::kGrasp, Target::kObject);
-  }
-  if (action == "ungrasp" || action == "right ungrasp" || action == "left ungrasp" ||
-      action == "open gripper" || action == "release") {
-    return make(ActionKind::kUngrasp, Target::kNone);
-  }
-  if (action == "hold on" || action == "hold_on") return make(ActionKind::kHoldOn, Target::kNone);
-  if (youbot_arm) {
-    if (action == "approach" || action == "approach object") {
-      return make(ActionKind::kApproach, Target::kObject);
-    }
-    if (action == "carry") return make(ActionKind::kApproach, Target::kCarry);
-    if (action == "approach operator") return make(ActionKind::kApproach, Target::kOperator);
-    return std::nullopt;
-  }
-  if (action == "approach object" || action == "approach") {
-    return make(ActionKind::kApproach, Target::kObject);
-  }
-  if (action == "approach camera") return make(ActionKind::kApproach, Target::kInspection);
-  if (action == "approach faulty box") return make(ActionKind::kApproach, Target::kFaultyBox);
-  if (action == "approach non-faulty box") {
-    return make(ActionKind::kApproach, Target::kNonFaultyBox);
-  }
-  if (action == "right to hand-over pose" || action == "left to hand-over pose") {
-    return make(ActionKind::kApproach, Target::kHandover);
-  }
-  if (action == "approach operator") return make(ActionKind::kApproach, Target::kOperator);
-  if (action == "place in faulty box") return make(ActionKind::kPlaceInBox, Target::kFaultyBox);
-  if (action == "place in non-faulty box") {
-    return make(ActionKind::kPlaceInBox, Target::kNonFaultyBox);
-  }
-  if (action == "check object status" || action == "check_status") {
-    return make(ActionKind::kCheckStatus, Target::kInspection);
-  }
-  return std::nullopt;
-}
-
 ExecutionManager::ExecutionManager(ExecutionConfig config, mjModel* model, const mjData& data,
                                    ControllerManager* manager, std::mt19937_64* random)
     : config_(std::move(config)), model_(model), manager_(manager), random_(random) {

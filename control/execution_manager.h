@@ -50,8 +50,9 @@ namespace conchrc::control {
 
 enum class Agent { kBaxterLeft = 0, kBaxterRight = 1, kYoubotBase = 2, kYoubotArm = 3 };
 inline constexpr int kAgentCount = 4;
-std::string_view ToString(Agent agent);  // the graph's names: baxter_left, ...
-// The agent of a graph name; nullopt for others (the operator is not a robot agent).
+std::string_view ToString(Agent agent);  // the graph's agent names: baxter_left, ...
+// The agent of a graph's agent name; nullopt for others (the operator is not a robot agent).
+// (The graph's action names become requests in the app: app/scenario/action_table.h.)
 std::optional<Agent> AgentFromName(std::string_view name);
 
 enum class ActionKind {
@@ -84,13 +85,6 @@ struct ActionRequest {
   Target target = Target::kNone;
   int object = -1;  // index into KnowledgeBase::objects, for kObject targets and grasps
 };
-
-// Maps a graph action (models/graphs/inspection.yaml: "approach object", "move to operator",
-// "left grasp", "right ungrasp", "open gripper", ...) or a capability name ("approach",
-// "grasp", "ungrasp", "hold_on", "stop", "check_status", "move_base") of `agent` to a request;
-// nullopt for a name the agent cannot do. `object` is used where the action needs one.
-std::optional<ActionRequest> RequestFromGraphAction(Agent agent, std::string_view action,
-                                                    int object);
 
 enum class Rejection { kNone, kBusy, kUnknownAction, kBadParameter };
 std::string_view ToString(Rejection rejection);

@@ -44,11 +44,11 @@ KnowledgeBase DefaultKnowledge(const mjModel& model, const mjData& data,
   const int hand = Require(model, mjOBJ_SITE, names.operator_hand_site, "site");
   kb.faulty_box_drop = Vec(data.site_xpos + 3 * faulty);
   kb.non_faulty_box_drop = Vec(data.site_xpos + 3 * non_faulty);
-  // a MuJoCo camera looks along its -z axis; the object is presented 0.45 m in front of it,
-  // where the 50 degree view is about 0.4 m wide
+  // a MuJoCo camera looks along its -z axis; the object is presented kPresentingDistance in
+  // front of it
   const mjtNum* cam = data.cam_xmat + 9 * camera;
   const Eigen::Vector3d view(-cam[2], -cam[5], -cam[8]);
-  kb.inspection_point = Vec(data.cam_xpos + 3 * camera) + 0.3 * view;
+  kb.inspection_point = Vec(data.cam_xpos + 3 * camera) + kPresentingDistance * view;
   kb.inspection_view = view.normalized();
   kb.inspection_right = Eigen::Vector3d(cam[0], cam[3], cam[6]).normalized();
   // Tuned for the inspection cell (Baxter at the origin facing +x, table at x 0.85): in front

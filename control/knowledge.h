@@ -20,6 +20,12 @@ namespace conchrc::control {
 
 inline constexpr int kMaxObjects = 16;
 
+// How far in front of the inspection camera the right arm presents an object, along the
+// camera's line of sight [m] (the cell's 50 degree view is about 0.3 m wide there). The one place
+// this fact lives: the knowledge's inspection point, the scenario's depth mask and the
+// inspection evaluation's presentation all read it.
+inline constexpr double kPresentingDistance = 0.3;
+
 // A world pose of a gripper site (see the file comment for the frame).
 struct SiteGoal {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
@@ -83,9 +89,9 @@ struct KnowledgeNames {
 };
 
 // A knowledge base with the cell's layout: objects at their present positions in `data`, the
-// box drop points from the drop sites, the inspection point 0.45 m along the inspection camera's
-// view axis, the hand-over and hand-back points and the youBot's spot and arm configurations
-// (fixed values tuned for the inspection cell, documented in knowledge.cc). Throws
+// box drop points from the drop sites, the inspection point kPresentingDistance along the
+// inspection camera's view axis, the hand-over and hand-back points and the youBot's spot and arm
+// configurations (fixed values tuned for the inspection cell, documented in knowledge.cc). Throws
 // std::invalid_argument naming a missing site or camera. Allocates: call between steps.
 KnowledgeBase DefaultKnowledge(const mjModel& model, const mjData& data,
                                const KnowledgeNames& names = {});

@@ -20,14 +20,14 @@ add_library(conchrc_twin
   surface_texture.cc
   operator_model.cc
   imu_sampler.cc
-  operator_trials.cc
   scene_observer.cc
-  inspection_evaluation.cc
 )
 add_library(conchrc::twin ALIAS conchrc_twin)
+# perception is private: the twin's headers use only its plain sample types (imu_trial.h,
+# scene_perception.h's poses); the evaluation harness that needs the rest lives in app/evaluation.
 target_link_libraries(conchrc_twin
-  PUBLIC conchrc::options conchrc::control conchrc::perception mujoco::mujoco Eigen3::Eigen ${OpenCV_LIBS}
+  PUBLIC conchrc::options conchrc::control mujoco::mujoco Eigen3::Eigen ${OpenCV_LIBS}
   PUBLIC yaml-cpp
-  PRIVATE ${urdfdom_LIBRARIES} PkgConfig::EGL)
+  PRIVATE conchrc::perception ${urdfdom_LIBRARIES} PkgConfig::EGL)
 target_include_directories(conchrc_twin SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(conchrc_twin PRIVATE CONCHRC_DEFAULT_MODELS_DIR="${CONCHRC_MODELS_DIR}")

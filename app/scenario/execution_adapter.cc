@@ -236,14 +236,7 @@ class ExecutionAgents : public RobotAgents {
   std::vector<RobotForecast> Forecast(const std::vector<RobotTask>& plan) override {
     std::vector<RobotForecast> forecasts;
     planned_.clear();
-    for (const RobotTask& task : plan) {
-      const std::optional<control::Agent> agent = control::AgentFromName(task.agent);
-      if (!agent) break;
-      const std::optional<control::ActionRequest> request =
-          control::RequestFromGraphAction(*agent, task.action, task.object);
-      if (!request) break;
-      planned_.push_back({*agent, *request});
-    }
+    for (const RobotTask& task : plan) planned_.push_back({task.agent, task.request});
     predicted_.resize(planned_.size());
     // grounded in what scene perception says now, as the tasks would be when started
     forecast_knowledge_ = manager_->knowledge();
@@ -258,53 +251,41 @@ class ExecutionAgents : public RobotAgents {
       RobotForecast forecast;
       forecast.accepted = p.accepted;
       forecast.done = p.result == control::ActionResult::kDone;
-      forecast.reason = std::string(control::ToString(p.reason));
+      forecast.reason = p.reason;
       forecast.duration = p.duration;
       forecast.success_probability = p.success_probability;
       forecasts.push_back(std::move(forecast));
-    }
-    // a task the agents cannot run at all (no such agent or action) ends the plan unforecast
-    if (count == planned_.size() && planned_.size() < plan.size()) {
-      forecasts.push_back(RobotForecast{});
     }
     return forecasts;
   }
 
   bool Start(const RobotTask& task, std::string* reason) override {
-    const std::optional<control::Agent> agent = control::AgentFromName(task.agent);
-    if (!agent) {
-      *reason = "'" + task.agent + "' is not a robot agent";
-      return false;
-    }
-    const std::optional<control::ActionRequest> request =
-        control::RequestFromGraphAction(*agent, task.action, task.object);
-    if (!request) {
-      *reason = task.agent + " cannot do '" + task.action + "'";
-      return false;
-    }
+    const control::Agent agent = task.agent;
+    const control::ActionRequest& request = task.request;
     const auto waiting = std::find_if(pending_.begin(), pending_.end(),
-                                      [&](const Pending& p) { return p.agent == *agent; });
+                                      [&](const Pending& p) { return p.agent == agent; });
     if (waiting != pending_.end()) {
-      if (request->kind != control::ActionKind::kStop) {
+      if (request.kind != control::ActionKind::kStop) {
         *reason = "busy (waiting for scene perception)";
         return false;
       }
       // a stop cancels the waiting action, as it would a running one
-      acks_.push_back({waiting->id, false, "stopped", loop_.time() - waiting->since});
+      acks_.push_back(
+          {waiting->id, false, control::FailReason::kStopped, "", loop_.time() - waiting->since});
       pending_.erase(waiting);
     }
-    const std::string stale = scene_.Stale(*request, loop_.time());
+    const std::string stale = scene_.Stale(request, loop_.time());
     if (!stale.empty()) {
       if (scene_.max_wait() <= 0.0) {
         *reason = "scene perception: " + stale;
         return false;
       }
       // Accepted, started once the scene has a usable observation (PopAck).
-      pending_.push_back({task.id, *agent, *request, loop_.time()});
+      pending_.push_back({task.id, agent, request, loop_.time()});
       scene_.CountWait(false);
       return true;
     }
-    return StartNow(task.id, *agent, *request, 0.0, reason);
+    return StartNow(task.id, agent, request, 0.0, reason);
   }
 
   std::optional<RobotAck> PopAck() override {
@@ -323,7 +304,7 @@ class ExecutionAgents : public RobotAgents {
     result.duration = ack.duration + (it == running_.end() ? 0.0 : it->second.waited);
     if (it != running_.end()) running_.erase(it);
     result.done = ack.result == control::ActionResult::kDone;
-    result.reason = std::string(control::ToString(ack.reason));
+    result.reason = ack.reason;
     return result;
   }
 
@@ -368,12 +349,13 @@ class ExecutionAgents : public RobotAgents {
       if (stale.empty()) {
         std::string reason;
         if (!StartNow(it->id, it->agent, it->request, waited, &reason)) {
-          acks_.push_back({it->id, false, "rejected: " + reason, waited});
+          acks_.push_back(
+              {it->id, false, control::FailReason::kNone, "rejected: " + reason, waited});
         }
       } else if (waited >= scene_.max_wait()) {
         scene_.CountWait(true);
-        acks_.push_back(
-            {it->id, false, "scene perception: " + stale + ", waited " + Seconds(waited), waited});
+        acks_.push_back({it->id, false, control::FailReason::kNone,
+                         "scene perception: " + stale + ", waited " + Seconds(waited), waited});
       } else {
         ++it;
         continue;

@@ -21,8 +21,9 @@ bool PredecessorsDone(const planning::Engine& engine, ActionId action) {
 
 }  // namespace
 
-PredictedCosts::PredictedCosts(RobotAgents* robots, double failure_penalty)
-    : robots_(robots), failure_penalty_(failure_penalty) {}
+PredictedCosts::PredictedCosts(RobotAgents* robots, const ActionTable* table,
+                               double failure_penalty)
+    : robots_(robots), table_(table), failure_penalty_(failure_penalty) {}
 
 planning::ActionCostFn PredictedCosts::CostFn() const {
   return [this](const planning::Model&, ActionId action, AgentId agent) {
@@ -88,11 +89,11 @@ bool PredictedCosts::Update(const planning::Engine& engine, const planning::Task
     if (chain.empty()) continue;
     std::vector<RobotTask> plan;
     for (const auto& [action, agent] : chain) {
+      const Performance& way = table_->performance(action, agent);
       RobotTask task;
-      task.agent = model.agent(agent).name;
-      task.action = model.action(action).name;
-      task.arc = model.arc(model.action(action).arc).name;
-      task.object = model.graph(instance).object - 1;
+      task.agent = way.robot;
+      task.request = way.request;
+      task.request.object = model.graph(instance).object - 1;
       plan.push_back(std::move(task));
     }
     const auto start = std::chrono::steady_clock::now();

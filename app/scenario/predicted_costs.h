@@ -29,6 +29,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/scenario/action_table.h"
 #include "app/scenario/robot_agents.h"
 #include "planning/engine.h"
 #include "planning/task_planner.h"
@@ -51,7 +52,8 @@ struct InstanceForecast {
 class PredictedCosts {
  public:
   // `robots` and the planner's engine must outlive this.
-  PredictedCosts(RobotAgents* robots, double failure_penalty);
+  // `table` resolves the planned actions into robot tasks; both are kept by pointer.
+  PredictedCosts(RobotAgents* robots, const ActionTable* table, double failure_penalty);
 
   // The base cost hook for the TaskPlanner: the forecast cost where there is one.
   planning::ActionCostFn CostFn() const;
@@ -72,6 +74,7 @@ class PredictedCosts {
       planning::GraphId instance) const;
 
   RobotAgents* robots_;
+  const ActionTable* table_;
   double failure_penalty_;
   std::map<std::pair<planning::ActionId, planning::AgentId>, double> costs_;
 };

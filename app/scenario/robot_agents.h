@@ -1,6 +1,8 @@
-// What the scenario needs from the robots' execution layer: start a grounded action for one of
-// the four robot agents, and poll acknowledgements. Implemented over control::ExecutionManager
-// (app/scenario/execution_adapter.cc); the bridge would implement it over ROS topics.
+// What the scenario needs from the robots' execution layer: start a typed action for one of the
+// four robot agents, and poll acknowledgements. Implemented over control::ExecutionManager
+// (app/scenario/execution_adapter.cc); the bridge implements it over the real robots (the
+// execution manager's controllers reading states and writing commands through a hardware
+// interface at the control rate).
 #ifndef CONCHRC_APP_SCENARIO_ROBOT_AGENTS_H_
 #define CONCHRC_APP_SCENARIO_ROBOT_AGENTS_H_
 
@@ -9,31 +11,42 @@
 #include <string>
 #include <vector>
 
+#include "control/execution_manager.h"
+
 namespace conchrc::app {
 
-// A planner action for a robot agent, by the graph's names (models/graphs/inspection.yaml).
+// A planner action for a robot agent, typed (app/scenario/action_table.h resolves the graph's
+// names once, at load time).
 struct RobotTask {
   int id = 0;
-  std::string agent;   // baxter_left, baxter_right, youbot_base, youbot_arm
-  std::string action;  // e.g. "move to object", "approach camera", "left grasp"
-  std::string arc;     // the hyper-arc, e.g. "hand-over"
-  int object = -1;     // 0-based object index
+  control::Agent agent = control::Agent::kBaxterLeft;
+  control::ActionRequest request;  // its object: 0-based object index, -1 for none
 };
 
 struct RobotAck {
   int id = 0;
   bool done = false;
-  std::string reason;  // unreachable, grasp_failed, object_dropped, timed_out, stopped, ...
+  // why it failed, as the execution manager says (kNone when done, or when `detail` says why)
+  control::FailReason reason = control::FailReason::kNone;
+  // a failure before the execution manager ran the action: rejected at a delayed start, or
+  // scene perception gave no usable pose in time ("" otherwise)
+  std::string detail;
   double duration = 0.0;
+  // The reason for the log: `detail`, else the manager's reason (unreachable, grasp_failed,
+  // object_dropped, timed_out, stopped; "" when done).
+  std::string reason_text() const {
+    return detail.empty() ? std::string(control::ToString(reason)) : detail;
+  }
 };
 
 // The simulator's forecast of one planned task.
 struct RobotForecast {
   bool accepted = false;  // the agent could start it
   bool done = false;      // predicted to end done (else: failed, with `reason`)
-  std::string reason;
+  control::FailReason reason = control::FailReason::kNone;
   double duration = 0.0;             // predicted simulated seconds
   double success_probability = 0.0;  // done, times 1 - the task's configured fault probability
+  std::string reason_text() const { return std::string(control::ToString(reason)); }
 };
 
 // Called at each settled view of `check object status` with the view index; the scenario renders

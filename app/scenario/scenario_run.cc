@@ -1,33 +1,34 @@
+// The run loop of the inspection scenario and the planners' glue: each physics step, the
+// operator's and the robots' acknowledgements go into the graphs, and at the control rate the
+// task planner's suggestions go to the agents. The parts it composes have their own files:
+// the typed actions (action_table.h), the robots (robot_agents.h, execution_adapter.h), the
+// simulated operator (simulated_operator.h, behind operator_agent.h), the inspection station
+// (inspection_station.h) and the end-of-run audit (run_audit.h).
 #include "app/scenario/scenario_run.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <deque>
 #include <map>
 #include <memory>
-#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "app/scenario/action_table.h"
 #include "app/scenario/execution_adapter.h"
+#include "app/scenario/inspection_station.h"
+#include "app/scenario/operator_agent.h"
 #include "app/scenario/predicted_costs.h"
 #include "app/scenario/robot_agents.h"
+#include "app/scenario/run_audit.h"
+#include "app/scenario/simulated_operator.h"
 #include "app/signals.h"
-#include "perception/defect_inspector.h"
-#include "perception/gesture_classifier.h"
-#include "perception/gesture_model.h"
 #include "planning/engine.h"
 #include "planning/task_planner.h"
 #include "planning/yaml_format.h"
-#include "twin/egl_context.h"
-#include "twin/imu_sampler.h"
-#include "twin/offscreen_renderer.h"
-#include "twin/operator_model.h"
 #include "twin/physics_loop.h"
 
 namespace conchrc::app {
@@ -51,40 +52,8 @@ std::uint64_t SubSeed(std::uint64_t seed, std::uint64_t stream) {
 
 double Round6(double value) { return std::round(value * 1e6) / 1e6; }
 
-// Where the right arm presents an object to the inspection camera (control/knowledge.cc: 0.3 m
-// along its line of sight) and the depth band taken as the object's, m.
-constexpr double kPresentingDepth = 0.3;
-constexpr double kDepthBand = 0.12;
-// A dropped object is at rest below this speed, m/s; the operator waits at most this long, s.
-constexpr double kRestSpeed = 0.01;
-constexpr double kSettleTimeout = 8.0;
 // [cost units] added to an operator action needing a free hand while both hold objects
 constexpr double kHandsFullCost = 1000.0;
-// [m] an object this close to a table spot occupies it (two diameters)
-constexpr double kSpotClearance = 0.1;
-
-enum class Gesture { kNone, kPickUp, kPutDown };
-const char* GestureName(Gesture gesture) {
-  return gesture == Gesture::kPickUp ? "pick_up" : gesture == Gesture::kPutDown ? "put_down" : "";
-}
-
-// One planner action of the operator, performed as a sequence of behaviours of the body.
-struct OperatorStep {
-  twin::OperatorRequest request;
-  Gesture gesture = Gesture::kNone;  // a gesture the HAR module must recognise
-};
-
-struct OperatorJob {
-  planning::Assignment assignment;
-  std::vector<OperatorStep> steps;
-  std::size_t next = 0;
-  int running_id = -1;
-  int attempt = 1;
-  double started = 0.0;
-  // a gesture waiting for its recognition
-  bool checking = false;
-  double gesture_start = 0.0, deadline = 0.0;
-};
 
 struct RobotJob {
   planning::Assignment assignment;
@@ -109,10 +78,11 @@ class ScenarioRun {
         progress_(progress),
         observer_(observer),
         loop_(cell, config.control_period),
-        places_(MakeCellPlaces(cell)),
         operator_rng_(SubSeed(seed, 1)),
         fault_rng_(SubSeed(seed, 2)),
-        judgement_rng_(SubSeed(seed, 3)) {
+        judgement_rng_(SubSeed(seed, 3)),
+        event_fn_(
+            [this](const std::string& type, json fields) { Event(type, std::move(fields)); }) {
     if (mode != "concurrent" && mode != "sequential") {
       throw std::invalid_argument("mode: expected concurrent or sequential, got '" + mode + "'");
     }
@@ -120,6 +90,8 @@ class ScenarioRun {
     const auto start = Clock::now();
     model_ = std::make_shared<const planning::Model>(planning::LoadModel(
         mode == "sequential" ? config.sequential_graph : config.graph, objects));
+    // every action resolved once: a graph naming one nothing performs is refused here
+    table_ = std::make_unique<const ActionTable>(ActionTable::Build(*model_));
     engine_ = std::make_unique<planning::Engine>(model_);
     const planning::TaskPlannerOptions planning_options{.sequential = mode == "sequential"};
     // the simulator's predictions, once the robots exist (until then: the file's costs)
@@ -134,44 +106,20 @@ class ScenarioRun {
     AddModuleTime(report::Side::kBaxter, report::Module::kTaskRepresentation, Since(start) / 2);
     AddModuleTime(report::Side::kYoubot, report::Module::kTaskRepresentation, Since(start) / 2);
 
-    // The simulated operator.
-    twin::OperatorModelConfig human;
-    human.reaction_median_s = config.reaction_median;
-    human.walk_speed_mean = config.walk_speed;
-    human.sloppy_gesture_probability = config.sloppy_gesture;
-    human.deviation_probability = config.deviation;
-    // the operator walks around the cell's table
-    human.obstacle_center = cell.config().table_position.head<2>();
-    human.obstacle_half_size = cell.config().table_size.head<2>() / 2;
-    operator_ = &loop_.controllers().Add(
-        std::make_unique<twin::OperatorModel>(human, operator_rng_,
-                                              twin::MakeOperatorWelds(cell, loop_.mutable_model())),
-        loop_.model(), *loop_.data());
+    // The simulated operator (its body is the first controller after the loop's own), with the
+    // smartwatch on stream 4.
+    operator_ = std::make_unique<SimulatedOperator>(
+        loop_, config, operator_rng_, judgement_rng_, SubSeed(seed, 4), event_fn_,
+        [this](int id, bool done, const std::string& reason, double duration) {
+          OperatorFinished(id, done, reason, duration);
+        });
     // Scene perception (the motion-capture stand-in) on its own stream: stream 5.
     scene_ = std::make_unique<SceneFeed>(loop_.model(), config, SubSeed(seed, 5));
     robots_ = MakeRobotAgents(loop_, config, fault_rng_, *scene_);
-    robots_->SetViewCallback([this](int view) { return TakeView(view); });
-    predicted_ = std::make_unique<PredictedCosts>(robots_.get(), planning_options.failure_penalty);
-
-    // The smartwatch and the gesture recogniser.
-    twin::ImuSamplerConfig watch;
-    watch.seed = SubSeed(seed, 4);
-    imu_ = std::make_unique<twin::ImuSampler>(loop_.model(), watch, loop_.time());
-    classifier_ = std::make_unique<perception::StreamingGestureClassifier>(
-        perception::LoadGestureModels(config.har_models));
-
-    perception::DefectInspectorConfig inspection;
-    // tagged objects are read by their QR tags, visual ones classified from their surface
-    inspection.mode = cell.config().objects.surface == "visual"
-                          ? perception::InspectionMode::kVisual
-                          : perception::InspectionMode::kTag;
-    inspection.max_views = config.views;
-    inspection.min_confidence = config.min_confidence;
-    // the cylinder's proportions tell how far its axis is turned from the image plane (unwrap)
-    inspection.visual.object_aspect =
-        cell.config().objects.height / (2.0 * cell.config().objects.radius);
-    inspector_ = std::make_unique<perception::DefectInspector>(inspection);
-    results_.assign(cell.objects().size(), std::nullopt);
+    station_ = std::make_unique<InspectionStation>(loop_, config, fault_rng_, event_fn_);
+    robots_->SetViewCallback([this](int view) { return station_->TakeView(view); });
+    predicted_ = std::make_unique<PredictedCosts>(robots_.get(), table_.get(),
+                                                  planning_options.failure_penalty);
   }
 
   RunOutcome Run() {
@@ -205,12 +153,12 @@ class ScenarioRun {
         break;
       }
       if (observer_) watching = observer_->OnStep(m, *loop_.data());
-      PollImu();
+      operator_->Sense();
       scene_->Poll(*loop_.data());
       progress_made_ = false;
-      HandleOperatorAcks();
+      operator_->PollActions();
       HandleRobotAcks();
-      CheckGestures();
+      operator_->PollGestures();
       if (loop_.steps() % decimation == 0) Plan();
       if (progress_made_) last_progress = loop_.time();
       if (engine_->solved()) {
@@ -227,7 +175,7 @@ class ScenarioRun {
                          " s reached; " + DescribeState();
         break;
       }
-      if (planner_->in_flight() == 0 && operator_jobs_.empty() &&
+      if (planner_->in_flight() == 0 && operator_->idle() &&
           (engine_->failed() || !(engine_->remaining_cost() < planning::kInfinity))) {
         outcome.reason =
             engine_->failed()
@@ -244,7 +192,7 @@ class ScenarioRun {
       }
     }
     Event("scene_perception", scene_->Summary());
-    AccountObjects();
+    AuditObjects(cell_, *loop_.data(), event_fn_);
     outcome.status = outcome.completed ? "completed" : interrupted ? "interrupted" : "stalled";
     outcome.total = loop_.time();
     outcome.steps = loop_.steps();
@@ -308,16 +256,15 @@ class ScenarioRun {
       for (const planning::ArcId arc : planner_->PendingChoices()) {
         const planning::Graph& graph = model_->graph(model_->arc(arc).graph);
         const int object = graph.object - 1;
-        if (object < 0 || !results_[static_cast<std::size_t>(object)]) continue;
-        // the perception label ("non_faulty") names the graph's choice arc ("classified non
-        // faulty")
-        std::string label = *results_[static_cast<std::size_t>(object)];
-        std::replace(label.begin(), label.end(), '_', ' ');
-        const std::string wanted = "classified " + label;
-        if (model_->arc(arc).name == wanted && planner_->Resolve(arc).ok()) {
+        if (object < 0) continue;
+        const std::optional<perception::InspectionLabel> reading = station_->reading(object);
+        if (!reading) continue;
+        // the reading solves the choice arc it names ("classified non faulty")
+        if (table_->classified_as(arc) == *reading && planner_->Resolve(arc).ok()) {
           progress_made_ = true;
           forecast_due_ = true;
-          Event("graph", {{"graph", graph.name}, {"kind", "arc_solved"}, {"name", wanted}});
+          Event("graph",
+                {{"graph", graph.name}, {"kind", "arc_solved"}, {"name", model_->arc(arc).name}});
         }
       }
       AddModuleTime(report::Side::kBaxter, report::Module::kTaskRepresentation, Since(start));
@@ -347,7 +294,7 @@ class ScenarioRun {
   // planner suggests putting something down first (suggested anyway, it is tried and fails).
   std::optional<double> OperatorCost(const planning::Model& model, planning::ActionId action,
                                      planning::AgentId agent) const {
-    if (!hands_full_ || !NeedsFreeHand(model.action(action).name)) return std::nullopt;
+    if (!hands_full_ || !table_->entry(action).needs_free_hand) return std::nullopt;
     const planning::Action& a = model.action(action);
     for (std::size_t i = 0; i < a.agents.size(); ++i) {
       if (a.agents[i] == agent) return a.agent_costs[i] + kHandsFullCost;
@@ -355,14 +302,8 @@ class ScenarioRun {
     return std::nullopt;
   }
 
-  static bool NeedsFreeHand(const std::string& action) {
-    return action == "take object" || action == "take from table" || action == "fetch object" ||
-           action == "fetch dropped object";
-  }
-
   bool UpdatePredictions() {
-    const bool hands_full =
-        operator_->held(twin::Side::kLeft) >= 0 && operator_->held(twin::Side::kRight) >= 0;
+    const bool hands_full = operator_->hands_full();
     const bool hands_changed = hands_full != hands_full_;
     hands_full_ = hands_full;
     if (!forecast_due_) return hands_changed;
@@ -380,13 +321,14 @@ class ScenarioRun {
       }
       json entries = json::array();
       for (const InstanceForecast::Entry& e : f.entries) {
-        entries.push_back({{"agent", AgentName(e.agent)},
-                           {"action", model_->action(e.action).name},
-                           {"arc", model_->arc(model_->action(e.action).arc).name},
-                           {"duration", Round6(e.forecast.duration)},
-                           {"result", e.forecast.done ? "done" : e.forecast.reason},
-                           {"success_probability", Round6(e.forecast.success_probability)},
-                           {"cost", Round6(e.cost)}});
+        entries.push_back(
+            {{"agent", AgentName(e.agent)},
+             {"action", model_->action(e.action).name},
+             {"arc", model_->arc(model_->action(e.action).arc).name},
+             {"duration", Round6(e.forecast.duration)},
+             {"result", e.forecast.done ? std::string("done") : e.forecast.reason_text()},
+             {"success_probability", Round6(e.forecast.success_probability)},
+             {"cost", Round6(e.cost)}});
       }
       Event("prediction", {{"graph", model_->graph(f.instance).name}, {"actions", entries}});
     }
@@ -423,18 +365,39 @@ class ScenarioRun {
     if (done) progress_made_ = true;
   }
 
+  // --- the operator -----------------------------------------------------------------------
+
+  void StartOperatorJob(const planning::Assignment& a) {
+    OperatorTask task;
+    task.id = ++next_operator_id_;
+    task.action = table_->performance(a.action, a.agent).behaviour;
+    task.object = a.object - 1;
+    task.name = ActionName(a);
+    operator_->Start(task);
+    Event("action_started", AssignmentFields(a));
+    operator_jobs_.emplace(task.id, a);
+    operator_->Advance();
+  }
+
+  void OperatorFinished(int id, bool done, const std::string& reason, double duration) {
+    const auto job = operator_jobs_.find(id);
+    if (job == operator_jobs_.end()) return;
+    const planning::Assignment a = job->second;
+    operator_jobs_.erase(job);
+    Finish(a, done, reason, duration);
+  }
+
   // --- robots -----------------------------------------------------------------------------
 
   void StartRobotJob(const planning::Assignment& a) {
+    const Performance& way = table_->performance(a.action, a.agent);
     RobotTask task;
     task.id = ++next_task_id_;
-    task.agent = AgentName(a.agent);
-    task.action = ActionName(a);
-    task.arc = model_->arc(a.arc).name;
-    task.object = a.object - 1;
-    if (task.action == "check object status" && task.object >= 0) {
-      inspector_->Reset();
-      inspecting_ = task.object;
+    task.agent = way.robot;
+    task.request = way.request;
+    task.request.object = a.object - 1;
+    if (table_->entry(a.action).inspection && task.request.object >= 0) {
+      station_->Begin(task.request.object);
     }
     std::string reason;
     Event("action_started", AssignmentFields(a));
@@ -452,18 +415,18 @@ class ScenarioRun {
       if (job == robot_jobs_.end()) continue;
       const planning::Assignment a = job->assignment;
       robot_jobs_.erase(job);
-      const std::string& action = ActionName(a);
       if (!ack->done) {
-        const std::string agent = AgentName(a.agent);
-        if (ack->reason == "grasp_failed" || ack->reason == "object_dropped") {
-          Event("fault", {{"kind", ack->reason == "grasp_failed" ? "grasp_failed" : "dropped"},
-                          {"agent", agent},
+        const bool missed = ack->reason == control::FailReason::kGraspFailed;
+        const bool dropped = ack->reason == control::FailReason::kObjectDropped;
+        if (missed || dropped) {
+          Event("fault", {{"kind", missed ? "grasp_failed" : "dropped"},
+                          {"agent", AgentName(a.agent)},
                           {"object", a.object - 1}});
         }
-        if (ack->reason == "object_dropped") BlockCarry(a);
+        if (dropped) BlockCarry(a);
       }
-      if (ack->done && action == "check object status") FinishInspection(a);
-      Finish(a, ack->done, ack->reason, ack->duration);
+      if (ack->done && table_->entry(a.action).inspection) station_->Finish(a.object - 1);
+      Finish(a, ack->done, ack->reason_text(), ack->duration);
     }
   }
 
@@ -474,367 +437,8 @@ class ScenarioRun {
       const planning::Arc& spec = model_->arc(arc);
       for (int i = 0; i < spec.action_count; ++i) {
         const planning::ActionId action = spec.first_action + i;
-        const std::string& name = model_->action(action).name;
-        if (name == "move to operator" || name == "pick up gesture" || name == "open gripper") {
-          planner_->Block(action);
-        }
+        if (table_->entry(action).blocked_after_drop) planner_->Block(action);
       }
-    }
-  }
-
-  // --- perception -------------------------------------------------------------------------
-
-  // Runs inside the physics step (the execution manager's tick, after mj_step1): the kinematics
-  // the renderer draws are current, no mj_forward needed.
-  bool TakeView(int view) {
-    if (inspecting_ < 0) return true;
-    if (!renderer_) {
-      context_ = std::make_unique<twin::EglContext>();
-      renderer_ = std::make_unique<twin::OffscreenRenderer>(*context_, loop_.model());
-    } else if (!context_->IsCurrent()) {
-      context_->MakeCurrent();  // an observer's renderer may have its own context current
-    }
-    const bool visual = cell_.config().objects.surface == "visual";
-    const twin::Frame frame = renderer_->Render(loop_.data(), config_.inspection_camera,
-                                                config_.view_width, config_.view_height,
-                                                /*with_depth=*/true);
-    // The object alone: pixels near the presenting distance (not the wooden table behind, which
-    // is further than 0.5 m from the camera) that are not the gripper's grey fingers. Wood has
-    // colour (saturation above about 15 %); a tag's modules are black or white, the fingers
-    // mid-grey.
-    cv::Mat near, hsv, coloured, tag_ink, tag_paper;
-    cv::inRange(frame.depth, kPresentingDepth - kDepthBand, kPresentingDepth + kDepthBand, near);
-    cv::cvtColor(frame.bgr, hsv, cv::COLOR_BGR2HSV);
-    cv::inRange(hsv, cv::Scalar(0, 40, 0), cv::Scalar(180, 255, 255), coloured);
-    cv::Mat mask = near & coloured;
-    if (!visual) {
-      cv::inRange(hsv, cv::Scalar(0, 0, 0), cv::Scalar(180, 255, 50), tag_ink);
-      cv::inRange(hsv, cv::Scalar(0, 0, 190), cv::Scalar(180, 255, 255), tag_paper);
-      mask |= near & (tag_ink | tag_paper);
-    }
-    inspector_->AddView(frame.bgr, view, mask);
-    return inspector_->Done();
-  }
-
-  void FinishInspection(const planning::Assignment& a) {
-    const int object = a.object - 1;
-    if (object < 0) return;
-    perception::InspectionResult result = inspector_->Result();
-    std::string label = perception::ToString(result.label);
-    const std::string truth = cell_.objects()[static_cast<std::size_t>(object)].label;
-    std::uniform_real_distribution<double> uniform(0.0, 1.0);
-    if (uniform(fault_rng_) < config_.misclassification) {
-      // An injected wrong answer: the next label in faulty -> non_faulty -> na -> faulty.
-      label = label == "faulty" ? "non_faulty" : label == "non_faulty" ? "na" : "faulty";
-      Event("fault", {{"kind", "misclassified"}, {"agent", "perception"}, {"object", object}});
-    }
-    json views = json::array();
-    for (const int v : result.views_used) views.push_back(v);
-    Event("perception", {{"object", object},
-                         {"result", label},
-                         {"confidence", Round6(result.confidence)},
-                         {"views", views},
-                         {"truth", truth}});
-    results_[static_cast<std::size_t>(object)] = label;
-    inspecting_ = -1;
-  }
-
-  void PollImu() {
-    if (const std::optional<perception::ImuSample> sample = imu_->Poll(*loop_.data())) {
-      if (const std::optional<perception::GestureEvent> event = classifier_->Push(*sample)) {
-        recognised_.push_back(*event);
-        if (recognised_.size() > 32) recognised_.pop_front();
-      }
-    }
-  }
-
-  // --- the operator -----------------------------------------------------------------------
-
-  std::vector<OperatorStep> OperatorPlan(const planning::Assignment& a) {
-    const std::string& action = ActionName(a);
-    const std::string& arc = model_->arc(a.arc).name;
-    const int object = a.object - 1;
-    using B = twin::Behaviour;
-    // The hand that holds this object, else a free one (right first: the watch's hand), so the
-    // operator can carry one object while taking another.
-    twin::Side side = twin::Side::kRight;
-    if (operator_->held(twin::Side::kLeft) == object && object >= 0) {
-      side = twin::Side::kLeft;
-    } else if (operator_->held(twin::Side::kRight) != object &&
-               operator_->held(twin::Side::kRight) >= 0) {
-      side = twin::Side::kLeft;
-    }
-    auto step = [&](B behaviour) {
-      OperatorStep s;
-      s.request.behaviour = behaviour;
-      s.request.object = object;
-      s.request.side = side;
-      return s;
-    };
-    auto walk = [&](const Eigen::Vector3d& base) {
-      OperatorStep s = step(B::kWalk);
-      s.request.base = base;
-      return s;
-    };
-    std::vector<OperatorStep> steps;
-    if (action == "pick up gesture") {
-      OperatorStep s = step(B::kPickUpGesture);
-      s.request.side = twin::Side::kRight;  // the smartwatch's arm
-      s.gesture = Gesture::kPickUp;
-      steps.push_back(s);
-    } else if (action == "take object" && arc == "hand over") {
-      steps.push_back(walk(places_.operator_at_youbot));
-      steps.push_back(step(B::kTake));
-    } else if (action == "put down") {
-      // A retry after the gesture went unrecognised finds the object already on the table:
-      // only the gesture is repeated.
-      const bool holding = object >= 0 && (operator_->held(twin::Side::kLeft) == object ||
-                                           operator_->held(twin::Side::kRight) == object);
-      if (holding) {
-        steps.push_back(walk(places_.operator_base));
-        OperatorStep put = step(B::kPutDown);
-        put.request.point = FreeTableSpot(object);
-        steps.push_back(put);
-      }
-      OperatorStep s = step(B::kPutDownGesture);
-      s.request.side = twin::Side::kRight;
-      s.gesture = Gesture::kPutDown;
-      steps.push_back(s);
-    } else if (action == "fetch object" || action == "fetch dropped object") {
-      OperatorStep s = step(B::kFetch);
-      s.request.base = places_.operator_base;
-      steps.push_back(s);
-    } else if (action == "take object" || action == "take from table") {
-      // from Baxter's right gripper (na), which holds it out over the table, or from the table
-      // where Baxter could not grasp it: from the station
-      steps.push_back(walk(places_.operator_base));
-      steps.push_back(step(B::kTake));
-    } else if (action == "inspect by hand") {
-      steps.push_back(step(B::kInspect));
-    } else if (action == "put into box") {
-      // The operator's own assessment: a tag's label when there is one, a judgement otherwise.
-      const std::string& truth = cell_.objects()[static_cast<std::size_t>(object)].label;
-      const bool faulty =
-          truth == "FAULTY" || (truth == "NA" && std::bernoulli_distribution(0.5)(judgement_rng_));
-      OperatorStep s = step(B::kPutIntoBox);
-      s.request.point = faulty ? places_.faulty_box_top : places_.non_faulty_box_top;
-      steps.push_back(s);
-      steps.push_back(walk(places_.operator_base));
-    } else if (action == "final check") {
-      // The final check looks into the boxes. An object in the wrong one (a wrong reading: the
-      // operator reads the tag, or judges the surface, by eye) is taken out and put into the
-      // right one.
-      bool moved = false;
-      for (int i = 0; i < static_cast<int>(cell_.objects().size()); ++i) {
-        const std::string& truth = cell_.objects()[static_cast<std::size_t>(i)].label;
-        const std::string in = BoxHolding(i);
-        const std::string right = truth == "FAULTY"       ? "faulty_box"
-                                  : truth == "NON_FAULTY" ? "non_faulty_box"
-                                                          : in;  // na: the operator's own call
-        if (in.empty() || in == right) continue;
-        Event("fault", {{"kind", "misplaced"}, {"agent", "operator"}, {"object", i}, {"in", in}});
-        OperatorStep fetch = step(B::kFetch);
-        fetch.request.object = i;
-        fetch.request.base = places_.operator_base;
-        steps.push_back(fetch);
-        OperatorStep put = step(B::kPutIntoBox);
-        put.request.object = i;
-        put.request.point =
-            right == "faulty_box" ? places_.faulty_box_top : places_.non_faulty_box_top;
-        steps.push_back(put);
-        moved = true;
-      }
-      if (moved) steps.push_back(walk(places_.operator_base));
-      steps.push_back(step(B::kFinalCheck));
-    } else {
-      throw std::invalid_argument(config_.graph + ": operator action '" + action +
-                                  "' has no behaviour in the twin");
-    }
-    if (operator_->DrawDeviation()) {
-      // The operator does not follow the suggestion at once: a look around first.
-      OperatorStep idle = step(B::kIdle);
-      idle.request.duration =
-          2.0 + 3.0 * std::uniform_real_distribution<double>(0, 1)(operator_rng_);
-      steps.insert(steps.begin(), idle);
-      Event("deviation", {{"agent", "operator"}, {"action", action}});
-    }
-    return steps;
-  }
-
-  void StartOperatorJob(const planning::Assignment& a) {
-    OperatorJob job;
-    job.assignment = a;
-    job.steps = OperatorPlan(a);
-    job.started = loop_.time();
-    Event("action_started", AssignmentFields(a));
-    operator_jobs_.push_back(std::move(job));
-    AdvanceOperator();
-  }
-
-  // Where the operator puts `object` down for Baxter: its own spot (the two spots alternate by
-  // object, so the next object does not land on one Baxter has not picked yet), else the first
-  // spot clear of every other object (a recovery reorders the objects: two met on one spot and
-  // Baxter's fingers closed on both).
-  Eigen::Vector3d FreeTableSpot(int object) const {
-    const mjData& d = loop_.data();
-    const auto clear = [&](const Eigen::Vector3d& spot) {
-      for (std::size_t i = 0; i < cell_.objects().size(); ++i) {
-        if (static_cast<int>(i) == object) continue;
-        const int body = cell_.objects()[i].body;
-        const Eigen::Vector3d p(d.xpos[3 * body], d.xpos[3 * body + 1], d.xpos[3 * body + 2]);
-        if ((p - spot).norm() < kSpotClearance) return false;
-      }
-      return true;
-    };
-    for (const Eigen::Vector3d& spot :
-         {places_.table_spot(object), places_.table_spot(object + 1), places_.spare_table_spot()}) {
-      if (clear(spot)) return spot;
-    }
-    return places_.table_spot(object);
-  }
-
-  // Linear speed of object `index`'s free body, m/s.
-  double ObjectSpeed(int index) const {
-    const mjModel& m = loop_.model();
-    const int joint = m.body_jntadr[cell_.objects()[static_cast<std::size_t>(index)].body];
-    if (joint < 0) return 0.0;
-    const mjtNum* v = loop_.data().qvel + m.jnt_dofadr[joint];
-    return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  }
-
-  // Starts the next step of the front job when the body is free.
-  void AdvanceOperator() {
-    while (!operator_jobs_.empty() && !operator_->busy()) {
-      OperatorJob& job = operator_jobs_.front();
-      if (job.running_id >= 0 || job.checking) return;
-      if (job.next >= job.steps.size()) {
-        const planning::Assignment a = job.assignment;
-        const double duration = loop_.time() - job.started;
-        operator_jobs_.pop_front();
-        Finish(a, true, "", duration);
-        continue;
-      }
-      // A dropped object first comes to rest (it falls, bounces and rolls): the operator
-      // watches it settle, up to kSettleTimeout, before going for it.
-      const twin::OperatorRequest& next = job.steps[job.next].request;
-      if (next.behaviour == twin::Behaviour::kFetch && next.object >= 0 &&
-          ObjectSpeed(next.object) > kRestSpeed && loop_.time() - job.started < kSettleTimeout) {
-        return;
-      }
-      const twin::StartResult started =
-          operator_->Start(job.steps[job.next].request, *loop_.data());
-      if (!started.accepted) {
-        const planning::Assignment a = job.assignment;
-        const double duration = loop_.time() - job.started;
-        operator_jobs_.pop_front();
-        Finish(a, false, "operator: " + started.reason, duration);
-        continue;
-      }
-      job.running_id = started.id;
-      return;
-    }
-  }
-
-  void HandleOperatorAcks() {
-    while (std::optional<twin::OperatorAck> ack = operator_->PopAck()) {
-      if (operator_jobs_.empty() || operator_jobs_.front().running_id != ack->id) continue;
-      OperatorJob& job = operator_jobs_.front();
-      job.running_id = -1;
-      if (ack->result != twin::AckResult::kDone) {
-        const planning::Assignment a = job.assignment;
-        const double duration = loop_.time() - job.started;
-        operator_jobs_.pop_front();
-        Finish(a, false, "operator: " + std::string(ack->reason), duration);
-        continue;
-      }
-      if (job.steps[job.next].gesture != Gesture::kNone) {
-        job.checking = true;
-        job.gesture_start = ack->gesture_start;
-        job.deadline = ack->gesture_end + config_.recognition_window;
-      } else {
-        ++job.next;
-      }
-    }
-    AdvanceOperator();
-  }
-
-  void CheckGestures() {
-    if (operator_jobs_.empty() || !operator_jobs_.front().checking) return;
-    OperatorJob& job = operator_jobs_.front();
-    const Gesture expected = job.steps[job.next].gesture;
-    std::string seen = "none";
-    for (const perception::GestureEvent& event : recognised_) {
-      if (event.window_end_s < job.gesture_start - 0.25) continue;
-      seen = event.gesture;
-      if (event.gesture == GestureName(expected)) break;
-    }
-    const bool recognised = seen == GestureName(expected);
-    if (!recognised && loop_.time() < job.deadline) return;
-    Event("gesture", {{"gesture", GestureName(expected)},
-                      {"performed", true},
-                      {"recognised", seen},
-                      {"attempt", job.attempt}});
-    job.checking = false;
-    recognised_.clear();
-    if (recognised) {
-      ++job.next;
-      job.attempt = 1;
-    } else {
-      Event("fault", {{"kind", "gesture_missed"},
-                      {"agent", "operator"},
-                      {"object", job.assignment.object - 1}});
-      if (job.attempt >= config_.gesture_attempts) {
-        const planning::Assignment a = job.assignment;
-        const double duration = loop_.time() - job.started;
-        operator_jobs_.pop_front();
-        Finish(a, false, "gesture not recognised", duration);
-      } else {
-        ++job.attempt;  // the operator repeats the gesture
-      }
-    }
-    AdvanceOperator();
-  }
-
-  // --- the end ----------------------------------------------------------------------------
-
-  // The name of the box object `index` lies in, or "" when it is in none.
-  std::string BoxHolding(int index) const {
-    const mjData& d = loop_.data();
-    const int body = cell_.objects()[static_cast<std::size_t>(index)].body;
-    const Eigen::Vector3d p(d.xpos[3 * body], d.xpos[3 * body + 1], d.xpos[3 * body + 2]);
-    for (const twin::BoxConfig& box : cell_.config().boxes) {
-      if (std::abs(p.x() - box.position.x()) < box.size.x() / 2 &&
-          std::abs(p.y() - box.position.y()) < box.size.y() / 2 && p.z() < box.size.z()) {
-        return box.name;
-      }
-    }
-    return "";
-  }
-
-  void AccountObjects() {
-    const mjData& d = *loop_.data();
-    for (std::size_t i = 0; i < cell_.objects().size(); ++i) {
-      const twin::CellObject& object = cell_.objects()[i];
-      const Eigen::Vector3d p(d.xpos[3 * object.body], d.xpos[3 * object.body + 1],
-                              d.xpos[3 * object.body + 2]);
-      std::string where = BoxHolding(static_cast<int>(i)), why;
-      if (where.empty()) where = "operator";
-      if (where == "operator") {
-        // the axis's tilt from the vertical (either way up) tells a fallen object from a standing
-        // one
-        const double tilt =
-            std::acos(std::min(std::abs(d.xmat[9 * object.body + 8]), 1.0)) * 180.0 / M_PI;
-        char at[96];
-        std::snprintf(at, sizeof(at), "(at %.3f, %.3f, %.3f, tilted %.0f deg)", p.x(), p.y(), p.z(),
-                      tilt);
-        why = std::string("left with the operator: not in a box at the end of the run ") + at;
-      } else if ((where == "faulty_box") != (object.label == "FAULTY") && object.label != "NA") {
-        why = "in the wrong box";
-      }
-      Event("object_final", {{"object", static_cast<int>(i)},
-                             {"label", object.label},
-                             {"where", where},
-                             {"why", why}});
     }
   }
 
@@ -846,29 +450,24 @@ class ScenarioRun {
   ProgressFn progress_;
   RunObserver* observer_ = nullptr;
   twin::PhysicsLoop loop_;
-  CellPlaces places_;
   std::mt19937_64 operator_rng_, fault_rng_, judgement_rng_;
+  EventFn event_fn_;
   std::shared_ptr<const planning::Model> model_;
+  std::unique_ptr<const ActionTable> table_;
   std::unique_ptr<planning::Engine> engine_;
   std::unique_ptr<planning::TaskPlanner> planner_;
   std::unique_ptr<PredictedCosts> predicted_;
   bool forecast_due_ = true;        // the state changed since the last forecasts
   bool hands_full_ = false;         // the operator holds an object in each hand
   double simulator_seconds_ = 0.0;  // wall-clock time of the forecasts so far
-  twin::OperatorModel* operator_ = nullptr;
+  std::unique_ptr<OperatorAgent> operator_;
   std::unique_ptr<SceneFeed> scene_;
   std::unique_ptr<RobotAgents> robots_;
-  std::unique_ptr<twin::ImuSampler> imu_;
-  std::unique_ptr<perception::StreamingGestureClassifier> classifier_;
-  std::unique_ptr<perception::DefectInspector> inspector_;
-  std::unique_ptr<twin::EglContext> context_;
-  std::unique_ptr<twin::OffscreenRenderer> renderer_;
-  std::deque<OperatorJob> operator_jobs_;
+  std::unique_ptr<InspectionStation> station_;
+  std::map<int, planning::Assignment> operator_jobs_;  // by OperatorTask::id
   std::vector<RobotJob> robot_jobs_;
-  std::deque<perception::GestureEvent> recognised_;
-  std::vector<std::optional<std::string>> results_;
-  int inspecting_ = -1;
   int next_task_id_ = 0;
+  int next_operator_id_ = 0;
   bool progress_made_ = false;
 };
 

@@ -42,3 +42,11 @@ add_dependencies(app_reliability_tests app_signal_child conchrc)
 target_compile_definitions(app_reliability_tests PRIVATE
   CONCHRC_SIGNAL_CHILD="$<TARGET_FILE:app_signal_child>"
   CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>")
+
+# The evaluation harness (app/evaluation): rendered inspections and the operator's HAR trials.
+conchrc_add_test(evaluation_tests
+  SOURCES
+    inspection_evaluation_test.cc
+    operator_trials_test.cc
+  LIBS conchrc::evaluation
+)

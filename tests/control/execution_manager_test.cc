@@ -207,13 +207,7 @@ TEST_F(ExecutionManagerTest, RejectsBadRequestsAndHalts) {
   }
   EXPECT_TRUE(stopped);
   EXPECT_FALSE(em.busy(Agent::kBaxterLeft));
-  // graph names
-  auto request = RequestFromGraphAction(Agent::kBaxterRight, "approach faulty box", 2);
-  ASSERT_TRUE(request.has_value());
-  EXPECT_EQ(request->target, Target::kFaultyBox);
-  EXPECT_FALSE(RequestFromGraphAction(Agent::kYoubotBase, "grasp", 0).has_value());
-  EXPECT_EQ(RequestFromGraphAction(Agent::kYoubotArm, "open gripper", 0)->kind,
-            ActionKind::kUngrasp);
+  // (the graph's action names: app/scenario/action_table.h and its test)
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 conchrc_add_test(scenario_tests
   SOURCES
     scenario_test.cc
+    action_table_test.cc
   LIBS conchrc::scenario)

@@ -441,8 +441,11 @@ TEST(SceneFeedTest, OutOfRangeSceneKeysAreErrorsNamingTheKey) {
 
 TEST(SceneFeedTest, AnActionWaitsForTheSceneThenStartsOrFailsNamingThePose) {
   const twin::Cell cell = BuildCell({"FAULTY"}, 1);
-  const RobotTask fetch{1, "youbot_base", "move to object", "fetch", 0};
-  const RobotTask other{2, "youbot_base", "move to operator", "", -1};
+  using control::ActionKind;
+  using control::Target;
+  const RobotTask fetch{1, control::Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kObject, 0}};
+  const RobotTask other{
+      2, control::Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kOperator, -1}};
   std::mt19937_64 faults(1);
   std::string reason;
   {
@@ -472,9 +475,9 @@ TEST(SceneFeedTest, AnActionWaitsForTheSceneThenStartsOrFailsNamingThePose) {
     ASSERT_TRUE(ack.has_value());
     EXPECT_EQ(ack->id, 1);
     EXPECT_FALSE(ack->done);
-    EXPECT_NE(ack->reason.find("scene perception: object_0 never observed, waited 0.10"),
+    EXPECT_NE(ack->reason_text().find("scene perception: object_0 never observed, waited 0.10"),
               std::string::npos)
-        << ack->reason;
+        << ack->reason_text();
     EXPECT_NEAR(ack->duration, 0.1, 0.003);
     EXPECT_EQ(feed.Summary()["waited"], 1);
     EXPECT_EQ(feed.Summary()["wait_failed"], 1);

@@ -11,8 +11,6 @@ conchrc_add_test(twin_tests
     offscreen_renderer_test.cc
     video_writer_test.cc
     operator_model_test.cc
-    operator_trials_test.cc
     scene_observer_test.cc
-    inspection_evaluation_test.cc
     ../control/allocation_counter.cc
   LIBS conchrc::twin conchrc::perception)

@@ -1,4 +1,4 @@
-#include "twin/operator_trials.h"
+#include "app/evaluation/operator_trials.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -10,7 +10,20 @@
 
 #include "twin/physics_loop.h"
 
-namespace conchrc::twin {
+namespace conchrc::app {
+
+using twin::Behaviour;
+using twin::Cell;
+using twin::ImuSampler;
+using twin::ImuSamplerConfig;
+using twin::OperatorAck;
+using twin::OperatorModel;
+using twin::OperatorModelConfig;
+using twin::OperatorRequest;
+using twin::PhysicsLoop;
+using twin::StartResult;
+using twin::ToString;
+
 namespace {
 
 struct Session {
@@ -337,4 +350,4 @@ LiveSession RecordLiveSession(const Cell& cell, const LiveSessionConfig& config)
   return out;
 }
 
-}  // namespace conchrc::twin
+}  // namespace conchrc::app

@@ -9,8 +9,8 @@
 // performances and starts each from where the previous one left the body. A gesture trial runs
 // from a drawn lead (0 .. lead_s) before the stroke starts to tail_s after the arm is back;
 // unrelated trials span the whole behaviour (reaction time excluded).
-#ifndef CONCHRC_TWIN_OPERATOR_TRIALS_H_
-#define CONCHRC_TWIN_OPERATOR_TRIALS_H_
+#ifndef CONCHRC_APP_EVALUATION_OPERATOR_TRIALS_H_
+#define CONCHRC_APP_EVALUATION_OPERATOR_TRIALS_H_
 
 #include <cstdint>
 #include <vector>
@@ -21,7 +21,7 @@
 #include "twin/imu_sampler.h"
 #include "twin/operator_model.h"
 
-namespace conchrc::twin {
+namespace conchrc::app {
 
 // Defaults and valid values: trial counts >= 0 (model_trials 0: no _MODEL folders);
 // sessions >= 1; lead_s, tail_s >= 0.
@@ -42,16 +42,16 @@ struct OperatorTrialsConfig {
   double lead_s = 0.15;
   double tail_s = 0.25;
   std::uint64_t seed = 1;  // session i: operator variability seed + i; IMU noise imu.seed ^ that
-  OperatorModelConfig operator_config;  // sloppy_gesture_probability is forced to 0: trials
-                                        // are of gestures as the operator means them
-  ImuSamplerConfig imu;
+  twin::OperatorModelConfig operator_config;  // sloppy_gesture_probability is forced to 0: trials
+                                              // are of gestures as the operator means them
+  twin::ImuSamplerConfig imu;
 };
 
 // Activities in order: idle, pick_up, put_down, reach, walk (the dataset reader sorts them by
 // name too), each holding the sessions' trials one session after the other. pick_up and put_down
 // have model and test trials; the others test trials only. Throws std::invalid_argument for invalid
 // counts; aborts if the twin raises a MuJoCo warning.
-std::vector<perception::ActivityTrials> RecordOperatorTrials(const Cell& cell,
+std::vector<perception::ActivityTrials> RecordOperatorTrials(const twin::Cell& cell,
                                                              const OperatorTrialsConfig& config);
 
 // Writes a recording in the dataset format: <root>/<activity>_MODEL/model_NNN.txt and
@@ -72,9 +72,9 @@ void WriteOperatorTrials(const std::vector<perception::ActivityTrials>& trials,
 // Defaults and valid values: rounds >= 1 (each has one pick_up and one put_down).
 struct LiveSessionConfig {
   int rounds = 10;
-  std::uint64_t seed = 1;               // operator variability; the IMU noise uses imu.seed ^ seed
-  OperatorModelConfig operator_config;  // as given (sloppy_gesture_probability included)
-  ImuSamplerConfig imu;
+  std::uint64_t seed = 1;  // operator variability; the IMU noise uses imu.seed ^ seed
+  twin::OperatorModelConfig operator_config;  // as given (sloppy_gesture_probability included)
+  twin::ImuSamplerConfig imu;
 };
 
 struct LiveSession {
@@ -89,8 +89,8 @@ struct LiveSession {
 
 // Throws std::invalid_argument for rounds < 1; aborts if the twin raises a MuJoCo warning or a
 // behaviour is rejected.
-LiveSession RecordLiveSession(const Cell& cell, const LiveSessionConfig& config);
+LiveSession RecordLiveSession(const twin::Cell& cell, const LiveSessionConfig& config);
 
-}  // namespace conchrc::twin
+}  // namespace conchrc::app
 
-#endif  // CONCHRC_TWIN_OPERATOR_TRIALS_H_
+#endif  // CONCHRC_APP_EVALUATION_OPERATOR_TRIALS_H_

@@ -1,4 +1,4 @@
-#include "twin/inspection_evaluation.h"
+#include "app/evaluation/inspection_evaluation.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,17 @@
 #include "twin/cell_config.h"
 #include "twin/tag_texture.h"
 
-namespace conchrc::twin {
+namespace conchrc::app {
+
+using twin::Cell;
+using twin::CellConfig;
+using twin::DefaultCellPath;
+using twin::GenerateSurfaceTexture;
+using twin::LoadCellConfig;
+using twin::MjModelPtr;
+using twin::SurfaceDefectKind;
+using twin::SurfaceTextureSpec;
+
 namespace {
 
 class InspectionEvaluationTest : public testing::MujocoTest {};
@@ -108,4 +118,4 @@ TEST_F(InspectionEvaluationTest, BadConfigIsBadInputNamingTheField) {
 }
 
 }  // namespace
-}  // namespace conchrc::twin
+}  // namespace conchrc::app

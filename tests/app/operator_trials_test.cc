@@ -6,7 +6,7 @@
 // same on the live stream of a new session, where the watch feeds the streaming classifier
 // sample by sample while the operator goes on walking, reaching and standing between the
 // gestures, and reject sloppy gestures.
-#include "twin/operator_trials.h"
+#include "app/evaluation/operator_trials.h"
 
 #include <gtest/gtest.h>
 
@@ -20,7 +20,20 @@
 #include "tests/mujoco_fixture.h"
 #include "twin/physics_loop.h"
 
-namespace conchrc::twin {
+namespace conchrc::app {
+
+using twin::Behaviour;
+using twin::Cell;
+using twin::DefaultCellPath;
+using twin::ImuSampler;
+using twin::ImuSamplerConfig;
+using twin::LoadCellConfig;
+using twin::OperatorAck;
+using twin::OperatorModel;
+using twin::OperatorModelConfig;
+using twin::OperatorRequest;
+using twin::PhysicsLoop;
+
 namespace {
 
 class OperatorTrialsTest : public conchrc::testing::MujocoTest {
@@ -174,4 +187,4 @@ TEST_F(OperatorTrialsTest, ShippedModelsDoNotRecogniseSloppyGestures) {
 }
 
 }  // namespace
-}  // namespace conchrc::twin
+}  // namespace conchrc::app

@@ -1,4 +1,4 @@
-#include "twin/inspection_evaluation.h"
+#include "app/evaluation/inspection_evaluation.h"
 
 #include <time.h>
 
@@ -14,11 +14,34 @@
 #include <span>
 #include <stdexcept>
 
+#include "app/scenario/object_mask.h"
 #include "twin/egl_context.h"
 #include "twin/offscreen_renderer.h"
 #include "twin/tag_texture.h"
 
-namespace conchrc::twin {
+namespace conchrc::app {
+
+using twin::Cell;
+using twin::CellConfig;
+using twin::CylinderCubeFaces;
+using twin::EglContext;
+using twin::EncodePng;
+using twin::Frame;
+using twin::GenerateSurfaceTexture;
+using twin::LoadModel;
+using twin::MakeData;
+using twin::MakeTagTexture;
+using twin::MjDataPtr;
+using twin::MjModelPtr;
+using twin::OffscreenRenderer;
+using twin::RandomSurfaceSpec;
+using twin::SurfaceDefect;
+using twin::SurfaceDefectKind;
+using twin::SurfaceTexture;
+using twin::SurfaceTextureSpec;
+using twin::TagTextureSpec;
+using twin::Vfs;
+
 namespace {
 
 constexpr int kBatch = 32;  // the cell's object limit (cell_config.cc)
@@ -232,11 +255,9 @@ InspectionEvaluation EvaluateInspection(
         const Frame frame = renderer.RenderCameraId(data.get(), camera, config.width, config.height,
                                                     config.depth_mask);
         out.render_ms.push_back(Since(render_start));
-        cv::Mat mask;
-        if (config.depth_mask) {
-          cv::inRange(frame.depth, config.distance_m - config.depth_band_m,
-                      config.distance_m + config.depth_band_m, mask);
-        }
+        const cv::Mat mask =
+            config.depth_mask ? DepthBandMask(frame.depth, config.distance_m, config.depth_band_m)
+                              : cv::Mat();
         const double cpu_start = ThreadCpuMs();
         const auto classify_start = std::chrono::steady_clock::now();
         inspector.AddView(frame.bgr, k, mask);
@@ -275,4 +296,4 @@ InspectionEvaluation EvaluateInspection(
   return out;
 }
 
-}  // namespace conchrc::twin
+}  // namespace conchrc::app

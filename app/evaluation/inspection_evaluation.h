@@ -6,7 +6,8 @@
 //
 // Presentation (control/execution_manager.cc, control/knowledge.cc): the right arm grasps the
 // object top-down, so the object stands upright (its axis along world z) in the gripper, and
-// takes it to the inspection point, 0.45 m along the inspection camera's view axis; the views
+// takes it to the inspection point, control::kPresentingDistance along the inspection camera's
+// view axis; the views
 // turn the wrist (about the object's axis) in equal steps of 2 pi / views. Here each object gets
 // a random start angle, a small tilt of its axis and a small offset from the inspection point
 // (grasp and servo errors), drawn from the seed. The gripper itself is not rendered (the robot
@@ -16,8 +17,8 @@
 // assembled MJCF is compiled again with the objects' cube textures replaced
 // (CompileWithObjectSurfaces), and one renderer draws the batch. Threads: runs on the calling
 // thread, which must be free to make its own EGL context current.
-#ifndef CONCHRC_TWIN_INSPECTION_EVALUATION_H_
-#define CONCHRC_TWIN_INSPECTION_EVALUATION_H_
+#ifndef CONCHRC_APP_EVALUATION_INSPECTION_EVALUATION_H_
+#define CONCHRC_APP_EVALUATION_INSPECTION_EVALUATION_H_
 
 #include <array>
 #include <cstdint>
@@ -27,12 +28,13 @@
 #include <string>
 #include <vector>
 
+#include "control/knowledge.h"
 #include "perception/defect_inspector.h"
 #include "twin/cell.h"
 #include "twin/mujoco_handles.h"
 #include "twin/surface_texture.h"
 
-namespace conchrc::twin {
+namespace conchrc::app {
 
 // Compiles `cell`'s assembled MJCF with the lateral surface of object i replaced by
 // `surfaces.at(i)` (an unwrapped surface image, CV_8UC3 BGR, in the frame of
@@ -40,16 +42,19 @@ namespace conchrc::twin {
 // resampled into the object's six cube faces (CylinderCubeFaces, `face_size` pixels). The model
 // has the same bodies, joints and ids as cell.model(). Throws std::invalid_argument for an
 // object index the cell does not have or an image of the wrong type.
-MjModelPtr CompileWithObjectSurfaces(const Cell& cell, const std::map<int, cv::Mat>& surfaces,
-                                     int face_size = 512);
+twin::MjModelPtr CompileWithObjectSurfaces(const twin::Cell& cell,
+                                           const std::map<int, cv::Mat>& surfaces,
+                                           int face_size = 512);
 
 struct InspectionEvaluationConfig {
   perception::InspectionMode mode = perception::InspectionMode::kVisual;
   std::string camera = "inspection_camera";
   int width = 640;  // view size [px], as the scenario renders (scenario_config view_width)
   int height = 480;
-  // Distance of the inspection point along the camera's view axis [m] (control/knowledge.cc).
-  double distance_m = 0.45;
+  // Distance of the inspection point along the camera's view axis [m]: where the scenario's
+  // right arm presents objects (control/knowledge.h; this evaluation used 0.45 until the
+  // presenting distance had one home).
+  double distance_m = control::kPresentingDistance;
   int views = 6;  // per object, 2 pi / views apart (the scenario's default), 1 .. 36
   // Tilt of the object's axis from upright [rad], uniform in [0, max_tilt_rad] towards a random
   // horizontal direction; offset from the inspection point [m], uniform per axis in
@@ -82,7 +87,7 @@ struct EvaluatedObject {
   int index = 0;
   std::uint64_t seed = 0;
   perception::InspectionLabel truth = perception::InspectionLabel::kNonFaulty;
-  std::vector<SurfaceDefect> defects;  // visual mode
+  std::vector<twin::SurfaceDefect> defects;  // visual mode
   perception::InspectionResult result;
 };
 
@@ -97,7 +102,7 @@ struct InspectionEvaluation {
   std::vector<double> classify_cpu_ms;  // per view, this thread's CPU time
   // Faulty objects carrying each defect kind (an object with two kinds counts for both), and
   // how many of them were answered `faulty`.
-  std::map<SurfaceDefectKind, std::array<int, 2>> by_kind;  // kind -> {objects, detected}
+  std::map<twin::SurfaceDefectKind, std::array<int, 2>> by_kind;  // kind -> {objects, detected}
 
   int correct() const;      // answer == truth
   double accuracy() const;  // correct / objects
@@ -110,9 +115,9 @@ struct InspectionEvaluation {
 // each object. Throws std::invalid_argument for a bad config (naming the field) or a camera the
 // cell does not have.
 InspectionEvaluation EvaluateInspection(
-    const CellConfig& cell_config, const InspectionEvaluationConfig& config, int objects,
+    const twin::CellConfig& cell_config, const InspectionEvaluationConfig& config, int objects,
     std::uint64_t seed, const std::function<void(const EvaluatedObject&)>& progress = {});
 
-}  // namespace conchrc::twin
+}  // namespace conchrc::app
 
-#endif  // CONCHRC_TWIN_INSPECTION_EVALUATION_H_
+#endif  // CONCHRC_APP_EVALUATION_INSPECTION_EVALUATION_H_

@@ -1,0 +1,85 @@
+#include "app/scenario/inspection_station.h"
+
+#include <opencv2/imgproc.hpp>
+#include <string>
+#include <utility>
+
+#include "app/scenario/object_mask.h"
+#include "control/knowledge.h"
+
+namespace conchrc::app {
+namespace {
+
+double Round6(double value) { return std::round(value * 1e6) / 1e6; }
+
+}  // namespace
+
+InspectionStation::InspectionStation(twin::PhysicsLoop& loop, const ScenarioConfig& config,
+                                     std::mt19937_64& faults, EventFn event)
+    : loop_(loop), config_(config), faults_(faults), event_(std::move(event)) {
+  const twin::CellConfig& cell = loop.cell().config();
+  visual_ = cell.objects.surface == "visual";
+  presenting_depth_ = control::kPresentingDistance;
+  perception::DefectInspectorConfig inspection;
+  // tagged objects are read by their QR tags, visual ones classified from their surface
+  inspection.mode =
+      visual_ ? perception::InspectionMode::kVisual : perception::InspectionMode::kTag;
+  inspection.max_views = config.views;
+  inspection.min_confidence = config.min_confidence;
+  // the cylinder's proportions tell how far its axis is turned from the image plane (unwrap)
+  inspection.visual.object_aspect = cell.objects.height / (2.0 * cell.objects.radius);
+  inspector_ = std::make_unique<perception::DefectInspector>(inspection);
+  readings_.assign(loop.cell().objects().size(), std::nullopt);
+}
+
+InspectionStation::~InspectionStation() = default;
+
+void InspectionStation::Begin(int object) {
+  inspector_->Reset();
+  inspecting_ = object;
+}
+
+// Runs inside the physics step (the execution manager's tick, after mj_step1): the kinematics
+// the renderer draws are current, no mj_forward needed.
+bool InspectionStation::TakeView(int view) {
+  if (inspecting_ < 0) return true;
+  if (!renderer_) {
+    context_ = std::make_unique<twin::EglContext>();
+    renderer_ = std::make_unique<twin::OffscreenRenderer>(*context_, loop_.model());
+  } else if (!context_->IsCurrent()) {
+    context_->MakeCurrent();  // an observer's renderer may have its own context current
+  }
+  const twin::Frame frame = renderer_->Render(loop_.data(), config_.inspection_camera,
+                                              config_.view_width, config_.view_height,
+                                              /*with_depth=*/true);
+  ++views_rendered_;
+  inspector_->AddView(frame.bgr, view, PresentedObjectMask(frame, presenting_depth_, !visual_));
+  return inspector_->Done();
+}
+
+void InspectionStation::Finish(int object) {
+  if (object < 0) return;
+  perception::InspectionResult result = inspector_->Result();
+  perception::InspectionLabel label = result.label;
+  const std::string truth = loop_.cell().objects()[static_cast<std::size_t>(object)].label;
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  if (uniform(faults_) < config_.misclassification) {
+    // An injected wrong answer: the next label in faulty -> non_faulty -> na -> faulty.
+    label = label == perception::InspectionLabel::kFaulty ? perception::InspectionLabel::kNonFaulty
+            : label == perception::InspectionLabel::kNonFaulty
+                ? perception::InspectionLabel::kNa
+                : perception::InspectionLabel::kFaulty;
+    event_("fault", {{"kind", "misclassified"}, {"agent", "perception"}, {"object", object}});
+  }
+  nlohmann::json views = nlohmann::json::array();
+  for (const int v : result.views_used) views.push_back(v);
+  event_("perception", {{"object", object},
+                        {"result", perception::ToString(label)},
+                        {"confidence", Round6(result.confidence)},
+                        {"views", views},
+                        {"truth", truth}});
+  readings_[static_cast<std::size_t>(object)] = label;
+  inspecting_ = -1;
+}
+
+}  // namespace conchrc::app
