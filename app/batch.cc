@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "app/cli_checks.h"
 #include "app/merge_command.h"
 #include "app/report/manifest.h"
 #include "app/report/run_folder.h"
@@ -27,6 +28,11 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+// Bounds of a batch: the runs a summary can list, the child processes a machine can hold (and
+// app/signals.h can forward a second signal to).
+constexpr int kMaxRuns = 1'000'000;
+constexpr int kMaxJobs = 1024;
 
 // Parses a whole string as a decimal int; false on anything else.
 bool ParseInt(std::string_view text, int* value) {
@@ -201,7 +207,9 @@ report::Summary RunChildren(const BatchOptions& options, const BatchSetup& setup
 }  // namespace
 
 void AddBatchOptions(CLI::App* command, BatchOptions* options) {
-  command->add_option("--seed", options->seed, "first seed of the batch")->capture_default_str();
+  command->add_option("--seed", options->seed, "first seed of the batch")
+      ->check(UnsignedInteger())
+      ->capture_default_str();
   command->add_option("--runs", options->runs, "number of seeds: --seed, --seed + 1, ...")
       ->capture_default_str();
   command->add_option("--jobs", options->jobs, "seeds run at once in child processes")
@@ -233,6 +241,15 @@ std::vector<std::uint64_t> BatchSeeds(const BatchOptions& options) {
   }
   if (options.jobs < 1) {
     throw BatchOptionError("--jobs " + std::to_string(options.jobs) + ": expected at least 1");
+  }
+  // the seeds are listed in memory and in summary.json: a billion runs ended in bad_alloc
+  if (options.runs > kMaxRuns) {
+    throw BatchOptionError("--runs " + std::to_string(options.runs) + ": expected at most " +
+                           std::to_string(kMaxRuns));
+  }
+  if (options.jobs > kMaxJobs) {
+    throw BatchOptionError("--jobs " + std::to_string(options.jobs) + ": expected at most " +
+                           std::to_string(kMaxJobs));
   }
   if (options.seed >
       std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(options.runs - 1)) {

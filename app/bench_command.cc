@@ -22,6 +22,8 @@
 
 #include "app/bench/mujoco_samples.h"
 #include "app/bench/process.h"
+#include "app/cli_checks.h"
+#include "perception/output_file.h"
 #include "planning/engine.h"
 #include "planning/generator.h"
 #include "planning/model.h"
@@ -561,6 +563,10 @@ void PrintTable(const std::vector<json>& results) {
 }
 
 void RunBench(const BenchOptions& options) {
+  // a bad --json path fails before minutes of benchmarks, not after
+  if (!options.json_file.empty()) {
+    perception::ResolveOutputPath(options.json_file, /*create_folders=*/true);
+  }
   const auto selected = [&](const std::string& name) {
     return options.only.empty() ||
            std::find(options.only.begin(), options.only.end(), name) != options.only.end();
@@ -607,13 +613,10 @@ void RunBench(const BenchOptions& options) {
   }
   PrintTable(results);
   if (!options.json_file.empty()) {
-    const fs::path target(options.json_file);
-    const fs::path partial = target.string() + ".partial";
-    if (target.has_parent_path()) fs::create_directories(target.parent_path());
+    // all or nothing, every write checked; a missing or read-only folder names the path
     std::string text;
     for (const json& r : results) text += r.dump() + "\n";
-    WriteFile(partial, text);
-    fs::rename(partial, target);
+    perception::WriteFileAtomically(options.json_file, text, /*create_folders=*/true);
   }
 }
 
@@ -636,7 +639,7 @@ void RegisterBenchCommand(CLI::App& app) {
       ->add_option("--repetitions", options->repetitions,
                    "repetitions of the physics and render comparisons, the fastest of each "
                    "side counts (default 3, 1 with --quick)")
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteNumberIn(1, 1000));
   command->callback([options] { RunBench(*options); });
 }
 

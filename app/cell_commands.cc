@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/cell_options.h"
+#include "app/cli_checks.h"
 #include "perception/output_file.h"
 #include "twin/cell.h"
 #include "twin/egl_context.h"
@@ -116,13 +117,13 @@ void RegisterRenderCommand(CLI::App& app) {
   command->add_option("--camera", options->camera, "camera name")->required();
   command->add_option("--out", options->out, "output image (.png, .jpg, .ppm)")->required();
   command->add_option("--width", options->width, "width in pixels (default: the camera's)")
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteNumberIn(1, 8192));
   command->add_option("--height", options->height, "height in pixels (default: the camera's)")
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteNumberIn(1, 8192));
   command
       ->add_option("--settle", options->settle,
-                   "simulated seconds to step from the home pose before rendering")
-      ->check(CLI::NonNegativeNumber);
+                   "simulated seconds to step from the home pose before rendering (at most 3600)")
+      ->check(NonNegativeNumber());
   command->callback([options] {
     // NaN passes CLI11's range checks; an unbounded settle never returns (issue 20)
     if (!(options->settle >= 0.0 && options->settle <= kMaxSettle)) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "perception/output_file.h"
 #include "planning/dot.h"
 #include "planning/engine.h"
 #include "planning/events.h"
@@ -135,8 +136,8 @@ void RunDot(const GraphOptions& options) {
   if (options.output.empty()) {
     std::cout << dot;
   } else {
-    std::ofstream out(options.output);
-    if (!out || !(out << dot)) throw std::runtime_error("cannot write '" + options.output + "'");
+    // all or nothing, every write checked (a full disk left a 0-byte file); exit 2 naming it
+    perception::WriteFileAtomically(options.output, dot);
   }
 }
 

@@ -15,6 +15,7 @@
 
 #include "app/batch.h"
 #include "app/cell_options.h"
+#include "app/cli_checks.h"
 #include "app/scenario/scenario_config.h"
 #include "app/scenario/scenario_run.h"
 #include "app/signals.h"
@@ -168,7 +169,7 @@ void RegisterRunCommand(CLI::App& app, std::vector<std::string> arguments) {
   command
       ->add_option("--duration", options->duration,
                    "simulated seconds of a physics-only run (at most 1e6)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   command->add_flag("--physics-only", options->physics_only,
                     "step the cell at its home pose and report the physics speed");
   command->footer(

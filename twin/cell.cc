@@ -429,6 +429,15 @@ Cell Cell::Build(const CellConfig& config) {
   cell.assembled_ = std::move(assembly.cell);
   const mjModel* m = cell.model_.get();
   cell.home_key_ = mj_name2id(m, mjOBJ_KEY, "home");
+  // A camera on a body no robot has was dropped without a word (issue 20): each must exist.
+  for (std::size_t i = 0; i < config.cameras.size(); ++i) {
+    const CameraConfig& camera = config.cameras[i];
+    if (mj_name2id(m, mjOBJ_CAMERA, camera.name.c_str()) < 0) {
+      throw CellConfigError(config.source + ": cameras[" + std::to_string(i) + "].body: no body '" +
+                            camera.body + "' in the cell for camera '" + camera.name +
+                            "' (expected world or a robot link)");
+    }
+  }
   for (const auto& [robot_name, joints] : assembly.robot_joints) {
     CellRobot robot;
     robot.name = robot_name;

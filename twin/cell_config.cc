@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -50,18 +51,27 @@ void ParseRobot(const YAML::Node& node, const std::string& source, const std::st
   }
   if (const YAML::Node home = reader.Get("home")) {
     if (!home.IsMap()) reader.Fail(home, path + ".home", "expected joint: position pairs");
+    YamlReader::RejectDuplicateKeys(home, source, path + ".home");
     for (const auto& entry : home) {
       try {
-        robot->home[entry.first.as<std::string>()] = entry.second.as<double>();
+        const double position = entry.second.as<double>();
+        // a NaN home joint was only a MuJoCo warning after the build
+        if (!std::isfinite(position)) throw YAML::BadConversion(entry.second.Mark());
+        robot->home[entry.first.as<std::string>()] = position;
       } catch (const YAML::Exception&) {
         reader.Fail(entry.second, path + ".home." + entry.first.as<std::string>(),
-                    "expected a number");
+                    "expected a finite number");
       }
     }
   }
   if (const YAML::Node sites = reader.Get("sites")) {
     if (!sites.IsMap()) reader.Fail(sites, path + ".sites", "expected site: link pairs");
+    YamlReader::RejectDuplicateKeys(sites, source, path + ".sites");
     for (const auto& entry : sites) {
+      if (!entry.second.IsScalar()) {
+        reader.Fail(entry.second, path + ".sites." + entry.first.as<std::string>(),
+                    "expected a link name");
+      }
       robot->sites[entry.first.as<std::string>()] = entry.second.as<std::string>();
     }
   }
@@ -100,7 +110,18 @@ void ParseObjects(const YAML::Node& node, const std::string& source, ObjectsConf
   if (const YAML::Node labels = reader.Get("labels")) {
     if (!labels.IsSequence()) reader.Fail(labels, "objects.labels", "expected a list");
     objects->labels.clear();
-    for (const auto& label : labels) objects->labels.push_back(label.as<std::string>());
+    // an empty list would mean no object (the count's range is 1 .. kMaxObjects)
+    if (labels.size() == 0) {
+      reader.Fail(labels, "objects.labels", "expected at least one label (FAULTY, NON_FAULTY, NA)");
+    }
+    for (const auto& label : labels) {
+      if (!label.IsScalar()) {
+        reader.Fail(label, "objects.labels",
+                    "expected a list of labels (FAULTY, NON_FAULTY, NA), got a nested list or "
+                    "mapping");
+      }
+      objects->labels.push_back(label.Scalar());
+    }
   }
   for (const std::string& label : objects->labels) {
     if (!kLabels.count(label)) {
@@ -129,6 +150,9 @@ void ParseObjects(const YAML::Node& node, const std::string& source, ObjectsConf
   }
 }
 
+// [bytes] a cell description is a few KiB; anything this large is not one
+constexpr std::uintmax_t kMaxCellFileBytes = 16u << 20;
+
 }  // namespace
 
 CellConfig ParseCellConfig(const std::string& yaml_text, const std::string& source,
@@ -150,6 +174,12 @@ CellConfig ParseCellConfig(const std::string& yaml_text, const std::string& sour
     for (std::size_t i = 0; i < robots.size(); ++i) {
       RobotConfig robot;
       ParseRobot(robots[i], source, "robots[" + std::to_string(i) + "]", &robot);
+      for (const RobotConfig& other : config.robots) {
+        if (other.name == robot.name) {
+          reader.Fail(robots[i], "robots[" + std::to_string(i) + "].name",
+                      "a second robot named '" + robot.name + "' (names must be unique)");
+        }
+      }
       config.robots.push_back(std::move(robot));
     }
   }
@@ -209,6 +239,16 @@ CellConfig ParseCellConfig(const std::string& yaml_text, const std::string& sour
 }
 
 CellConfig LoadCellConfig(const std::string& path) {
+  // a device or FIFO (--cell /dev/zero) would be read forever: a regular file of sane size only
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw CellConfigError(path + ": cannot open the cell file (" +
+                          (error ? error.message() : std::string("not a regular file")) + ")");
+  }
+  if (std::filesystem::file_size(path, error) > kMaxCellFileBytes) {
+    throw CellConfigError(path + ": the cell file is larger than " +
+                          std::to_string(kMaxCellFileBytes >> 20) + " MiB");
+  }
   std::ifstream file(path);
   if (!file) throw CellConfigError(path + ": cannot open the cell file");
   std::stringstream text;

@@ -104,6 +104,9 @@ CellConfig ParseCellConfig(const std::string& yaml_text, const std::string& sour
 
 // Overrides from the command line, `key=value` with dotted keys (objects.count=2,
 // objects.seed=7, objects.labels=FAULTY,NA). Throws CellConfigError naming the key.
+// objects.labels sets objects.count to the number of labels; a later objects.count that differs
+// from the labels' number drops them (the labels are then drawn from objects.seed), so that
+// `--set objects.count=2` works with a cell file that lists four labels.
 void ApplyOverride(CellConfig* config, const std::string& assignment);
 
 }  // namespace conchrc::twin

@@ -7,11 +7,14 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace conchrc::twin {
 
@@ -26,6 +29,34 @@ class YamlReader {
   YamlReader(const YAML::Node& node, std::string source, std::string path)
       : node_(node), source_(std::move(source)), path_(std::move(path)) {
     if (node_ && !node_.IsNull() && !node_.IsMap()) Fail(node_, path_, "expected a mapping");
+    RejectDuplicateKeys(node_, source_, path_);
+  }
+
+  // A key given twice in one mapping is an error (yaml-cpp keeps both, and a lookup silently
+  // takes the first), naming the second one's line and the first one's.
+  static void RejectDuplicateKeys(const YAML::Node& map, const std::string& source,
+                                  const std::string& path) {
+    if (!map || !map.IsMap()) return;
+    std::map<std::string, int> lines;
+    for (const auto& entry : map) {
+      if (!entry.first.IsScalar()) continue;
+      const std::string key = entry.first.Scalar();
+      const auto [first, inserted] = lines.emplace(key, entry.first.Mark().line + 1);
+      if (!inserted) {
+        std::ostringstream message;
+        message << source << ':' << entry.first.Mark().line + 1 << ": "
+                << (path.empty() ? key : path + "." + key) << ": duplicate key (first at line "
+                << first->second << ")";
+        throw ConfigError(message.str());
+      }
+    }
+  }
+
+  // A number in messages: shortest form (%g), never 300 digits.
+  static std::string Number(double value) {
+    std::ostringstream out;
+    out << value;
+    return out.str();
   }
 
   [[noreturn]] void Fail(const YAML::Node& at, const std::string& key,
@@ -48,6 +79,13 @@ class YamlReader {
   void Read(const std::string& key, T* value) {
     const YAML::Node child = Get(key);
     if (!child) return;
+    // a list or mapping where a value is expected (yaml-cpp: "bad conversion", naming nothing)
+    if (!child.IsScalar())
+      Fail(child, Key(key), "expected " + TypeName(value) + ", got a list or mapping");
+    // yaml-cpp reads "-1" into an unsigned integer as 2^64 - 1
+    if (std::is_unsigned_v<T> && !child.Scalar().empty() && child.Scalar()[0] == '-') {
+      Fail(child, Key(key), "expected " + TypeName(value));
+    }
     try {
       *value = child.as<T>();
     } catch (const YAML::Exception&) {
@@ -58,8 +96,7 @@ class YamlReader {
   void ReadNumber(const std::string& key, double* value, double low, double high) {
     Read(key, value);
     if (!(*value >= low && *value <= high)) {
-      Fail(Get(key), Key(key),
-           "expected a number in [" + std::to_string(low) + ", " + std::to_string(high) + "]");
+      Fail(Get(key), Key(key), "expected a number in [" + Number(low) + ", " + Number(high) + "]");
     }
   }
 
@@ -83,6 +120,10 @@ class YamlReader {
         (*value)(i) = child[static_cast<std::size_t>(i)].as<double>();
       } catch (const YAML::Exception&) {
         Fail(child, Key(key), "expected a list of " + std::to_string(N) + " numbers");
+      }
+      // .inf and .nan are numbers to YAML, not positions or sizes
+      if (!std::isfinite((*value)(i))) {
+        Fail(child, Key(key), "expected a list of " + std::to_string(N) + " finite numbers");
       }
     }
   }

@@ -215,7 +215,7 @@ TEST(BatchSignals, SigtermStopsAndReapsEveryChildAndMergesTheirFolders) {
       temp / "parent.log");
   // both children are running their seed
   ASSERT_TRUE(WaitUntil(parent, [&] {
-    return fs::exists(out / "seed-5" / "pid") && fs::exists(out / "seed-6" / "pid");
+    return ReadPid(out / "seed-5" / "pid") > 0 && ReadPid(out / "seed-6" / "pid") > 0;
   })) << ReadFile(temp / "parent.log");
   const pid_t first = ReadPid(out / "seed-5" / "pid");
   const pid_t second = ReadPid(out / "seed-6" / "pid");
@@ -241,7 +241,7 @@ TEST(BatchSignals, ASecondSignalEndsParentAndChildrenAtOnce) {
       Start({CONCHRC_SIGNAL_CHILD, "--runs", "2", "--jobs", "2", "--out", out.string()},
             temp / "parent.log");
   ASSERT_TRUE(WaitUntil(parent, [&] {
-    return fs::exists(out / "seed-1" / "pid") && fs::exists(out / "seed-2" / "pid");
+    return ReadPid(out / "seed-1" / "pid") > 0 && ReadPid(out / "seed-2" / "pid") > 0;
   })) << ReadFile(temp / "parent.log");
   const pid_t first = ReadPid(out / "seed-1" / "pid");
   const pid_t second = ReadPid(out / "seed-2" / "pid");
@@ -257,7 +257,7 @@ TEST(BatchSignals, InProcessBatchStopsAfterTheInterruptedRun) {
   const fs::path out = temp / "batch";
   const pid_t pid =
       Start({CONCHRC_SIGNAL_CHILD, "--runs", "3", "--out", out.string()}, temp / "run.log");
-  ASSERT_TRUE(WaitUntil(pid, [&] { return fs::exists(out / "pid"); }))
+  ASSERT_TRUE(WaitUntil(pid, [&] { return ReadPid(out / "pid") > 0; }))
       << ReadFile(temp / "run.log");
   ::kill(pid, SIGINT);
   EXPECT_EQ(Wait(pid), 128 + SIGINT) << ReadFile(temp / "run.log");
@@ -404,6 +404,35 @@ TEST(ConchrcModel, ExportOnAFullDiskLeavesNothingAndNamesTheFolder) {
   EXPECT_EQ(ok.code, 0) << ok.output;
   EXPECT_TRUE(fs::exists(out / "cell.xml"));
   EXPECT_FALSE(fs::exists(temp / "export.partial"));
+}
+
+// Bad flags and paths: exit 2 with a short message naming the flag or path.
+TEST(ConchrcCli, BadFlagsAndPathsAreExitTwoWithShortMessages) {
+  TempFolder temp;
+  std::ofstream(temp / "file") << "x";
+  const std::vector<std::vector<std::string>> cases = {
+      {"run", "--seed", "-1", "--physics-only"},
+      {"run", "--runs", "1000000000", "--out", (temp / "runs").string()},
+      {"run", "--cell", "/dev/zero", "--physics-only"},
+      {"render", "--camera", "inspection_camera", "--width", "nan", "--out", "a.png"},
+      {"render", "--camera", "inspection_camera", "--width", "0", "--out", "a.png"},
+      {"graph", "dot", CONCHRC_MODELS_DIR "/graphs/inspection.yaml", "-o", "/dev/full"},
+      {"graph", "dot", CONCHRC_MODELS_DIR "/graphs/inspection.yaml", "-o",
+       (temp / "no" / "g.dot").string()},
+      {"bench", "--quick", "--json", (temp / "file" / "b.json").string()},
+  };
+  for (const std::vector<std::string>& arguments : cases) {
+    const Outcome outcome = Conchrc(arguments, temp / "log");
+    std::string line;
+    for (const std::string& a : arguments) line += a + " ";
+    EXPECT_EQ(outcome.code, kExitBadInput) << line << ": " << outcome.output;
+    EXPECT_LT(outcome.output.size(), 400u) << line << ": " << outcome.output;
+    EXPECT_EQ(outcome.output.find("internal error"), std::string::npos) << outcome.output;
+  }
+  struct stat status = {};
+  ASSERT_EQ(::stat("/dev/full", &status), 0);
+  EXPECT_TRUE(S_ISCHR(status.st_mode));
+  EXPECT_FALSE(fs::exists(temp / "runs"));
 }
 
 }  // namespace

@@ -205,6 +205,24 @@ TEST_F(CellTest, ImpossibleObjectCountIsAClearError) {
   }
 }
 
+// A camera on a body no robot has was dropped without a word (issue 20).
+TEST_F(CellTest, ACameraOnAnUnknownBodyIsAnError) {
+  CellConfig config = LoadCellConfig(DefaultCellPath());
+  CameraConfig camera;
+  camera.name = "extra_camera";
+  camera.body = "no_such_link";
+  camera.position = Eigen::Vector3d(0, 0, 1);
+  camera.look_at = Eigen::Vector3d(1, 0, 1);
+  config.cameras.push_back(camera);
+  try {
+    Cell::Build(config);
+    FAIL();
+  } catch (const CellConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("].body: no body 'no_such_link'"), std::string::npos)
+        << error.what();
+  }
+}
+
 TEST_F(CellTest, MissingUrdfNamesTheFile) {
   CellConfig config = LoadCellConfig(DefaultCellPath());
   config.robots[0].urdf = "no_such_robot.urdf";
