@@ -16,6 +16,10 @@ namespace {
 
 constexpr std::string_view kModelSuffix = "_MODEL";
 
+// [bytes] a trial file's largest size: 16 MiB of "x y z" lines are over a million samples, hours
+// at the dataset's 32 Hz
+constexpr std::uintmax_t kMaxTrialFileBytes = 16u << 20;
+
 [[noreturn]] void Fail(const std::filesystem::path& path, int line, const std::string& what) {
   std::ostringstream message;
   message << path.string();
@@ -49,6 +53,17 @@ int EncodeAccel(double accel_g) {
 }
 
 AccelTrial ReadAccelTrialFile(const std::filesystem::path& path) {
+  // a device, FIFO or huge file is no trial (a 100 MB one ended in bad_alloc, issue 20)
+  std::error_code status_error;
+  if (!std::filesystem::is_regular_file(path, status_error)) {
+    Fail(path, 0,
+         "cannot open the trial file (" +
+             (status_error ? status_error.message() : "not a regular file") + ")");
+  }
+  if (std::filesystem::file_size(path, status_error) > kMaxTrialFileBytes) {
+    Fail(path, 0,
+         "the trial file is larger than " + std::to_string(kMaxTrialFileBytes >> 20) + " MiB");
+  }
   std::ifstream in(path);
   if (!in) Fail(path, 0, "cannot open the trial file");
   std::vector<Eigen::Vector3d> samples;
@@ -115,7 +130,9 @@ void WriteAccelTrialFile(const std::filesystem::path& path, const AccelTrial& tr
   }
 }
 
-std::vector<ActivityTrials> ReadAccelDataset(const std::filesystem::path& root) {
+namespace {
+
+std::vector<ActivityTrials> ReadDataset(const std::filesystem::path& root) {
   if (!std::filesystem::is_directory(root)) Fail(root, 0, "not a dataset folder");
   std::map<std::string, ActivityTrials> activities;
   std::map<std::string, std::set<std::string>> model_names;
@@ -147,6 +164,18 @@ std::vector<ActivityTrials> ReadAccelDataset(const std::filesystem::path& root) 
     out.push_back(std::move(activity));
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<ActivityTrials> ReadAccelDataset(const std::filesystem::path& root) {
+  // a symlink loop or an unreadable folder is bad input naming the path, not "internal error"
+  try {
+    return ReadDataset(root);
+  } catch (const std::filesystem::filesystem_error& error) {
+    Fail(error.path1().empty() ? root : error.path1(), 0,
+         "cannot read the dataset: " + error.code().message());
+  }
 }
 
 }  // namespace conchrc::perception

@@ -18,6 +18,10 @@
 namespace conchrc::perception {
 namespace {
 
+// [samples] the longest gesture window a model file may ask for: 100000 samples are about 52 min
+// at the dataset's 32 Hz, far beyond any gesture (the trained windows are a few seconds).
+constexpr int kMaxWindowSamples = 100000;
+
 constexpr int kFeatureDimension = 4;  // (t, x, y, z)
 
 void Demand(bool condition, const char* what) {
@@ -439,6 +443,11 @@ std::vector<GestureModel> LoadGestureModels(const std::filesystem::path& path) {
     }
     reader.Expect("window_samples", 1);
     const int window = reader.Integer("window_samples", 1, 1);
+    // the model's curves hold window x dims values: 2e9 samples asked for 15 GB (issue 20)
+    if (window > kMaxWindowSamples) {
+      reader.Fail("window_samples", "expected at most " + std::to_string(kMaxWindowSamples) +
+                                        ", found " + std::to_string(window));
+    }
     reader.Expect("threshold", 1);
     const double threshold = reader.Number("threshold", 1);
     if (!(threshold > 0.0)) reader.Fail("threshold", "expected a threshold > 0");
