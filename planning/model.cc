@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <set>
+#include <span>
 #include <sstream>
 #include <unordered_set>
 #include <utility>
@@ -42,11 +43,21 @@ const GraphSpec* FindSpec(const SpecIndex& index, const std::string& name) {
   return it == index.end() ? nullptr : it->second;
 }
 
-// Per-graph validation on names; returns the index of the root node. Warnings go to *warnings.
+// A graph spec's hyper-arcs by node index (so instantiating a spec, possibly many times, needs no
+// name lookups): arc a's parent and its children children[child_begin[a] .. child_begin[a + 1]).
+struct ResolvedArcs {
+  std::vector<int> parent;
+  std::vector<int> child_begin;
+  std::vector<int> children;
+};
+
+// Per-graph validation on names; returns the index of the root node. Warnings go to *warnings;
+// the arcs by node index to *resolved.
 int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const GraphSpec& graph,
-                      std::vector<std::string>* warnings) {
+                      std::vector<std::string>* warnings, ResolvedArcs* resolved) {
   CheckName(graph.name, "graph", graph.where);
-  std::unordered_map<std::string, int> node_index;
+  std::unordered_map<std::string_view, int> node_index;
+  node_index.reserve(graph.nodes.size());
   for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
     const NodeSpec& node = graph.nodes[i];
     CheckName(node.name, "node", node.where);
@@ -61,9 +72,19 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
   const int n = static_cast<int>(graph.nodes.size());
   std::vector<std::vector<int>> in(static_cast<std::size_t>(n)), out(static_cast<std::size_t>(n));
   std::vector<int> is_child(static_cast<std::size_t>(n), kNone);
-  std::unordered_set<std::string> arc_names;
-  std::vector<std::vector<int>> arc_children(graph.arcs.size());
-  std::vector<int> arc_parent(graph.arcs.size());
+  std::unordered_set<std::string_view> arc_names;
+  arc_names.reserve(graph.arcs.size());
+  std::vector<int>& arc_parent = resolved->parent;
+  std::vector<int>& child_begin = resolved->child_begin;
+  std::vector<int>& all_children = resolved->children;
+  arc_parent.assign(graph.arcs.size(), kNone);
+  child_begin.assign(graph.arcs.size() + 1, 0);
+  all_children.clear();
+  // arc a's children (valid once arc a is read)
+  const auto arc_children = [&](std::size_t a) {
+    return std::span<const int>(all_children.data() + child_begin[a],
+                                static_cast<std::size_t>(child_begin[a + 1] - child_begin[a]));
+  };
   for (std::size_t a = 0; a < graph.arcs.size(); ++a) {
     const ArcSpec& arc = graph.arcs[a];
     CheckName(arc.name, "hyper-arc", arc.where);
@@ -87,15 +108,16 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
         throw GraphError(where, "hyper-arc '" + arc.name + "': unknown child node '" +
                                     arc.children[c] + "' in graph '" + graph.name + "'");
       }
-      if (std::find(arc_children[a].begin(), arc_children[a].end(), child->second) !=
-          arc_children[a].end()) {
+      if (std::find(all_children.begin() + child_begin[a], all_children.end(), child->second) !=
+          all_children.end()) {
         throw GraphError(
             where, "hyper-arc '" + arc.name + "' lists child '" + arc.children[c] + "' twice");
       }
-      arc_children[a].push_back(child->second);
+      all_children.push_back(child->second);
       is_child[static_cast<std::size_t>(child->second)] = static_cast<int>(a);
       out[static_cast<std::size_t>(child->second)].push_back(static_cast<int>(a));
     }
+    child_begin[a + 1] = static_cast<int>(all_children.size());
     in[static_cast<std::size_t>(parent->second)].push_back(static_cast<int>(a));
 
     // Actions and precedence.
@@ -212,7 +234,7 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
       }
     }
     for (std::size_t a = 0; a < graph.arcs.size(); ++a)
-      missing[a] = static_cast<int>(arc_children[a].size());
+      missing[a] = static_cast<int>(arc_children(a).size());
     while (!queue.empty()) {
       const int v = queue.back();
       queue.pop_back();
@@ -302,7 +324,7 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
       const int v = stack.back();
       stack.pop_back();
       for (int a : in[static_cast<std::size_t>(v)]) {
-        for (int c : arc_children[static_cast<std::size_t>(a)]) {
+        for (int c : arc_children(static_cast<std::size_t>(a))) {
           if (below[static_cast<std::size_t>(c)]) continue;
           below[static_cast<std::size_t>(c)] = 1;
           stack.push_back(c);
@@ -439,7 +461,8 @@ class ModelBuilder {
       throw GraphError(spec_.where, "unknown termination graph '" + spec_.termination + "'");
     }
     for (const GraphSpec& graph : spec_.graphs)
-      roots_[graph.name] = ValidateGraphSpec(spec_, specs_, graph, &model_.warnings_);
+      roots_[graph.name] =
+          ValidateGraphSpec(spec_, specs_, graph, &model_.warnings_, &resolved_[&graph]);
     // Refinement cycles: a graph refining itself through lower layers.
     // (iterative depth-first search: lower graphs may nest thousands of layers deep)
     std::unordered_map<std::string_view, int> colour;
@@ -603,10 +626,13 @@ class ModelBuilder {
         graph.agents.push_back(model_.agent_by_name_[name]);
     }
     // Nodes (per_object nodes of a graph that is not per-object expand to one copy per object).
-    std::unordered_map<std::string, std::vector<NodeId>> ids;
+    // ids[i]: the first id and the number of copies of spec.nodes[i] (copies are consecutive)
+    std::vector<std::pair<NodeId, int>> ids(spec.nodes.size());
     const bool expand = object == 0 && role != GraphRole::kLower;
-    for (const NodeSpec& node : spec.nodes) {
+    for (std::size_t i = 0; i < spec.nodes.size(); ++i) {
+      const NodeSpec& node = spec.nodes[i];
       const int copies = expand && node.per_object ? model_.objects_ : 1;
+      ids[i] = {static_cast<NodeId>(model_.nodes_.size()), copies};
       for (int k = 1; k <= copies; ++k) {
         Node built;
         built.name = copies > 1 || (expand && node.per_object) ? node.name + "#" + std::to_string(k)
@@ -616,7 +642,6 @@ class ModelBuilder {
         built.processes = node.processes;
         built.where = node.where;
         const NodeId nid = static_cast<NodeId>(model_.nodes_.size());
-        ids[node.name].push_back(nid);
         model_.nodes_.push_back(std::move(built));
         if (!node.entangled_graph.empty()) {
           if (role == GraphRole::kLower) {
@@ -630,24 +655,31 @@ class ModelBuilder {
       }
     }
     graph.end_node = static_cast<NodeId>(model_.nodes_.size());
-    graph.root = ids[spec.nodes[static_cast<std::size_t>(roots_[spec.name])].name].front();
+    graph.root = ids[static_cast<std::size_t>(roots_[spec.name])].first;
     // Arcs and actions.
     graph.first_arc = static_cast<ArcId>(model_.arcs_.size());
     std::vector<std::pair<ArcId, const ArcSpec*>> refined;
-    for (const ArcSpec& spec_arc : spec.arcs) {
+    const ResolvedArcs& resolved = resolved_.at(&spec);
+    for (std::size_t spec_index = 0; spec_index < spec.arcs.size(); ++spec_index) {
+      const ArcSpec& spec_arc = spec.arcs[spec_index];
       Arc arc;
       arc.name = spec_arc.name;
       arc.graph = id;
       arc.cost = spec_arc.cost;
       arc.where = spec_arc.where;
-      const std::vector<NodeId>& parent_ids = ids[spec_arc.parent];
-      if (parent_ids.size() != 1) {
+      const auto [parent_id, parent_copies] =
+          ids[static_cast<std::size_t>(resolved.parent[spec_index])];
+      if (parent_copies != 1) {
         throw GraphError(spec_arc.where, "hyper-arc '" + spec_arc.name + "': parent '" +
                                              spec_arc.parent + "' is a per_object node");
       }
-      arc.parent = parent_ids.front();
-      for (const std::string& child : spec_arc.children)
-        for (NodeId c : ids[child]) arc.children.push_back(c);
+      arc.parent = parent_id;
+      arc.children.reserve(spec_arc.children.size());
+      for (int k = resolved.child_begin[spec_index]; k < resolved.child_begin[spec_index + 1];
+           ++k) {
+        const auto [first, copies] = ids[static_cast<std::size_t>(resolved.children[k])];
+        for (int copy = 0; copy < copies; ++copy) arc.children.push_back(first + copy);
+      }
       arc.first_action = static_cast<ActionId>(model_.actions_.size());
       arc.action_count = static_cast<int>(spec_arc.actions.size());
       const ArcId aid = static_cast<ArcId>(model_.arcs_.size());
@@ -910,18 +942,7 @@ class ModelBuilder {
     m.rank_.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i)
       m.rank_[static_cast<std::size_t>(m.topo_[i])] = static_cast<int>(i);
-    // Name indices.
-    for (NodeId v = 0; v < static_cast<NodeId>(n); ++v) {
-      const Node& node = m.nodes_[static_cast<std::size_t>(v)];
-      m.node_by_qualified_[m.QualifiedName(v)] = v;
-      auto [it, inserted] = m.node_by_short_.emplace(node.name, v);
-      if (!inserted) it->second = kAmbiguous;
-    }
-    for (ArcId a = 0; a < static_cast<ArcId>(m.arcs_.size()); ++a) {
-      m.arc_by_qualified_[m.QualifiedArcName(a)] = a;
-      auto [it, inserted] = m.arc_by_short_.emplace(m.arcs_[static_cast<std::size_t>(a)].name, a);
-      if (!inserted) it->second = kAmbiguous;
-    }
+    m.IndexNames();
   }
 
   struct Pending {
@@ -932,6 +953,7 @@ class ModelBuilder {
 
   const ModelSpec& spec_;
   SpecIndex specs_;
+  std::unordered_map<const GraphSpec*, ResolvedArcs> resolved_;
   Model model_;
   std::unordered_map<std::string, int> roots_;
   std::vector<Pending> pending_;
@@ -941,32 +963,86 @@ Model BuildModel(const ModelSpec& spec, int objects) { return ModelBuilder(spec,
 
 namespace {
 
-template <typename Map>
-std::int32_t Lookup(const Map& qualified, const Map& short_names, std::string_view name,
-                    bool* ambiguous) {
+// Finds `name` (unqualified, or "graph/name") among ids [first, end) of each graph: the short
+// index answers unique names at once; an ambiguous one is looked up in the named graph's range.
+template <typename Items, typename Range>
+std::int32_t Lookup(const Model& model, const Items& items,
+                    const std::unordered_map<std::string_view, std::int32_t>& short_names,
+                    std::string_view name, bool* ambiguous, Range&& range) {
   if (ambiguous != nullptr) *ambiguous = false;
-  const std::string key(name);
-  if (name.find('/') != std::string_view::npos) {
-    const auto it = qualified.find(key);
-    return it == qualified.end() ? kNone : it->second;
+  const std::size_t slash = name.find('/');
+  if (slash == std::string_view::npos) {
+    const auto it = short_names.find(name);
+    if (it == short_names.end()) return kNone;
+    if (it->second == kAmbiguous) {
+      if (ambiguous != nullptr) *ambiguous = true;
+      return kNone;
+    }
+    return it->second;
   }
-  const auto it = short_names.find(key);
+  const GraphId g = model.FindGraph(name.substr(0, slash));
+  const std::string_view item = name.substr(slash + 1);
+  if (g == kNone) return kNone;
+  const auto [first, end] = range(model.graph(g));
+  const auto it = short_names.find(item);
   if (it == short_names.end()) return kNone;
-  if (it->second == kAmbiguous) {
-    if (ambiguous != nullptr) *ambiguous = true;
-    return kNone;
-  }
-  return it->second;
+  if (it->second != kAmbiguous) return it->second >= first && it->second < end ? it->second : kNone;
+  for (std::int32_t i = first; i < end; ++i)
+    if (items[static_cast<std::size_t>(i)].name == item) return i;
+  return kNone;
 }
 
 }  // namespace
 
+Model::Model(const Model& other)
+    : name_(other.name_),
+      nodes_(other.nodes_),
+      arcs_(other.arcs_),
+      actions_(other.actions_),
+      graphs_(other.graphs_),
+      agents_(other.agents_),
+      concurrent_(other.concurrent_),
+      top_(other.top_),
+      objects_(other.objects_),
+      refined_arc_cost_(other.refined_arc_cost_),
+      warnings_(other.warnings_),
+      topo_(other.topo_),
+      rank_(other.rank_),
+      graph_by_name_(other.graph_by_name_),
+      agent_by_name_(other.agent_by_name_) {
+  IndexNames();
+}
+
+Model& Model::operator=(const Model& other) {
+  if (this != &other) *this = Model(other);
+  return *this;
+}
+
+void Model::IndexNames() {
+  node_by_short_.clear();
+  arc_by_short_.clear();
+  node_by_short_.reserve(nodes_.size());
+  arc_by_short_.reserve(arcs_.size());
+  for (NodeId v = 0; v < static_cast<NodeId>(nodes_.size()); ++v) {
+    auto [it, inserted] = node_by_short_.emplace(nodes_[static_cast<std::size_t>(v)].name, v);
+    if (!inserted) it->second = kAmbiguous;
+  }
+  for (ArcId a = 0; a < static_cast<ArcId>(arcs_.size()); ++a) {
+    auto [it, inserted] = arc_by_short_.emplace(arcs_[static_cast<std::size_t>(a)].name, a);
+    if (!inserted) it->second = kAmbiguous;
+  }
+}
+
 NodeId Model::FindNode(std::string_view name, bool* ambiguous) const {
-  return Lookup(node_by_qualified_, node_by_short_, name, ambiguous);
+  return Lookup(*this, nodes_, node_by_short_, name, ambiguous, [](const Graph& g) {
+    return std::pair<std::int32_t, std::int32_t>{g.first_node, g.end_node};
+  });
 }
 
 ArcId Model::FindArc(std::string_view name, bool* ambiguous) const {
-  return Lookup(arc_by_qualified_, arc_by_short_, name, ambiguous);
+  return Lookup(*this, arcs_, arc_by_short_, name, ambiguous, [](const Graph& g) {
+    return std::pair<std::int32_t, std::int32_t>{g.first_arc, g.end_arc};
+  });
 }
 
 GraphId Model::FindGraph(std::string_view name) const {

@@ -222,6 +222,13 @@ struct Graph {
 
 class Model {
  public:
+  Model() = default;
+  // Copies rebuild the name indices (their keys view the copy's own names); moves keep them.
+  Model(const Model& other);
+  Model& operator=(const Model& other);
+  Model(Model&&) = default;
+  Model& operator=(Model&&) = default;
+
   const std::string& name() const { return name_; }
   const std::vector<Node>& nodes() const { return nodes_; }
   const std::vector<Arc>& arcs() const { return arcs_; }
@@ -277,10 +284,11 @@ class Model {
   std::vector<std::string> warnings_;
   std::vector<NodeId> topo_;
   std::vector<int> rank_;
-  std::unordered_map<std::string, NodeId> node_by_qualified_;
-  std::unordered_map<std::string, NodeId> node_by_short_;  // kNone - 1 marks ambiguity
-  std::unordered_map<std::string, ArcId> arc_by_qualified_;
-  std::unordered_map<std::string, ArcId> arc_by_short_;
+  void IndexNames();
+  // Unqualified names (kNone - 1 marks ambiguity); the keys view nodes_[i].name and
+  // arcs_[i].name. A qualified "graph/name" is found through graph_by_name_ and the graph's range.
+  std::unordered_map<std::string_view, NodeId> node_by_short_;
+  std::unordered_map<std::string_view, ArcId> arc_by_short_;
   std::unordered_map<std::string, GraphId> graph_by_name_;
   std::unordered_map<std::string, AgentId> agent_by_name_;
 };
