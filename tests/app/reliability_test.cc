@@ -276,6 +276,30 @@ TEST(BatchSignals, CompletedRunsExitZero) {
   EXPECT_EQ(Statuses(out / "summary.json"), (std::vector<std::string>{"completed", "completed"}));
 }
 
+// A stalled child is not a failed one: its folder is merged and the batch exits 3.
+TEST(BatchSignals, StalledChildrenAreMergedAndTheBatchExitsThree) {
+  TempFolder temp;
+  const fs::path out = temp / "batch";
+  const pid_t pid = Start({CONCHRC_SIGNAL_CHILD, "--runs", "2", "--jobs", "2", "--steps", "5",
+                           "--finish-as", "stalled", "--out", out.string()},
+                          temp / "run.log");
+  EXPECT_EQ(Wait(pid), kExitStalled) << ReadFile(temp / "run.log");
+  EXPECT_EQ(Statuses(out / "summary.json"), (std::vector<std::string>{"stalled", "stalled"}));
+}
+
+// Duplicate keys in a scenario file (the first won silently).
+TEST(ConchrcRun, DuplicateScenarioKeysAreAnError) {
+  TempFolder temp;
+  std::ofstream(temp / "dup.yaml") << "max_time: 5\nmax_time: 6\n";
+  const Outcome outcome =
+      Conchrc({"run", "--scenario", (temp / "dup.yaml").string(), "--out", (temp / "run").string()},
+              temp / "log");
+  EXPECT_EQ(outcome.code, kExitBadInput) << outcome.output;
+  EXPECT_NE(outcome.output.find("dup.yaml:2: max_time: duplicate key (first at line 1)"),
+            std::string::npos)
+      << outcome.output;
+}
+
 // The real scenario: SIGINT once its run has started.
 TEST(ConchrcRun, SigintEndsTheRunAtTheNextStepWithItsFolderWritten) {
   TempFolder temp;

@@ -2,7 +2,8 @@
 // through app::RunBatch, the same code path as `conchrc run`, with the stop handlers of
 // app/signals.h installed. Each run emits one event per "step" (1 ms of wall time, 0.01 s
 // simulated) until a stop is requested, then ends as interrupted, exactly as the scenario loop
-// does; `--steps N` instead completes after N steps. Each process writes its pid into
+// does; `--steps N` instead ends after N steps, as completed or as `--finish-as` says. Each process
+// writes its pid into
 // <--out>/pid, so a test can see that its children are gone.
 #include <time.h>
 #include <unistd.h>
@@ -19,9 +20,11 @@
 int main(int argc, char** argv) {
   CLI::App app{"synthetic stoppable batch child for app_reliability_tests"};
   conchrc::app::BatchOptions options;
-  long long steps = -1;  // < 0: until stopped
+  long long steps = -1;                 // < 0: until stopped
+  std::string finish_as = "completed";  // the status of a run that was not stopped
   conchrc::app::AddBatchOptions(&app, &options);
   app.add_option("--steps", steps);
+  app.add_option("--finish-as", finish_as);
   try {
     app.parse(argc, argv);
     conchrc::app::InstallStopHandlers();
@@ -52,7 +55,7 @@ int main(int argc, char** argv) {
           recorder.Event({{"t", t},
                           {"type", "run_finished"},
                           {"total", t},
-                          {"status", interrupted ? "interrupted" : "completed"},
+                          {"status", interrupted ? "interrupted" : finish_as},
                           {"reason", interrupted ? "stopped by signal" : ""}});
         });
     conchrc::app::ThrowUnlessEveryRunCompleted(result.summary);
