@@ -159,7 +159,7 @@ CellConfig ParseCellConfig(const std::string& yaml_text, const std::string& sour
                            const std::string& base_dir) {
   YAML::Node root;
   try {
-    root = YAML::Load(yaml_text);
+    root = YAML::Load(NormalizeLineEnds(yaml_text));
   } catch (const YAML::Exception& error) {
     throw CellConfigError(source + ":" + std::to_string(error.mark.line + 1) +
                           ": not valid YAML: " + error.msg);

@@ -23,6 +23,15 @@ class ConfigError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+// YAML text with every lone CR (old Mac line ends) turned into LF: yaml-cpp reads a CR-only file
+// as one line and reports "illegal map value" at line 1. CRLF is left as it is (yaml-cpp reads it).
+inline std::string NormalizeLineEnds(std::string text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n')) text[i] = '\n';
+  }
+  return text;
+}
+
 // Walks a YAML mapping, remembering which keys were read so unknown ones can be reported.
 class YamlReader {
  public:

@@ -99,8 +99,15 @@ void WriteFileAtomically(const fs::path& path, const std::string& content) {
     throw std::runtime_error("cannot write " + partial.string());
   }
   std::error_code error;
+  // never renamed over anything but a regular file or nothing (a device, a folder)
+  const fs::file_status target = fs::symlink_status(path, error);
+  if (target.type() != fs::file_type::not_found && target.type() != fs::file_type::regular) {
+    std::remove(partial.c_str());
+    throw std::runtime_error("cannot write " + path.string() + ": it is not a regular file");
+  }
   fs::rename(partial, path, error);
   if (error) {
+    std::remove(partial.c_str());
     throw std::runtime_error("cannot rename " + partial.string() + " to " + path.string() + ": " +
                              error.message());
   }

@@ -169,5 +169,15 @@ TEST(CellConfigTest, DevicesAndFoldersAreNoCellFiles) {
   }
 }
 
+// CR-only line ends (and a UTF-8 byte-order mark) read as ordinary lines, with right line numbers.
+TEST(CellConfigTest, CrOnlyLineEndsAndAByteOrderMarkAreRead) {
+  const CellConfig config =
+      ParseCellConfig("\xEF\xBB\xBFtimestep: 0.001\robjects:\r  count: 2\r", "cell.yaml", "");
+  EXPECT_DOUBLE_EQ(config.timestep, 0.001);
+  EXPECT_EQ(config.objects.count, 2);
+  const std::string message = ErrorOf("timestep: 0.001\robjects:\r  colour: red\r");
+  EXPECT_NE(message.find("cell.yaml:3: objects.colour: unknown key"), std::string::npos) << message;
+}
+
 }  // namespace
 }  // namespace conchrc::twin
