@@ -23,6 +23,7 @@
 #include "app/bench/mujoco_samples.h"
 #include "app/bench/process.h"
 #include "app/cli_checks.h"
+#include "app/signals.h"
 #include "perception/output_file.h"
 #include "planning/engine.h"
 #include "planning/generator.h"
@@ -416,7 +417,8 @@ json Memory(const BenchOptions& options) {
   process.stderr_file = (scratch.path() / "run.err").string();
   process.capture_output = false;
   const bench::ProcessResult run = bench::RunProcess(argv, process);
-  if (run.exit_code != 0) {
+  // a run stopped at --quick's time limit ends as stalled: exit 3 (app/signals.h), folder written
+  if (run.exit_code != 0 && !(options.quick && run.exit_code == kExitStalled)) {
     throw std::runtime_error("conchrc run failed (exit " + std::to_string(run.exit_code) +
                              (run.signal ? ", signal " + std::to_string(run.signal) : "") + "):\n" +
                              Tail(process.stderr_file));
