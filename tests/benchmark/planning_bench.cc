@@ -51,13 +51,15 @@ double HeapMiB() { return static_cast<double>(mallinfo2().uordblks) / (1024.0 * 
 struct Script {
   std::vector<Step> events;
 };
-Script MakeScript(const Engine& start, std::size_t limit) {
+// With `frontier` the whole frontier is searched for a step that is not a leaf meet (the table's
+// first 64 suggestions are all leaves: its scripted run would never move the frontier).
+Script MakeScript(const Engine& start, std::size_t limit, bool frontier = false) {
   Engine e = start;
   Script script;
   while (script.events.size() < limit && !e.solved()) {
     // prefer steps that move the frontier (arcs, actions, reached states) over meeting leaves,
     // so that the script exercises cost propagation, not only leaf events
-    const std::vector<Step> steps = e.SuggestUpTo(64);
+    const std::vector<Step> steps = frontier ? e.Suggest() : e.SuggestUpTo(64);
     if (steps.empty()) break;
     const Step* pick = &steps.front();
     for (const Step& s : steps) {
@@ -129,30 +131,31 @@ void BM_LazyEngine(benchmark::State& state) {
                  " nodes=" + std::to_string(model->nodes().size()));
 }
 
-// Third argument: 1 = lazy costs (EngineOptions::lazy_costs), 0 = eager propagation.
+// Third argument: 1 = lazy costs (EngineOptions::lazy_costs), 0 = eager propagation. Each
+// iteration applies the whole script to a fresh copy of the start (the copy untimed);
+// `per_event` is the time per event.
 void BM_Event(benchmark::State& state) {
-  const auto model = std::make_shared<const Model>(
-      BuildModel(Generate(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)))));
+  const int shape = static_cast<int>(state.range(0));
+  const auto model =
+      std::make_shared<const Model>(BuildModel(Generate(shape, static_cast<int>(state.range(1)))));
   const bool lazy = state.range(2) != 0;
   const Engine start(model, EngineOptions{true, lazy});
   // the script is made with lazy costs (the same events: the engines agree, property_test.cc)
-  const Script script = MakeScript(Engine(model, EngineOptions{true, true}), 200);
+  const Script script = MakeScript(Engine(model, EngineOptions{true, true}), 200, shape == kTable);
   if (script.events.empty()) {
     state.SkipWithError("no events");
     return;
   }
-  Engine e = start;
-  std::size_t next = 0;
   for (auto _ : state) {
-    if (next == script.events.size()) {
-      state.PauseTiming();
-      e = start;
-      next = 0;
-      state.ResumeTiming();
-    }
-    Apply(e, script.events[next++]);
+    state.PauseTiming();
+    Engine e = start;
+    state.ResumeTiming();
+    for (const Step& s : script.events) Apply(e, s);
   }
-  state.SetLabel(std::string(kShapeNames[state.range(0)]) + (lazy ? " lazy" : " eager") +
+  state.counters["per_event"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * script.events.size()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetLabel(std::string(kShapeNames[shape]) + (lazy ? " lazy" : " eager") +
                  " nodes=" + std::to_string(model->nodes().size()) +
                  " script=" + std::to_string(script.events.size()));
 }
@@ -161,7 +164,7 @@ void BM_Suggest(benchmark::State& state) {
   const auto model = std::make_shared<const Model>(
       BuildModel(Generate(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)))));
   Engine e(model, EngineOptions{true, true});
-  const Script script = MakeScript(e, 100);
+  const Script script = MakeScript(e, 100, static_cast<int>(state.range(0)) == kTable);
   for (const Step& s : script.events) Apply(e, s);  // somewhere into the run
   const std::size_t limit = static_cast<std::size_t>(state.range(2));
   std::size_t steps = 0;

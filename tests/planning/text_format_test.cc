@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "planning/engine.h"
@@ -276,6 +277,44 @@ TEST(TextFormat, HierarchicalTableCostsNPlusTwo) {
     Engine engine(model);
     EXPECT_EQ(engine.remaining_cost(), legs + 2.0) << legs << " legs";
   }
+}
+
+// Issue 20: 5,200 nested lower-layer files and a YAML model nested 7,400 deep overflowed the
+// call stack; loading and building are iterative now.
+TEST(TextFormat, ThousandsOfNestedLowerLayerFilesLoad) {
+  const std::string dir = testing::TempDir() + "/conchrc_nested_text";
+  std::filesystem::create_directories(dir);
+  const int depth = 5500;
+  for (int k = 0; k < depth; ++k) {
+    std::ofstream out(dir + "/L" + std::to_string(k) + ".txt");
+    out << 'L' << k << " 2 b\na 0\nb 0\nh 1 b 1 ";
+    if (k + 1 < depth) {
+      out << 'L' << k + 1;
+    } else {
+      out << '-';
+    }
+    out << "\na\n";
+  }
+  const auto model = std::make_shared<const Model>(LoadModel(dir + "/L0.txt"));
+  EXPECT_EQ(model->graphs().size(), static_cast<std::size_t>(depth));
+  EXPECT_EQ(model->graph(model->FindGraph("L5499")).depth, depth - 1);
+  Engine engine(model);
+  EXPECT_EQ(engine.remaining_cost(), 1.0);  // substitution all the way down to L5499's h
+}
+
+TEST(TextFormat, YamlModelNestedThousandsDeepBuilds) {
+  std::ostringstream yaml;
+  yaml << "conchrc_graph: 1\nname: deep\ngraphs:\n";
+  const int depth = 7600;
+  for (int k = 0; k < depth; ++k) {
+    yaml << "  - {name: L" << k << ", nodes: [a, b], arcs: [{name: h, children: [a], parent: b, "
+         << "cost: 1";
+    if (k + 1 < depth) yaml << ", lower: L" << k + 1;
+    yaml << "}]}\n";
+  }
+  const Model model = BuildModel(ParseYamlSpec(yaml.str(), "deep.yaml"));
+  EXPECT_EQ(model.graphs().size(), static_cast<std::size_t>(depth));
+  EXPECT_EQ(model.graph(model.FindGraph("L7599")).depth, depth - 1);
 }
 
 TEST(TextFormat, ErrorsDeriveFromInvalidArgument) {
