@@ -85,7 +85,10 @@ struct OperatorAck {
   int id = 0;  // the id Start returned
   Behaviour behaviour = Behaviour::kIdle;
   AckResult result = AckResult::kDone;
-  std::string_view reason;    // "" when done; a static string otherwise
+  // "" when done. Otherwise a static string, or (a grasp's "object ... m from the hand") a view
+  // of the model's failure buffer, which the model's next formatted failure overwrites: copy it
+  // before stepping on.
+  std::string_view reason;
   double start_time = 0.0;    // when Start was called [s]
   double motion_start = 0.0;  // end of the reaction time (start of the motion) [s]
   double end_time = 0.0;      // [s]

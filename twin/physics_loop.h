@@ -5,7 +5,7 @@
 // gravity compensation (qfrc_applied = qfrc_bias on the compensated dofs, as Baxter's firmware
 // and the youBot driver do), then the controllers when a control tick is due, then mj_step2.
 // The loop owns its mjData; one thread drives it. It never throws inside Step: MuJoCo warnings
-// are collected and reported through status().
+// are collected, Step returns false once one was raised, and warnings() names them.
 #ifndef CONCHRC_TWIN_PHYSICS_LOOP_H_
 #define CONCHRC_TWIN_PHYSICS_LOOP_H_
 
