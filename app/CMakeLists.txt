@@ -85,3 +85,25 @@ add_library(conchrc::bench_tools ALIAS conchrc_bench_tools)
 target_link_libraries(conchrc_bench_tools PUBLIC conchrc::options)
 target_sources(conchrc PRIVATE bench_command.cc)
 target_link_libraries(conchrc PRIVATE conchrc::bench_tools)
+
+# Seeing a run (`conchrc run --video`, `conchrc view`): recording, overlay, tiling; a library so
+# that tests/app can test it.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
+add_library(conchrc_video
+  video/video_options.cc
+  video/overlay.cc
+  video/frame_composer.cc
+  video/frame_sink.cc
+  video/run_video.cc
+  video/video_batch.cc
+)
+add_library(conchrc::video ALIAS conchrc_video)
+target_link_libraries(conchrc_video
+  PUBLIC conchrc::options conchrc::scenario conchrc::report conchrc::twin CLI11::CLI11
+         ${OpenCV_LIBS})
+target_link_libraries(conchrc PRIVATE conchrc::video)
+
+# `conchrc view`: the live viewer (GLFW, Debian's libglfw3-dev).
+find_package(glfw3 REQUIRED)
+target_sources(conchrc PRIVATE view_command.cc video/viewer.cc)
+target_link_libraries(conchrc PRIVATE glfw)

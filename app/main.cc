@@ -15,6 +15,7 @@
 #include "app/merge_command.h"
 #include "app/perception_command.h"
 #include "app/run_command.h"
+#include "app/view_command.h"
 #include "app/signals.h"
 
 namespace {
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   conchrc::app::RegisterMergeCommand(app);
   conchrc::app::RegisterPerceptionCommand(app);
   conchrc::app::RegisterBenchCommand(app);
+  conchrc::app::RegisterViewCommand(app);
 
   try {
     app.parse(argc, argv);

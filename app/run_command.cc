@@ -19,6 +19,7 @@
 #include "app/scenario/scenario_config.h"
 #include "app/scenario/scenario_run.h"
 #include "app/signals.h"
+#include "app/video/video_batch.h"
 #include "twin/cell.h"
 #include "twin/physics_loop.h"
 
@@ -33,6 +34,7 @@ struct RunOptions {
   std::vector<std::string> arguments;
   double duration = 10.0;  // simulated seconds (physics-only run)
   bool physics_only = false;
+  video::VideoOptions video;  // --video... (app/video/video_options.h)
 };
 
 // [s] the longest physics-only run: about 11.6 simulated days
@@ -113,6 +115,8 @@ void RunScenarios(const RunOptions& options) {
                   {"cell_overrides", cell_options.overrides},
                   {"mode", options.mode}};
   setup.arguments = options.arguments;
+  // --video is checked once, before any run starts or any file is made
+  video::VideoBatch videos(options.video, base_cell, options.batch.runs, setup.modes, scenario);
   const bool terminal = isatty(STDOUT_FILENO) != 0;
   const BatchResult result = RunBatch(
       options.batch, setup,
@@ -141,7 +145,10 @@ void RunScenarios(const RunOptions& options) {
           }
           std::fflush(stdout);
         };
-        const RunOutcome outcome = RunScenario(cell, scenario, seed, mode, recorder, progress);
+        std::unique_ptr<video::RunVideo> recording = videos.Open(seed, mode, cell);
+        const RunOutcome outcome =
+            RunScenario(cell, scenario, seed, mode, recorder, progress, recording.get());
+        videos.Finish(std::move(recording), seed, mode);
         std::printf(
             "%s%s seed %llu: %s after %.2f s simulated (%.1f s wall, %.1fx real "
             "time)%s%s\n",
@@ -150,6 +157,7 @@ void RunScenarios(const RunOptions& options) {
             outcome.wall > 0 ? outcome.total / outcome.wall : 0.0,
             outcome.reason.empty() ? "" : ": ", outcome.reason.c_str());
       });
+  videos.AddToManifest(result.folder);
   // exit 3 when a run stalled, 128 + N when signal N stopped the batch (app/signals.h)
   ThrowUnlessEveryRunCompleted(result.summary);
 }
@@ -166,6 +174,7 @@ void RegisterRunCommand(CLI::App& app, std::vector<std::string> arguments) {
   command->add_option("--mode", options->mode, "concurrent, sequential or both")
       ->check(CLI::IsMember({"concurrent", "sequential", "both"}));
   AddBatchOptions(command, &options->batch);
+  video::AddVideoOptions(command, &options->video);
   command
       ->add_option("--duration", options->duration,
                    "simulated seconds of a physics-only run (at most 1e6)")

@@ -13,6 +13,8 @@ packages=(
   graphviz
   xvfb  # xvfb-run: Debian's mujoco-record uses GLFW and needs an X server (render benchmark)
   libexpat1-dev  # app_tests parse timeline.svg with expat
+  libglfw3-dev  # conchrc view: the live viewer's window
+  x11-apps  # xwd: the viewer test's screenshot of its window under Xvfb
 )
 
 missing=()

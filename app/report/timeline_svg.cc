@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdarg>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <set>
+#include <string_view>
 
 #include "app/report/action_intervals.h"
 
@@ -25,12 +27,43 @@ constexpr double kPanelGap = 14.0;
 constexpr double kLegendRow = 20.0;
 constexpr int kLegendColumns = 4;
 
-// Distinguishable fills (ColorBrewer Paired + Dark2 + Set2), cycled when there are more actions.
+// Distinguishable fills (ColorBrewer Paired + Dark2 + Set2, two of BrBG), one per known action.
 constexpr const char* kPalette[] = {
-    "#1f78b4", "#33a02c", "#e31a1c", "#ff7f00", "#6a3d9a", "#b15928", "#a6cee3", "#b2df8a",
-    "#fb9a99", "#fdbf6f", "#cab2d6", "#ffff99", "#1b9e77", "#d95f02", "#7570b3", "#e7298a",
-    "#66a61e", "#e6ab02", "#a6761d", "#66c2a5", "#fc8d62", "#8da0cb", "#e78ac3", "#a6d854"};
-constexpr int kPaletteSize = sizeof kPalette / sizeof kPalette[0];
+    "#1f78b4", "#33a02c", "#e31a1c", "#ff7f00", "#6a3d9a", "#b15928", "#a6cee3",
+    "#b2df8a", "#fb9a99", "#fdbf6f", "#cab2d6", "#ffff99", "#1b9e77", "#d95f02",
+    "#7570b3", "#e7298a", "#66a61e", "#e6ab02", "#a6761d", "#66c2a5", "#fc8d62",
+    "#8da0cb", "#e78ac3", "#a6d854", "#8c510a", "#01665e"};
+constexpr std::size_t kPaletteSize = sizeof kPalette / sizeof kPalette[0];
+
+// The actions of the shipped graphs (models/graphs/*.yaml), sorted: each has its own colour, the
+// same in every chart and video whatever actions a run used.
+constexpr std::string_view kKnownActions[] = {"approach",
+                                              "approach camera",
+                                              "approach faulty box",
+                                              "approach non-faulty box",
+                                              "approach object",
+                                              "approach operator",
+                                              "check object status",
+                                              "fetch dropped object",
+                                              "fetch object",
+                                              "final check",
+                                              "grasp",
+                                              "hold on",
+                                              "inspect by hand",
+                                              "left grasp",
+                                              "left to hand-over pose",
+                                              "move to object",
+                                              "move to operator",
+                                              "open gripper",
+                                              "pick up gesture",
+                                              "put down",
+                                              "put into box",
+                                              "right to hand-over pose",
+                                              "right ungrasp",
+                                              "take from table",
+                                              "take object",
+                                              "ungrasp"};
+static_assert(sizeof kKnownActions / sizeof kKnownActions[0] <= kPaletteSize);
 
 __attribute__((format(printf, 2, 3))) void Append(std::string* out, const char* format, ...) {
   char buffer[1024];
@@ -86,6 +119,16 @@ struct PanelData {
 
 }  // namespace
 
+std::string ActionColour(const std::string& action) {
+  for (std::size_t i = 0; i < sizeof kKnownActions / sizeof kKnownActions[0]; ++i) {
+    if (kKnownActions[i] == action) return kPalette[i];
+  }
+  // another graph's action: FNV-1a of the name, stable across runs and machines
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (const char c : action) hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+  return kPalette[hash % kPaletteSize];
+}
+
 std::string RenderTimelineSvg(const std::vector<TimelinePanel>& panels) {
   std::vector<PanelData> data;
   double t_max = 0.0;
@@ -108,11 +151,6 @@ std::string RenderTimelineSvg(const std::vector<TimelinePanel>& panels) {
   const double step = TickStep(t_max);
   const double axis_end = std::ceil(t_max / step - 1e-9) * step;
   const auto x_of = [&](double t) { return kLeft + kPlotWidth * t / axis_end; };
-
-  std::map<std::string, int> colour;
-  for (const std::string& action : actions) {
-    colour[action] = static_cast<int>(colour.size()) % kPaletteSize;
-  }
 
   const double panel_height =
       kTitleHeight + kRowHeight * static_cast<double>(agents.size()) + kAxisHeight;
@@ -169,7 +207,7 @@ std::string RenderTimelineSvg(const std::vector<TimelinePanel>& panels) {
         Append(&out,
                "<rect class=\"action\" x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" "
                "fill=\"%s\" %s>",
-               x, bar_y, width, kBarHeight, kPalette[colour[bar.action]], stroke.c_str());
+               x, bar_y, width, kBarHeight, ActionColour(bar.action).c_str(), stroke.c_str());
         Append(&out, "<title>%s: %s (object %lld, %.3f-%.3f s, %s)</title></rect>\n",
                Escape(agent).c_str(), Escape(bar.action).c_str(),
                static_cast<long long>(bar.object), bar.start, bar.end, Escape(bar.result).c_str());
@@ -212,7 +250,7 @@ std::string RenderTimelineSvg(const std::vector<TimelinePanel>& panels) {
     ++entry;
   };
   for (const std::string& action : actions) {
-    swatch(std::string("fill=\"") + kPalette[colour[action]] + "\"", action);
+    swatch("fill=\"" + ActionColour(action) + "\"", action);
   }
   swatch("fill=\"#eeeeee\"", "idle");
   swatch("fill=\"white\" stroke=\"#d00000\" stroke-width=\"2\" stroke-dasharray=\"4 2\"",

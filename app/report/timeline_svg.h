@@ -21,6 +21,11 @@ struct TimelinePanel {
   std::vector<nlohmann::json> events;  // the run's events (valid, in time order)
 };
 
+// The fill ("#rrggbb") of `action`'s bars, the same for one name in every chart and in the
+// videos' overlay (app/video/overlay.h): the actions of the shipped graphs each have their own
+// colour, any other name one chosen by a hash of it.
+std::string ActionColour(const std::string& action);
+
 // The SVG document (UTF-8, standalone). An empty `panels` gives a chart saying "no runs".
 std::string RenderTimelineSvg(const std::vector<TimelinePanel>& panels);
 

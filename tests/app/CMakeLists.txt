@@ -50,3 +50,12 @@ conchrc_add_test(evaluation_tests
     operator_trials_test.cc
   LIBS conchrc::evaluation
 )
+
+# `conchrc run --video` and `conchrc view` (app/video): options, overlay, recordings and the viewer
+# through the executable.
+conchrc_add_test(video_tests
+  SOURCES video_test.cc
+  LIBS conchrc::video
+)
+add_dependencies(video_tests conchrc)
+target_compile_definitions(video_tests PRIVATE CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>")

@@ -1,0 +1,127 @@
+#include "app/video/frame_sink.h"
+
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <system_error>
+
+#include "app/report/event_log.h"
+#include "app/video/video_options.h"
+
+namespace conchrc::app::video {
+
+namespace fs = std::filesystem;
+
+FrameSink::FrameSink(fs::path path, bool raw, int width, int height, double fps)
+    : path_(std::move(path)), raw_(raw), width_(width), height_(height), fps_(fps) {
+  partial_ =
+      path_.parent_path() / (path_.stem().string() + ".partial" + path_.extension().string());
+  std::error_code error;
+  fs::remove(partial_, error);  // left by a killed earlier run
+  if (raw_) {
+    codec_ = "rgb24";
+    file_ = std::fopen(partial_.c_str(), "wb");
+    if (file_ == nullptr) {
+      throw VideoOptionError("--video " + path_.string() + ": cannot create " + partial_.string());
+    }
+    return;
+  }
+  const cv::Size size(width_, height_);
+  codec_ = "avc1";
+  writer_.open(partial_.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps_,
+               size);
+  if (!writer_.isOpened()) {
+    codec_ = "mp4v";
+    writer_.open(partial_.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
+                 fps_, size);
+    if (writer_.isOpened()) {
+      std::cerr << "conchrc: warning: --video " << path_.string()
+                << ": OpenCV's FFmpeg has no H.264 encoder (avc1); writing MPEG-4 part 2 (mp4v)"
+                << std::endl;
+    }
+  }
+  if (!writer_.isOpened()) {
+    fs::remove(partial_, error);
+    throw VideoOptionError("--video " + path_.string() + ": OpenCV's FFmpeg back end cannot open " +
+                           partial_.string() + " with H.264 (avc1) or MPEG-4 (mp4v)");
+  }
+}
+
+FrameSink::~FrameSink() {
+  if (!closed_) Discard();
+}
+
+void FrameSink::Write(const cv::Mat& bgr) {
+  if (closed_) throw std::logic_error("FrameSink::Write after Close for " + path_.string());
+  if (bgr.cols != width_ || bgr.rows != height_ || bgr.type() != CV_8UC3) {
+    throw std::logic_error("FrameSink::Write: frame of the wrong size or type for " +
+                           path_.string());
+  }
+  if (raw_) {
+    cv::cvtColor(bgr, rgb_, cv::COLOR_BGR2RGB);
+    const std::size_t bytes = rgb_.total() * rgb_.elemSize();
+    if (std::fwrite(rgb_.data, 1, bytes, file_) != bytes) {
+      throw std::runtime_error("--video " + path_.string() + ": cannot write " + partial_.string() +
+                               " (disk full?)");
+    }
+  } else {
+    writer_.write(bgr);
+  }
+  ++frames_;
+}
+
+void FrameSink::Close() {
+  if (closed_) return;
+  closed_ = true;
+  bool ok = true;
+  if (raw_) {
+    ok = std::fclose(file_) == 0;
+    file_ = nullptr;
+  } else {
+    writer_.release();
+  }
+  std::error_code error;
+  if (ok) fs::rename(partial_, path_, error);
+  if (!ok || error) {
+    fs::remove(partial_, error);
+    throw std::runtime_error("--video " + path_.string() + ": cannot finish " + partial_.string());
+  }
+  if (raw_) {
+    const nlohmann::json header = {
+        {"format", "rgb24"},
+        {"width", width_},
+        {"height", height_},
+        {"fps", fps_},
+        {"frames", frames_},
+        {"frame_bytes", 3LL * width_ * height_},
+        {"ffmpeg", "ffmpeg -f rawvideo -pix_fmt rgb24 -s " + std::to_string(width_) + "x" +
+                       std::to_string(height_) + " -r " + report::FormatJson(fps_, -1, 3) + " -i " +
+                       path_.filename().string() + " -pix_fmt yuv420p out.mp4"}};
+    const fs::path header_path = path_.string() + ".json";
+    const fs::path header_partial = path_.string() + ".partial.json";
+    {
+      std::ofstream out(header_partial, std::ios::binary);
+      out << report::FormatJson(header, 2, 3) << "\n";
+      ok = static_cast<bool>(out);
+    }
+    if (ok) fs::rename(header_partial, header_path, error);
+    if (!ok || error) {
+      fs::remove(header_partial, error);
+      throw std::runtime_error("--video " + path_.string() + ": cannot write " +
+                               header_path.string());
+    }
+  }
+}
+
+void FrameSink::Discard() noexcept {
+  closed_ = true;
+  if (file_ != nullptr) std::fclose(file_);
+  file_ = nullptr;
+  writer_.release();
+  std::error_code error;
+  fs::remove(partial_, error);
+}
+
+}  // namespace conchrc::app::video

@@ -1,0 +1,120 @@
+#include "app/view_command.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/batch.h"
+#include "app/cell_options.h"
+#include "app/scenario/scenario_config.h"
+#include "app/scenario/scenario_run.h"
+#include "app/video/video_options.h"
+#include "app/video/viewer.h"
+#include "planning/yaml_format.h"
+#include "twin/cell.h"
+
+namespace conchrc::app {
+namespace {
+
+struct ViewOptions {
+  CellOptions cell;
+  std::string scenario_file;
+  std::string mode = "concurrent";
+  BatchOptions batch;
+  std::string size = "1280x720";
+  video::ViewerOptions viewer;
+};
+
+// Cell keys go to the cell, every other key to the scenario (as in `conchrc run`).
+bool IsCellKey(const std::string& assignment) {
+  return assignment.rfind("objects.", 0) == 0 || assignment.rfind("timestep=", 0) == 0;
+}
+
+void RunView(ViewOptions options) {
+  if (options.batch.runs != 1 || options.batch.jobs != 1 || !options.batch.shard.empty()) {
+    throw BatchOptionError(
+        "conchrc view plays one run: --runs, --jobs and --shard are for "
+        "`conchrc run`");
+  }
+  video::ParseVideoSize(options.size, &options.viewer.width, &options.viewer.height);
+  // the window first: without a display this fails at once, before anything is built
+  auto viewer = std::make_unique<video::Viewer>(options.viewer);
+
+  ScenarioConfig scenario = LoadScenarioConfig(options.scenario_file);
+  CellOptions cell_options = options.cell;
+  cell_options.overrides.clear();
+  for (const std::string& assignment : options.cell.overrides) {
+    if (IsCellKey(assignment)) {
+      cell_options.overrides.push_back(assignment);
+    } else {
+      ApplyScenarioOverride(&scenario, assignment);
+    }
+  }
+  if (cell_options.cell_file.empty()) cell_options.cell_file = scenario.cell;
+  const twin::CellConfig base_cell = ResolveCellConfig(cell_options);
+  if (!options.viewer.camera.empty()) {
+    video::VideoOptions camera;  // the --video-camera check, for --camera
+    camera.cameras = options.viewer.camera;
+    try {
+      video::ResolveVideoOptions(camera, twin::Cell::Build(base_cell).model());
+    } catch (const video::VideoOptionError& error) {
+      std::string message = error.what();
+      throw video::VideoOptionError("--camera" + message.substr(message.find(' ')));
+    }
+  }
+  const bool explicit_seed =
+      std::any_of(options.cell.overrides.begin(), options.cell.overrides.end(),
+                  [](const std::string& a) { return a.rfind("objects.seed=", 0) == 0; });
+
+  BatchSetup setup;
+  setup.modes = {options.mode};
+  setup.config = {{"scenario", ToJson(scenario)},
+                  {"cell", base_cell.source},
+                  {"cell_overrides", cell_options.overrides},
+                  {"mode", options.mode},
+                  {"viewer", true}};
+  RunBatch(options.batch, setup,
+           [&](std::uint64_t seed, const std::string& mode, report::RunRecorder& recorder) {
+             twin::CellConfig cell_config = base_cell;
+             if (!explicit_seed) cell_config.objects.seed = seed;
+             const twin::Cell cell = twin::Cell::Build(cell_config);
+             const planning::Model graphs = planning::LoadModel(
+                 mode == "sequential" ? scenario.sequential_graph : scenario.graph,
+                 static_cast<int>(cell.objects().size()));
+             viewer->SetGraphs(graphs);
+             const RunOutcome outcome =
+                 RunScenario(cell, scenario, seed, mode, recorder, {}, viewer.get());
+             std::printf("%s seed %llu: %s after %.2f s simulated%s%s\n", mode.c_str(),
+                         static_cast<unsigned long long>(seed), outcome.status.c_str(),
+                         outcome.total, outcome.reason.empty() ? "" : ": ", outcome.reason.c_str());
+           });
+}
+
+}  // namespace
+
+void RegisterViewCommand(CLI::App& app) {
+  auto options = std::make_shared<ViewOptions>();
+  CLI::App* command = app.add_subcommand(
+      "view", "play the scenario in a window (GLFW) as it runs; headless: run --video");
+  AddCellOptions(command, &options->cell);
+  command->add_option("--scenario", options->scenario_file,
+                      "scenario file (YAML); default: the shipped inspection scenario");
+  command->add_option("--mode", options->mode, "concurrent or sequential")
+      ->check(CLI::IsMember({"concurrent", "sequential"}));
+  AddBatchOptions(command, &options->batch);
+  command->add_option("--window", options->size, "window size WxH")->capture_default_str();
+  command
+      ->add_option("--real-time-factor", options->viewer.real_time_factor,
+                   "simulated seconds per wall second at the start ([ and ] change it)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("--camera", options->viewer.camera,
+                      "model camera shown first (default: the free, mouse-driven camera)");
+  command->add_flag("--paused", options->viewer.paused, "start paused (space resumes)");
+  command->add_flag("--no-overlay{false}", options->viewer.overlay, "start without the overlay");
+  command->callback([options] { RunView(*options); });
+}
+
+}  // namespace conchrc::app
