@@ -14,6 +14,9 @@ namespace {
 
 // [s] an arm over a box at rest this long within box_tolerance has arrived
 constexpr double kRestBeforeRelease = 0.2;
+// a kView step's index when it only turns the wrist to the last view's angle, without a view,
+// after the views ended early
+constexpr int kWristBack = -1;
 
 // Runs the manager's actions at the control rate: registered first, so the goals it sets are
 // used by the controllers in the same tick.
@@ -722,6 +725,11 @@ void ExecutionManager::EnterStep(Agent agent, const Step& step, double t, const 
       const ServoGroup& group = arm.group();
       const int n = group.size();
       GroupVector q = group.reference();
+      if (step.index == kWristBack) {
+        q[n - 1] = run.view_first + (config_.inspection_views - 1) * run.view_step;
+        arm.SetJointGoal(q);
+        break;
+      }
       if (step.index == 0) {
         // spread the views over the wrist's range around where it is
         const int views = config_.inspection_views;
@@ -800,6 +808,7 @@ Status ExecutionManager::PollStep(Agent agent, const Step& step, double t, const
         return s;
       }
       if (s != Status::kDone) return Status::kRunning;
+      if (step.index == kWristBack) return Status::kDone;  // no view: the wrist is back
       if (run.still_since < 0) run.still_since = t;
       if (t - run.still_since + 1e-9 < config_.inspection_settle_time) return Status::kRunning;
       if (view_callback_) {
@@ -808,7 +817,21 @@ Status ExecutionManager::PollStep(Agent agent, const Step& step, double t, const
         view.object = holding_[a].object;
         view.index = step.index;
         view.angle = data->qpos[group.qpos_address(group.size() - 1)];
-        view_callback_(view);
+        if (view_callback_(view)) {
+          // No more views needed: the views still planned are skipped, the last of them turning
+          // the wrist straight to the last view's angle, where a full inspection leaves it (the
+          // configuration the next actions start from; left at an earlier view's angle, or
+          // turned back to where the views began, the hand-over was found out of reach).
+          int last = run.current;
+          while (last + 1 < run.count &&
+                 run.steps[static_cast<size_t>(last + 1)].kind == StepKind::kView) {
+            ++last;
+          }
+          if (last > run.current) {
+            run.steps[static_cast<size_t>(last)].index = kWristBack;
+            run.current = last - 1;
+          }
+        }
       }
       return Status::kDone;
     }

@@ -213,10 +213,12 @@ class ExecutionManager {
   bool PollAcknowledgement(Acknowledgement* out);
 
   // Called (inside the physics step, at each settled view of check object status) when set.
-  // Without a callback the views still happen (predictions run without one).
-  void SetViewCallback(std::function<void(const InspectionView&)> callback) {
-    view_callback_ = std::move(callback);
-  }
+  // It returns true when no more views are needed (the classifier is confident): the action
+  // then skips the remaining views, turns the wrist straight to the last view's angle (where
+  // a full inspection leaves it) and ends done. Without a callback every view happens
+  // (predictions run without one, so they forecast the longest inspection).
+  using ViewCallback = std::function<bool(const InspectionView&)>;
+  void SetViewCallback(ViewCallback callback) { view_callback_ = std::move(callback); }
 
   // The supervisor tick (run by the registered supervisor controller; public for tests).
   void Tick(double t, const mjModel& model, mjData* data);
@@ -344,7 +346,7 @@ class ExecutionManager {
   std::array<bool, kAgentCount> regrasp_{};  // the arm's last grasp failed
   std::array<bool, kAgentCount> side_grasp_{};
   PlanarPose base_now_;  // at the last tick
-  std::function<void(const InspectionView&)> view_callback_;
+  ViewCallback view_callback_;
   static constexpr int kQueueCapacity = 64;
   std::array<Acknowledgement, kQueueCapacity> queue_{};
   int queue_head_ = 0;

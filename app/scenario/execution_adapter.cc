@@ -223,8 +223,9 @@ class ExecutionAgents : public RobotAgents {
                                       places.youbot_handover.z()};
     knowledge.operator_handback_point = places.baxter_hand_back;
     hand_site_ = mj_name2id(&loop.model(), mjOBJ_SITE, "operator_right_hand_site");
+    // the scenario's answer ("no more views") ends the inspection at that view
     manager_->SetViewCallback([this](const control::InspectionView& view) {
-      if (callback_) callback_(view.index);
+      return callback_ ? callback_(view.index) : false;
     });
     control::PredictorConfig prediction;
     prediction.control_period = config.control_period;

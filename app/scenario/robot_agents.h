@@ -50,7 +50,8 @@ struct RobotForecast {
 };
 
 // Called at each settled view of `check object status` with the view index; the scenario renders
-// the inspection camera and feeds the inspector. Returns true when no more views are needed.
+// the inspection camera and feeds the inspector. Returns true when no more views are needed: the
+// inspection then ends done at that view.
 using ViewCallback = std::function<bool(int view_index)>;
 
 class RobotAgents {

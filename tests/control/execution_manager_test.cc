@@ -43,6 +43,7 @@ TEST_F(ExecutionManagerTest, RightInspectsHandsOverAndLeftPlacesInNonFaultyBox) 
     EXPECT_EQ(view.object, 0);
     EXPECT_EQ(view.index, views);
     ++views;
+    return false;  // every view
   });
   ExpectDone(twin.Run(Agent::kBaxterRight, {ActionKind::kApproach, Target::kObject, 0}),
              "right approach object");
@@ -86,6 +87,39 @@ void GraspFromTheTable(Twin& twin) {
              "right approach object");
   ExpectDone(twin.Run(Agent::kBaxterRight, {ActionKind::kGrasp, Target::kObject, 0}),
              "right grasp");
+}
+
+// The view callback's answer is honoured: once it says no more views are needed (a confident
+// reading), check object status ends done at that view, rendering no more.
+TEST_F(ExecutionManagerTest, AConfidentViewEndsTheInspectionWithoutTheRemainingViews) {
+  Twin twin(SharedCell(0.02));
+  GraspFromTheTable(twin);
+  ASSERT_GE(twin.manager->config().inspection_views, 3);
+  int renders = 0;
+  twin.manager->SetViewCallback([&](const InspectionView& view) {
+    EXPECT_EQ(view.index, renders);
+    ++renders;
+    return view.index == 1;  // confident at the second view
+  });
+  const double start = twin.loop.time();
+  ExpectDone(twin.Run(Agent::kBaxterRight, {ActionKind::kCheckStatus, Target::kInspection, 0}),
+             "right check object status");
+  const double confident = twin.loop.time() - start;
+  EXPECT_EQ(renders, 2);
+  EXPECT_EQ(twin.manager->held_object(Agent::kBaxterRight), 0);
+  // the same inspection taking every view lasts longer: each skipped view is a wrist turn and
+  // a settle time
+  renders = 0;
+  twin.manager->SetViewCallback([&](const InspectionView&) {
+    ++renders;
+    return false;
+  });
+  const double again = twin.loop.time();
+  ExpectDone(twin.Run(Agent::kBaxterRight, {ActionKind::kCheckStatus, Target::kInspection, 0}),
+             "right check object status, every view");
+  EXPECT_EQ(renders, twin.manager->config().inspection_views);
+  EXPECT_GT(twin.loop.time() - again,
+            confident + (renders - 2) * twin.manager->config().inspection_settle_time);
 }
 
 TEST_F(ExecutionManagerTest, YoubotFetchesAnObjectAndCarriesItToTheOperator) {

@@ -398,7 +398,10 @@ TEST_F(PredictorTest, ExecutionLoopDoesNotAllocate) {
   Twin twin(SharedCell(0.02));
   twin.PlaceObject(0, TableSpot(twin.cell));
   int views = 0;
-  twin.manager->SetViewCallback([&](const InspectionView&) { ++views; });
+  twin.manager->SetViewCallback([&](const InspectionView&) {
+    ++views;
+    return false;
+  });
   long allocations = 0;
   {
     testing::ScopedAllocationCounter counter;

@@ -78,7 +78,8 @@ bool HasEvent(const Outcome& outcome, const std::string& type, const std::string
 
 // The simulator's forecasts (prediction events) against what the twin then measured: every
 // robot action that ran to done was forecast before it started, within 10 % plus the fast
-// tier's two-tick granularity. Returns how many were compared.
+// tier's two-tick granularity (the inspection aside: forecast with every view, it ends at the
+// first confident one). Returns how many were compared.
 int ExpectForecastsMatchTheTwin(const Outcome& outcome) {
   std::map<std::string, double> forecast, at_start;
   auto key = [](const nlohmann::json& e) {
@@ -95,7 +96,9 @@ int ExpectForecastsMatchTheTwin(const Outcome& outcome) {
     } else if (e["type"] == "action_started" && forecast.count(key(e))) {
       at_start[key(e)] = forecast[key(e)];
     } else if (e["type"] == "action_finished" && e["result"] == "done" &&
-               e["agent"] != "operator") {
+               e["agent"] != "operator" && e["action"] != "check object status") {
+      // (check object status is forecast with every view: the simulator renders nothing, so it
+      // cannot know at which view the inspector will be confident; the twin stops there)
       const auto it = at_start.find(key(e));
       EXPECT_NE(it, at_start.end()) << key(e) << " ran without a forecast";
       if (it == at_start.end()) continue;
