@@ -57,7 +57,9 @@
 //  (two arcs that will share a child when both become feasible) is not anticipated by R.
 //  R is updated incrementally after each event: only nodes whose inputs changed are recomputed,
 //  in topological order, and propagation stops where R does not change. Incremental values are
-//  bit-identical to CostsFromScratch() (same arithmetic in the same order).
+//  bit-identical to CostsFromScratch() (same arithmetic in the same order). With
+//  EngineOptions::lazy_costs, R is kept in a shift forest instead (cost_forest.h): an event that
+//  shifts a whole chain costs O(log n), not one recomputation per ancestor.
 #ifndef CONCHRC_PLANNING_ENGINE_H_
 #define CONCHRC_PLANNING_ENGINE_H_
 

@@ -61,7 +61,9 @@ Script MakeScript(const Engine& start, std::size_t limit, bool frontier = false)
     // so that the script exercises cost propagation, not only leaf events
     const std::vector<Step> steps = frontier ? e.Suggest() : e.SuggestUpTo(64);
     if (steps.empty()) break;
-    const Step* pick = &steps.front();
+    // (all leaf meets: with `frontier` take the last, the deepest of the walk, which is the one
+    // that unblocks an arc on the table's chain)
+    const Step* pick = frontier ? &steps.back() : &steps.front();
     for (const Step& s : steps) {
       if (s.kind != StepKind::kMeetNode || !e.model().node(s.node).leaf) {
         pick = &s;
