@@ -278,10 +278,9 @@ int ExecutionManager::held_object(Agent agent) const {
 }
 
 bool ExecutionManager::PollAcknowledgement(Acknowledgement* out) {
-  if (queue_size_ == 0) return false;
-  *out = queue_[static_cast<size_t>(queue_head_)];
-  queue_head_ = (queue_head_ + 1) % kQueueCapacity;
-  --queue_size_;
+  const std::optional<Acknowledgement> ack = queue_.Pop();
+  if (!ack) return false;
+  *out = *ack;
   return true;
 }
 
@@ -294,7 +293,7 @@ void ExecutionManager::CopyHoldingFrom(const ExecutionManager& other) {
 
 void ExecutionManager::Reset(const mjData& data) {
   for (Running& run : running_) run = Running{};
-  queue_head_ = queue_size_ = 0;
+  queue_.Clear();
   for (ArmSlot& arm : arms_) {
     arm.arm->HoldCurrent(data);  // Start would make a new scratch mjData (slow)
     arm.gripper->Start(*model_, data);
@@ -654,13 +653,8 @@ void ExecutionManager::HoldAgent(Agent agent) {
 }
 
 void ExecutionManager::Push(const Acknowledgement& ack) {
-  if (queue_size_ == kQueueCapacity) {
-    // full: the app stopped polling; drop the oldest rather than allocate
-    queue_head_ = (queue_head_ + 1) % kQueueCapacity;
-    --queue_size_;
-  }
-  queue_[static_cast<size_t>((queue_head_ + queue_size_) % kQueueCapacity)] = ack;
-  ++queue_size_;
+  // full: the app stopped polling; the oldest is dropped rather than allocate
+  queue_.Push(ack);
 }
 
 void ExecutionManager::Finish(Agent agent, ActionResult result, FailReason reason, double t,

@@ -39,6 +39,7 @@
 #include <string>
 #include <string_view>
 
+#include "control/ack_ring.h"
 #include "control/base_controller.h"
 #include "control/controller.h"
 #include "control/controller_manager.h"
@@ -348,9 +349,7 @@ class ExecutionManager {
   PlanarPose base_now_;  // at the last tick
   ViewCallback view_callback_;
   static constexpr int kQueueCapacity = 64;
-  std::array<Acknowledgement, kQueueCapacity> queue_{};
-  int queue_head_ = 0;
-  int queue_size_ = 0;
+  AckRing<Acknowledgement, kQueueCapacity> queue_;
   int injected_faults_ = 0;
 };
 

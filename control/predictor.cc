@@ -9,6 +9,25 @@
 #include "control/finger_contact.h"
 
 namespace conchrc::control {
+namespace {
+
+// The state, by hand (no mj_getState in 2.2.2): time, qpos, qvel, act, ctrl, the mocap poses and
+// the applied forces (gravity compensation), with the solver's warm start when `warm_start`;
+// then mj_forward. `m` is the model of `to` (same sizes as the model of `from`).
+void CopyPhysicsState(const mjModel& m, const mjData& from, mjData* to, bool warm_start) {
+  to->time = from.time;
+  mju_copy(to->qpos, from.qpos, m.nq);
+  mju_copy(to->qvel, from.qvel, m.nv);
+  mju_copy(to->act, from.act, m.na);
+  mju_copy(to->ctrl, from.ctrl, m.nu);
+  mju_copy(to->mocap_pos, from.mocap_pos, 3 * m.nmocap);
+  mju_copy(to->mocap_quat, from.mocap_quat, 4 * m.nmocap);
+  if (warm_start) mju_copy(to->qacc_warmstart, from.qacc_warmstart, m.nv);
+  mju_copy(to->qfrc_applied, from.qfrc_applied, m.nv);
+  mj_forward(&m, to);
+}
+
+}  // namespace
 
 Predictor::Predictor(const mjModel& model, const mjData& data, PredictorConfig config)
     : config_(std::move(config)) {
@@ -92,15 +111,8 @@ void Predictor::MakeTier(const mjModel& model, const mjData& data, double timest
   if (!tier->data) throw std::runtime_error("predictor: out of memory making data");
   mjData* d = tier->data.get();
   CopyWelds(model, m);
-  d->time = data.time;
-  mju_copy(d->qpos, data.qpos, m->nq);
-  mju_copy(d->qvel, data.qvel, m->nv);
-  mju_copy(d->act, data.act, m->na);
-  mju_copy(d->ctrl, data.ctrl, m->nu);
-  mju_copy(d->mocap_pos, data.mocap_pos, 3 * m->nmocap);
-  mju_copy(d->mocap_quat, data.mocap_quat, 4 * m->nmocap);
-  mju_copy(d->qfrc_applied, data.qfrc_applied, m->nv);
-  mj_forward(m, d);
+  // a tier of its own timestep: the twin's warm start (accelerations of another step) is no guess
+  CopyPhysicsState(*m, data, d, /*warm_start=*/false);
   ExecutionConfig execution = config_.execution;
   execution.youbot_grasp_failure = 0.0;  // the deterministic outcome; faults as probabilities
   execution.youbot_drop = 0.0;
@@ -120,17 +132,8 @@ void Predictor::CopyState(const mjModel& twin_model, const mjData& twin_data) {
   mjModel* m = exact_.model.get();
   mjData* d = exact_.data.get();
   CopyWelds(twin_model, m);
-  // the state, by hand (no mj_getState in 2.2.2)
-  d->time = twin_data.time;
-  mju_copy(d->qpos, twin_data.qpos, m->nq);
-  mju_copy(d->qvel, twin_data.qvel, m->nv);
-  mju_copy(d->act, twin_data.act, m->na);
-  mju_copy(d->ctrl, twin_data.ctrl, m->nu);
-  mju_copy(d->mocap_pos, twin_data.mocap_pos, 3 * m->nmocap);
-  mju_copy(d->mocap_quat, twin_data.mocap_quat, 4 * m->nmocap);
-  mju_copy(d->qacc_warmstart, twin_data.qacc_warmstart, m->nv);
-  mju_copy(d->qfrc_applied, twin_data.qfrc_applied, m->nv);
-  mj_forward(m, d);
+  // the exact tier steps as the twin does: its warm start too
+  CopyPhysicsState(*m, twin_data, d, /*warm_start=*/true);
 }
 
 void Predictor::CopyKinematicState(const mjModel& twin_model, const mjData& twin_data) {

@@ -866,13 +866,7 @@ void OperatorModel::Halt(const mjData& data) {
   Finish(data.time, AckResult::kFailed, "halted");
 }
 
-std::optional<OperatorAck> OperatorModel::PopAck() {
-  if (ack_count_ == 0) return std::nullopt;
-  const OperatorAck ack = acks_[static_cast<std::size_t>(ack_head_)];
-  ack_head_ = (ack_head_ + 1) % kAckCapacity;
-  --ack_count_;
-  return ack;
-}
+std::optional<OperatorAck> OperatorModel::PopAck() { return acks_.Pop(); }
 
 void OperatorModel::Finish(double t, AckResult result, std::string_view reason) {
   current_.result = result;
@@ -880,12 +874,7 @@ void OperatorModel::Finish(double t, AckResult result, std::string_view reason) 
   current_.end_time = t;
   current_.duration = t - current_.start_time;
   // a full queue drops its oldest entry: the caller polls far more often than behaviours end
-  if (ack_count_ == kAckCapacity) {
-    ack_head_ = (ack_head_ + 1) % kAckCapacity;
-    --ack_count_;
-  }
-  acks_[static_cast<std::size_t>((ack_head_ + ack_count_) % kAckCapacity)] = current_;
-  ++ack_count_;
+  acks_.Push(current_);
   active_ = false;
   plan_size_ = segment_ = 0;
 }

@@ -44,6 +44,7 @@
 #include <string>
 #include <string_view>
 
+#include "control/ack_ring.h"
 #include "control/controller.h"
 #include "twin/cell.h"
 #include "twin/mujoco_handles.h"
@@ -296,8 +297,7 @@ class OperatorModel : public control::Controller {
   std::string_view failure_;                             // set by a segment that fails
   std::array<char, 96> failure_text_{};  // a failure's formatted text (no allocation when stepping)
 
-  std::array<OperatorAck, kAckCapacity> acks_{};
-  int ack_head_ = 0, ack_count_ = 0;
+  control::AckRing<OperatorAck, kAckCapacity> acks_;
 };
 
 }  // namespace conchrc::twin
