@@ -2,7 +2,7 @@
 //
 // A Model is built once from a ModelSpec (what the file formats and the generator produce) and
 // never changes afterwards; all run-time state (met, solved, feasible, done) lives in
-// planning::State (state.h) and the Engine (engine.h), so "what if" copies of the state are cheap.
+// planning::State and the Engine (both in engine.h), so "what if" copies of the state are cheap.
 //
 // Layout: every graph instance of the hierarchy is flattened into one Model. Nodes, hyper-arcs,
 // actions and graph instances have dense integer ids, valid for that Model only.
