@@ -310,7 +310,7 @@ TEST(ViewCommand, WithoutADisplayFailsAtOnceNamingRunVideo) {
 }
 
 // An X window dump (xwd's format: a big-endian header, then pixels in the header's byte order)
-// as an RGB image; empty when it is not a 32-bit dump.
+// as an RGB image; empty when it is not a dump of 4 bytes per pixel.
 cv::Mat ReadXwd(const fs::path& path) {
   const std::string bytes = ReadFile(path);
   const auto u32 = [&](std::size_t offset) {
@@ -323,7 +323,11 @@ cv::Mat ReadXwd(const fs::path& path) {
   const std::uint32_t bits_per_pixel = u32(44), bytes_per_line = u32(48);
   const std::uint32_t masks[3] = {u32(56), u32(60), u32(64)}, colours = u32(76);
   const std::size_t data = header + 12u * colours;
-  if (bits_per_pixel != 32 || bytes.size() < data + std::size_t{bytes_per_line} * height) return {};
+  // Xvfb's depth 24 comes as 4 bytes per pixel (bits_per_pixel says 24 or 32)
+  if ((bits_per_pixel != 24 && bits_per_pixel != 32) || bytes_per_line < 4 * width ||
+      bytes.size() < data + std::size_t{bytes_per_line} * height) {
+    return {};
+  }
   cv::Mat rgb(static_cast<int>(height), static_cast<int>(width), CV_8UC3);
   for (std::uint32_t y = 0; y < height; ++y) {
     for (std::uint32_t x = 0; x < width; ++x) {
@@ -371,7 +375,7 @@ TEST(ViewCommand, ShowsTheCellInAWindowUnderXvfb) {
   const std::string output = ReadFile(log);
   ASSERT_NE(output.find("frames drawn"), std::string::npos) << output;
   const cv::Mat screen = ReadXwd(shot);
-  ASSERT_EQ(screen.cols, 800) << "not a 32-bit xwd dump";
+  ASSERT_EQ(screen.cols, 800) << "not a 4-byte-per-pixel xwd dump";
   ASSERT_EQ(screen.rows, 600);
 
   // the screen is Xvfb's black but for the 640x360 window, which shows a rendered scene: lit
