@@ -19,4 +19,20 @@ twin::CellConfig ResolveCellConfig(const CellOptions& options) {
   return config;
 }
 
+CellOptions SplitScenarioOverrides(const CellOptions& options, ScenarioConfig* scenario) {
+  CellOptions cell = options;
+  cell.overrides.clear();
+  for (const std::string& assignment : options.overrides) {
+    const bool cell_key =
+        assignment.rfind("objects.", 0) == 0 || assignment.rfind("timestep=", 0) == 0;
+    if (cell_key) {
+      cell.overrides.push_back(assignment);
+    } else {
+      ApplyScenarioOverride(scenario, assignment);
+    }
+  }
+  if (cell.cell_file.empty()) cell.cell_file = scenario->cell;
+  return cell;
+}
+
 }  // namespace conchrc::app

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/scenario/scenario_config.h"
 #include "twin/cell_config.h"
 
 namespace conchrc::app {
@@ -20,6 +21,11 @@ void AddCellOptions(CLI::App* command, CellOptions* options);
 
 // Loads the cell file and applies the overrides (CellConfigError on bad input).
 twin::CellConfig ResolveCellConfig(const CellOptions& options);
+
+// For the scenario commands (`run`, `view`): splits `options.overrides` into cell keys
+// (objects.*, timestep=), kept in the returned options, and every other key, applied to
+// `scenario` (twin::ConfigError naming the key). The cell file defaults to the scenario's.
+CellOptions SplitScenarioOverrides(const CellOptions& options, ScenarioConfig* scenario);
 
 }  // namespace conchrc::app
 

@@ -40,11 +40,6 @@ struct RunOptions {
 // [s] the longest physics-only run: about 11.6 simulated days
 constexpr double kMaxDuration = 1e6;
 
-// Cell keys go to the cell, every other key to the scenario.
-bool IsCellKey(const std::string& assignment) {
-  return assignment.rfind("objects.", 0) == 0 || assignment.rfind("timestep=", 0) == 0;
-}
-
 // Steps the assembled cell at its home keyframe and reports the physics speed: the baseline every
 // scenario run builds on.
 void RunPhysics(const RunOptions& options) {
@@ -89,16 +84,7 @@ void RunPhysics(const RunOptions& options) {
 
 void RunScenarios(const RunOptions& options) {
   ScenarioConfig scenario = LoadScenarioConfig(options.scenario_file);
-  CellOptions cell_options = options.cell;
-  cell_options.overrides.clear();
-  for (const std::string& assignment : options.cell.overrides) {
-    if (IsCellKey(assignment)) {
-      cell_options.overrides.push_back(assignment);
-    } else {
-      ApplyScenarioOverride(&scenario, assignment);
-    }
-  }
-  if (cell_options.cell_file.empty()) cell_options.cell_file = scenario.cell;
+  const CellOptions cell_options = SplitScenarioOverrides(options.cell, &scenario);
   const twin::CellConfig base_cell = ResolveCellConfig(cell_options);
   const bool explicit_seed =
       std::any_of(options.cell.overrides.begin(), options.cell.overrides.end(),

@@ -27,11 +27,6 @@ struct ViewOptions {
   video::ViewerOptions viewer;
 };
 
-// Cell keys go to the cell, every other key to the scenario (as in `conchrc run`).
-bool IsCellKey(const std::string& assignment) {
-  return assignment.rfind("objects.", 0) == 0 || assignment.rfind("timestep=", 0) == 0;
-}
-
 void RunView(ViewOptions options) {
   if (options.batch.runs != 1 || options.batch.jobs != 1 || !options.batch.shard.empty()) {
     throw BatchOptionError(
@@ -43,16 +38,7 @@ void RunView(ViewOptions options) {
   auto viewer = std::make_unique<video::Viewer>(options.viewer);
 
   ScenarioConfig scenario = LoadScenarioConfig(options.scenario_file);
-  CellOptions cell_options = options.cell;
-  cell_options.overrides.clear();
-  for (const std::string& assignment : options.cell.overrides) {
-    if (IsCellKey(assignment)) {
-      cell_options.overrides.push_back(assignment);
-    } else {
-      ApplyScenarioOverride(&scenario, assignment);
-    }
-  }
-  if (cell_options.cell_file.empty()) cell_options.cell_file = scenario.cell;
+  const CellOptions cell_options = SplitScenarioOverrides(options.cell, &scenario);
   const twin::CellConfig base_cell = ResolveCellConfig(cell_options);
   if (!options.viewer.camera.empty()) {
     video::VideoOptions camera;  // the --video-camera check, for --camera
