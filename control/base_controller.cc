@@ -60,7 +60,7 @@ void BaseController::SetGoal(double x, double y, double yaw) {
   goal_valid_ = std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw);
   moving_ = true;
   failed_ = false;
-  fresh_goal_ = true;
+  stall_.Restart();
 }
 
 void BaseController::Hold() {
@@ -158,20 +158,11 @@ UpdateResult BaseController::Update(double t, double dt, const mjModel& /*model*
                        std::abs(qvel[2]) < config_.settle_speed;
   if (position_error_ <= config_.position_tolerance && yaw_error_ <= config_.yaw_tolerance &&
       settled) {
-    fresh_goal_ = true;
+    stall_.Restart();
     return {Status::kDone, FailureReason::kNone};
   }
   const double error = position_error_ + 0.1 * yaw_error_;
-  if (fresh_goal_) {
-    fresh_goal_ = false;
-    best_error_ = error;
-    last_progress_time_ = t;
-  }
-  if (error < best_error_ - std::max(0.01 * best_error_, 1e-4)) {
-    best_error_ = error;
-    last_progress_time_ = t;
-  }
-  if (t - last_progress_time_ > config_.stall_time) {
+  if (stall_.Stalled(t, error, config_.stall_time)) {
     failed_ = true;
     return {Status::kFailed, FailureReason::kStalled};
   }

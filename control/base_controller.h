@@ -23,6 +23,7 @@
 
 #include "control/controller.h"
 #include "control/servo_group.h"
+#include "control/stall_detector.h"
 #include "control/velocity_limits.h"
 
 namespace conchrc::control {
@@ -87,12 +88,10 @@ class BaseController final : public Controller {
   bool moving_ = false;
   bool goal_valid_ = true;
   bool failed_ = false;
-  bool fresh_goal_ = false;
   bool governed_ = false;  // the governor slowed the command since the last tick
   double goal_[3] = {0.0, 0.0, 0.0};
   double speed_fraction_ = 0.0;
-  double best_error_ = 0.0;
-  double last_progress_time_ = 0.0;
+  StallDetector stall_;
   double position_error_ = 0.0;
   double yaw_error_ = 0.0;
 };

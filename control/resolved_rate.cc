@@ -92,14 +92,14 @@ void ArmController::SetPoseGoal(const Eigen::Vector3d& position, const Eigen::Ma
                 rotation.determinant() > 0.0;
   failed_ = false;
   failure_ = FailureReason::kNone;
-  fresh_goal_ = true;
+  stall_.Restart();
 }
 
 void ArmController::SetJointGoal(const Eigen::Ref<const Eigen::VectorXd>& q) {
   mode_ = Mode::kJoint;
   failed_ = false;
   failure_ = FailureReason::kNone;
-  fresh_goal_ = true;
+  stall_.Restart();
   goal_valid_ = q.size() == group_.size();
   if (!goal_valid_) return;
   for (int i = 0; i < group_.size(); ++i) {
@@ -306,17 +306,8 @@ double ArmController::JointLineVelocities() {
 }
 
 UpdateResult ArmController::Progress(double t, double error) {
-  if (fresh_goal_) {
-    fresh_goal_ = false;
-    best_error_ = error;
-    last_progress_time_ = t;
-  }
   // progress: the error shrank by 1 % (or 0.1 mm / 1 mrad) since the best so far
-  if (error < best_error_ - std::max(0.01 * best_error_, 1e-4)) {
-    best_error_ = error;
-    last_progress_time_ = t;
-  }
-  if (t - last_progress_time_ > config_.stall_time) {
+  if (stall_.Stalled(t, error, config_.stall_time)) {
     failed_ = true;
     failure_ = FailureReason::kStalled;
     return {Status::kFailed, failure_};
@@ -415,7 +406,7 @@ UpdateResult ArmController::Update(double t, double dt, const mjModel& model, mj
   LimitAndIntegrate(dt);
   group_.Write(data);
   if (converged && settled) {
-    fresh_goal_ = true;  // a later disturbance restarts the stall clock
+    stall_.Restart();  // a later disturbance restarts the stall clock
     return {Status::kDone, FailureReason::kNone};
   }
   const double error =

@@ -52,6 +52,7 @@
 #include "control/controller.h"
 #include "control/servo_group.h"
 #include "control/site_kinematics.h"
+#include "control/stall_detector.h"
 #include "control/velocity_limits.h"
 
 namespace conchrc::control {
@@ -223,11 +224,9 @@ class ArmController final : public Controller {
 
   double speed_fraction_ = 0.0;  // of the margin-scaled limit used at the last step
   bool governed_ = false;        // the governor slowed the command since the last tick
-  double best_error_ = 0.0;
-  double last_progress_time_ = 0.0;
   bool failed_ = false;
   FailureReason failure_ = FailureReason::kNone;
-  bool fresh_goal_ = false;
+  StallDetector stall_;
   double position_error_ = 0.0;
   double orientation_error_ = 0.0;
   double joint_error_ = 0.0;

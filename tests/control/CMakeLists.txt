@@ -1,5 +1,6 @@
 conchrc_add_test(control_tests
   SOURCES
+    ack_ring_test.cc
     allocation_counter.cc
     allocation_test.cc
     attachment_test.cc
@@ -10,5 +11,6 @@ conchrc_add_test(control_tests
     predictor_test.cc
     resolved_rate_test.cc
     site_kinematics_test.cc
+    stall_detector_test.cc
     velocity_limits_test.cc
   LIBS conchrc::control conchrc::twin)
