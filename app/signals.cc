@@ -5,6 +5,8 @@
 
 #include <array>
 #include <atomic>
+#include <exception>
+#include <iostream>
 
 namespace conchrc::app {
 namespace {
@@ -94,6 +96,28 @@ void ThrowUnlessEveryRunCompleted(const report::Summary& summary) {
                                        std::to_string(summary.runs.size()) +
                                        " run(s) did not complete (status stalled)");
   }
+}
+
+int RunToExitCode(CLI::App& app, const std::string& program, const std::function<void()>& body) {
+  try {
+    body();
+  } catch (const CLI::ParseError& error) {
+    // CLI11 returns 0 for --help and --version; every real parse error is bad input.
+    return app.exit(error) == 0 ? kExitCompleted : kExitBadInput;
+  } catch (const ExitStatus& status) {
+    // The command did its work but must not exit 0 (a stalled or interrupted run: 3, 128 + N).
+    if (*status.what() != '\0') std::cerr << program << ": " << status.what() << '\n';
+    return status.code();
+  } catch (const std::invalid_argument& error) {
+    // Project convention: every bad-input error derives from std::invalid_argument and its
+    // message already names the file, line or key and what was expected.
+    std::cerr << program << ": " << error.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& error) {
+    std::cerr << program << ": internal error: " << error.what() << '\n';
+    return kExitInternal;
+  }
+  return kExitCompleted;
 }
 
 }  // namespace conchrc::app

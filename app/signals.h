@@ -17,6 +17,8 @@
 
 #include <sys/types.h>
 
+#include <CLI/CLI.hpp>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -74,6 +76,12 @@ void SignalChildren(int signal);
 // 128 + StopSignal() when a stop was requested or a run's status is "interrupted", else with
 // kExitStalled when any run's status is not "completed"; returns when every run completed.
 void ThrowUnlessEveryRunCompleted(const report::Summary& summary);
+
+// Runs `body` (the parse of `app` and the command's work) and returns the process's exit code:
+// 0 when it returns (and for --help, --version); kExitBadInput for a CLI11 parse error or a
+// std::invalid_argument (the project's bad-input errors); ExitStatus's code; kExitInternal for
+// any other exception. Messages go to stderr prefixed with "<program>: ".
+int RunToExitCode(CLI::App& app, const std::string& program, const std::function<void()>& body);
 
 }  // namespace conchrc::app
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "app/batch.h"
+#include "app/signals.h"
 #include "synthetic_run.h"
 
 int main(int argc, char** argv) {
@@ -16,7 +17,7 @@ int main(int argc, char** argv) {
   conchrc::app::AddBatchOptions(&app, &options);
   app.add_option("--mode", mode)->check(CLI::IsMember({"concurrent", "sequential", "both"}));
   app.add_option("--objects", objects);
-  try {
+  return conchrc::app::RunToExitCode(app, "app_batch_child", [&] {
     app.parse(argc, argv);
     conchrc::app::BatchSetup setup;
     if (mode == "both") {
@@ -31,14 +32,5 @@ int main(int argc, char** argv) {
                                      conchrc::report::RunRecorder& recorder) {
                              conchrc::testing::SyntheticRun(seed, run_mode, recorder, objects);
                            });
-  } catch (const CLI::ParseError& error) {
-    return app.exit(error) == 0 ? 0 : 2;
-  } catch (const std::invalid_argument& error) {
-    std::cerr << error.what() << '\n';
-    return 2;
-  } catch (const std::exception& error) {
-    std::cerr << error.what() << '\n';
-    return 1;
-  }
-  return 0;
+  });
 }

@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   conchrc::app::AddBatchOptions(&app, &options);
   app.add_option("--steps", steps);
   app.add_option("--finish-as", finish_as);
-  try {
+  return conchrc::app::RunToExitCode(app, "app_signal_child", [&] {
     app.parse(argc, argv);
     conchrc::app::InstallStopHandlers();
     conchrc::app::BatchSetup setup;
@@ -59,17 +59,5 @@ int main(int argc, char** argv) {
                           {"reason", interrupted ? "stopped by signal" : ""}});
         });
     conchrc::app::ThrowUnlessEveryRunCompleted(result.summary);
-  } catch (const CLI::ParseError& error) {
-    return app.exit(error) == 0 ? 0 : 2;
-  } catch (const conchrc::app::ExitStatus& status) {
-    std::cerr << status.what() << '\n';
-    return status.code();
-  } catch (const std::invalid_argument& error) {
-    std::cerr << error.what() << '\n';
-    return 2;
-  } catch (const std::exception& error) {
-    std::cerr << error.what() << '\n';
-    return 1;
-  }
-  return 0;
+  });
 }
