@@ -39,9 +39,26 @@ endif()
 # Where the shipped data (robot models, cell and graph files) lives when running from the build.
 set(CONCHRC_MODELS_DIR "${PROJECT_SOURCE_DIR}/models" CACHE PATH "Directory of the shipped models")
 
+# The ROS 1 bridge (issue 14): on when Debian's roscpp is found (pkg-config; Debian ships no
+# catkin-free CMake config for it). Without it every other module builds and tests the same.
+pkg_check_modules(CONCHRC_ROSCPP QUIET roscpp)
+if(CONCHRC_ROSCPP_FOUND)
+  set(conchrc_with_ros_default ON)
+else()
+  set(conchrc_with_ros_default OFF)
+endif()
+option(CONCHRC_WITH_ROS "Build the ROS 1 bridge (bridge/, conchrc serve-ros)"
+       ${conchrc_with_ros_default})
+
 # Modules, in dependency order: planning and perception depend on nothing of the project,
-# control on MuJoCo, twin on control, app on everything.
-foreach(module planning perception control twin app)
+# control on MuJoCo, twin on control, bridge (only with CONCHRC_WITH_ROS) on twin, app on
+# everything.
+set(conchrc_modules planning perception control twin)
+if(CONCHRC_WITH_ROS)
+  list(APPEND conchrc_modules bridge)
+endif()
+list(APPEND conchrc_modules app)
+foreach(module ${conchrc_modules})
   if(EXISTS "${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt")
     add_subdirectory(${module})
   endif()

@@ -1,0 +1,10 @@
+# Baxter head pan command.
+# Fields and constants from robot-facts.md, "ROS 1 message definitions" (baxter_core_msgs).
+float32 target
+float32 speed_ratio
+float32 MAX_SPEED_RATIO=1.0
+float32 MIN_SPEED_RATIO=0.0
+uint8 enable_pan_request
+uint8 REQUEST_PAN_DISABLE=0
+uint8 REQUEST_PAN_ENABLE=1
+uint8 REQUEST_PAN_VOID=2

@@ -1,0 +1,19 @@
+# The ROS 1 bridge (only with CONCHRC_WITH_ROS): the bridge configuration, the ROS wall
+# (bridge/ros_node.h) and `conchrc serve-ros` against a real rosmaster and a real roscpp
+# subscriber.
+conchrc_add_test(bridge_tests
+  SOURCES
+    bridge_config_test.cc
+    ros_node_test.cc
+  LIBS conchrc::bridge
+)
+
+# The generated message headers are ROS code: C++17 (see bridge/CMakeLists.txt), so their test is
+# an executable of its own rather than a conchrc_add_test (C++20) one.
+add_executable(bridge_msgs_tests msg_checksum_test.cc)
+set_target_properties(bridge_msgs_tests PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_link_libraries(bridge_msgs_tests PRIVATE conchrc::ros_options conchrc::bridge_msgs
+                      GTest::gtest GTest::gtest_main)
+target_compile_definitions(bridge_msgs_tests PRIVATE
+  CONCHRC_MSG_MD5_FILE="${CONCHRC_MSG_MD5_FILE}")
+gtest_discover_tests(bridge_msgs_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
