@@ -165,6 +165,18 @@ struct Assembly {
   std::vector<std::pair<std::string, std::string>> holder_sites;  // site, its body
 };
 
+// MuJoCo 2.2.2 sizes every mjData's constraint arrays by njmax (efc_AR alone is njmax^2 doubles)
+// and zeroes them in mj_makeData; the twin makes about fifteen mjData (the twin's, the
+// predictor's tiers, the arm controllers' inverse-kinematics scratch), so a fixed njmax of 1200
+// cost 19.7 MB each, 0.3 GB in all, for a cell whose default run peaks at 147 rows and 14
+// contacts. The bound grows with the objects instead: each object may touch about six things at
+// once (floor or table or a box's bottom, two walls, a neighbour, two fingers), each contact at
+// most 10 rows (condim 6, pyramidal cone); the robots' and the operator's limits and welds take
+// the rest. Running out is never silent: MuJoCo raises mjWARN_CNSTRFULL / mjWARN_CONTACTFULL and
+// the physics loop stops the run naming it (twin/physics_loop).
+int ContactCapacity(int objects) { return 40 + 8 * objects; }
+int ConstraintRowCapacity(int objects) { return 240 + 60 * objects; }
+
 Assembly Assemble(const CellConfig& config) {
   Assembly assembly;
   std::ostringstream world, contact, actuators, sensors, equality, assets;
@@ -348,7 +360,8 @@ Assembly Assemble(const CellConfig& config) {
        << "  <compiler angle=\"radian\" inertiafromgeom=\"auto\"/>\n"
        << "  <option timestep=\"" << FormatNumbers({config.timestep})
        << "\" integrator=\"Euler\" gravity=\"0 0 -9.81\"/>\n"
-       << "  <size nconmax=\"400\" njmax=\"1200\"/>\n"
+       << "  <size nconmax=\"" << ContactCapacity(config.objects.count) << "\" njmax=\""
+       << ConstraintRowCapacity(config.objects.count) << "\"/>\n"
        << "  <visual>\n"
        << "    <global offwidth=\"" << config.offscreen_width << "\" offheight=\""
        << config.offscreen_height << "\"/>\n"
