@@ -19,6 +19,12 @@ add_library(conchrc_twin
   tag_texture.cc
   surface_texture.cc
   operator_model.cc
+  operator_motion.cc
+  operator_route.cc
+  operator_reach.cc
+  operator_welds.cc
+  operator_plan.cc
+  operator_behaviours.cc
   imu_sampler.cc
   scene_observer.cc
 )

@@ -48,10 +48,11 @@
 #include "control/controller.h"
 #include "twin/cell.h"
 #include "twin/mujoco_handles.h"
+#include "twin/operator_joints.h"
+#include "twin/operator_reach.h"
+#include "twin/operator_welds.h"
 
 namespace conchrc::twin {
-
-enum class Side { kRight, kLeft };
 
 enum class Behaviour {
   kIdle,            // hold still for `duration` (unrelated motion for HAR, waiting)
@@ -136,32 +137,12 @@ struct OperatorModelConfig {
   double max_step = 0.4;
 };
 
-// The operator's weld switchboard: how Take and PutDown attach an object to a hand and release
-// it. The cell's welds live in the model (MuJoCo 2.2.2 keeps eq_active in mjModel), so the
-// caller passes the model the loop steps, mutable, or leaves it null (then Take, PutDown,
-// PutIntoBox and Fetch are rejected).
-struct OperatorWelds {
-  static constexpr int kMaxObjects = 32;
-  mjModel* model = nullptr;
-  // weld equality id per [side][object] (Cell::WeldId of the hand site), -1 if none
-  std::array<std::array<int, kMaxObjects>, 2> weld{};
-  std::array<int, kMaxObjects> object_body{};
-  // the objects' contact bitmasks as the cell declares them (restored when a hand lets go)
-  std::array<int, kMaxObjects> object_contype{}, object_conaffinity{};
-  int objects = 0;
-};
-
-// The welds of the cell's operator hands. `model` is the model the physics loop steps (the
-// cell's, which the caller owns mutably). Throws std::invalid_argument for more than
-// kMaxObjects objects.
-OperatorWelds MakeOperatorWelds(const Cell& cell, mjModel* model);
-
 class OperatorModel : public control::Controller {
  public:
   static constexpr int kMaxSegments = 32;
   static constexpr int kAckCapacity = 16;
   // x, y, yaw, right flex/abd/elbow/wrist, left ditto, crouch, bend
-  static constexpr int kJoints = 13;
+  static constexpr int kJoints = kOperatorJoints;
 
   // `rng` is the caller's generator (kept by reference; it must outlive the model).
   OperatorModel(OperatorModelConfig config, std::mt19937_64& rng, OperatorWelds welds = {});
@@ -223,17 +204,7 @@ class OperatorModel : public control::Controller {
     int mark = 0;
   };
 
-  // planning helpers (Start only)
-  // Inverse kinematics of the `side` arm for `point` with the base at `base` (joint coordinates)
-  // and the trunk in `posture` (crouch [m], bend [rad]).
-  bool PlanReach(const mjData& data, Side side, const Eigen::Vector3d& base,
-                 const Eigen::Vector3d& point, double wrist, std::array<double, 4>* arm,
-                 double* residual, const std::array<double, 2>& posture = {0.0, 0.0});
-  // The first posture (upright, leaning, squatting: in that order of effort) from which the arm
-  // reaches `point` from `base`, with the arm pose.
-  bool PlanReachAnyPosture(const mjData& data, Side side, const Eigen::Vector3d& base,
-                           const Eigen::Vector3d& point, std::array<double, 4>* arm,
-                           std::array<double, 2>* posture, double* residual);
+  // plan builders (Start only: operator_plan.cc)
   void AddPosture(const std::array<double, 2>& posture, double seconds);
   void AddWait(double seconds);
   void AddArm(Side side, const std::array<double, 4>& q, double seconds);
@@ -246,18 +217,8 @@ class OperatorModel : public control::Controller {
   double LogNormal(double median, double log_sigma);
   double Normal(double mean, double sd, double lo, double hi);
   Eigen::Vector3d JointBase(const Eigen::Vector3d& world) const;  // world pose -> base refs
-  // How far a base position (joint coordinates) is outside the obstacle grown by body_radius
-  // [m] (negative: inside).
-  double Clearance(const Eigen::Vector2d& base) const;
-  // A base pose (joint coordinates) from which `side` reaches `point` within `tolerance` (the
-  // present one if it does, else a step of at most max_step towards it or along the obstacle),
-  // with the arm pose; false if none.
-  bool FindStand(const mjData& data, Side side, const Eigen::Vector3d& base,
-                 const Eigen::Vector3d& point, double tolerance, Eigen::Vector3d* stand,
-                 std::array<double, 4>* arm, std::array<double, 2>* posture, double* residual);
   void Finish(double t, AckResult result, std::string_view reason);
   void BeginSegment(double t);
-  void SetCollides(int object, bool collides);
   void HoldUpright(int side, const mjData& data);
   void KeepUpright(const mjData& data);
 
@@ -275,7 +236,7 @@ class OperatorModel : public control::Controller {
   std::array<int, 2> hand_site_{};
   Eigen::Vector3d body_origin_ = Eigen::Vector3d::Zero();
   const mjModel* model_ = nullptr;
-  MjDataPtr scratch_;  // for planning the inverse kinematics without touching the twin
+  ReachPlanner reach_;  // plans the reaches on a scratch state, never the twin
 
   // the servo references and their velocities (feed-forward)
   std::array<double, kJoints> ref_{}, ref_velocity_{};

@@ -11,6 +11,8 @@ conchrc_add_test(twin_tests
     offscreen_renderer_test.cc
     video_writer_test.cc
     operator_model_test.cc
+    operator_motion_test.cc
+    operator_route_test.cc
     scene_observer_test.cc
     ../control/allocation_counter.cc
   LIBS conchrc::twin conchrc::perception)
