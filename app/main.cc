@@ -13,6 +13,9 @@
 #include "app/run_command.h"
 #include "app/signals.h"
 #include "app/view_command.h"
+#ifdef CONCHRC_WITH_ROS
+#include "app/serve_ros_command.h"
+#endif
 
 int main(int argc, char** argv) {
   CLI::App app{"conchrc: digital twin for concurrent human-robot collaboration (ConcHRC)"};
@@ -27,6 +30,9 @@ int main(int argc, char** argv) {
   conchrc::app::RegisterPerceptionCommand(app);
   conchrc::app::RegisterBenchCommand(app);
   conchrc::app::RegisterViewCommand(app);
+#ifdef CONCHRC_WITH_ROS
+  conchrc::app::RegisterServeRosCommand(app);
+#endif
 
   return conchrc::app::RunToExitCode(app, "conchrc", [&] { app.parse(argc, argv); });
 }

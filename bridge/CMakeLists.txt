@@ -3,6 +3,7 @@
 # robots' ROS interfaces) and `conchrc bridge`. Every dependency is a Debian 12 package
 # (scripts/install-deps.sh). Nothing above control/'s hardware interface sees a ROS type.
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
 pkg_check_modules(CONCHRC_ROS REQUIRED IMPORTED_TARGET
   roscpp std_msgs sensor_msgs geometry_msgs nav_msgs rosgraph_msgs)
 # cv_bridge (images into OpenCV, for the bridge's head camera): its own target, so that serve-ros
@@ -98,7 +99,10 @@ target_link_libraries(conchrc_ros_io
 # The bridge library (C++20, no ROS header): configuration, serve-ros, the bridge.
 add_library(conchrc_bridge
   bridge_config.cc
+  commanded_servos.cc
+  serve_ros.cc
 )
 add_library(conchrc::bridge ALIAS conchrc_bridge)
 target_link_libraries(conchrc_bridge
-  PUBLIC conchrc::options conchrc::twin conchrc::ros_io yaml-cpp)
+  PUBLIC conchrc::options conchrc::twin conchrc::ros_io yaml-cpp
+  PRIVATE nlohmann_json::nlohmann_json)

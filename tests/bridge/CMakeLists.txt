@@ -4,9 +4,13 @@
 conchrc_add_test(bridge_tests
   SOURCES
     bridge_config_test.cc
+    commanded_servos_test.cc
     ros_node_test.cc
+    serve_ros_test.cc
   LIBS conchrc::bridge
 )
+add_dependencies(bridge_tests conchrc)
+target_compile_definitions(bridge_tests PRIVATE CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>")
 
 # The generated message headers are ROS code: C++17 (see bridge/CMakeLists.txt), so their test is
 # an executable of its own rather than a conchrc_add_test (C++20) one.

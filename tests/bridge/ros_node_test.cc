@@ -7,39 +7,20 @@
 #include <memory>
 #include <string>
 
-#include "ros_test_env.h"
-#include "temp_folder.h"
+#include "shared_ros.h"
 
 namespace conchrc::bridge {
 namespace {
 
 class RosNodeTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    folder_ = new conchrc::testing::TempFolder();
-    master_ = new conchrc::testing::RosMaster(folder_->path() / "ros");
-    node_ = new RosNode("conchrc_ros_node_test", master_->uri(), 30.0);
-  }
-  static void TearDownTestSuite() {
-    delete node_;
-    delete master_;
-    delete folder_;
-  }
-
-  // Spins until `done` or 10 s of wall time (a loaded machine delays the first connection).
+  void SetUp() override { node_ = &conchrc::testing::Ros().node; }
   template <typename Predicate>
-  static bool SpinUntil(Predicate done) {
-    for (int i = 0; i < 1000 && !done(); ++i) node_->SpinFor(0.01);
-    return done();
+  bool SpinUntil(Predicate done) {
+    return conchrc::testing::Ros().SpinUntil(done, 10.0);
   }
-
-  static conchrc::testing::TempFolder* folder_;
-  static conchrc::testing::RosMaster* master_;
-  static RosNode* node_;
+  RosNode* node_ = nullptr;
 };
-conchrc::testing::TempFolder* RosNodeTest::folder_ = nullptr;
-conchrc::testing::RosMaster* RosNodeTest::master_ = nullptr;
-RosNode* RosNodeTest::node_ = nullptr;
 
 TEST_F(RosNodeTest, JointCommandsGoThroughRoscppAndBack) {
   std::vector<JointCommandMsg> received;
