@@ -101,6 +101,7 @@ add_library(conchrc_bridge
   bridge_config.cc
   commanded_servos.cc
   serve_ros.cc
+  twin_messages.cc
 )
 add_library(conchrc::bridge ALIAS conchrc_bridge)
 target_link_libraries(conchrc_bridge

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <stdexcept>
 #include <thread>
@@ -15,6 +14,7 @@
 
 #include "bridge/commanded_servos.h"
 #include "bridge/ros_node.h"
+#include "bridge/twin_messages.h"
 #include "twin/egl_context.h"
 #include "twin/imu_sampler.h"
 #include "twin/offscreen_renderer.h"
@@ -38,12 +38,6 @@ struct ServoSet {
     }
     return -1;
   }
-};
-
-// A published joint: the robot's name and the twin joint's addresses.
-struct StateJoint {
-  std::string robot_name;
-  int qpos = -1, dof = -1;
 };
 
 struct GripperStatus {
@@ -88,9 +82,11 @@ class Server {
                                             {youbot.base_theta, "base_theta", 0}};
     base_ = MakeSet("youbot", "youbot_base", {youbot.base_x, youbot.base_y, youbot.base_theta},
                     base, "youbot.base_x", linear);
-    base_theta_qpos_ = cell.model().jnt_qposadr[cell.JointId(youbot.base_theta)];
-    base_x_qpos_ = cell.model().jnt_qposadr[cell.JointId(youbot.base_x)];
-    base_y_qpos_ = cell.model().jnt_qposadr[cell.JointId(youbot.base_y)];
+    const mjModel& model = cell.model();
+    const int x = cell.JointId(youbot.base_x), y = cell.JointId(youbot.base_y),
+              theta = cell.JointId(youbot.base_theta);
+    base_joints_ = {model.jnt_qposadr[x], model.jnt_qposadr[y], model.jnt_qposadr[theta],
+                    model.jnt_dofadr[x],  model.jnt_dofadr[y],  model.jnt_dofadr[theta]};
     for (const JointMapping& m : baxter.joints) baxter_state_.push_back(MakeStateJoint(m));
     for (const JointMapping& m : youbot.joints) youbot_state_.push_back(MakeStateJoint(m));
     for (const BodyMapping& body : config.motion_capture.bodies) {
@@ -103,7 +99,8 @@ class Server {
       mocap_bodies_.push_back(id);
     }
     const mjData& data = *loop_.data();
-    odom_origin_ = {data.qpos[base_x_qpos_], data.qpos[base_y_qpos_], data.qpos[base_theta_qpos_]};
+    odom_origin_ = {data.qpos[base_joints_.x_qpos], data.qpos[base_joints_.y_qpos],
+                    data.qpos[base_joints_.theta_qpos]};
   }
 
   ServeRosStats Run(const std::function<bool()>& stop) {
@@ -141,7 +138,7 @@ class Server {
       ++stats_.steps;
       const double t = loop_.time();
       if (const std::optional<perception::ImuSample> sample = imu.Poll(*loop_.data())) {
-        PublishImu(*sample);
+        imu_.Publish(WatchImu(*sample, config_.operator_imu.frame_id));
       }
       if (clock.Due(t)) clock_.Publish({t});
       if (states.Due(t)) PublishStates(t);
@@ -173,7 +170,7 @@ class Server {
     long long next_ = 1;
   };
 
-  StateJoint MakeStateJoint(const JointMapping& m) const {
+  TwinJoint MakeStateJoint(const JointMapping& m) const {
     const int id = cell_.JointId(m.twin);
     return {m.robot, cell_.model().jnt_qposadr[id], cell_.model().jnt_dofadr[id]};
   }
@@ -400,28 +397,15 @@ class Server {
       vx *= limit / speed;
       vy *= limit / speed;
     }
-    const double theta = loop_.data()->qpos[base_theta_qpos_];
+    const double theta = loop_.data()->qpos[base_joints_.theta_qpos];
     base_.servos->CommandVelocity(0, std::cos(theta) * vx - std::sin(theta) * vy, twist_stamp_);
     base_.servos->CommandVelocity(1, std::sin(theta) * vx + std::cos(theta) * vy, twist_stamp_);
     base_.servos->CommandVelocity(2, twist_->angular[2], twist_stamp_);
   }
 
-  JointStateMsg States(const std::vector<StateJoint>& joints, double t) const {
-    const mjData& d = loop_.data();
-    JointStateMsg m;
-    m.header.stamp = t;
-    for (const StateJoint& j : joints) {
-      m.name.push_back(j.robot_name);
-      m.position.push_back(d.qpos[j.qpos]);
-      m.velocity.push_back(d.qvel[j.dof]);
-      m.effort.push_back(d.qfrc_actuator[j.dof]);
-    }
-    return m;
-  }
-
   void PublishStates(double t) {
-    baxter_states_.Publish(States(baxter_state_, t));
-    youbot_states_.Publish(States(youbot_state_, t));
+    baxter_states_.Publish(JointStates(*loop_.data(), baxter_state_, t));
+    youbot_states_.Publish(JointStates(*loop_.data(), youbot_state_, t));
     stats_.joint_states_published += 2;
     const mjData& d = *loop_.data();
     for (int side = 0; side < 2; ++side) {
@@ -445,72 +429,24 @@ class Server {
       m.state = "{}";
       gripper_states_[static_cast<std::size_t>(side)].Publish(m);
     }
-    // odometry from the start pose, twist in the base frame
-    const double dx = d.qpos[base_x_qpos_] - odom_origin_[0];
-    const double dy = d.qpos[base_y_qpos_] - odom_origin_[1];
-    const double theta = d.qpos[base_theta_qpos_];
-    const double c0 = std::cos(odom_origin_[2]), s0 = std::sin(odom_origin_[2]);
-    OdometryMsg odom;
-    odom.header = {t, config_.youbot.odom_frame};
-    odom.child_frame_id = config_.youbot.base_frame;
-    odom.pose.position = {c0 * dx + s0 * dy, -s0 * dx + c0 * dy, 0.0};
-    const double yaw = theta - odom_origin_[2];
-    odom.pose.orientation = {std::cos(yaw / 2), 0.0, 0.0, std::sin(yaw / 2)};
-    const double* qvel = d.qvel;
-    const int xdof = cell_.model().jnt_dofadr[cell_.JointId(config_.youbot.base_x)];
-    const int ydof = cell_.model().jnt_dofadr[cell_.JointId(config_.youbot.base_y)];
-    const int tdof = cell_.model().jnt_dofadr[cell_.JointId(config_.youbot.base_theta)];
-    odom.twist.linear = {std::cos(theta) * qvel[xdof] + std::sin(theta) * qvel[ydof],
-                         -std::sin(theta) * qvel[xdof] + std::cos(theta) * qvel[ydof], 0.0};
-    odom.twist.angular = {0.0, 0.0, qvel[tdof]};
-    odom_.Publish(odom);
+    odom_.Publish(BaseOdometry(d, base_joints_, odom_origin_, config_.youbot.odom_frame,
+                               config_.youbot.base_frame, t));
   }
 
   void PublishMocap(double t) {
-    const mjData& d = *loop_.data();
+    // after mj_step xpos and xquat are those of the state before the step
+    const double stamp = t - cell_.model().opt.timestep;
     for (std::size_t i = 0; i < mocap_bodies_.size(); ++i) {
-      const int b = mocap_bodies_[i];
-      PoseStampedMsg m;
-      // after mj_step xpos and xquat are those of the state before the step
-      m.header = {t - cell_.model().opt.timestep, config_.motion_capture.frame_id};
-      m.pose.position = {d.xpos[3 * b], d.xpos[3 * b + 1], d.xpos[3 * b + 2]};
-      m.pose.orientation = {d.xquat[4 * b], d.xquat[4 * b + 1], d.xquat[4 * b + 2],
-                            d.xquat[4 * b + 3]};
-      poses_[i].Publish(m);
+      poses_[i].Publish(
+          BodyPose(*loop_.data(), mocap_bodies_[i], config_.motion_capture.frame_id, stamp));
     }
   }
 
   void PublishImage(twin::OffscreenRenderer* renderer, int camera_id, double t) {
     const twin::Frame frame = renderer->RenderCameraId(
         loop_.data(), camera_id, config_.baxter.camera_width, config_.baxter.camera_height);
-    cv::Mat rgb;
-    cv::cvtColor(frame.bgr, rgb, cv::COLOR_BGR2RGB);
-    ImageMsg m;
-    m.header = {t, config_.baxter.camera};
-    m.width = static_cast<std::uint32_t>(rgb.cols);
-    m.height = static_cast<std::uint32_t>(rgb.rows);
-    m.encoding = "rgb8";
-    m.step = static_cast<std::uint32_t>(rgb.cols * 3);
-    m.data.resize(static_cast<std::size_t>(m.step) * m.height);
-    for (int row = 0; row < rgb.rows; ++row) {
-      std::copy_n(rgb.ptr<std::uint8_t>(row), m.step, m.data.data() + row * m.step);
-    }
-    image_.Publish(m);
+    image_.Publish(RgbImage(frame.bgr, config_.baxter.camera, t));
     ++stats_.images_published;
-  }
-
-  void PublishImu(const perception::ImuSample& sample) {
-    ImuMsg m;
-    m.header = {sample.time_s, config_.operator_imu.frame_id};
-    m.orientation_covariance[0] = -1.0;  // no orientation estimate
-    for (int i = 0; i < 3; ++i) {
-      m.linear_acceleration[static_cast<std::size_t>(i)] =
-          sample.accel_g(i) * twin::kStandardGravity;
-      m.angular_velocity[static_cast<std::size_t>(i)] =
-          sample.gyro_rad_s ? (*sample.gyro_rad_s)(i) : 0.0;
-    }
-    if (!sample.gyro_rad_s) m.angular_velocity_covariance[0] = -1.0;
-    imu_.Publish(m);
   }
 
   // Keeps simulated time at real_time_factor x wall time (sleeps when ahead).
@@ -529,9 +465,9 @@ class Server {
   std::vector<ServoSet> limbs_, grippers_;  // left, right
   ServoSet head_, youbot_arm_, youbot_gripper_, base_;
   std::array<GripperStatus, 2> gripper_status_;
-  std::vector<StateJoint> baxter_state_, youbot_state_;
+  std::vector<TwinJoint> baxter_state_, youbot_state_;
+  PlanarBase base_joints_;
   std::vector<int> mocap_bodies_;
-  int base_x_qpos_ = -1, base_y_qpos_ = -1, base_theta_qpos_ = -1;
   std::array<double, 3> odom_origin_{};
   std::optional<TwistMsg> twist_;
   double twist_stamp_ = 0.0;

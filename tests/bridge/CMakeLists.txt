@@ -7,6 +7,7 @@ conchrc_add_test(bridge_tests
     commanded_servos_test.cc
     ros_node_test.cc
     serve_ros_test.cc
+    twin_messages_test.cc
   LIBS conchrc::bridge
 )
 add_dependencies(bridge_tests conchrc)
