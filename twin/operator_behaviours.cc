@@ -77,6 +77,12 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
 
   plan_size_ = 0;
   planned_posture_ = {ref_[kPostureOffset], ref_[kPostureOffset + 1]};
+  posture_pending_ = false;
+  planned_base_ = base_now;
+  for (std::size_t s = 0; s < 2; ++s) {
+    const auto first = static_cast<std::size_t>(ArmOffset(s == 0 ? Side::kRight : Side::kLeft));
+    for (std::size_t i = 0; i < 4; ++i) planned_arm_[s][i] = ref_[first + i];
+  }
   current_ = OperatorAck{};
   current_.behaviour = b;
   current_.start_time = data.time;
@@ -90,15 +96,13 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
   double residual = 0.0;
   Eigen::Vector3d stand = base_now;
   Posture posture = planned_posture_;
-  const auto adopt = [&](const Posture& to) {
-    AddPosture(to, PostureSeconds(planned_posture_, to));
-  };
+  const auto adopt = [&](const Posture& to) { AddPosture(to); };
   const auto stand_up = [&] { adopt(kUpright); };
   // `approach`: the hand goes to point + approach first, then straight in (zero: directly)
   // `precise`: where the hand can, it gets within kPreciseReach of the point (a put-down lets go
   // of the object just above the table, not a free fall of up to reach_tolerance)
   const auto reach = [&](const Eigen::Vector3d& base, const Eigen::Vector3d& point,
-                         const Eigen::Vector3d& approach, double seconds, bool precise = false) {
+                         const Eigen::Vector3d& approach, double width, bool precise = false) {
     // find where to stand (a step towards the point if needed) and how to bend, then reach
     if (!(precise && reach_.FindStand(data, side, base, point, kPreciseReach, &stand, &q, &posture,
                                       &residual)) &&
@@ -116,12 +120,13 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
       double before_residual = 0.0;
       if (reach_.PlanReach(data, side, stand, point + approach, 0.0, &before, &before_residual,
                            posture)) {
-        AddArm(side, before, ArmSeconds(seconds));
-        AddArm(side, q, ArmSeconds(0.5));
+        // the transport towards the approach point, then the slower, precise final phase
+        AddReach(side, before, 2.0 * approach.norm());
+        AddReach(side, q, width);
         return true;
       }
     }
-    AddArm(side, q, ArmSeconds(seconds));
+    AddReach(side, q, width);
     return true;
   };
   const auto step_back = [&] {
@@ -164,13 +169,13 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
       AddWalk(base_now, JointBase(request.base));
       break;
     case Behaviour::kReach:
-      if (!reach(base_now, request.point, Eigen::Vector3d::Zero(), 0.9)) {
+      if (!reach(base_now, request.point, Eigen::Vector3d::Zero(), 0.05)) {
         return reject_reach(request.point);
       }
       break;
     case Behaviour::kRetract:
-      AddArm(side, held_[side_k] >= 0 ? kCarry : kRest, ArmSeconds(0.8));
       stand_up();
+      AddReach(side, held_[side_k] >= 0 ? kCarry : kRest, 0.15);
       break;
     case Behaviour::kTake: {
       const Eigen::Vector3d object = object_position(request.object);
@@ -185,13 +190,13 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
         near_side -= 0.02 * toward;
         approach = -0.1 * toward;  // from 10 cm before it, level
       }
-      if (!reach(base_now, near_side, approach, 0.9)) return reject_reach(object);
+      if (!reach(base_now, near_side, approach, 0.03)) return reject_reach(object);
       Segment& attach = Push(SegmentKind::kAttach);
       attach.side = side_index;
       attach.object = request.object;
-      AddWait(0.15);
-      AddArm(side, kCarry, ArmSeconds(0.8));
-      stand_up();
+      AddWait(0.15);  // the fingers close
+      stand_up();     // straightening up as the arm brings the object in
+      AddReach(side, kCarry, 0.15);
       step_back();
       break;
     }
@@ -199,7 +204,7 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
       // whatever way it was taken, an object is put down standing, and it meets the table
       Push(SegmentKind::kReadyToPlace).side = side_index;
       const Eigen::Vector3d hand = hand_for_object(request.point);
-      if (!reach(base_now, hand, Eigen::Vector3d(0, 0, 0.08), 0.9, /*precise=*/true)) {
+      if (!reach(base_now, hand, Eigen::Vector3d(0, 0, 0.08), 0.02, /*precise=*/true)) {
         return reject_reach(hand);
       }
       Segment& release = Push(SegmentKind::kRelease);
@@ -214,16 +219,16 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
       if (reach_.PlanReach(data, side, stand,
                            hand + Eigen::Vector3d(0.12 * back.x(), 0.12 * back.y(), 0.0), 0.0,
                            &away, &residual, posture)) {
-        AddArm(side, away, ArmSeconds(0.5));
+        AddReach(side, away, 0.1);
       }
       ArmPose up{};
       if (reach_.PlanReach(data, side, stand,
                            hand + Eigen::Vector3d(0.12 * back.x(), 0.12 * back.y(), 0.1), 0.0, &up,
                            &residual, posture)) {
-        AddArm(side, up, ArmSeconds(0.4));
+        AddReach(side, up, 0.1);
       }
-      AddArm(side, kRest, ArmSeconds(0.8));
       stand_up();
+      AddReach(side, kRest, 0.2);
       step_back();
       break;
     }
@@ -239,8 +244,10 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
                                       : Normal(1.0, config_.gesture_amplitude_sd, 0.75, 1.25);
       current_.sloppy = sloppy;
       const ArmPose& goal = b == Behaviour::kPickUpGesture ? kGestureUp : kGestureDown;
-      AddArm(side, kReady, ArmSeconds(0.7));
-      AddWait(std::uniform_real_distribution<double>(0.2, 0.5)(rng_));
+      // the stroke, hold and return are what the gesture models were trained on; the lead-in to
+      // the ready pose is a reach, and a short pause before the stroke
+      AddReach(side, kReady, 0.15);
+      AddWait(pace_ * std::uniform_real_distribution<double>(0.1, 0.25)(rng_));
       ArmPose stroke{};
       for (std::size_t i = 0; i < 4; ++i) {
         // every performance slightly different: amplitude and a little per-joint scatter
@@ -258,7 +265,7 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
     case Behaviour::kInspect: {
       const double total =
           std::clamp(LogNormal(config_.inspect_median_s, config_.inspect_log_sigma), 1.5, 30.0);
-      AddArm(side, kChest, ArmSeconds(0.8));
+      AddReach(side, kChest, 0.15);
       // turn the object back and forth with the wrist, about 1.2 s per half turn
       double left = total - 0.8;
       ArmPose turned = kChest;
@@ -272,7 +279,7 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
       }
       turned[3] = 0.0;
       AddArm(side, turned, 0.5);
-      AddArm(side, kCarry, ArmSeconds(0.6));
+      AddReach(side, kCarry, 0.15);
       break;
     }
     case Behaviour::kPutIntoBox: {
@@ -294,13 +301,13 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
       }
       if (!reachable) return reject_reach(drop);
       adopt(posture);
-      AddArm(side, q, ArmSeconds(1.0));
+      AddReach(side, q, 0.15);  // anywhere over the box's opening will do
       Segment& release = Push(SegmentKind::kRelease);
       release.side = side_index;
-      AddWait(0.3);
-      AddArm(side, kRest, ArmSeconds(0.8));
+      AddWait(0.15);
       stand_up();
-      AddWalk(box_stand, base_now);
+      AddReach(side, kRest, 0.2);
+      AddWalk(box_stand, request.return_to ? JointBase(*request.return_to) : base_now);
       break;
     }
     case Behaviour::kFetch: {
@@ -324,35 +331,38 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
           reach_.PlanReach(data, side, floor_stand, object + Eigen::Vector3d(0, 0, 0.08), 0.0,
                            &over, &residual, posture);
       adopt(posture);
-      AddArm(side, from_above ? over : at_object, ArmSeconds(1.2));
-      AddArm(side, at_object, ArmSeconds(0.5));
+      AddReach(side, from_above ? over : at_object, 0.1);
+      AddReach(side, at_object, 0.03);
       Segment& attach = Push(SegmentKind::kAttach);
       attach.side = side_index;
       attach.object = request.object;
       attach.upright = true;
       AddWait(0.15);
-      AddArm(side, kCarry, ArmSeconds(1.0));
       stand_up();
+      AddReach(side, kCarry, 0.15);
       AddWalk(floor_stand, JointBase(request.base));
       break;
     }
     case Behaviour::kFinalCheck: {
       // look at the faulty box, the table, the non-faulty box (turning the body), then back
+      // a glance at each (fixations of a few hundred ms each), the body turning between them
       const double total = std::clamp(
-          LogNormal(config_.final_check_median_s, config_.final_check_log_sigma), 4.0, 60.0);
+          LogNormal(config_.final_check_median_s, config_.final_check_log_sigma), 2.5, 30.0);
       const double yaw0 = base_now.z();
-      const double look = 0.5;
-      AddYaw(yaw0 + look, 0.9);
-      AddWait(total / 3.0 - 0.9);
-      AddYaw(yaw0, 0.9);
-      AddWait(total / 3.0 - 1.2);
-      AddYaw(yaw0 - look, 0.9);
-      AddWait(total / 3.0 - 1.5);
-      AddYaw(yaw0, 0.9);
+      const double look = 0.5, turn = TurnSeconds(look);
+      const double dwell = std::max(0.2, (total - 4.0 * turn) / 3.0);
+      AddYaw(yaw0 + look, turn);
+      AddWait(dwell);
+      AddYaw(yaw0, turn);
+      AddWait(dwell);
+      AddYaw(yaw0 - look, turn);
+      AddWait(dwell);
+      AddYaw(yaw0, turn);
       break;
     }
   }
   (void)arm_now;
+  FlushPosture();
   active_ = true;
   segment_ = 0;
   segment_started_ = false;

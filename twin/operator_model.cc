@@ -63,11 +63,17 @@ OperatorModel::OperatorModel(OperatorModelConfig config, std::mt19937_64& rng, O
       !(config.walk_speed_mean > 0) || !(config.walk_acceleration > 0) ||
       !(config.turn_speed > 0) || !(config.reach_tolerance > 0) || !(config.walk_tolerance > 0) ||
       !(config.reaction_min_s <= config.reaction_max_s) ||
-      !(config.walk_speed_min > 0 && config.walk_speed_min <= config.walk_speed_max)) {
+      !(config.walk_speed_min > 0 && config.walk_speed_min <= config.walk_speed_max) ||
+      !(config.side_step_max >= 0) || !(config.side_step_speed > 0) || !(config.turn_base_s >= 0) ||
+      !(config.fitts_a_s >= 0) || !(config.fitts_b_s > 0) || !(config.arm_min_s > 0) ||
+      !(config.arm_duration_log_sigma >= 0) || !(config.pace_log_sigma >= 0)) {
     throw control::ControllerConfigError(
         "operator model: probabilities must be 0..1, durations, speeds and tolerances > 0, "
         "minima <= maxima");
   }
+  // this run's operator: one pace for all their motions (drawn first, from the caller's seed)
+  std::normal_distribution<double> normal(0.0, 1.0);
+  pace_ = std::clamp(std::exp(config.pace_log_sigma * normal(rng_)), 0.7, 1.4);
 }
 
 OperatorModel::~OperatorModel() = default;
@@ -169,7 +175,9 @@ void OperatorModel::BeginSegment(double t) {
     line_from_ = Eigen::Vector2d(ref_[0], ref_[1]);
     const double length =
         (Eigen::Vector2d(segment.target[0], segment.target[1]) - line_from_).norm();
-    segment.duration = TrapezoidDuration(length, segment.speed, segment.acceleration);
+    // walking and turning at once: the slower of the two sets the segment's duration
+    const double walk = TrapezoidDuration(length, segment.speed, segment.acceleration);
+    segment.duration = (segment.mask & (1u << 2)) != 0 ? std::max(walk, segment.duration) : walk;
   }
 }
 
@@ -230,7 +238,8 @@ control::UpdateResult OperatorModel::Update(double t, double /*dt*/, const mjMod
         const double u = segment.duration > 0 ? std::min(elapsed / segment.duration, 1.0) : 1.0;
         const double s = MinJerk(u),
                      rate = segment.duration > 0 ? MinJerkRate(u) / segment.duration : 0;
-        for (int i = segment.first; i < segment.first + segment.count; ++i) {
+        for (int i = 0; i < kJoints; ++i) {
+          if ((segment.mask & (1u << i)) == 0) continue;
           const auto k = static_cast<std::size_t>(i);
           const double delta = segment.target[k] - segment_from_[k];
           ref_[k] = segment_from_[k] + delta * s;
@@ -252,10 +261,17 @@ control::UpdateResult OperatorModel::Update(double t, double /*dt*/, const mjMod
         ref_[1] = line_from_.y() + direction.y() * s;
         ref_velocity_[0] = direction.x() * v;
         ref_velocity_[1] = direction.y() * v;
+        if ((segment.mask & (1u << 2)) != 0) {
+          const double u = segment.duration > 0 ? std::min(elapsed / segment.duration, 1.0) : 1.0;
+          const double delta = segment.target[2] - segment_from_[2];
+          ref_[2] = segment_from_[2] + delta * MinJerk(u);
+          ref_velocity_[2] = u < 1.0 ? delta * MinJerkRate(u) / segment.duration : 0.0;
+        }
         finished = elapsed >= segment.duration;
         if (finished) {
           ref_[0] = goal.x(), ref_[1] = goal.y();
           ref_velocity_[0] = ref_velocity_[1] = 0.0;
+          if ((segment.mask & (1u << 2)) != 0) ref_[2] = segment.target[2], ref_velocity_[2] = 0.0;
         }
         break;
       }

@@ -4,9 +4,10 @@
 // The planner (through app/scenario) asks for a behaviour with Start; the model plans it at once
 // (walking path, inverse kinematics of the reaches, every duration drawn from the seed) into a
 // short list of motion segments, which Update plays with smooth profiles: minimum-jerk joint
-// motions for the arms and the yaw, trapezoidal speed profiles (walking speed and acceleration
-// limited) for the base. When a behaviour ends, an acknowledgement (done or failed, a reason, the
-// simulated duration) is queued for the caller to poll.
+// motions for the arms, the trunk and the yaw (Flash & Hogan 1985), trapezoidal speed profiles
+// for the base, the body turning while it walks. When a behaviour ends, an acknowledgement (done
+// or failed, a reason, the simulated duration) is queued for the caller to poll. The human
+// rates and their sources: docs/operator.md.
 //
 // Frames and units: world frame of the cell (x from Baxter towards the operator, z up), metres,
 // radians, seconds of simulated time. A "base pose" is the operator's floor position (x, y) and
@@ -14,18 +15,23 @@
 // the operator body's position in the model (operator_x = world x - body x).
 //
 // Natural variability (all drawn from the caller's std::mt19937_64, so one seed gives one run):
-// - reaction time before every behaviour: log-normal, median 0.5 s, log-sigma 0.35, clamped to
-//   0.15 .. 2.0 s (simple reaction times of adults are ~0.2-0.3 s; choice reactions to a
-//   suggestion on a screen are slower, around half a second, with a right-skewed distribution);
-// - walking speed: normal, mean 1.0 m/s, sd 0.1, clamped 0.6 .. 1.4 m/s (preferred human walking
-//   speed is ~1.2-1.4 m/s outdoors, slower in a small cell), acceleration 0.8 m/s^2;
-// - arm motion durations: a nominal duration per motion times a log-normal factor (median 1,
-//   log-sigma 0.15);
+// - the run's pace: every motion duration times one log-normal factor (median 1, log-sigma
+//   pace_log_sigma 0.12, clamped 0.7 .. 1.4), drawn when the model is made;
+// - reaction time before a behaviour that reacts (the first of an action): log-normal, median
+//   0.5 s, log-sigma 0.35, clamped to 0.15 .. 2.0 s (choice reactions to a suggestion on a
+//   screen, right-skewed);
+// - walking speed: normal, mean 1.3 m/s, sd 0.1, clamped 0.9 .. 1.6 m/s (comfortable adult
+//   gait, 1.27-1.46 m/s), acceleration 1.5 m/s^2; walks up to 1 m are side steps (<= 0.8 m/s);
+//   a turn of dyaw lasts 0.25 s + dyaw / (3 rad/s), during the walk where there is one;
+// - arm reaches: Fitts' law MT = a + b log2(D / W + 1) on the hand's travel D to a target W
+//   wide (a 0.1 s, b 0.15 s/bit), times a log-normal factor (median 1, log-sigma 0.1); the
+//   trunk leans or squats together with the arm's reach;
 // - gestures: amplitude factor normal(1, 0.08), stroke duration normal(0.55, 0.07) s, hold at
-//   the end of the stroke normal(0.3, 0.08) s; with probability sloppy_gesture_probability the
-//   amplitude factor is 0.15 .. 0.3 instead (a gesture too small to be recognised);
+//   the end of the stroke normal(0.3, 0.08) s (what the HAR models were trained on); with
+//   probability sloppy_gesture_probability the amplitude factor is 0.15 .. 0.3 instead (a
+//   gesture too small to be recognised);
 // - inspection by hand: log-normal, median 6 s, log-sigma 0.3; final check: log-normal, median
-//   12 s, log-sigma 0.25;
+//   4.5 s, log-sigma 0.25;
 // - deviation from a suggestion: DrawDeviation() is true with deviation_probability; what the
 //   operator does instead is the application's choice.
 //
@@ -78,6 +84,8 @@ struct OperatorRequest {
   int object = -1;                                  // index into Cell::objects()
   double duration = 1.0;                            // kIdle only [s]
   bool react = true;                                // wait a drawn reaction time first
+  // kPutIntoBox: where to walk afterwards (world x, y, yaw); none: back to where it started
+  std::optional<Eigen::Vector3d> return_to;
 };
 
 enum class AckResult { kDone, kFailed };
@@ -111,18 +119,29 @@ struct OperatorModelConfig {
   double reaction_median_s = 0.5;
   double reaction_log_sigma = 0.35;
   double reaction_min_s = 0.15, reaction_max_s = 2.0;
-  double walk_speed_mean = 1.0, walk_speed_sd = 0.1;  // m/s
-  double walk_speed_min = 0.6, walk_speed_max = 1.4;
-  double walk_acceleration = 0.8;  // m/s^2
-  double turn_speed = 2.0;         // peak-ish yaw rate, rad/s (the turn lasts |dyaw| / this + 0.3)
-  double arm_duration_log_sigma = 0.15;
+  double walk_speed_mean = 1.3, walk_speed_sd = 0.1;  // m/s
+  double walk_speed_min = 0.9, walk_speed_max = 1.6;
+  double walk_acceleration = 1.5;  // m/s^2
+  // Walks up to this far are side steps (no route, the body turns while stepping) at most at
+  // side_step_speed [m, m/s].
+  double side_step_max = 1.0, side_step_speed = 0.8;
+  // A turn of |dyaw| lasts turn_base_s + |dyaw| / turn_speed (a half turn about 1.3 s).
+  double turn_speed = 3.0;  // rad/s
+  double turn_base_s = 0.25;
+  // Arm reaches: Fitts' law (Shannon form) MT = a + b log2(D / W + 1) with D the hand's travel
+  // and W the target's width [s, s/bit]; at least arm_min_s.
+  double fitts_a_s = 0.1, fitts_b_s = 0.15, arm_min_s = 0.25;
+  double arm_duration_log_sigma = 0.1;
+  // The operator's pace in this run: every motion duration times a log-normal factor (median
+  // 1) drawn once per model.
+  double pace_log_sigma = 0.12;
   double gesture_amplitude_sd = 0.08;
   double gesture_stroke_mean_s = 0.55, gesture_stroke_sd_s = 0.07;
   double gesture_hold_mean_s = 0.3, gesture_hold_sd_s = 0.08;
   double sloppy_gesture_probability = 0.05;
   double deviation_probability = 0.1;
   double inspect_median_s = 6.0, inspect_log_sigma = 0.3;
-  double final_check_median_s = 12.0, final_check_log_sigma = 0.25;
+  double final_check_median_s = 4.5, final_check_log_sigma = 0.25;
   // A reach is accepted when the inverse kinematics brings the hand this close [m].
   double reach_tolerance = 0.03;
   // A walk ends when the base is this close to its goal (and nearly still) [m].
@@ -190,8 +209,9 @@ class OperatorModel : public control::Controller {
   struct Segment {
     SegmentKind kind = SegmentKind::kWait;
     double duration = 0.0;  // planned [s] (kSettleBase: timeout)
-    // kJoints: target of joints [first, first + count) of kJoints; min-jerk from the present ref
-    int first = 0, count = 0;
+    // kJoints: the joints of `mask` (bit i: joint i of kJoints) move to `target` on a min-jerk
+    // profile from the present ref; kBase with bit 2: the yaw turns during the walk
+    unsigned mask = 0;
     std::array<double, kJoints> target{};
     // kBase: straight line to target[0..1] with a trapezoidal profile at speed / acceleration
     double speed = 1.0, acceleration = 0.8;
@@ -205,15 +225,21 @@ class OperatorModel : public control::Controller {
   };
 
   // plan builders (Start only: operator_plan.cc)
-  void AddPosture(const std::array<double, 2>& posture, double seconds);
+  // The trunk goes to `posture` with the next arm motion (a person leans as they reach), or on
+  // its own before anything else.
+  void AddPosture(const std::array<double, 2>& posture);
+  void FlushPosture();
   void AddWait(double seconds);
+  // An arm motion to `q` lasting `seconds`, or (AddReach) as long as Fitts' law says for the
+  // hand's travel to a target `width` wide [m].
   void AddArm(Side side, const std::array<double, 4>& q, double seconds);
+  void AddReach(Side side, const std::array<double, 4>& q, double width);
   void AddYaw(double yaw, double seconds);
+  double TurnSeconds(double amount) const;
   void AddWalk(const Eigen::Vector3d& from, const Eigen::Vector3d& to);
-  void AddBaseLine(double x, double y, double speed);
+  void AddBaseLine(double x, double y, double speed, double yaw, double turn_seconds);
   void AddMark(int mark);
   Segment& Push(SegmentKind kind);
-  double ArmSeconds(double nominal);
   double LogNormal(double median, double log_sigma);
   double Normal(double mean, double sd, double lo, double hi);
   Eigen::Vector3d JointBase(const Eigen::Vector3d& world) const;  // world pose -> base refs
@@ -243,7 +269,14 @@ class OperatorModel : public control::Controller {
 
   // the plan
   std::array<Segment, kMaxSegments> plan_{};
-  std::array<double, 2> planned_posture_{};  // the posture at the end of the plan so far
+  // the body at the end of the plan so far: posture, arms, base (joint coordinates)
+  std::array<double, 2> planned_posture_{};
+  std::array<std::array<double, 4>, 2> planned_arm_{};
+  Eigen::Vector3d planned_base_ = Eigen::Vector3d::Zero();
+  bool posture_pending_ = false;
+  std::array<double, 2> posture_from_{};  // where a pending posture change starts
+  double posture_seconds_ = 0.0;          // and how long it takes
+  double pace_ = 1.0;                     // this run's pace factor (pace_log_sigma)
   int plan_size_ = 0, segment_ = 0;
   bool active_ = false, segment_started_ = false;
   double segment_start_ = 0.0;

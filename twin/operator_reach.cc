@@ -24,6 +24,25 @@ void ReachPlanner::Bind(const mjModel& model, const OperatorJointMap& joints,
   config_ = limits;
 }
 
+Eigen::Vector3d ReachPlanner::HandAt(Side side, const Eigen::Vector3d& base, const Posture& posture,
+                                     const ArmPose& arm) {
+  mjData* d = scratch_.get();
+  const std::array<double, 3> xyz = {base.x(), base.y(), base.z()};
+  for (std::size_t i = 0; i < 3; ++i) d->qpos[qpos_[i]] = xyz[i];
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::size_t k = static_cast<std::size_t>(kPostureOffset) + i;
+    d->qpos[qpos_[k]] = std::clamp(posture[i], lower_[k], upper_[k]);
+  }
+  const auto off = static_cast<std::size_t>(ArmOffset(side));
+  for (std::size_t i = 0; i < 4; ++i) {
+    d->qpos[qpos_[off + i]] = std::clamp(arm[i], lower_[off + i], upper_[off + i]);
+  }
+  mj_kinematics(model_, d);
+  const int site = hand_site_[side == Side::kRight ? 0 : 1];
+  return Eigen::Vector3d(d->site_xpos[3 * site], d->site_xpos[3 * site + 1],
+                         d->site_xpos[3 * site + 2]);
+}
+
 bool ReachPlanner::PlanReach(const mjData& data, Side side, const Eigen::Vector3d& base,
                              const Eigen::Vector3d& point, double wrist, ArmPose* arm,
                              double* residual, const Posture& posture) {

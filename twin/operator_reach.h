@@ -61,6 +61,10 @@ class ReachPlanner {
   bool PlanReachAnyPosture(const mjData& data, Side side, const Eigen::Vector3d& base,
                            const Eigen::Vector3d& point, ArmPose* arm, Posture* posture,
                            double* residual);
+  // Where the `side` hand site is (world [m]) with the base at `base`, the trunk in `posture`
+  // and the arm in `arm` (the operator's chain alone: the rest of the state does not move it).
+  Eigen::Vector3d HandAt(Side side, const Eigen::Vector3d& base, const Posture& posture,
+                         const ArmPose& arm);
   // How far a base position (joint coordinates) is outside the obstacle grown by body_radius
   // [m] (negative: inside).
   double Clearance(const Eigen::Vector2d& base) const;

@@ -40,7 +40,7 @@ struct ScenarioConfig {
   double min_confidence = 0.7;  // below: na
   // Operator variability.
   double reaction_median = 0.5;  // [s]
-  double walk_speed = 1.0;       // [m/s]
+  double walk_speed = 1.3;       // [m/s] (comfortable adult gait, docs/operator.md)
   double deviation = 0.0;        // probability of not following a suggestion
   // Scene perception: the motion-capture stand-in that grounds the robots' knowledge base
   // (app/scenario/execution_adapter.h, SceneFeed; docs/scenario.md). The noise defaults are of

@@ -141,8 +141,8 @@ std::vector<SimulatedOperator::Step> SimulatedOperator::OperatorPlan(const Opera
           truth == "FAULTY" || (truth == "NA" && std::bernoulli_distribution(0.5)(judgement_rng_));
       Step s = step(B::kPutIntoBox);
       s.request.point = faulty ? places_.faulty_box_top : places_.non_faulty_box_top;
+      s.request.return_to = places_.operator_base;  // from the box straight back to the station
       steps.push_back(s);
-      steps.push_back(walk(places_.operator_base));
       break;
     }
     case OperatorAction::kFinalCheck: {
@@ -175,6 +175,9 @@ std::vector<SimulatedOperator::Step> SimulatedOperator::OperatorPlan(const Opera
     }
   }
   if (deviates) event_("deviation", {{"agent", "operator"}, {"action", task.name}});
+  // One reaction to the suggestion: the behaviours of an action follow one another without a
+  // new one each (a person who walks to the youBot to take an object does not pause between).
+  for (std::size_t i = 1; i < steps.size(); ++i) steps[i].request.react = false;
   return steps;
 }
 

@@ -32,7 +32,7 @@ inspection:
 
 operator:
   reaction_median: 0.5           # [s]
-  walk_speed: 1.0                # [m/s]
+  walk_speed: 1.3                # [m/s] comfortable adult gait (docs/operator.md)
   deviation: 0.05                # probability of not following a suggestion at once
 
 scene:                           # the motion-capture stand-in (paper: 8 OptiTrack Flex 13 cameras)

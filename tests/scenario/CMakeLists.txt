@@ -2,4 +2,5 @@ conchrc_add_test(scenario_tests
   SOURCES
     scenario_test.cc
     action_table_test.cc
+    operator_timing_test.cc
   LIBS conchrc::scenario)

@@ -130,6 +130,59 @@ TEST_F(OperatorModelTest, WalksToAPlaceAroundTheTable) {
   EXPECT_GT(closest, 0.15);  // the body's centre stayed off the table's edge
 }
 
+// Issue 16: a step along the table's edge (from the station to the youBot's hand-over place) is
+// a side step at human speed, turning on the way, not a detour round the table's corner.
+TEST_F(OperatorModelTest, SideStepsAlongTheTableEdgeAtHumanSpeed) {
+  const Eigen::Vector3d home = op_->BasePose(*loop_->data());
+  OperatorRequest walk;
+  walk.behaviour = Behaviour::kWalk;
+  walk.base = Eigen::Vector3d(home.x(), home.y() + 0.4, kPi / 2);
+  walk.react = false;
+  const StartResult start = op_->Start(walk, *loop_->data());
+  ASSERT_TRUE(start.accepted) << start.reason;
+  double off_line = 0.0, fastest = 0.0;
+  Eigen::Vector3d previous = home;
+  while (op_->busy()) {
+    ASSERT_TRUE(loop_->Step()) << loop_->warnings();
+    const Eigen::Vector3d here = op_->BasePose(*loop_->data());
+    off_line = std::max(off_line, std::abs(here.x() - home.x()));
+    fastest = std::max(fastest, (here - previous).head<2>().norm() / loop_->model().opt.timestep);
+    previous = here;
+  }
+  const OperatorAck ack = *op_->PopAck();
+  EXPECT_EQ(ack.result, AckResult::kDone) << ack.reason;
+  EXPECT_LT(off_line, 0.03);  // straight along the edge
+  EXPECT_LE(fastest, 1.0);    // a side step, slower than walking
+  EXPECT_GT(ack.duration, 0.5);
+  EXPECT_LT(ack.duration, 2.0);  // the turn (a quarter) during the step
+  EXPECT_NEAR(op_->BasePose(*loop_->data()).z(), kPi / 2, 0.03);
+}
+
+// Fitts' law: the same target width, twice the distance, a longer reach; both within the
+// durations of human aimed arm movements (a few tenths of a second to about a second).
+TEST_F(OperatorModelTest, AFartherReachLastsLongerAsFittsLawSays) {
+  const Eigen::Vector3d hand = op_->HandPosition(*loop_->data(), Side::kRight);
+  const Eigen::Vector3d base = op_->BasePose(*loop_->data());
+  const Eigen::Vector3d forward(std::cos(base.z()), std::sin(base.z()), 0.0);
+  std::vector<double> durations;
+  for (const double distance : {0.15, 0.3}) {
+    OperatorRequest retract;
+    retract.behaviour = Behaviour::kRetract;
+    retract.react = false;
+    ASSERT_EQ(Run(retract).result, AckResult::kDone);
+    OperatorRequest reach;
+    reach.behaviour = Behaviour::kReach;
+    reach.react = false;
+    reach.point = hand + distance * forward + Eigen::Vector3d(0, 0, 0.25);
+    const OperatorAck ack = Run(reach);
+    ASSERT_EQ(ack.result, AckResult::kDone) << ack.reason;
+    durations.push_back(ack.duration);
+  }
+  EXPECT_GT(durations[1], durations[0]);
+  EXPECT_GT(durations[0], 0.25);
+  EXPECT_LT(durations[1], 1.5);
+}
+
 TEST_F(OperatorModelTest, ReachesAPointWithEitherHand) {
   for (const Side side : {Side::kRight, Side::kLeft}) {
     OperatorRequest reach;
