@@ -143,7 +143,11 @@ class Server {
       if (clock.Due(t)) clock_.Publish({t});
       if (states.Due(t)) PublishStates(t);
       if (mocap.Due(t)) PublishMocap(t);
-      if (renderer && camera.Due(t)) PublishImage(renderer.get(), camera_id, t);
+      // rendering is the costly part (about 0.1 s per 800x800 frame on a software renderer):
+      // only when someone subscribes to the camera
+      if (renderer && camera.Due(t) && image_.subscribers() > 0) {
+        PublishImage(renderer.get(), camera_id, t);
+      }
       Pace(t - t0, wall0);
     }
     // the robots stop first: every command dropped, the servos hold

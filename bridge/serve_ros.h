@@ -7,8 +7,9 @@
 //            HeadPanCommand; youBot cmd_vel (Twist), brics_actuator arm velocities and positions
 //            and gripper positions (with the driver's unit strings);
 //   publishes Baxter /robot/joint_states and gripper EndEffectorState, the head camera Image
-//            (rgb8), youBot joint_states and odom, a PoseStamped per motion-capture body (the
-//            twin's true poses) and the operator's watch as sensor_msgs/Imu (twin::ImuSampler);
+//            (rgb8, rendered only while someone subscribes), youBot joint_states and odom, a
+//            PoseStamped per motion-capture body (the twin's true poses) and the operator's watch
+//            as sensor_msgs/Imu (twin::ImuSampler);
 // with the topic names, joint names, rates and limits of the bridge file (bridge_config.h).
 //
 // Commands are clamped to the configured limits and the joint ranges; a velocity command that is
