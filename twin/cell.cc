@@ -395,9 +395,18 @@ Assembly Assemble(const CellConfig& config) {
   return assembly;
 }
 
-MjModelPtr Compile(const AssembledCell& cell, const std::string& mjcf, const std::string& what) {
+// Which images a compile gets: the objects' real textures, or an 8x8 grey stand-in for each
+// (the same MJCF, so every array but the texture data compiles identically).
+enum class Textures { kReal, kPlaceholder };
+
+MjModelPtr Compile(const AssembledCell& cell, const std::string& mjcf, const std::string& what,
+                   Textures textures) {
   Vfs vfs;
-  for (const auto& [name, bytes] : cell.assets) {
+  const std::vector<unsigned char> placeholder =
+      textures == Textures::kPlaceholder ? EncodePng(cv::Mat(8, 8, CV_8UC3, cv::Scalar::all(128)))
+                                         : std::vector<unsigned char>{};
+  for (const auto& [name, real] : cell.assets) {
+    const std::vector<unsigned char>& bytes = textures == Textures::kReal ? real : placeholder;
     vfs.AddFile(name, std::as_bytes(std::span<const unsigned char>(bytes.data(), bytes.size())));
   }
   vfs.AddFile("cell.xml", mjcf);
@@ -419,7 +428,8 @@ Cell Cell::Build(const CellConfig& config) {
   }
   Assembly assembly = Assemble(config);
   // First pass: compile without the keyframe to learn qpos addresses.
-  MjModelPtr draft = Compile(assembly.cell, assembly.cell.mjcf + "</mujoco>\n", config.source);
+  MjModelPtr draft = Compile(assembly.cell, assembly.cell.mjcf + "</mujoco>\n", config.source,
+                             Textures::kPlaceholder);
   std::vector<double> qpos(draft->qpos0, draft->qpos0 + draft->nq);
   std::vector<double> ctrl(static_cast<std::size_t>(draft->nu), 0.0);
   for (const auto& [joint, value] : assembly.home_qpos) {
@@ -438,7 +448,9 @@ Cell Cell::Build(const CellConfig& config) {
 
   Cell cell;
   cell.config_ = config;
-  cell.model_ = Compile(assembly.cell, assembly.cell.mjcf, config.source);
+  cell.model_ = Compile(assembly.cell, assembly.cell.mjcf, config.source, Textures::kReal);
+  cell.physics_model_ =
+      Compile(assembly.cell, assembly.cell.mjcf, config.source, Textures::kPlaceholder);
   cell.assembled_ = std::move(assembly.cell);
   const mjModel* m = cell.model_.get();
   cell.home_key_ = mj_name2id(m, mjOBJ_KEY, "home");

@@ -61,6 +61,11 @@ class Cell {
   Cell& operator=(const Cell&) = delete;
 
   const mjModel& model() const { return *model_; }
+  // The same model with an 8x8 grey stand-in for every object texture (19.7 MB of the default
+  // cell's 19.75 MB): identical in every array physics, kinematics and the controllers read, so
+  // copies that never render (the predictor's tiers) take it instead of model(). Never render
+  // with it.
+  const mjModel& physics_model() const { return *physics_model_; }
   const CellConfig& config() const { return config_; }
   const AssembledCell& assembled() const { return assembled_; }
 
@@ -99,6 +104,7 @@ class Cell {
   CellConfig config_;
   AssembledCell assembled_;
   MjModelPtr model_;
+  MjModelPtr physics_model_;
   std::vector<CellRobot> robots_;
   std::vector<CellObject> objects_;
   std::vector<CellWeld> welds_;

@@ -1,13 +1,16 @@
 #include "twin/cell.h"
 
 #include <gtest/gtest.h>
+#include <mujoco/mjxmacro.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/mujoco_fixture.h"
 #include "twin/cell_config.h"
@@ -175,6 +178,30 @@ TEST_F(CellTest, ExportedMjcfReloadsWithTheSameStructure) {
   EXPECT_EQ(reloaded->nu, cell.model().nu);
   EXPECT_EQ(reloaded->ntex, cell.model().ntex);
   std::filesystem::remove_all(directory);
+}
+
+// The predictor's copies take physics_model(): it must be the same model in every array but the
+// texture images, or its forecasts would be of another cell.
+TEST_F(CellTest, PhysicsModelIsTheModelWithoutItsTextureImages) {
+  const mjModel& a = DefaultCell().model();
+  const mjModel& b = DefaultCell().physics_model();
+  EXPECT_LT(b.ntexdata, a.ntexdata / 20);  // the floor's checker stays
+  EXPECT_EQ(std::memcmp(&a.opt, &b.opt, sizeof(mjOption)), 0);
+  // the size fields and arrays of mjxmacro.h, compared one by one
+#define X(name) [[maybe_unused]] const int name = a.name;
+  MJMODEL_INTS
+#undef X
+  std::vector<std::string> differing;
+#define X(type, name, rows, columns)                                                    \
+  if (a.rows != b.rows || std::memcmp(a.name, b.name,                                   \
+                                      sizeof(type) * static_cast<std::size_t>(a.rows) * \
+                                          static_cast<std::size_t>(columns)) != 0) {    \
+    differing.push_back(#name);                                                         \
+  }
+  MJMODEL_POINTERS
+#undef X
+  const std::vector<std::string> textures = {"tex_height", "tex_width", "tex_adr", "tex_rgb"};
+  EXPECT_EQ(differing, textures);
 }
 
 TEST_F(CellTest, ObjectPlacementFollowsTheSeed) {
