@@ -5,16 +5,22 @@ find_package(mujoco REQUIRED)
 add_library(conchrc_control
   attachment.cc
   base_controller.cc
+  command_limiter.cc
   controller.cc
   controller_manager.cc
+  divergence_monitor.cc
   execution_manager.cc
   finger_contact.cc
   gripper_controller.cc
+  hardware_interface.cc
   knowledge.cc
+  mirror_hardware.cc
   predictor.cc
   resolved_rate.cc
   servo_group.cc
   site_kinematics.cc
+  state_validator.cc
+  state_watchdog.cc
   velocity_limits.cc
 )
 add_library(conchrc::control ALIAS conchrc_control)

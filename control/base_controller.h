@@ -66,6 +66,9 @@ class BaseController final : public Controller {
   void Start(const mjModel& model, const mjData& data) override;
   UpdateResult Update(double t, double dt, const mjModel& model, mjData* data) override;
   void Substep(const mjModel& model, mjData* data) override;
+  void ExportCommands(std::span<ActuatorCommand> by_actuator) const override {
+    group_.ExportCommands(by_actuator);
+  }
 
   // Goal pose in joint coordinates: x, y (m), yaw (rad, any value: the base turns the short
   // way). Non-finite values make the next Update fail with kInvalidGoal. Does not allocate.

@@ -35,6 +35,16 @@ struct UpdateResult {
   FailureReason reason = FailureReason::kNone;
 };
 
+// What a controller commands one actuator over the coming control period, in joint coordinates,
+// for hardware that takes joint velocities or positions (the real robots: hardware_interface.h)
+// rather than the twin's ctrl: the rate of the servo reference (rad/s or m/s) and the reference
+// at the end of the period (rad or m). `set` tells an actuator some controller commands.
+struct ActuatorCommand {
+  double velocity = 0.0;
+  double position = 0.0;
+  bool set = false;
+};
+
 std::string_view ToString(Status status);
 std::string_view ToString(FailureReason reason);
 
@@ -77,6 +87,11 @@ class Controller {
   // physics rate. Writes data->ctrl of the claimed actuators only. Never throws, never
   // allocates, never reads the wall clock. The default does nothing (ctrl held).
   virtual void Substep(const mjModel& /*model*/, mjData* /*data*/) {}
+
+  // After an Update: the command of each claimed actuator into by_actuator[actuator id] (the
+  // span covers every actuator of the model). Never throws, never allocates. The default
+  // exports nothing (a controller whose actuators no hardware but the twin's drives).
+  virtual void ExportCommands(std::span<ActuatorCommand> /*by_actuator*/) const {}
 };
 
 }  // namespace conchrc::control

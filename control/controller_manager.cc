@@ -80,6 +80,12 @@ bool ControllerManager::UpdateIfDue(const mjModel& model, mjData* data) {
   return true;
 }
 
+void ControllerManager::ExportCommands(std::span<ActuatorCommand> by_actuator) const {
+  for (const std::unique_ptr<Controller>& controller : controllers_) {
+    controller->ExportCommands(by_actuator);
+  }
+}
+
 void ControllerManager::Step(const mjModel& model, mjData* data) {
   UpdateIfDue(model, data);
   mj_step(&model, data);

@@ -12,6 +12,7 @@
 #include <mujoco/mujoco.h>
 
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "control/controller.h"
@@ -44,6 +45,11 @@ class ControllerManager {
   // per physics step, before mj_step), else their Substep. Returns whether they ran. Does not
   // allocate.
   bool UpdateIfDue(const mjModel& model, mjData* data);
+
+  // Every controller's command of the last update (Controller::ExportCommands) into
+  // by_actuator, indexed by actuator id (model.nu entries; the others left as they are). For
+  // hardware that takes joint velocities or positions (hardware_interface.h). Does not allocate.
+  void ExportCommands(std::span<ActuatorCommand> by_actuator) const;
 
   int size() const { return static_cast<int>(controllers_.size()); }
   Controller& controller(int i) { return *controllers_[static_cast<size_t>(i)]; }

@@ -52,6 +52,9 @@ class GripperController final : public Controller {
   // Resolves actuators and finger bodies (ControllerConfigError for unknown names).
   void Start(const mjModel& model, const mjData& data) override;
   UpdateResult Update(double t, double dt, const mjModel& model, mjData* data) override;
+  void ExportCommands(std::span<ActuatorCommand> by_actuator) const override {
+    group_.ExportCommands(by_actuator);
+  }
 
   // Closes on `object_body` (a body id, or -1 for no object: contact() then stays kNone).
   void Close(int object_body);

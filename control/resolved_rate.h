@@ -141,6 +141,9 @@ class ArmController final : public Controller {
   void Start(const mjModel& model, const mjData& data) override;
   UpdateResult Update(double t, double dt, const mjModel& model, mjData* data) override;
   void Substep(const mjModel& model, mjData* data) override;
+  void ExportCommands(std::span<ActuatorCommand> by_actuator) const override {
+    group_.ExportCommands(by_actuator);
+  }
 
   // Goals. None allocates or throws; an invalid goal makes the next Update fail with
   // kInvalidGoal. Preconditions: Start has run.

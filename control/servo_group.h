@@ -63,6 +63,8 @@
 #include <string>
 #include <string_view>
 
+#include "control/controller.h"
+
 namespace conchrc::control {
 
 // Largest number of joints one controller drives (a 7-joint arm, with room for one more). All
@@ -130,6 +132,16 @@ class ServoGroup {
   void Advance(mjData* data) {
     elapsed_ = std::min(period_, elapsed_ + timestep_);
     Write(data);
+  }
+  // The present period's command of every actuator of the group into by_actuator[actuator id]:
+  // velocity() and reference() (hardware_interface.h). Does not allocate.
+  void ExportCommands(std::span<ActuatorCommand> by_actuator) const {
+    for (int i = 0; i < size_; ++i) {
+      ActuatorCommand& out = by_actuator[static_cast<size_t>(actuator_[static_cast<size_t>(i)])];
+      out.velocity = velocity_[i];
+      out.position = reference_[i];
+      out.set = true;
+    }
   }
   // The feed-forward lead time (kv + damping) / kp of joint i, s.
   double lead_time(int i) const { return lead_[static_cast<size_t>(i)]; }
