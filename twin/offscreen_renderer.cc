@@ -32,8 +32,28 @@ std::string CameraNames(const mjModel& model) {
 }  // namespace
 
 OffscreenRenderer::OffscreenRenderer(const EglContext& context, const mjModel& model, int max_geoms)
+    : OffscreenRenderer(context, model, model.vis.global.offwidth, model.vis.global.offheight,
+                        max_geoms) {}
+
+OffscreenRenderer::OffscreenRenderer(const EglContext& context, const mjModel& model,
+                                     int buffer_width, int buffer_height, int max_geoms)
     : context_(context), model_(model) {
   RequireCurrent(context_, "OffscreenRenderer");
+  if (buffer_width <= 0 || buffer_height <= 0 || buffer_width > model.vis.global.offwidth ||
+      buffer_height > model.vis.global.offheight) {
+    throw RenderSizeError("offscreen buffer of " + std::to_string(buffer_width) + "x" +
+                          std::to_string(buffer_height) +
+                          " pixels requested; expected a positive size within the model's " +
+                          std::to_string(model.vis.global.offwidth) + "x" +
+                          std::to_string(model.vis.global.offheight) +
+                          " (<visual><global offwidth offheight/>)");
+  }
+  // mjr_makeContext sizes the buffer from the model's visual options and keeps no pointer to
+  // the model: a copy of the struct with the smaller size (its arrays still the model's) asks
+  // for the smaller buffer without touching the model.
+  mjModel sized = model;
+  sized.vis.global.offwidth = buffer_width;
+  sized.vis.global.offheight = buffer_height;
   InstallMujocoHooks();  // mjr_makeContext reports unusable OpenGL through mju_error
   mjv_defaultScene(&scene_);
   mjv_defaultOption(&option_);
@@ -42,7 +62,7 @@ OffscreenRenderer::OffscreenRenderer(const EglContext& context, const mjModel& m
   mjv_makeScene(&model_, &scene_, max_geoms);
   try {
     // The font is only used for overlays, which are not drawn here: the smallest scale is fastest.
-    mjr_makeContext(&model_, &gpu_, mjFONTSCALE_100);
+    mjr_makeContext(&sized, &gpu_, mjFONTSCALE_100);
   } catch (...) {
     mjr_freeContext(&gpu_);
     mjv_freeScene(&scene_);

@@ -65,6 +65,13 @@ class OffscreenRenderer {
   // std::logic_error if the context is not current here, twin::MujocoError if MuJoCo rejects
   // the OpenGL context.
   OffscreenRenderer(const EglContext& context, const mjModel& model, int max_geoms = 5000);
+  // Same, with an offscreen buffer of `buffer_width` x `buffer_height` pixels instead of the
+  // model's (<visual><global offwidth offheight/>), for renderers that only ever draw smaller
+  // views: the buffer is multisampled colour and depth, about 40 bytes a pixel on the software
+  // renderer (1280x960: 49 MB), and the image of a view does not depend on the buffer around it.
+  // Throws RenderSizeError when the size is not positive or exceeds the model's buffer.
+  OffscreenRenderer(const EglContext& context, const mjModel& model, int buffer_width,
+                    int buffer_height, int max_geoms = 5000);
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
@@ -89,8 +96,9 @@ class OffscreenRenderer {
   // Throws RenderSizeError unless 0 < width <= max_width() and 0 < height <= max_height().
   void CheckSize(int width, int height) const;
 
-  // The largest image this renderer can produce: the model's offscreen buffer
-  // (<visual><global offwidth offheight/>, default 640 x 480).
+  // The largest image this renderer can produce: its offscreen buffer (the model's
+  // <visual><global offwidth offheight/>, default 640 x 480, unless the constructor was given a
+  // smaller one).
   int max_width() const;
   int max_height() const;
 

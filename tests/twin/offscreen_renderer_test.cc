@@ -103,6 +103,27 @@ TEST_F(OffscreenRendererTest, SmallerThanTheBufferIsStillUpright) {
   ExpectMarkersUpright(frame.bgr);
 }
 
+// A renderer that only draws small views can ask for a small buffer (inspection: 640x480 views
+// of a 1280x960 model buffer); its images must be the very pixels the full buffer gives.
+TEST_F(OffscreenRendererTest, ASmallerBufferRendersTheSamePixels) {
+  const Frame full = [&] {
+    OffscreenRenderer renderer(context_, *model_);
+    return renderer.Render(data_.get(), "top", 160, 100, /*with_depth=*/true);
+  }();
+  OffscreenRenderer small(context_, *model_, 160, 100);
+  EXPECT_EQ(small.max_width(), 160);
+  EXPECT_EQ(small.max_height(), 100);
+  const Frame frame = small.Render(data_.get(), "top", 160, 100, /*with_depth=*/true);
+  EXPECT_EQ(cv::norm(frame.bgr, full.bgr, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(frame.depth, full.depth, cv::NORM_INF), 0.0);
+  EXPECT_THROW(small.Render(data_.get(), "top", 161, 100), RenderSizeError);
+}
+
+TEST_F(OffscreenRendererTest, ABufferBeyondTheModelsIsRefused) {
+  EXPECT_THROW(OffscreenRenderer(context_, *model_, 401, 300), RenderSizeError);
+  EXPECT_THROW(OffscreenRenderer(context_, *model_, 400, 0), RenderSizeError);
+}
+
 TEST_F(OffscreenRendererTest, DepthIsMetricZDistance) {
   OffscreenRenderer renderer(context_, *model_);
   const Frame frame = renderer.Render(data_.get(), "top", 400, 300, /*with_depth=*/true);
