@@ -200,5 +200,28 @@ TEST_F(ServeRosTest, ClockCameraMotionCaptureAndWatchArePublished) {
   EXPECT_EQ(imu.back().header.frame_id, "watch");
 }
 
+// Bad input exits 2 naming the file, line and key, before any ROS (no master needed).
+TEST(ServeRosInputTest, BadBridgeFilesExitTwoNamingFileLineAndKey) {
+  conchrc::testing::TempFolder folder;
+  const std::string bad_limit = (folder / "limit.yaml").string();
+  const std::string bad_joint = (folder / "joint.yaml").string();
+  std::ofstream(bad_limit) << "limits:\n  arm_joint_velocity: -1\n";
+  std::ofstream(bad_joint) << "baxter:\n  joints:\n    left_s0: left_s0\n    left_elbow: e\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {bad_limit, bad_limit + ":2: limits.arm_joint_velocity: expected a number in (0, 10]"},
+      {bad_joint, bad_joint + ":4: baxter.joints.left_elbow: not a joint of the twin's baxter"},
+  };
+  for (const auto& [file, message] : cases) {
+    const std::string log = (folder / "log.txt").string();
+    ChildProcess child({CONCHRC_EXECUTABLE, "serve-ros", "--bridge", file, "--no-camera"}, log);
+    for (int i = 0; i < 6000 && child.running(); ++i) ::usleep(10000);
+    const int status = child.Stop();
+    ASSERT_TRUE(WIFEXITED(status)) << file;
+    EXPECT_EQ(WEXITSTATUS(status), 2) << conchrc::testing::ReadFile(log);
+    EXPECT_NE(conchrc::testing::ReadFile(log).find(message), std::string::npos)
+        << conchrc::testing::ReadFile(log);
+  }
+}
+
 }  // namespace
 }  // namespace conchrc::bridge
