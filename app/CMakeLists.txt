@@ -83,7 +83,7 @@ add_library(conchrc_bench_tools
 )
 add_library(conchrc::bench_tools ALIAS conchrc_bench_tools)
 target_link_libraries(conchrc_bench_tools PUBLIC conchrc::options)
-target_sources(conchrc PRIVATE bench_command.cc)
+target_sources(conchrc PRIVATE bench_command.cc bench/planning_bench.cc)
 target_link_libraries(conchrc PRIVATE conchrc::bench_tools)
 
 # Seeing a run (`conchrc run --video`, `conchrc view`): recording, overlay, tiling; a library so

@@ -21,14 +21,11 @@
 #include <vector>
 
 #include "app/bench/mujoco_samples.h"
+#include "app/bench/planning_bench.h"
 #include "app/bench/process.h"
 #include "app/cli_checks.h"
 #include "app/signals.h"
 #include "perception/output_file.h"
-#include "planning/engine.h"
-#include "planning/generator.h"
-#include "planning/model.h"
-#include "planning/text_format.h"
 #include "twin/cell.h"
 #include "twin/egl_context.h"
 #include "twin/mujoco_handles.h"
@@ -42,7 +39,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-const std::vector<std::string> kBenchmarks = {"physics", "render", "memory", "planning"};
+const std::vector<std::string> kBenchmarks = {"physics", "render", "memory", "scenario",
+                                              "planning"};
 
 struct BenchOptions {
   bool quick = false;
@@ -433,73 +431,80 @@ json Memory(const BenchOptions& options) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// planning
+// scenario
 
-template <typename F>
-double BestSeconds(int repetitions, F&& f) {
-  double best = HUGE_VAL;
-  for (int r = 0; r < repetitions; ++r) {
-    const auto start = Clock::now();
-    f();
-    best = std::min(best, Since(start));
+// The default run beside the bare stepping of the same cell, side by side in one bench run so
+// the ratios are of one machine state: `conchrc run` in a child (its own wall, CPU and peak
+// memory), the twin's physics loop (PhysicsLoop::Step, as `run --physics-only`) in this process,
+// and mujoco-testspeed on the cell's export. Each side as seconds of wall and CPU per simulated
+// second; the scenario's overhead is its figure over the bare loop's.
+json Scenario(const BenchOptions& options, const twin::Cell& cell) {
+  ScratchDir scratch;
+  const fs::path folder = scratch.path() / "run";
+  std::vector<std::string> argv = {bench::SelfExecutable(), "run", "--out", folder.string()};
+  if (options.quick) argv.insert(argv.end(), {"--set", "max_time=2"});
+  Progress("scenario: conchrc run" + std::string(options.quick ? " --set max_time=2" : ""));
+  bench::ProcessOptions process;
+  process.stderr_file = (scratch.path() / "run.err").string();
+  process.capture_output = false;
+  const bench::ProcessResult run = bench::RunProcess(argv, process);
+  if (run.exit_code != 0 && !(options.quick && run.exit_code == kExitStalled)) {
+    throw std::runtime_error("conchrc run failed (exit " + std::to_string(run.exit_code) +
+                             (run.signal ? ", signal " + std::to_string(run.signal) : "") + "):\n" +
+                             Tail(process.stderr_file));
   }
-  return best;
-}
+  const json summary = json::parse(ReadFile(folder / "summary.json"));
+  const json& first = summary.at("runs").at(0);
+  // a --quick run stops at its time limit, where its makespan is not written
+  const double simulated = options.quick ? 2.0 : first.at("makespan").get<double>();
 
-// The original library's format and figures: 9 legs took 311 s to load, 10 legs did not load in
-// 400 s (the paper's planning library).
-json PlanningText(int legs) {
-  const std::string text = planning::ToTextFormat(planning::TableAssemblyGraph(legs));
-  std::size_t nodes = 0;
-  const double seconds = BestSeconds(3, [&] {
-    planning::ModelSpec spec;
-    spec.name = "table";
-    spec.graphs.push_back(planning::ParseTextGraph(text, "table.txt"));
-    planning::Engine engine(std::make_shared<const planning::Model>(planning::BuildModel(spec)));
-    nodes = engine.model().nodes().size();
-  });
-  return {{"benchmark", "planning_text_load"},
-          {"legs", legs},
-          {"nodes", nodes},
-          {"load_ms", 1e3 * seconds}};
-}
+  const double dt = cell.model().opt.timestep;
+  const long steps = options.quick ? 200 : 20000;
+  Progress("scenario: the bare physics loop, " + std::to_string(steps) + " steps");
+  const double cpu_before = ProcessCpuSeconds();
+  const StepFigures loop = TwinLoop(cell, steps);
+  const double loop_cpu_per_step = (ProcessCpuSeconds() - cpu_before) / static_cast<double>(steps);
+  const double loop_wall_per_sim = loop.ms_per_step * 1e-3 / dt;
 
-// The generated table assembly: load, then a run following the engine's first suggestion.
-json PlanningScaling(int legs, int max_events) {
-  const planning::ModelSpec spec = planning::TableAssembly(legs);
-  std::shared_ptr<const planning::Model> model;
-  const double load = BestSeconds(1, [&] {
-    model = std::make_shared<const planning::Model>(planning::BuildModel(spec));
-    planning::Engine engine(model);
-  });
-  planning::Engine engine(model, planning::EngineOptions{true});
-  double suggest = 0, events = 0;
-  int count = 0;
-  while (count < max_events && !engine.solved()) {
-    auto start = Clock::now();
-    const std::vector<planning::Step> steps = engine.SuggestUpTo(8);
-    suggest += Since(start);
-    if (steps.empty() || steps.front().kind == planning::StepKind::kWait) break;
-    const planning::Step& s = steps.front();
-    start = Clock::now();
-    planning::EventResult result;
-    if (s.kind == planning::StepKind::kMeetNode) result = engine.MeetNode(s.node);
-    if (s.kind == planning::StepKind::kSolveArc) result = engine.SolveArc(s.arc);
-    if (s.kind == planning::StepKind::kDoAction) {
-      result = engine.DoAction(s.action, s.agents.empty() ? planning::kNone : s.agents[0].agent);
-    }
-    events += Since(start);
-    if (!result.ok()) break;
-    ++count;
+  json out = {
+      {"benchmark", "scenario"},
+      {"quick", options.quick},
+      {"command",
+       options.quick ? "conchrc run --out DIR --set max_time=2" : "conchrc run --out DIR"},
+      {"status", first.value("status", "")},
+      {"simulated_s", simulated},
+      {"wall_s", run.wall_seconds},
+      {"cpu_s", run.cpu_seconds},
+      {"real_time_factor", simulated / run.wall_seconds},
+      {"real_time_factor_cpu", simulated / run.cpu_seconds},
+      {"peak_rss_mib", static_cast<double>(run.max_rss_kib) / 1024.0},
+      {"bare_loop_steps", steps},
+      {"bare_loop_real_time_factor", 1.0 / loop_wall_per_sim},
+      {"bare_loop_real_time_factor_cpu", dt / loop_cpu_per_step},
+      {"overhead_vs_bare_loop", (run.wall_seconds / simulated) / loop_wall_per_sim},
+      {"overhead_vs_bare_loop_cpu", (run.cpu_seconds / simulated) / (loop_cpu_per_step / dt)}};
+  const std::string testspeed = bench::FindOnPath("mujoco-testspeed");
+  if (testspeed.empty()) {
+    out["reference"] =
+        "missing: mujoco-testspeed not found on PATH (Debian package libmujoco-samples)";
+    return out;
   }
-  if (count == 0) throw std::runtime_error("planning: the table assembly suggested no event");
-  return {{"benchmark", "planning_scaling"},
-          {"shape", "table"},
-          {"nodes", model->nodes().size()},
-          {"load_ms", 1e3 * load},
-          {"events", count},
-          {"event_us", 1e6 * events / count},
-          {"suggest8_us", 1e6 * suggest / count}};
+  cell.Export((scratch.path() / "cell").string());
+  const fs::path model_file = scratch.path() / "cell" / "testspeed.xml";
+  WriteFile(model_file, bench::WithTestKeyframe(ReadFile(scratch.path() / "cell" / "cell.xml")));
+  Progress("scenario: mujoco-testspeed, " + std::to_string(steps) + " steps");
+  const bench::ProcessResult reference =
+      bench::RunProcess({testspeed, model_file.string(), std::to_string(steps), "1", "0", "0"});
+  if (reference.exit_code != 0) {
+    throw std::runtime_error("mujoco-testspeed exited with " + std::to_string(reference.exit_code) +
+                             ":\n" + reference.output);
+  }
+  const double testspeed_wall_per_sim =
+      bench::ParseTestspeedOutput(reference.output).ms_per_step * 1e-3 / dt;
+  out["reference"] = "mujoco-testspeed";
+  out["testspeed_real_time_factor"] = 1.0 / testspeed_wall_per_sim;
+  out["overhead_vs_testspeed"] = (run.wall_seconds / simulated) / testspeed_wall_per_sim;
+  return out;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -544,6 +549,20 @@ void PrintTable(const std::vector<json>& results) {
     } else if (name == "memory") {
       std::printf("%-30s %-22s\n", "peak RSS, conchrc run [MiB]",
                   Number(r, "peak_rss_mib", "%.1f").c_str());
+    } else if (name == "scenario") {
+      std::printf("%-30s %-22s %-22s %-8s\n", "default run, real-time factor",
+                  Number(r, "real_time_factor", "%.1f").c_str(),
+                  (Number(r, "bare_loop_real_time_factor", "%.1f") + " bare loop").c_str(),
+                  Number(r, "overhead_vs_bare_loop", "%.2f").c_str());
+      std::printf("%-30s %-22s %-22s %-8s\n", "  same, CPU time",
+                  Number(r, "real_time_factor_cpu", "%.1f").c_str(),
+                  (Number(r, "bare_loop_real_time_factor_cpu", "%.1f") + " bare loop").c_str(),
+                  Number(r, "overhead_vs_bare_loop_cpu", "%.2f").c_str());
+      std::printf("%-30s %-22s %-22s %-8s\n", "  vs mujoco-testspeed",
+                  Number(r, "real_time_factor", "%.1f").c_str(),
+                  Number(r, "testspeed_real_time_factor", "%.1f").c_str(),
+                  Number(r, "overhead_vs_testspeed", "%.2f").c_str());
+      std::printf("%-30s %-22s\n", "  peak RSS [MiB]", Number(r, "peak_rss_mib", "%.1f").c_str());
     } else if (name == "planning_text_load") {
       std::printf(
           "%-30s %-22s\n",
@@ -588,7 +607,7 @@ void RunBench(const BenchOptions& options) {
              std::to_string(height));
     cell = std::make_unique<twin::Cell>(BuildCell(width, height));
   };
-  if (selected("physics") || selected("render")) {
+  if (selected("physics") || selected("render") || selected("scenario")) {
     if (options.quick) {
       build(160, 120);
     } else {
@@ -604,13 +623,14 @@ void RunBench(const BenchOptions& options) {
     }
   }
   if (selected("memory")) emit(Memory(options));
+  if (selected("scenario")) emit(Scenario(options, *cell));
   if (selected("planning")) {
-    emit(PlanningText(9));
-    emit(PlanningText(10));
+    emit(bench::PlanningText(9));
+    emit(bench::PlanningText(10));
     // 3 + 3n nodes: 1,002 and 100,002 (quick: 33 and 303)
     for (const int legs :
          options.quick ? std::vector<int>{10, 100} : std::vector<int>{333, 33333}) {
-      emit(PlanningScaling(legs, options.quick ? 20 : 200));
+      emit(bench::PlanningScaling(legs, options.quick ? 20 : 200));
     }
   }
   PrintTable(results);
@@ -628,12 +648,13 @@ void RegisterBenchCommand(CLI::App& app) {
   auto options = std::make_shared<BenchOptions>();
   CLI::App* command = app.add_subcommand(
       "bench",
-      "measure the physics loop, rendering, memory and planning against MuJoCo's own tools");
+      "measure the physics loop, rendering, memory, the default run and planning against MuJoCo's "
+      "own tools");
   command->add_flag("--quick", options->quick,
                     "few steps and small frames (a smoke test: the figures mean nothing)");
   command
       ->add_option("--only", options->only,
-                   "run only these benchmarks: physics, render, memory, planning")
+                   "run only these benchmarks: physics, render, memory, scenario, planning")
       ->delimiter(',')
       ->check(CLI::IsMember(kBenchmarks));
   command->add_option("--json", options->json_file, "also write the JSON lines to FILE");

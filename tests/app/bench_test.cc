@@ -147,8 +147,8 @@ TEST(BenchCommand, QuickRunsEveryBenchmarkWithParseableOutput) {
 
   std::map<std::string, std::vector<json>> by_name;
   for (const json& object : run.objects) by_name[object.at("benchmark")].push_back(object);
-  for (const char* name :
-       {"machine", "physics_loop", "render", "memory", "planning_text_load", "planning_scaling"}) {
+  for (const char* name : {"machine", "physics_loop", "render", "memory", "scenario",
+                           "planning_text_load", "planning_scaling"}) {
     ASSERT_EQ(by_name.count(name), 1u) << name << " missing in\n" << run.process.output;
   }
   ExpectPositive(by_name["machine"][0], {"cpus"});
@@ -171,6 +171,14 @@ TEST(BenchCommand, QuickRunsEveryBenchmarkWithParseableOutput) {
   }
 
   ExpectPositive(by_name["memory"][0], {"peak_rss_mib", "wall_s"});
+  // the default run beside the bare loop of the same cell, in one bench run
+  const json& scenario = by_name["scenario"][0];
+  ExpectPositive(scenario, {"simulated_s", "wall_s", "cpu_s", "real_time_factor", "peak_rss_mib",
+                            "bare_loop_real_time_factor", "overhead_vs_bare_loop",
+                            "overhead_vs_bare_loop_cpu"});
+  if (!Missing(scenario)) {
+    ExpectPositive(scenario, {"testspeed_real_time_factor", "overhead_vs_testspeed"});
+  }
   ASSERT_EQ(by_name["planning_text_load"].size(), 2u);
   for (const json& p : by_name["planning_text_load"])
     ExpectPositive(p, {"legs", "nodes", "load_ms"});
@@ -181,6 +189,7 @@ TEST(BenchCommand, QuickRunsEveryBenchmarkWithParseableOutput) {
   // the human table follows the JSON lines
   EXPECT_THAT(run.process.output, HasSubstr("physics loop [ms/step]"));
   EXPECT_THAT(run.process.output, HasSubstr("peak RSS"));
+  EXPECT_THAT(run.process.output, HasSubstr("default run, real-time factor"));
 
   // --json holds the same objects
   std::ifstream in(json_file);
