@@ -235,19 +235,22 @@ class Server {
 
   void Advertise(RosNode& node) {
     const BaxterBridgeConfig& b = config_.baxter;
-    clock_ = node.Advertise<ClockMsg>("/clock", 10);
-    baxter_states_ = node.Advertise<JointStateMsg>(b.joint_states, 10);
-    gripper_states_[0] = node.Advertise<EndEffectorStateMsg>(b.left_gripper_state, 10);
-    gripper_states_[1] = node.Advertise<EndEffectorStateMsg>(b.right_gripper_state, 10);
+    // queues of a second of messages: a loaded machine delays roscpp's sending threads, and a
+    // state dropped from a full queue is a gap for every subscriber
+    const int second = static_cast<int>(std::ceil(config_.joint_state_rate));
+    clock_ = node.Advertise<ClockMsg>("/clock", static_cast<int>(std::ceil(config_.clock_rate)));
+    baxter_states_ = node.Advertise<JointStateMsg>(b.joint_states, second);
+    gripper_states_[0] = node.Advertise<EndEffectorStateMsg>(b.left_gripper_state, second);
+    gripper_states_[1] = node.Advertise<EndEffectorStateMsg>(b.right_gripper_state, second);
     image_ = node.Advertise<ImageMsg>(b.head_camera, 2);
-    youbot_states_ = node.Advertise<JointStateMsg>(config_.youbot.joint_states, 10);
-    odom_ = node.Advertise<OdometryMsg>(config_.youbot.odom, 10);
+    youbot_states_ = node.Advertise<JointStateMsg>(config_.youbot.joint_states, second);
+    odom_ = node.Advertise<OdometryMsg>(config_.youbot.odom, second);
     imu_ = node.Advertise<ImuMsg>(config_.operator_imu.topic, 50);
     const MotionCaptureConfig& m = config_.motion_capture;
     for (const BodyMapping& body : m.bodies) {
       poses_.push_back(node.Advertise<PoseStampedMsg>(
           m.topic_prefix + (m.topic_prefix == "/" ? "" : "/") + body.mocap + "/" + m.topic_suffix,
-          10));
+          static_cast<int>(std::ceil(m.rate))));
     }
   }
 
