@@ -113,7 +113,8 @@ TEST_F(OperatorTrialsTest, ShippedModelsRecogniseGesturesOnTheLiveStreamOfANewSe
   config.rounds = 2;
   config.seed = 14;
   const LiveSession session = RecordLiveSession(*cell_, config);
-  ASSERT_GT(session.samples.size(), 32u * 40u);  // the rounds last well over 40 s
+  // the rounds last well over 30 s (37.7 s since the operator moves at human speed, issue 16)
+  ASSERT_GT(session.samples.size(), 32u * 30u);
   perception::StreamingGestureClassifier classifier(ShippedModels());
   const perception::StreamEvaluation evaluation =
       perception::EvaluateStream(classifier, session.samples, session.labels);
