@@ -100,6 +100,7 @@ target_link_libraries(conchrc_ros_io
 add_library(conchrc_bridge
   bridge_config.cc
   commanded_servos.cc
+  ros_hardware.cc
   serve_ros.cc
   twin_messages.cc
 )

@@ -11,6 +11,12 @@ conchrc_add_test(bridge_tests
   LIBS conchrc::bridge
 )
 add_dependencies(bridge_tests conchrc)
+
+# The real robots' transport (bridge/ros_hardware.h) over a real rosmaster: needs no conchrc.
+conchrc_add_test(bridge_hardware_tests
+  SOURCES ros_hardware_test.cc
+  LIBS conchrc::bridge
+)
 target_compile_definitions(bridge_tests PRIVATE CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>")
 
 # The generated message headers are ROS code: C++17 (see bridge/CMakeLists.txt), so their test is
