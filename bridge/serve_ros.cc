@@ -266,6 +266,7 @@ class Server {
         b.left_gripper_command, 10, [this](const EndEffectorCommandMsg& m) { OnGripper(0, m); }));
     s.push_back(node.Subscribe<EndEffectorCommandMsg>(
         b.right_gripper_command, 10, [this](const EndEffectorCommandMsg& m) { OnGripper(1, m); }));
+    s.push_back(node.Subscribe<BoolMsg>(b.enable, 10, [this](const BoolMsg& m) { OnEnable(m); }));
     s.push_back(node.Subscribe<HeadPanCommandMsg>(
         b.head_pan, 10, [this](const HeadPanCommandMsg& m) { OnHeadPan(m); }));
     s.push_back(node.Subscribe<TwistMsg>(y.cmd_vel, 10, [this](const TwistMsg& m) { OnTwist(m); }));
@@ -292,7 +293,8 @@ class Server {
     const bool position =
         m.mode == JointCommandMsg::kPositionMode || m.mode == JointCommandMsg::kRawPositionMode;
     std::vector<int> index(m.names.size(), -1);
-    bool ok = (velocity || position) && !m.names.empty() && m.names.size() == m.command.size();
+    bool ok = baxter_enabled_ && (velocity || position) && !m.names.empty() &&
+              m.names.size() == m.command.size();
     for (std::size_t i = 0; ok && i < m.names.size(); ++i) {
       index[i] = limb.IndexOf(m.names[i]);
       ok = index[i] >= 0 && std::isfinite(m.command[i]);
@@ -314,7 +316,7 @@ class Server {
     ServoSet& gripper = grippers_[static_cast<std::size_t>(side)];
     GripperStatus& status = gripper_status_[static_cast<std::size_t>(side)];
     double open = -1.0;  // fraction of the stroke to go to
-    bool ok = m.id == config_.baxter.gripper_id;
+    bool ok = baxter_enabled_ && m.id == config_.baxter.gripper_id;
     if (ok && m.command == "go") {
       const nlohmann::json args = nlohmann::json::parse(m.args, nullptr, /*exceptions=*/false);
       ok = args.is_object() && args.contains("position") && args["position"].is_number();
@@ -347,8 +349,20 @@ class Server {
     status.last.command_sequence = m.sequence;
   }
 
+  // Baxter's /robot/set_super_enable: disabled, its joints stop and hold and its commands are
+  // refused (counted) until it is enabled again. Enabled at start, as the twin's robots are.
+  void OnEnable(const BoolMsg& m) {
+    Count(true);
+    baxter_enabled_ = m.data;
+    if (!baxter_enabled_) {
+      for (ServoSet* set : {&limbs_[0], &limbs_[1], &grippers_[0], &grippers_[1], &head_}) {
+        set->servos->StopAll();
+      }
+    }
+  }
+
   void OnHeadPan(const HeadPanCommandMsg& m) {
-    const bool ok = std::isfinite(m.target) && std::isfinite(m.speed_ratio);
+    const bool ok = baxter_enabled_ && std::isfinite(m.target) && std::isfinite(m.speed_ratio);
     Count(ok);
     if (!ok) return;
     const double ratio = std::clamp(static_cast<double>(m.speed_ratio), 0.0, 1.0);
@@ -476,6 +490,7 @@ class Server {
   PlanarBase base_joints_;
   std::vector<int> mocap_bodies_;
   std::array<double, 3> odom_origin_{};
+  bool baxter_enabled_ = true;
   std::optional<TwistMsg> twist_;
   double twist_stamp_ = 0.0;
   Publisher<ClockMsg> clock_;

@@ -4,8 +4,8 @@
 // /use_sim_time), paced at the bridge file's real-time factor, and
 //   accepts  Baxter JointCommand (velocity, position and raw-position modes) per limb, gripper
 //            EndEffectorCommand (go {"position": 0..100}, grip, release, calibrate, stop), head
-//            HeadPanCommand; youBot cmd_vel (Twist), brics_actuator arm velocities and positions
-//            and gripper positions (with the driver's unit strings);
+//            HeadPanCommand, /robot/set_super_enable (Bool); youBot cmd_vel (Twist), brics_actuator
+//            arm velocities and positions and gripper positions (with the driver's unit strings);
 //   publishes Baxter /robot/joint_states and gripper EndEffectorState, the head camera Image
 //            (rgb8, rendered only while someone subscribes), youBot joint_states and odom, a
 //            PoseStamped per motion-capture body (the twin's true poses) and the operator's watch

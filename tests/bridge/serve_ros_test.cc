@@ -200,6 +200,21 @@ TEST_F(ServeRosTest, ClockCameraMotionCaptureAndWatchArePublished) {
   EXPECT_EQ(imu.back().header.frame_id, "watch");
 }
 
+TEST_F(ServeRosTest, DisabledBaxterRefusesCommandsUntilEnabledAgain) {
+  WatchJointStates();
+  Publisher<BoolMsg> enable = Ros().node.Advertise<BoolMsg>("/robot/set_super_enable", 1, true);
+  ASSERT_TRUE(Ros().SpinUntil([&] { return enable.subscribers() > 0; }));
+  enable.Publish({false});
+  Ros().node.SpinFor(0.2);
+  const double before = latest_["left_w0"].position;
+  CommandLeft("left_w0", 0.4, 0.4);
+  EXPECT_NEAR(latest_["left_w0"].position, before, 0.005);  // disabled: nothing moves
+  enable.Publish({true});
+  Ros().node.SpinFor(0.2);
+  CommandLeft("left_w0", 0.4, 0.4);
+  EXPECT_GT(latest_["left_w0"].position - before, 0.05);
+}
+
 // Bad input exits 2 naming the file, line and key, before any ROS (no master needed).
 TEST(ServeRosInputTest, BadBridgeFilesExitTwoNamingFileLineAndKey) {
   conchrc::testing::TempFolder folder;
