@@ -4,7 +4,9 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
+#include <utility>
 
 #include "perception/cylinder_unwrap.h"
 
@@ -71,19 +73,7 @@ const InspectionView& DefectInspector::AddView(const cv::Mat& image, int view_in
   InspectionView view;
   view.view_index = view_index;
   if (config_.mode == InspectionMode::kTag) {
-    view.symbols = decoder_.Decode(image);
-    if (view.symbols.empty() && config_.unwrap_cylinder && image.type() == CV_8UC3) {
-      // curved tags: decode on the view unwrapped to uniform arc length
-      const auto silhouette = FitCylinderSilhouette(
-          object_mask.empty() ? SegmentWoodObject(image, config_.wood) : cv::Mat(object_mask != 0));
-      if (silhouette && silhouette->radius_px >= 8.0) {
-        const double aspect = config_.visual.object_aspect;
-        const double axis_cos = aspect > 0.0 ? EstimateAxisViewCos(*silhouette, aspect) : 0.0;
-        view.symbols = decoder_.Decode(
-            UnwrapCylinder(image, *silhouette, 1.25, config_.unwrap_scale, axis_cos));
-        view.unwrapped = !view.symbols.empty();
-      }
-    }
+    DecodeTags(image, object_mask, &view);
     for (const QrSymbol& symbol : view.symbols) {
       const auto label = LabelFromPayload(symbol.payload);
       if (label && std::find(view.labels.begin(), view.labels.end(), *label) == view.labels.end()) {
@@ -95,6 +85,69 @@ const InspectionView& DefectInspector::AddView(const cv::Mat& image, int view_in
   }
   views_.push_back(std::move(view));
   return views_.back();
+}
+
+void DefectInspector::DecodeTags(const cv::Mat& image, const cv::Mat& object_mask,
+                                 InspectionView* view) {
+  // the first attempt that reads a label wins; a foreign QR code does not end the search
+  const auto attempt = [&](const cv::Mat& input, const std::string& method) {
+    ++view->attempts;
+    std::vector<QrSymbol> symbols = decoder_.Decode(input);
+    const bool labelled = std::any_of(symbols.begin(), symbols.end(), [](const QrSymbol& s) {
+      return LabelFromPayload(s.payload).has_value();
+    });
+    if (symbols.empty() || (!labelled && !view->symbols.empty())) return false;
+    view->symbols = std::move(symbols);
+    view->method = method;
+    return labelled;
+  };
+  const auto binarised = [](const cv::Mat& input) {
+    cv::Mat grey, out;
+    if (input.channels() == 3) {
+      cv::cvtColor(input, grey, cv::COLOR_BGR2GRAY);
+    } else {
+      grey = input;
+    }
+    // a window of a few modules; the constant keeps flat wood from turning into noise
+    const int block = 2 * (std::max(grey.cols, grey.rows) / 40) + 1;
+    cv::adaptiveThreshold(grey, out, 255, cv::ADAPTIVE_THRESH_MEAN_C, cv::THRESH_BINARY,
+                          std::max(block, 15), 6);
+    return out;
+  };
+  if (attempt(image, "image")) return;
+  if (!config_.unwrap_cylinder || image.type() != CV_8UC3) {
+    if (config_.binarise) attempt(binarised(image), "image binarised");
+    return;
+  }
+  const auto silhouette = FitCylinderSilhouette(
+      object_mask.empty() ? SegmentWoodObject(image, config_.wood) : cv::Mat(object_mask != 0));
+  if (!silhouette || silhouette->radius_px < 8.0) {
+    if (config_.binarise) attempt(binarised(image), "image binarised");
+    return;
+  }
+  view->radius_px = silhouette->radius_px;
+  // curved tags: decode on the view unwrapped to uniform arc length, as a side view and, when
+  // the silhouette's proportions say the axis is turned towards the camera, as that oblique view
+  const double aspect = config_.visual.object_aspect;
+  const double axis_cos = aspect > 0.0 ? EstimateAxisViewCos(*silhouette, aspect) : 0.0;
+  std::vector<std::pair<double, std::string>> unwraps = {{0.0, "unwrapped side view"}};
+  if (axis_cos > 0.05) unwraps.emplace_back(axis_cos, "unwrapped oblique");
+  std::vector<cv::Mat> unwrapped;
+  for (const auto& [cos, method] : unwraps) {
+    unwrapped.push_back(UnwrapCylinder(image, *silhouette, 1.25, config_.unwrap_scale, cos));
+    if (attempt(unwrapped.back(), method)) {
+      view->unwrapped = true;
+      return;
+    }
+  }
+  if (!config_.binarise) return;
+  if (attempt(binarised(image), "image binarised")) return;
+  for (std::size_t i = 0; i < unwraps.size(); ++i) {
+    if (attempt(binarised(unwrapped[i]), unwraps[i].second + " binarised")) {
+      view->unwrapped = true;
+      return;
+    }
+  }
 }
 
 bool DefectInspector::Done() const {

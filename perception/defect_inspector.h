@@ -42,12 +42,19 @@ struct DefectInspectorConfig {
   // of all label reads, so conflicting reads lower it. In (0, 1).
   double read_reliability = 0.9;
   // Tag mode: the inspection is done early once this many views agree with no conflict. >= 1.
-  int agreeing_views_to_stop = 2;
+  // One: a tag's payload is protected by its Reed-Solomon code and must be one of the three
+  // labels, so one clean read is a confident reading (confidence read_reliability, above
+  // min_confidence by default) and ends the inspection.
+  int agreeing_views_to_stop = 1;
   // Tag mode: when nothing decodes in a view as taken, decode again on the unwrapped view of the
   // wooden cylinder (see cylinder_unwrap.h); tags up to ~60 degrees off the camera then read.
   bool unwrap_cylinder = true;
   // Output pixels per image pixel of the unwrapped view (> 0; 2 helps with small modules).
   double unwrap_scale = 2.0;
+  // Tag mode: when the view as taken and its unwraps read nothing, decode their binarised
+  // copies too (a local-mean threshold: specular highlights and shading across the curved tag
+  // defeat zbar's own global one).
+  bool binarise = true;
   WoodColourRange wood;
   // Visual mode: a `non_faulty` answer needs the object seen in at least this many views (to
   // have covered its circumference); fewer scale the confidence down proportionally. >= 1.
@@ -65,6 +72,15 @@ struct InspectionView {
   // tag mode: true if the symbols were read on the unwrapped view of the cylinder (their
   // corners are then in that view's pixels, not the camera image's)
   bool unwrapped = false;
+  // tag mode: the decoding that read the symbols ("image", "image binarised", "unwrapped side
+  // view", "unwrapped oblique", each possibly "binarised"); empty if nothing was read
+  std::string method;
+  // tag mode: zbar scans run on this view (each attempt and its contrast-stretched retry count
+  // as one)
+  int attempts = 0;
+  // tag mode: the object's silhouette was found (from the mask or by wood colour); its radius
+  // in image pixels (0 if not found)
+  double radius_px = 0.0;
   ViewDefectEvidence visual;  // visual mode
 };
 
@@ -104,6 +120,8 @@ class DefectInspector {
 
  private:
   InspectionResult TagResult() const;
+  // Tag mode: decodes the view's tags into `view` (symbols, method, attempts, radius_px).
+  void DecodeTags(const cv::Mat& image, const cv::Mat& object_mask, InspectionView* view);
   InspectionResult VisualResult() const;
 
   DefectInspectorConfig config_;

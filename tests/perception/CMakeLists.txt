@@ -8,6 +8,7 @@ conchrc_add_test(perception_tests
     visual_defect_classifier_test.cc
     scene_perception_test.cc
     cylinder_unwrap_test.cc
+    tag_view_data_test.cc
     # human activity recognition
     signal_filter_test.cc
     gmm_test.cc

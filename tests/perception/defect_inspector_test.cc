@@ -74,10 +74,10 @@ TEST(DefectInspectorTest, EachPayloadIsReadFromARotationSequence) {
     for (const auto& [payload, label] : cases) {
       const InspectionResult r = Inspect(inspector, RotationViews(payload, 6, cube, 3));
       EXPECT_EQ(r.label, label) << payload << (cube ? " cube" : " mesh") << ": " << r.reason;
-      EXPECT_GE(r.confidence, 0.9) << payload;
-      // done early: two agreeing views are enough
-      EXPECT_EQ(r.views_seen, 2) << payload;
-      EXPECT_EQ(r.views_used.size(), 2u) << payload;
+      EXPECT_GE(r.confidence, 0.9 - 1e-12) << payload;
+      // done at the first confident view: one clean read is enough
+      EXPECT_EQ(r.views_seen, 1) << payload;
+      EXPECT_EQ(r.views_used.size(), 1u) << payload;
     }
   }
 }
