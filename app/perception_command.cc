@@ -1,10 +1,12 @@
 #include "app/perception_command.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <numeric>
 #include <string>
@@ -63,6 +65,10 @@ void Run(const EvalOptions& options, perception::InspectionMode mode) {
                     perception::ToString(object.truth).c_str(),
                     perception::ToString(object.result.label).c_str(), object.result.confidence,
                     object.result.views_seen, kinds.c_str(), object.result.reason.c_str());
+        for (const EvaluatedView& v : object.views) {
+          std::printf("  view %d: tag %3.0f deg off, %s\n", v.index, v.tag_off_deg,
+                      v.reason.c_str());
+        }
         std::fflush(stdout);
       });
   const double seconds =
@@ -94,6 +100,26 @@ void Run(const EvalOptions& options, perception::InspectionMode mode) {
   for (const auto& [kind, counts] : result.by_kind) {
     std::printf("  %-6s on %3d faulty objects: detected %3d (%.2f)\n", twin::ToString(kind).c_str(),
                 counts[0], counts[1], counts[0] ? static_cast<double>(counts[1]) / counts[0] : 0.0);
+  }
+  if (!visual) {
+    // every view's outcome
+    std::map<std::string, int> reasons;
+    for (const EvaluatedObject& o : result.objects) {
+      for (const EvaluatedView& v : o.views) {
+        // a read by its method; a failure by its words, the numbers left out
+        std::string key;
+        for (const char c : v.label.empty() ? v.reason.substr(0, v.reason.find(" (")) : v.reason) {
+          if (std::isdigit(static_cast<unsigned char>(c)) == 0) {
+            key += c;
+          } else if (key.empty() || key.back() != '#') {
+            key += '#';
+          }
+        }
+        ++reasons[key];
+      }
+    }
+    std::printf("\nviews by outcome:\n");
+    for (const auto& [reason, count] : reasons) std::printf("  %5d  %s\n", count, reason.c_str());
   }
   std::printf("\n%d views (%.2f per object); latency per view:\n", result.views,
               static_cast<double>(result.views) / std::max(1, n));
@@ -132,6 +158,14 @@ void AddEvalOptions(CLI::App* command, EvalOptions* options, bool visual) {
     command->add_option("--evidence-midpoint", options->config.inspector.visual.evidence_midpoint,
                         "blob area (normalised pixels) at defect probability 0.5");
   }
+  command
+      ->add_option("--presentation", options->config.presentation,
+                   "scenario: as the right arm presents (axis across the image); upright: axis "
+                   "along world z (the older evaluation)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, Presentation>{{"scenario", Presentation::kScenario},
+                                              {"upright", Presentation::kUpright}},
+          CLI::ignore_case));
   command->add_option("--depth-band", options->config.depth_band_m,
                       "object mask: depth within this of the inspection distance [m]");
   command->add_flag("!--no-depth-mask", options->config.depth_mask,

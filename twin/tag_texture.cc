@@ -46,7 +46,14 @@ cv::Mat EncodeQrModules(const std::string& payload) {
   return modules;
 }
 
-cv::Mat MakeTagTexture(const TagTextureSpec& spec) {
+namespace {
+
+struct PixelLayout {
+  int width = 0, height = 0, side = 0, module_px = 0;
+  cv::Mat modules;
+};
+
+PixelLayout Pixels(const TagTextureSpec& spec) {
   Require(spec.radius_m > 0.0 && spec.height_m > 0.0, "radius_m and height_m must be > 0");
   Require(spec.tags >= 1, "tags must be >= 1, got " + std::to_string(spec.tags));
   Require(spec.pixels_per_metre >= 1000.0, "pixels_per_metre must be >= 1000");
@@ -63,6 +70,12 @@ cv::Mat MakeTagTexture(const TagTextureSpec& spec) {
   Require(side <= share, "tags overlap: " + std::to_string(spec.tags) + " tags of " +
                              std::to_string(spec.tag_side_m) + " m do not fit the circumference");
   Require(side <= height, "tag taller than the cylinder");
+  Require(spec.rows == 1 || spec.rows == 2, "rows must be 1 or 2");
+  if (spec.rows == 2) {
+    const double offset = spec.row_offset * height;
+    Require(2.0 * offset >= side && offset + side / 2.0 <= height / 2.0,
+            "row_offset must keep the two rows apart and on the cylinder");
+  }
 
   const cv::Mat modules = EncodeQrModules(spec.payload);
   const int total_modules = modules.cols + 2 * spec.quiet_zone_modules;
@@ -70,6 +83,36 @@ cv::Mat MakeTagTexture(const TagTextureSpec& spec) {
   Require(module_px >= 3, "tag of " + std::to_string(side) + " px cannot print " +
                               std::to_string(total_modules) +
                               " modules at >= 3 px each: raise pixels_per_metre or tag_side_m");
+  return PixelLayout{width, height, side, module_px, modules};
+}
+
+}  // namespace
+
+TagLayout DescribeTagLayout(const TagTextureSpec& spec) {
+  const PixelLayout p = Pixels(spec);
+  TagLayout layout;
+  for (int k = 0; k < spec.tags; ++k) {
+    // as MakeTagTexture centres them: column round(k width / tags) of width columns
+    layout.centre_phi_rad.push_back(
+        kTwoPi * static_cast<double>(std::lround(static_cast<double>(k) * p.width / spec.tags)) /
+        p.width);
+  }
+  if (spec.rows == 1) {
+    layout.centre_z_m = {0.0};
+  } else {
+    layout.centre_z_m = {spec.row_offset * spec.height_m, -spec.row_offset * spec.height_m};
+  }
+  layout.side_m = p.side / spec.pixels_per_metre;
+  layout.module_m = p.module_px / spec.pixels_per_metre;
+  layout.modules = p.modules.cols;
+  return layout;
+}
+
+cv::Mat MakeTagTexture(const TagTextureSpec& spec) {
+  const PixelLayout layout = Pixels(spec);
+  const int width = layout.width, height = layout.height, side = layout.side;
+  const int module_px = layout.module_px;
+  const cv::Mat& modules = layout.modules;
 
   // the printed tag: crisp modules, white quiet zone, centred in its square
   cv::Mat code;
@@ -83,16 +126,23 @@ cv::Mat MakeTagTexture(const TagTextureSpec& spec) {
   wood_spec.height = height;
   cv::Mat texture = GenerateSurfaceTexture(wood_spec, spec.wood_seed).image;
 
-  const int top = (height - side) / 2;
-  for (int k = 0; k < spec.tags; ++k) {
-    // tag k centred at phi = 2 pi k / tags; columns wrap around the seam at u = 0
-    const int centre = static_cast<int>(std::lround(static_cast<double>(k) * width / spec.tags));
-    const int left = centre - side / 2;
-    for (int r = 0; r < side; ++r) {
-      for (int c = 0; c < side; ++c) {
-        const uchar value = tag.at<uchar>(r, c) >= 128 ? 250 : 15;
-        const int u = ((left + c) % width + width) % width;
-        texture.at<cv::Vec3b>(top + r, u) = cv::Vec3b(value, value, value);
+  std::vector<int> tops = {(height - side) / 2};
+  if (spec.rows == 2) {
+    // row 0 towards the top (row 0 of the image), row 1 towards the bottom
+    const int offset = static_cast<int>(std::lround(spec.row_offset * height));
+    tops = {height / 2 - offset - side / 2, height / 2 + offset - side / 2};
+  }
+  for (const int top : tops) {
+    for (int k = 0; k < spec.tags; ++k) {
+      // tag k centred at phi = 2 pi k / tags; columns wrap around the seam at u = 0
+      const int centre = static_cast<int>(std::lround(static_cast<double>(k) * width / spec.tags));
+      const int left = centre - side / 2;
+      for (int r = 0; r < side; ++r) {
+        for (int c = 0; c < side; ++c) {
+          const uchar value = tag.at<uchar>(r, c) >= 128 ? 250 : 15;
+          const int u = ((left + c) % width + width) % width;
+          texture.at<cv::Vec3b>(top + r, u) = cv::Vec3b(value, value, value);
+        }
       }
     }
   }

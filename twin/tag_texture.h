@@ -66,8 +66,15 @@ struct TagTextureSpec {
   // Cylinder radius and full height in metres (MuJoCo's cylinder size is radius, half-height).
   double radius_m = 0.03;
   double height_m = 0.10;
-  // Tags evenly spaced around the circumference, >= 1.
+  // Tags evenly spaced around the circumference (per row), >= 1.
   int tags = 3;
+  // Rows of tags along the axis, 1 or 2. One row is centred at mid-height. Two rows repeat the
+  // same tags (same angles) towards either end, row_offset of the height from mid-height: Baxter
+  // holds an object by one end with its fingers over 46 mm of the 100 mm (seen in the
+  // scenario's renders, 2026-12-17), which covered mid-height tags whenever they turned towards
+  // a finger; the row at the other end stays clear, whichever end is up.
+  int rows = 2;
+  double row_offset = 0.22;
   // Printed side of one tag including its quiet zone, metres around the circumference (arc
   // length) and along the axis; 0 picks 62 % of each tag's share of the circumference (the
   // rest is wood), at most 80 % of the height.
@@ -85,6 +92,18 @@ struct TagTextureSpec {
 // without quiet zone, from cv::QRCodeEncoder (error correction level M, automatic version).
 // Throws std::invalid_argument for an empty payload or one the encoder rejects.
 cv::Mat EncodeQrModules(const std::string& payload);
+
+// Where MakeTagTexture prints the tags of `spec` and how large their modules come out.
+struct TagLayout {
+  std::vector<double> centre_phi_rad;  // tag k's centre angle about +z (see the file comment)
+  std::vector<double> centre_z_m;      // each row's centre along +z from mid-height, m
+  double side_m = 0.0;                 // printed side with the quiet zone, m of surface
+  double module_m = 0.0;               // one module, m of surface
+  int modules = 0;                     // modules across the code, without the quiet zone
+};
+
+// The layout of `spec`. Throws std::invalid_argument as MakeTagTexture does.
+TagLayout DescribeTagLayout(const TagTextureSpec& spec);
 
 // The unwrapped layout (see the file comment): CV_8UC3 BGR, width = round(2 pi r * ppm),
 // height = round(h * ppm). Throws std::invalid_argument on a bad spec, including tags too small

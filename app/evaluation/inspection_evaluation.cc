@@ -70,8 +70,38 @@ void Check(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("inspection evaluation: " + what);
 }
 
+// Why a tag view read or not, from the geometry the evaluation knows (see EvaluatedView).
+std::string ViewReason(const perception::InspectionView& view, const EvaluatedView& record,
+                       bool object_seen) {
+  char buffer[160];
+  if (!view.labels.empty()) return "read (" + view.method + ")";
+  if (!object_seen) return "object not in the view";
+  if (record.tag_off_deg > 40.0) {
+    std::snprintf(buffer, sizeof(buffer), "no tag faces the camera (nearest %.0f deg off)",
+                  record.tag_off_deg);
+  } else if (record.module_px < 2.0) {
+    std::snprintf(buffer, sizeof(buffer), "modules too small (%.1f px)", record.module_px);
+  } else {
+    std::snprintf(buffer, sizeof(buffer),
+                  "tag %.0f deg off not decoded (module %.1f px, sharpness %.0f, %d scans)",
+                  record.tag_off_deg, record.module_px, record.sharpness, view.attempts);
+  }
+  return buffer;
+}
+
+double Sharpness(const cv::Mat& bgr, const cv::Mat& mask) {
+  cv::Mat grey, laplacian;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  cv::Laplacian(grey, laplacian, CV_64F);
+  cv::Scalar mean, sd;
+  cv::meanStdDev(laplacian, mean, sd, mask.empty() ? cv::noArray() : cv::InputArray(mask));
+  return sd[0] * sd[0];
+}
+
 struct PlannedObject {
   EvaluatedObject record;
+  std::vector<double> tag_phi;  // tag mode: the tags' centre angles (twin::TagLayout)
+  double module_m = 0.0;
   cv::Mat surface;
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
   Eigen::Vector3d tilt_axis = Eigen::Vector3d::UnitX();
@@ -109,6 +139,9 @@ PlannedObject PlanObject(const CellConfig& cell, const InspectionEvaluationConfi
     spec.height_m = height;
     spec.wood_seed = plan.record.seed;
     plan.surface = MakeTagTexture(spec);
+    const twin::TagLayout layout = twin::DescribeTagLayout(spec);
+    plan.tag_phi = layout.centre_phi_rad;
+    plan.module_m = layout.module_m;
   }
   plan.start_spin = 2.0 * std::numbers::pi * unit(rng);
   const double direction = 2.0 * std::numbers::pi * unit(rng);
@@ -233,6 +266,15 @@ InspectionEvaluation EvaluateInspection(
     // MuJoCo cameras look along their -z axis
     const Eigen::Vector3d inspection_point =
         camera_position - config.distance_m * camera_rotation.col(2);
+    // the object's frame as the right arm presents it: +z (its top) along the camera's right,
+    // +x towards the camera (control/execution_manager.cc, the kInspection pose)
+    Eigen::Matrix3d presented = Eigen::Matrix3d::Identity();
+    if (config.presentation == Presentation::kScenario) {
+      presented.col(0) = camera_rotation.col(2);
+      presented.col(1) = -camera_rotation.col(1);
+      presented.col(2) = camera_rotation.col(0);
+    }
+    const Eigen::Quaterniond presented_q(presented);
     OffscreenRenderer renderer(context, *model);
     renderer.CheckSize(config.width, config.height);
     // park every object of the batch out of sight (below the floor, far from the camera)
@@ -246,8 +288,9 @@ InspectionEvaluation EvaluateInspection(
       inspector.Reset();
       for (int k = 0; k < config.views && !inspector.Done(); ++k) {
         const double spin = plan.start_spin + 2.0 * std::numbers::pi * k / config.views;
+        // the tilt axis lies in the object's xy plane, so it tilts the object's axis
         const Eigen::Quaterniond q =
-            Eigen::Quaterniond(Eigen::AngleAxisd(plan.tilt, plan.tilt_axis)) *
+            presented_q * Eigen::Quaterniond(Eigen::AngleAxisd(plan.tilt, plan.tilt_axis)) *
             Eigen::Quaterniond(Eigen::AngleAxisd(spin, Eigen::Vector3d::UnitZ()));
         SetFreePose(*model, data.get(), joint, inspection_point + plan.offset, q);
         mj_forward(model.get(), data.get());
@@ -255,15 +298,42 @@ InspectionEvaluation EvaluateInspection(
         const Frame frame = renderer.RenderCameraId(data.get(), camera, config.width, config.height,
                                                     config.depth_mask);
         out.render_ms.push_back(Since(render_start));
+        // the scenario's presentation gets the scenario's mask (app/scenario/object_mask.h)
         const cv::Mat mask =
-            config.depth_mask ? DepthBandMask(frame.depth, config.distance_m, config.depth_band_m)
-                              : cv::Mat();
+            !config.depth_mask ? cv::Mat()
+            : config.presentation == Presentation::kScenario
+                ? PresentedObjectMask(frame, config.distance_m,
+                                      config.mode == perception::InspectionMode::kTag)
+                : DepthBandMask(frame.depth, config.distance_m, config.depth_band_m);
         const double cpu_start = ThreadCpuMs();
         const auto classify_start = std::chrono::steady_clock::now();
-        inspector.AddView(frame.bgr, k, mask);
+        const perception::InspectionView& view = inspector.AddView(frame.bgr, k, mask);
         out.classify_ms.push_back(Since(classify_start));
         out.classify_cpu_ms.push_back(ThreadCpuMs() - cpu_start);
         ++out.views;
+        if (config.mode == perception::InspectionMode::kTag) {
+          EvaluatedView record;
+          record.index = k;
+          // the camera's direction in the object's frame: the tag nearest it about the axis
+          const Eigen::Vector3d to_camera =
+              q.inverse() * (camera_position - (inspection_point + plan.offset));
+          const double camera_phi = std::atan2(to_camera.y(), to_camera.x());
+          record.tag_off_deg = 180.0;
+          for (const double phi : plan.tag_phi) {
+            const double off = std::remainder(phi - camera_phi, 2.0 * std::numbers::pi);
+            record.tag_off_deg =
+                std::min(record.tag_off_deg, std::abs(off) * 180.0 / std::numbers::pi);
+          }
+          const double focal_px =
+              0.5 * config.height /
+              std::tan(0.5 * model->cam_fovy[camera] * std::numbers::pi / 180.0);
+          record.module_px = plan.module_m * focal_px / config.distance_m;
+          const bool seen = mask.empty() || cv::countNonZero(mask) > 0;
+          record.sharpness = Sharpness(frame.bgr, mask);
+          if (!view.labels.empty()) record.label = perception::ToString(view.labels.front());
+          record.reason = ViewReason(view, record, seen);
+          plan.record.views.push_back(std::move(record));
+        }
         if (!config.save_views_dir.empty()) {
           cv::imwrite(config.save_views_dir + "/object_" + std::to_string(plan.record.index) +
                           "_view_" + std::to_string(k) + ".png",

@@ -5,13 +5,16 @@
 // the confusion matrix, the accuracy and the latency per view (render and classification).
 //
 // Presentation (control/execution_manager.cc, control/knowledge.cc): the right arm grasps the
-// object top-down, so the object stands upright (its axis along world z) in the gripper, and
-// takes it to the inspection point, control::kPresentingDistance along the inspection camera's
-// view axis; the views
-// turn the wrist (about the object's axis) in equal steps of 2 pi / views. Here each object gets
-// a random start angle, a small tilt of its axis and a small offset from the inspection point
-// (grasp and servo errors), drawn from the seed. The gripper itself is not rendered (the robot
-// stays at its home pose, out of the view): its fingers would hide the top of the object.
+// object top-down and takes its centre to the inspection point, control::kPresentingDistance
+// along the inspection camera's view axis, the gripper pointing along the camera's -right so
+// that the object's axis lies across the image (its top end, where the fingers hold it, on the
+// image's right) and its side faces the camera; the views turn the wrist (about the object's
+// axis) in equal steps of 2 pi / views. Presentation::kScenario reproduces that pose;
+// kUpright is the older evaluation's (the axis along world z, which the scenario never shows).
+// Each object gets a random start angle, a small tilt of its axis and a small offset from the
+// inspection point (grasp and servo errors), drawn from the seed. The gripper itself is not
+// rendered (the robot stays at its home pose, out of the view): in the scenario its fingers
+// cover the object's top end, away from the tags (a limit of this evaluation).
 //
 // Objects are rendered in batches of up to 32 (the cell's object limit): per batch the cell's
 // assembled MJCF is compiled again with the objects' cube textures replaced
@@ -46,7 +49,11 @@ twin::MjModelPtr CompileWithObjectSurfaces(const twin::Cell& cell,
                                            const std::map<int, cv::Mat>& surfaces,
                                            int face_size = 512);
 
+// How the evaluation holds each object before the camera (see the file comment).
+enum class Presentation { kScenario, kUpright };
+
 struct InspectionEvaluationConfig {
+  Presentation presentation = Presentation::kScenario;
   perception::InspectionMode mode = perception::InspectionMode::kVisual;
   std::string camera = "inspection_camera";
   int width = 640;  // view size [px], as the scenario renders (scenario_config view_width)
@@ -82,6 +89,20 @@ struct InspectionEvaluationConfig {
   std::string save_views_dir;
 };
 
+// One view of an object, and why it read or did not (tag mode).
+struct EvaluatedView {
+  int index = 0;
+  // The angle between the line to the camera and the nearest tag's centre, about the object's
+  // axis [deg]: a tag faces the camera at 0, is on the silhouette's edge at 90.
+  double tag_off_deg = 0.0;
+  // One module of the tag in image pixels at the presenting distance (facing the camera).
+  double module_px = 0.0;
+  // Variance of the Laplacian of the grey view over the object's mask (focus / blur).
+  double sharpness = 0.0;
+  std::string label;   // the label read, empty if none
+  std::string reason;  // "read (method)", or what the view lacked
+};
+
 // One inspected object.
 struct EvaluatedObject {
   int index = 0;
@@ -89,6 +110,7 @@ struct EvaluatedObject {
   perception::InspectionLabel truth = perception::InspectionLabel::kNonFaulty;
   std::vector<twin::SurfaceDefect> defects;  // visual mode
   perception::InspectionResult result;
+  std::vector<EvaluatedView> views;  // tag mode: every view taken
 };
 
 struct InspectionEvaluation {

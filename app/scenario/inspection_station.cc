@@ -77,6 +77,7 @@ void InspectionStation::Finish(int object) {
                         {"result", perception::ToString(label)},
                         {"confidence", Round6(result.confidence)},
                         {"views", views},
+                        {"views_taken", result.views_seen},
                         {"truth", truth}});
   readings_[static_cast<std::size_t>(object)] = label;
   inspecting_ = -1;

@@ -78,27 +78,32 @@ TEST_F(InspectionEvaluationTest, VisualDefectsOnRenderedObjectsAreClassifiedWell
       << result.confusion[0][2];
 }
 
-// Tag mode on the twin's renders. At the scenario's presentation (0.45 m, 640x480, seen from
-// above) no tag is readable (docs/benchmarks.md); closer and at the offscreen buffer's full size
-// some are, and an unread object is `na`, never a wrong label.
-TEST_F(InspectionEvaluationTest, TagsOnRenderedObjectsAreReadAsTheirPayloadOrNa) {
+// Tag mode on the twin's renders at the scenario's presentation (0.3 m, 640x480, the axis across
+// the image): every object read as its payload (NA tags as na), each view with its reason, and
+// the inspection ends at the first confident view. The full measurement (48 objects) is in
+// docs/benchmarks.md.
+TEST_F(InspectionEvaluationTest, TagsOnRenderedObjectsAreReadAsTheirPayload) {
   InspectionEvaluationConfig config;
   config.mode = perception::InspectionMode::kTag;
   config.views = 6;
-  config.distance_m = 0.5;  // the camera's 20 degree view: as near as 0.2 m with 50 degrees
-  config.width = 1280;
-  config.height = 960;
   const InspectionEvaluation result =
       EvaluateInspection(LoadCellConfig(DefaultCellPath()), config, 6, 11);
   ASSERT_EQ(result.objects.size(), 6u);
-  int read = 0;
   for (const EvaluatedObject& o : result.objects) {
-    if (o.result.label != perception::InspectionLabel::kNa) {
-      EXPECT_EQ(o.result.label, o.truth) << o.index << ": " << o.result.reason;
-      ++read;
+    EXPECT_EQ(o.result.label, o.truth) << o.index << ": " << o.result.reason;
+    ASSERT_EQ(static_cast<int>(o.views.size()), o.result.views_seen);
+    // the last view taken is the one that read; every earlier one says why it did not
+    EXPECT_EQ(o.views.back().reason.rfind("read (", 0), 0u) << o.views.back().reason;
+    for (std::size_t k = 0; k + 1 < o.views.size(); ++k) {
+      EXPECT_TRUE(o.views[k].label.empty()) << o.views[k].reason;
+      EXPECT_NE(o.views[k].reason.rfind("read (", 0), 0u);
+    }
+    for (const EvaluatedView& v : o.views) {
+      EXPECT_GE(v.tag_off_deg, 0.0);
+      EXPECT_LE(v.tag_off_deg, 60.5);  // three tags: one within 60 degrees at any angle
+      EXPECT_NEAR(v.module_px, 4.5, 0.2);
     }
   }
-  EXPECT_GE(read, 1);
 }
 
 TEST_F(InspectionEvaluationTest, BadConfigIsBadInputNamingTheField) {

@@ -61,6 +61,7 @@ TEST(TagTextureTest, QuietZoneIsWhite) {
   TagTextureSpec spec;
   spec.payload = "NA";
   spec.tags = 1;
+  spec.rows = 1;  // one tag at mid-height
   const cv::Mat texture = MakeTagTexture(spec);
   // with one tag centred on the seam (phi = 0), roll the texture so the tag starts at column 0
   const int side = static_cast<int>(std::min(0.7 * texture.cols, 0.8 * texture.rows));
@@ -84,6 +85,36 @@ TEST(TagTextureTest, QuietZoneIsWhite) {
   EXPECT_GE(lo, 240.0);
   cv::minMaxLoc(grey(cv::Rect(pad, pad, code, code)), &lo);
   EXPECT_LE(lo, 20.0);
+}
+
+// Two rows repeat the tags towards either end, where DescribeTagLayout says they are: a hand
+// holding one end leaves the other row whole.
+TEST(TagTextureTest, TwoRowsRepeatTheTagsTowardsEitherEnd) {
+  perception::QrDecoder decoder;
+  TagTextureSpec spec;
+  spec.payload = "NON_FAULTY";
+  spec.radius_m = 0.02;
+  const cv::Mat texture = MakeTagTexture(spec);
+  const TagLayout layout = DescribeTagLayout(spec);
+  ASSERT_EQ(layout.centre_z_m.size(), 2u);
+  ASSERT_EQ(layout.centre_phi_rad.size(), 3u);
+  EXPECT_NEAR(layout.centre_z_m[0], 0.22 * spec.height_m, 1e-12);
+  EXPECT_NEAR(layout.centre_phi_rad[1], 2.0 * kPi / 3.0, 0.01);
+  EXPECT_NEAR(layout.module_m, 8.0 / 8100.0, 1e-12);  // 8 texture pixels at 8100 px/m
+  // tag 1 (phi = 120 degrees): its column band, each half of the height alone
+  const int share = texture.cols / spec.tags;
+  const cv::Mat band = texture(cv::Rect(share / 2, 0, share, texture.rows));
+  const cv::Mat top = band(cv::Rect(0, 0, band.cols, band.rows / 2));
+  const cv::Mat bottom = band(cv::Rect(0, band.rows / 2, band.cols, band.rows - band.rows / 2));
+  EXPECT_TRUE(DecodesTo(decoder, top, spec.payload));
+  EXPECT_TRUE(DecodesTo(decoder, bottom, spec.payload));
+  // mid-height, where a single row used to be, is bare wood: no dark or white module there
+  cv::Mat grey;
+  cv::cvtColor(band(cv::Rect(0, band.rows / 2 - 4, band.cols, 8)), grey, cv::COLOR_BGR2GRAY);
+  double lo = 0.0, hi = 0.0;
+  cv::minMaxLoc(grey, &lo, &hi);
+  EXPECT_GT(lo, 20.0);
+  EXPECT_LT(hi, 245.0);
 }
 
 TEST(TagTextureTest, PngBytesRoundTrip) {
@@ -148,9 +179,11 @@ TEST(TagTextureTest, DecodesOnACylinderAtSeveralRotations) {
         const cv::Mat image = cube ? testing::RenderCylinderViewCube(faces, view)
                                    : testing::RenderCylinderView(texture, view);
         const auto& read = inspector.AddView(image, 0);
-        ASSERT_EQ(read.symbols.size(), 1u)
+        // one symbol per row of tags at most, every one the object's payload
+        ASSERT_GE(read.symbols.size(), 1u)
             << payload << (cube ? " cube" : " mesh") << " spin " << spin;
-        EXPECT_EQ(read.symbols[0].payload, payload);
+        ASSERT_LE(read.symbols.size(), 2u);
+        for (const auto& symbol : read.symbols) EXPECT_EQ(symbol.payload, payload);
       }
     }
   }
@@ -168,6 +201,14 @@ TEST(TagTextureTest, RejectsBadSpecs) {
   spec.tag_side_m = 0.002;  // too small to print the modules
   EXPECT_THROW(MakeTagTexture(spec), std::invalid_argument);
   spec.tag_side_m = 0.0;
+  spec.rows = 3;
+  EXPECT_THROW(MakeTagTexture(spec), std::invalid_argument);
+  spec.rows = 2;
+  spec.row_offset = 0.05;  // the two rows would overlap
+  EXPECT_THROW(MakeTagTexture(spec), std::invalid_argument);
+  spec.row_offset = 0.45;  // off the cylinder's end
+  EXPECT_THROW(MakeTagTexture(spec), std::invalid_argument);
+  spec.row_offset = 0.22;
   spec.radius_m = -1.0;
   EXPECT_THROW(MakeTagTexture(spec), std::invalid_argument);
   EXPECT_THROW(EncodeQrModules(""), std::invalid_argument);
