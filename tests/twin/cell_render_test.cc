@@ -96,9 +96,11 @@ TEST_F(CellRenderTest, TagOnACylinderUnderTheInspectionCameraDecodesToItsPayload
   OffscreenRenderer renderer(context, m);
   for (std::size_t i = 0; i < cell.objects().size(); ++i) {
     const CellObject& object = cell.objects()[i];
-    // Hold the object 0.12 m in front of the camera, its axis across the image and a tag
-    // (object +x) towards the camera, as the right arm presents it during `check object status`.
-    const Eigen::Vector3d at = position + rotation * Eigen::Vector3d(0, 0, -0.12);
+    // Hold the object 0.3 m in front of the camera (control::kPresentingDistance), its axis
+    // across the image and a tag (object +x) towards the camera, as the right arm presents it
+    // during `check object status` (nearer, the two rows of tags towards the ends fall outside
+    // the 20 degree view).
+    const Eigen::Vector3d at = position + rotation * Eigen::Vector3d(0, 0, -0.3);
     Eigen::Matrix3d pose;
     pose.col(0) = rotation.col(2);  // object x: towards the camera
     pose.col(2) = rotation.col(0);  // object axis: along the image rows
