@@ -5,6 +5,7 @@ add_library(conchrc_planning
   model.cc
   engine.cc
   cost_forest.cc
+  graph_source.cc
   text_format.cc
   yaml_format.cc
   events.cc

@@ -9,7 +9,10 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <system_error>
 #include <vector>
+
+#include "planning/graph_source.h"
 
 namespace conchrc::planning {
 
@@ -163,18 +166,18 @@ Parsed ParseEitherVariant(const std::string& text, const std::string& file) {
   return Parse(lines, file, true);
 }
 
-std::string ReadFile(const std::string& path, const SourceLocation& from) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw GraphError(from, "cannot open graph file '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+// The file's canonical path, the key that tells two spellings of one file apart; the path as
+// given when it cannot be resolved (the file was read a moment ago: a race, not a user error).
+std::string Canonical(const std::string& file) {
+  std::error_code error;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, error);
+  return error ? file : canonical.string();
 }
 
 }  // namespace
 
 GraphSpec ParseTextGraph(const std::string& text, const std::string& file) {
-  Parsed parsed = ParseEitherVariant(text, file);
+  Parsed parsed = ParseEitherVariant(NormaliseGraphText(text), file);
   if (!parsed.lower.empty()) {
     throw GraphError(SourceLocation{file, parsed.lower_lines.front()},
                      "lower-layer graph '" + parsed.lower.front().second +
@@ -205,11 +208,13 @@ ModelSpec LoadTextSpec(const std::string& path) {
   };
   std::vector<Frame> stack;
   auto open_file = [&](const std::string& file, const SourceLocation& from) {
-    const std::string key = fs::weakly_canonical(fs::path(file)).string();
+    // read first: a path that is no readable file is refused naming it, before canonicalising
+    const std::string text = NormaliseGraphText(ReadGraphSource(file, from));
+    const std::string key = Canonical(file);
     Frame frame;
     frame.file = file;
     frame.key = key;
-    frame.parsed = ParseEitherVariant(ReadFile(file, from), file);
+    frame.parsed = ParseEitherVariant(text, file);
     in_progress.insert(key);
     stack.push_back(std::move(frame));
   };
@@ -224,15 +229,15 @@ ModelSpec LoadTextSpec(const std::string& path) {
       const fs::path first = top_dir / (lower + ".txt");
       const fs::path second = fs::path(frame.file).parent_path() / (lower + ".txt");
       fs::path chosen;
-      if (fs::is_regular_file(first)) {
+      if (IsRegularGraphFile(first.string())) {
         chosen = first;
-      } else if (fs::is_regular_file(second)) {
+      } else if (IsRegularGraphFile(second.string())) {
         chosen = second;
       } else {
         throw GraphError(where, "lower-layer file '" + lower + ".txt' not found (tried '" +
                                     first.string() + "' and '" + second.string() + "')");
       }
-      const std::string key = fs::weakly_canonical(chosen).string();
+      const std::string key = Canonical(chosen.string());
       const auto done = loaded.find(key);
       if (done == loaded.end()) {
         if (in_progress.contains(key)) {

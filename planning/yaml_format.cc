@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "planning/graph_source.h"
 #include "planning/text_format.h"
 
 namespace conchrc::planning {
@@ -284,11 +285,7 @@ ModelSpec ParseYamlSpec(const std::string& text, const std::string& file) {
 }
 
 ModelSpec LoadYamlSpec(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw GraphError(SourceLocation{path, 0}, "cannot open graph file '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseYamlSpec(text.str(), path);
+  return ParseYamlSpec(NormaliseGraphText(ReadGraphSource(path, SourceLocation{path, 0})), path);
 }
 
 Model LoadModel(const std::string& path, int objects) {

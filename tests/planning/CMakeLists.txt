@@ -1,6 +1,7 @@
 conchrc_add_test(planning_tests
   SOURCES
     model_test.cc
+    graph_source_test.cc
     text_format_test.cc
     yaml_format_test.cc
     engine_test.cc
