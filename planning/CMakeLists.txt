@@ -3,6 +3,8 @@ find_package(yaml-cpp REQUIRED)
 # The AND/OR graph engine: no dependency on anything else of the project (usable on its own).
 add_library(conchrc_planning
   model.cc
+  model_builder.cc
+  spec_validation.cc
   engine.cc
   cost_forest.cc
   graph_source.cc

@@ -1,0 +1,594 @@
+// BuildModel (planning/model.h): a validated ModelSpec instantiated into a Model.
+#include <algorithm>
+#include <functional>
+#include <set>
+#include <span>
+#include <sstream>
+#include <unordered_set>
+#include <utility>
+
+#include "planning/model.h"
+#include "planning/spec_validation.h"
+
+namespace conchrc::planning {
+
+using internal::CheckName;
+using internal::FindSpec;
+using internal::IndexSpecs;
+using internal::ResolvedArcs;
+using internal::SpecIndex;
+using internal::ValidateGraphSpec;
+using internal::Where;
+
+// Builds a Model from a validated spec (see BuildModel).
+class ModelBuilder {
+ public:
+  ModelBuilder(const ModelSpec& spec, int objects) : spec_(spec), specs_(IndexSpecs(spec)) {
+    model_.objects_ = objects > 0 ? objects : std::max(1, spec.objects);
+  }
+
+  Model Build() {
+    model_.name_ = spec_.name;
+    model_.refined_arc_cost_ = spec_.refined_arc_cost;
+    ValidateModelLevel();
+    for (const AgentSpec& agent : spec_.agents) {
+      model_.agent_by_name_[agent.name] = static_cast<AgentId>(model_.agents_.size());
+      model_.agents_.push_back(Agent{agent.name, agent.human, agent.capabilities});
+    }
+    // Top-level graphs: not used as a lower layer by any arc, not the termination graph.
+    std::set<std::string> used_as_lower;
+    for (const GraphSpec& graph : spec_.graphs)
+      for (const ArcSpec& arc : graph.arcs)
+        if (!arc.lower.empty()) used_as_lower.insert(arc.lower);
+    for (const GraphSpec& graph : spec_.graphs) {
+      if (used_as_lower.contains(graph.name) || graph.name == spec_.termination) continue;
+      if (graph.per_object) {
+        for (int k = 1; k <= model_.objects_; ++k) {
+          model_.concurrent_.push_back(Instantiate(graph, GraphRole::kConcurrent, k, kNone, 0,
+                                                   graph.name + "#" + std::to_string(k)));
+        }
+      } else {
+        model_.concurrent_.push_back(
+            Instantiate(graph, GraphRole::kConcurrent, 0, kNone, 0, graph.name));
+      }
+    }
+    if (model_.concurrent_.empty()) {
+      throw GraphError(spec_.where, "model '" + spec_.name +
+                                        "' has no top-level graph (every graph is a lower layer)");
+    }
+    if (!spec_.termination.empty()) {
+      const GraphSpec* termination = FindSpec(specs_, spec_.termination);
+      if (termination == nullptr) throw GraphError(spec_.where, "unknown termination graph");
+      if (termination->per_object) {
+        throw GraphError(termination->where, "the termination graph cannot be per_object");
+      }
+      model_.top_ =
+          Instantiate(*termination, GraphRole::kTermination, 0, kNone, 0, termination->name);
+    } else if (model_.concurrent_.size() > 1) {
+      SynthesiseTermination();
+    } else {
+      model_.top_ = model_.concurrent_.front();
+    }
+    ResolveEntanglements();
+    Finish();
+    return std::move(model_);
+  }
+
+ private:
+  void ValidateModelLevel() {
+    std::unordered_set<std::string> names;
+    for (const AgentSpec& agent : spec_.agents) {
+      CheckName(agent.name, "agent", agent.where);
+      if (!names.insert(agent.name).second)
+        throw GraphError(agent.where, "duplicate agent '" + agent.name + "'");
+    }
+    names.clear();
+    for (const GraphSpec& graph : spec_.graphs) {
+      if (!names.insert(graph.name).second)
+        throw GraphError(graph.where, "duplicate graph '" + graph.name + "'");
+    }
+    if (!spec_.termination.empty() && FindSpec(specs_, spec_.termination) == nullptr) {
+      throw GraphError(spec_.where, "unknown termination graph '" + spec_.termination + "'");
+    }
+    for (const GraphSpec& graph : spec_.graphs)
+      roots_[graph.name] =
+          ValidateGraphSpec(spec_, specs_, graph, &model_.warnings_, &resolved_[&graph]);
+    // Refinement cycles: a graph refining itself through lower layers.
+    // (iterative depth-first search: lower graphs may nest thousands of layers deep)
+    std::unordered_map<std::string_view, int> colour;
+    std::vector<std::pair<const GraphSpec*, std::size_t>> stack;  // (graph, next arc)
+    for (const GraphSpec& start : spec_.graphs) {
+      if (colour[start.name] != 0) continue;
+      colour[start.name] = 1;
+      stack.emplace_back(&start, 0);
+      while (!stack.empty()) {
+        auto& [graph, next] = stack.back();
+        if (next == graph->arcs.size()) {
+          colour[graph->name] = 2;
+          stack.pop_back();
+          continue;
+        }
+        const ArcSpec& arc = graph->arcs[next++];
+        if (arc.lower.empty()) continue;
+        int& state = colour[arc.lower];
+        if (state == 1) {
+          throw GraphError(arc.where, "cycle of lower layers: hyper-arc '" + arc.name +
+                                          "' of graph '" + graph->name + "' is refined by graph '" +
+                                          arc.lower + "', which contains it");
+        }
+        if (state == 0) {
+          state = 1;
+          stack.emplace_back(&SpecNamed(arc.lower), 0);
+        }
+      }
+    }
+    // Lower mappings and entanglement targets (by name).
+    for (const GraphSpec& graph : spec_.graphs) {
+      for (const ArcSpec& arc : graph.arcs) {
+        if (arc.lower.empty()) continue;
+        const GraphSpec& lower = SpecNamed(arc.lower);
+        const std::string& lower_root =
+            lower.nodes[static_cast<std::size_t>(roots_[lower.name])].name;
+        if (!arc.parent_to_root.empty() && arc.parent_to_root != lower_root) {
+          throw GraphError(arc.where, "hyper-arc '" + arc.name + "': parent maps to '" +
+                                          arc.parent_to_root + "' but the root of '" + lower.name +
+                                          "' is '" + lower_root + "'");
+        }
+        std::unordered_set<std::string> children(arc.children.begin(), arc.children.end());
+        std::unordered_set<std::string> used_child, used_leaf;
+        for (const auto& [child, leaf] : arc.child_to_leaf) {
+          if (!children.contains(child)) {
+            throw GraphError(arc.where, "hyper-arc '" + arc.name + "': mapping names '" + child +
+                                            "', which is not one of its children");
+          }
+          const auto it = std::find_if(lower.nodes.begin(), lower.nodes.end(),
+                                       [&](const NodeSpec& n) { return n.name == leaf; });
+          if (it == lower.nodes.end() || !IsLeaf(lower, leaf)) {
+            throw GraphError(arc.where, "hyper-arc '" + arc.name + "': mapping names '" + leaf +
+                                            "', which is not a leaf of lower graph '" + lower.name +
+                                            "'");
+          }
+          if (!it->entangled_graph.empty()) {
+            throw GraphError(arc.where, "hyper-arc '" + arc.name + "': lower leaf '" + leaf +
+                                            "' is entangled and cannot also be mapped");
+          }
+          if (!used_child.insert(child).second || !used_leaf.insert(leaf).second) {
+            throw GraphError(arc.where, "hyper-arc '" + arc.name + "': mapping uses '" + child +
+                                            "' or '" + leaf + "' twice");
+          }
+        }
+      }
+      for (const NodeSpec& node : graph.nodes) {
+        if (node.entangled_graph.empty()) continue;
+        const GraphSpec* target = FindSpec(specs_, node.entangled_graph);
+        if (target == nullptr) {
+          throw GraphError(node.where, "node '" + node.name + "' is entangled with graph '" +
+                                           node.entangled_graph + "', which does not exist");
+        }
+        if (std::none_of(target->nodes.begin(), target->nodes.end(),
+                         [&](const NodeSpec& n) { return n.name == node.entangled_node; })) {
+          throw GraphError(node.where, "node '" + node.name + "' is entangled with '" +
+                                           node.entangled_graph + "/" + node.entangled_node +
+                                           "', which does not exist");
+        }
+        if (target->name == graph.name &&
+            !(graph.per_object && node.entangled_instance == InstanceRef::kPrevious)) {
+          throw GraphError(node.where, "node '" + node.name +
+                                           "' is entangled with a node of its own graph "
+                                           "instance (only instance: previous of a per_object "
+                                           "graph may refer to its own graph)");
+        }
+      }
+    }
+  }
+
+  const GraphSpec& SpecNamed(const std::string& name) const {
+    const GraphSpec* found = FindSpec(specs_, name);
+    if (found == nullptr) throw GraphError(spec_.where, "unknown graph '" + name + "'");
+    return *found;
+  }
+
+  static bool IsLeaf(const GraphSpec& graph, const std::string& name) {
+    return std::none_of(graph.arcs.begin(), graph.arcs.end(),
+                        [&](const ArcSpec& a) { return a.parent == name; });
+  }
+
+  // Appends one instance of `spec` and, depth first, one instance of each of its lower graphs
+  // per use. Returns its id. Iterative: hierarchies thousands of layers deep must not overflow the
+  // call stack.
+  GraphId Instantiate(const GraphSpec& spec, GraphRole role, int object, ArcId refines, int depth,
+                      const std::string& instance_name) {
+    struct Frame {
+      int object, depth;
+      std::vector<std::pair<ArcId, const ArcSpec*>> refined;
+      std::size_t next = 0;
+    };
+    std::vector<Frame> stack(1);
+    const GraphId top =
+        InstantiateOne(spec, role, object, refines, depth, instance_name, &stack.back().refined);
+    stack.back().object = object;
+    stack.back().depth = depth;
+    while (!stack.empty()) {
+      Frame& frame = stack.back();
+      if (frame.next == frame.refined.size()) {
+        stack.pop_back();
+        continue;
+      }
+      const auto [aid, spec_arc] = frame.refined[frame.next++];
+      const int lower_object = frame.object, lower_depth = frame.depth + 1;
+      const GraphSpec& lower = SpecNamed(spec_arc->lower);
+      const std::string suffix = lower_object > 0 ? "#" + std::to_string(lower_object) : "";
+      std::string name = lower.name + suffix;
+      if (model_.graph_by_name_.contains(name)) name = lower.name + "@" + spec_arc->name + suffix;
+      for (int k = 2; model_.graph_by_name_.contains(name); ++k)
+        name = lower.name + "@" + spec_arc->name + "~" + std::to_string(k);
+      Frame next{lower_object, lower_depth, {}, 0};
+      const GraphId lid = InstantiateOne(lower, GraphRole::kLower, lower_object, aid, lower_depth,
+                                         name, &next.refined);
+      MapLower(aid, *spec_arc, lower, lid);
+      stack.push_back(std::move(next));  // invalidates `frame`
+    }
+    return top;
+  }
+
+  // Appends one instance of `spec` (its nodes, arcs and actions); its refined arcs are returned in
+  // *refined for the caller to instantiate their lower graphs.
+  GraphId InstantiateOne(const GraphSpec& spec, GraphRole role, int object, ArcId refines,
+                         int depth, const std::string& instance_name,
+                         std::vector<std::pair<ArcId, const ArcSpec*>>* refined_out) {
+    const GraphId id = static_cast<GraphId>(model_.graphs_.size());
+    if (!model_.graph_by_name_.emplace(instance_name, id).second) {
+      throw GraphError(spec.where, "duplicate graph instance '" + instance_name + "'");
+    }
+    Graph graph;
+    graph.name = instance_name;
+    graph.spec_name = spec.name;
+    graph.role = role;
+    graph.object = object;
+    graph.refines = refines;
+    graph.depth = depth;
+    graph.first_node = static_cast<NodeId>(model_.nodes_.size());
+    if (spec.agents.empty()) {
+      for (AgentId a = 0; a < static_cast<AgentId>(model_.agents_.size()); ++a)
+        graph.agents.push_back(a);
+    } else {
+      for (const std::string& name : spec.agents)
+        graph.agents.push_back(model_.agent_by_name_[name]);
+    }
+    // Nodes (per_object nodes of a graph that is not per-object expand to one copy per object).
+    // ids[i]: the first id and the number of copies of spec.nodes[i] (copies are consecutive)
+    std::vector<std::pair<NodeId, int>> ids(spec.nodes.size());
+    const bool expand = object == 0 && role != GraphRole::kLower;
+    for (std::size_t i = 0; i < spec.nodes.size(); ++i) {
+      const NodeSpec& node = spec.nodes[i];
+      const int copies = expand && node.per_object ? model_.objects_ : 1;
+      ids[i] = {static_cast<NodeId>(model_.nodes_.size()), copies};
+      for (int k = 1; k <= copies; ++k) {
+        Node built;
+        built.name = copies > 1 || (expand && node.per_object) ? node.name + "#" + std::to_string(k)
+                                                               : node.name;
+        built.graph = id;
+        built.cost = node.cost;
+        built.processes = node.processes;
+        built.where = node.where;
+        const NodeId nid = static_cast<NodeId>(model_.nodes_.size());
+        model_.nodes_.push_back(std::move(built));
+        if (!node.entangled_graph.empty()) {
+          if (role == GraphRole::kLower) {
+            throw GraphError(node.where, "node '" + node.name +
+                                             "': only nodes of top-level graphs can be entangled "
+                                             "(graph '" +
+                                             spec.name + "' is a lower layer)");
+          }
+          pending_.push_back(Pending{nid, &node, expand && node.per_object ? k : object});
+        }
+      }
+    }
+    graph.end_node = static_cast<NodeId>(model_.nodes_.size());
+    graph.root = ids[static_cast<std::size_t>(roots_[spec.name])].first;
+    // Arcs and actions.
+    graph.first_arc = static_cast<ArcId>(model_.arcs_.size());
+    std::vector<std::pair<ArcId, const ArcSpec*>> refined;
+    const ResolvedArcs& resolved = resolved_.at(&spec);
+    for (std::size_t spec_index = 0; spec_index < spec.arcs.size(); ++spec_index) {
+      const ArcSpec& spec_arc = spec.arcs[spec_index];
+      Arc arc;
+      arc.name = spec_arc.name;
+      arc.graph = id;
+      arc.cost = spec_arc.cost;
+      arc.where = spec_arc.where;
+      const auto [parent_id, parent_copies] =
+          ids[static_cast<std::size_t>(resolved.parent[spec_index])];
+      if (parent_copies != 1) {
+        throw GraphError(spec_arc.where, "hyper-arc '" + spec_arc.name + "': parent '" +
+                                             spec_arc.parent + "' is a per_object node");
+      }
+      arc.parent = parent_id;
+      arc.children.reserve(spec_arc.children.size());
+      for (int k = resolved.child_begin[spec_index]; k < resolved.child_begin[spec_index + 1];
+           ++k) {
+        const auto [first, copies] = ids[static_cast<std::size_t>(resolved.children[k])];
+        for (int copy = 0; copy < copies; ++copy) arc.children.push_back(first + copy);
+      }
+      arc.first_action = static_cast<ActionId>(model_.actions_.size());
+      arc.action_count = static_cast<int>(spec_arc.actions.size());
+      const ArcId aid = static_cast<ArcId>(model_.arcs_.size());
+      std::unordered_map<std::string, int> index;
+      if (!spec_arc.actions.empty()) {
+        for (std::size_t i = 0; i < spec_arc.actions.size(); ++i)
+          index[spec_arc.actions[i].name] = static_cast<int>(i);
+      }
+      for (std::size_t i = 0; i < spec_arc.actions.size(); ++i) {
+        const ActionSpec& s = spec_arc.actions[i];
+        Action action;
+        action.name = s.name;
+        action.arc = aid;
+        action.index = static_cast<int>(i);
+        std::vector<AgentId> allowed;
+        if (!s.agents.empty()) {
+          for (const std::string& name : s.agents) allowed.push_back(model_.agent_by_name_[name]);
+        } else {
+          for (AgentId a : graph.agents) {
+            const Agent& agent = model_.agents_[static_cast<std::size_t>(a)];
+            if (s.capability.empty() ||
+                std::find(agent.capabilities.begin(), agent.capabilities.end(), s.capability) !=
+                    agent.capabilities.end()) {
+              allowed.push_back(a);
+            }
+          }
+          if (allowed.empty() && !model_.agents_.empty()) {
+            throw GraphError(s.where, "action '" + s.name + "': no agent of graph '" + spec.name +
+                                          "' has capability '" + s.capability + "'");
+          }
+        }
+        for (AgentId a : allowed) {
+          action.agents.push_back(a);
+          const auto it = s.agent_costs.find(model_.agents_[static_cast<std::size_t>(a)].name);
+          action.agent_costs.push_back(it == s.agent_costs.end() ? s.cost : it->second);
+        }
+        if (s.has_after) {
+          for (const std::string& before : s.after) action.predecessors.push_back(index[before]);
+        } else if (i > 0) {
+          action.predecessors.push_back(static_cast<int>(i) - 1);
+        }
+        model_.actions_.push_back(std::move(action));
+      }
+      model_.arcs_.push_back(std::move(arc));
+      if (!spec_arc.lower.empty()) refined.emplace_back(aid, &spec_arc);
+    }
+    graph.end_arc = static_cast<ArcId>(model_.arcs_.size());
+    model_.graphs_.push_back(std::move(graph));
+
+    *refined_out = std::move(refined);
+    return id;
+  }
+
+  // M1 for the lower graph instance `lid` refining arc `aid`: explicit, else same name, else
+  // declaration order.
+  void MapLower(ArcId aid, const ArcSpec& spec_arc_ref, const GraphSpec& lower, GraphId lid) {
+    const ArcSpec* spec_arc = &spec_arc_ref;
+    {
+      Arc& arc = model_.arcs_[static_cast<std::size_t>(aid)];
+      arc.lower = lid;
+      const Graph& lg = model_.graphs_[static_cast<std::size_t>(lid)];
+      model_.nodes_[static_cast<std::size_t>(lg.root)].refined_root_of = aid;
+      std::vector<std::pair<NodeId, NodeId>> mapping;
+      auto lower_node = [&](const std::string& n) {
+        for (NodeId v = lg.first_node; v < lg.end_node; ++v)
+          if (model_.nodes_[static_cast<std::size_t>(v)].name == n) return v;
+        return kNone;
+      };
+      auto upper_child = [&](const std::string& n) {
+        for (NodeId c : arc.children)
+          if (model_.nodes_[static_cast<std::size_t>(c)].name == n) return c;
+        return kNone;
+      };
+      std::unordered_set<std::string_view> parents;
+      for (const ArcSpec& la : lower.arcs) parents.insert(la.parent);
+      std::vector<NodeId> lower_leaves;
+      for (NodeId v = lg.first_node; v < lg.end_node; ++v) {
+        const Node& node = model_.nodes_[static_cast<std::size_t>(v)];
+        if (!parents.contains(node.name) && node.mirror_of == kNone) lower_leaves.push_back(v);
+      }
+      if (spec_arc->explicit_mapping) {
+        for (const auto& [child, leaf] : spec_arc->child_to_leaf)
+          mapping.emplace_back(upper_child(child), lower_node(leaf));
+      } else {
+        std::vector<NodeId> free_children, free_leaves;
+        std::unordered_set<NodeId> taken;
+        for (NodeId c : arc.children) {
+          const NodeId same = lower_node(model_.nodes_[static_cast<std::size_t>(c)].name);
+          if (same != kNone &&
+              std::find(lower_leaves.begin(), lower_leaves.end(), same) != lower_leaves.end()) {
+            mapping.emplace_back(c, same);
+            taken.insert(same);
+          } else {
+            free_children.push_back(c);
+          }
+        }
+        for (NodeId leaf : lower_leaves)
+          if (!taken.contains(leaf)) free_leaves.push_back(leaf);
+        for (std::size_t i = 0; i < free_children.size() && i < free_leaves.size(); ++i)
+          mapping.emplace_back(free_children[i], free_leaves[i]);
+      }
+      for (NodeId c : arc.children) {
+        if (std::none_of(mapping.begin(), mapping.end(),
+                         [&](const auto& m) { return m.first == c; }))
+          arc.unmapped_children.push_back(c);
+      }
+      for (const auto& [child, leaf] : mapping) {
+        model_.nodes_[static_cast<std::size_t>(leaf)].mirror_of = child;
+        model_.nodes_[static_cast<std::size_t>(leaf)].entangled = false;
+      }
+    }
+  }
+
+  void SynthesiseTermination() {
+    const GraphId id = static_cast<GraphId>(model_.graphs_.size());
+    Graph graph;
+    graph.name = "termination";
+    for (int suffix = 2; model_.graph_by_name_.contains(graph.name); ++suffix)
+      graph.name = "termination~" + std::to_string(suffix);
+    model_.graph_by_name_[graph.name] = id;
+    graph.spec_name = graph.name;
+    graph.role = GraphRole::kTermination;
+    graph.synthesised = true;
+    graph.first_node = static_cast<NodeId>(model_.nodes_.size());
+    Arc arc;
+    arc.name = "all done";
+    arc.graph = id;
+    for (GraphId g : model_.concurrent_) {
+      Node node;
+      node.name = model_.graphs_[static_cast<std::size_t>(g)].name + " done";
+      node.graph = id;
+      node.mirror_of = model_.graphs_[static_cast<std::size_t>(g)].root;
+      node.entangled = true;
+      arc.children.push_back(static_cast<NodeId>(model_.nodes_.size()));
+      model_.nodes_.push_back(std::move(node));
+    }
+    Node done;
+    done.name = "terminated";
+    done.graph = id;
+    graph.root = static_cast<NodeId>(model_.nodes_.size());
+    arc.parent = graph.root;
+    model_.nodes_.push_back(std::move(done));
+    graph.end_node = static_cast<NodeId>(model_.nodes_.size());
+    graph.first_arc = static_cast<ArcId>(model_.arcs_.size());
+    arc.first_action = static_cast<ActionId>(model_.actions_.size());
+    model_.arcs_.push_back(std::move(arc));
+    graph.end_arc = static_cast<ArcId>(model_.arcs_.size());
+    for (AgentId a = 0; a < static_cast<AgentId>(model_.agents_.size()); ++a)
+      graph.agents.push_back(a);
+    model_.graphs_.push_back(std::move(graph));
+    model_.top_ = id;
+  }
+
+  void ResolveEntanglements() {
+    for (const Pending& pending : pending_) {
+      const NodeSpec& spec = *pending.spec;
+      const GraphSpec* target_ptr = FindSpec(specs_, spec.entangled_graph);
+      if (target_ptr == nullptr) throw GraphError(spec.where, "unknown entangled graph");
+      const GraphSpec& target = *target_ptr;
+      int k = 0;
+      if (target.per_object) {
+        k = pending.object;
+        if (k == 0) {
+          throw GraphError(spec.where, "node '" + spec.name +
+                                           "' is entangled with per-object "
+                                           "graph '" +
+                                           target.name +
+                                           "': mark the node per_object to get one copy per "
+                                           "object");
+        }
+        if (spec.entangled_instance == InstanceRef::kPrevious) {
+          if (--k == 0) continue;  // the first object's copy has nothing before it: plain leaf
+        }
+      }
+      const std::string instance =
+          target.per_object ? target.name + "#" + std::to_string(k) : target.name;
+      const auto g = model_.graph_by_name_.find(instance);
+      if (g == model_.graph_by_name_.end() ||
+          model_.graphs_[static_cast<std::size_t>(g->second)].role == GraphRole::kLower) {
+        throw GraphError(spec.where, "node '" + spec.name + "' is entangled with graph '" +
+                                         instance + "', which is not a top-level graph");
+      }
+      const Graph& tg = model_.graphs_[static_cast<std::size_t>(g->second)];
+      NodeId source = kNone;
+      for (NodeId v = tg.first_node; v < tg.end_node; ++v)
+        if (model_.nodes_[static_cast<std::size_t>(v)].name == spec.entangled_node) source = v;
+      if (source == kNone) {
+        throw GraphError(spec.where, "node '" + spec.name + "' is entangled with '" + instance +
+                                         "/" + spec.entangled_node + "', which does not exist");
+      }
+      Node& node = model_.nodes_[static_cast<std::size_t>(pending.node)];
+      node.mirror_of = source;
+      node.entangled = true;
+    }
+  }
+
+  void Finish() {
+    Model& m = model_;
+    for (Node& node : m.nodes_) {
+      node.in_arcs.clear();
+      node.out_arcs.clear();
+      node.mirrors.clear();
+    }
+    for (ArcId a = 0; a < static_cast<ArcId>(m.arcs_.size()); ++a) {
+      const Arc& arc = m.arcs_[static_cast<std::size_t>(a)];
+      m.nodes_[static_cast<std::size_t>(arc.parent)].in_arcs.push_back(a);
+      for (NodeId c : arc.children) m.nodes_[static_cast<std::size_t>(c)].out_arcs.push_back(a);
+    }
+    for (NodeId v = 0; v < static_cast<NodeId>(m.nodes_.size()); ++v) {
+      Node& node = m.nodes_[static_cast<std::size_t>(v)];
+      node.leaf = node.in_arcs.empty();
+      if (node.mirror_of != kNone)
+        m.nodes_[static_cast<std::size_t>(node.mirror_of)].mirrors.push_back(v);
+    }
+    for (Graph& graph : m.graphs_) {
+      graph.leaves.clear();
+      for (NodeId v = graph.first_node; v < graph.end_node; ++v)
+        if (m.nodes_[static_cast<std::size_t>(v)].leaf) graph.leaves.push_back(v);
+    }
+    // Global topological order over cost dependencies (Kahn): child -> parent of an unrefined
+    // arc (of a refined one too when costs substitute, else only of its unmapped children),
+    // lower root -> parent of the refined arc, mirror source -> mirror.
+    const std::size_t n = m.nodes_.size();
+    std::vector<int> indegree(n, 0);
+    auto for_each_dependent = [&](NodeId v, auto&& fn) {
+      const Node& node = m.nodes_[static_cast<std::size_t>(v)];
+      for (ArcId a : node.out_arcs) {
+        const Arc& arc = m.arcs_[static_cast<std::size_t>(a)];
+        if (arc.lower == kNone || m.refined_arc_cost_ == RefinedArcCost::kSubstitute ||
+            std::find(arc.unmapped_children.begin(), arc.unmapped_children.end(), v) !=
+                arc.unmapped_children.end())
+          fn(arc.parent);
+      }
+      if (node.refined_root_of != kNone)
+        fn(m.arcs_[static_cast<std::size_t>(node.refined_root_of)].parent);
+      for (NodeId mirror : node.mirrors) fn(mirror);
+    };
+    for (NodeId v = 0; v < static_cast<NodeId>(n); ++v)
+      for_each_dependent(v, [&](NodeId d) { ++indegree[static_cast<std::size_t>(d)]; });
+    m.topo_.clear();
+    m.topo_.reserve(n);
+    for (NodeId v = 0; v < static_cast<NodeId>(n); ++v)
+      if (indegree[static_cast<std::size_t>(v)] == 0) m.topo_.push_back(v);
+    for (std::size_t i = 0; i < m.topo_.size(); ++i) {
+      for_each_dependent(m.topo_[i], [&](NodeId d) {
+        if (--indegree[static_cast<std::size_t>(d)] == 0) m.topo_.push_back(d);
+      });
+    }
+    if (m.topo_.size() != n) {
+      for (NodeId v = 0; v < static_cast<NodeId>(n); ++v) {
+        const Node& node = m.nodes_[static_cast<std::size_t>(v)];
+        if (indegree[static_cast<std::size_t>(v)] > 0 && node.entangled) {
+          throw GraphError(node.where, "cycle through entanglements: node '" + m.QualifiedName(v) +
+                                           "' mirrors '" + m.QualifiedName(node.mirror_of) +
+                                           "', which depends on it");
+        }
+      }
+      throw GraphError(spec_.where, "cycle through entanglements or lower layers");
+    }
+    m.rank_.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i)
+      m.rank_[static_cast<std::size_t>(m.topo_[i])] = static_cast<int>(i);
+    m.IndexNames();
+  }
+
+  struct Pending {
+    NodeId node;
+    const NodeSpec* spec;
+    int object;
+  };
+
+  const ModelSpec& spec_;
+  SpecIndex specs_;
+  std::unordered_map<const GraphSpec*, ResolvedArcs> resolved_;
+  Model model_;
+  std::unordered_map<std::string, int> roots_;
+  std::vector<Pending> pending_;
+};
+
+Model BuildModel(const ModelSpec& spec, int objects) { return ModelBuilder(spec, objects).Build(); }
+
+}  // namespace conchrc::planning

@@ -1,0 +1,366 @@
+#include "planning/spec_validation.h"
+
+#include <algorithm>
+#include <functional>
+#include <set>
+#include <span>
+#include <sstream>
+#include <unordered_set>
+#include <utility>
+
+namespace conchrc::planning::internal {
+
+std::string Where(const SourceLocation& where) {
+  std::ostringstream out;
+  out << (where.file.empty() ? "<graph>" : where.file);
+  if (where.line > 0) out << ':' << where.line;
+  return out.str();
+}
+
+void CheckName(const std::string& name, const char* what, const SourceLocation& where) {
+  if (name.empty()) throw GraphError(where, std::string("empty ") + what + " name");
+  if (name.find_first_of("/\"\n") != std::string::npos) {
+    throw GraphError(where, std::string(what) + " name '" + name +
+                                "' must not contain '/', '\"' or a line break");
+  }
+}
+
+SpecIndex IndexSpecs(const ModelSpec& spec) {
+  SpecIndex index;
+  for (const GraphSpec& graph : spec.graphs) index.emplace(graph.name, &graph);
+  return index;
+}
+
+const GraphSpec* FindSpec(const SpecIndex& index, const std::string& name) {
+  const auto it = index.find(name);
+  return it == index.end() ? nullptr : it->second;
+}
+
+// Per-graph validation on names; returns the index of the root node. Warnings go to *warnings;
+// the arcs by node index to *resolved.
+int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const GraphSpec& graph,
+                      std::vector<std::string>* warnings, ResolvedArcs* resolved) {
+  CheckName(graph.name, "graph", graph.where);
+  std::unordered_map<std::string_view, int> node_index;
+  node_index.reserve(graph.nodes.size());
+  for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
+    const NodeSpec& node = graph.nodes[i];
+    CheckName(node.name, "node", node.where);
+    if (!node_index.emplace(node.name, static_cast<int>(i)).second) {
+      throw GraphError(
+          node.where,
+          "duplicate node '" + node.name + "' in graph '" + graph.name + "' (first at " +
+              Where(graph.nodes[static_cast<std::size_t>(node_index[node.name])].where) + ")");
+    }
+  }
+  if (graph.nodes.empty()) throw GraphError(graph.where, "graph '" + graph.name + "' has no nodes");
+  const int n = static_cast<int>(graph.nodes.size());
+  std::vector<std::vector<int>> in(static_cast<std::size_t>(n)), out(static_cast<std::size_t>(n));
+  std::vector<int> is_child(static_cast<std::size_t>(n), kNone);
+  std::unordered_set<std::string_view> arc_names;
+  arc_names.reserve(graph.arcs.size());
+  std::vector<int>& arc_parent = resolved->parent;
+  std::vector<int>& child_begin = resolved->child_begin;
+  std::vector<int>& all_children = resolved->children;
+  arc_parent.assign(graph.arcs.size(), kNone);
+  child_begin.assign(graph.arcs.size() + 1, 0);
+  all_children.clear();
+  // arc a's children (valid once arc a is read)
+  const auto arc_children = [&](std::size_t a) {
+    return std::span<const int>(all_children.data() + child_begin[a],
+                                static_cast<std::size_t>(child_begin[a + 1] - child_begin[a]));
+  };
+  for (std::size_t a = 0; a < graph.arcs.size(); ++a) {
+    const ArcSpec& arc = graph.arcs[a];
+    CheckName(arc.name, "hyper-arc", arc.where);
+    if (!arc_names.insert(arc.name).second) {
+      throw GraphError(arc.where,
+                       "duplicate hyper-arc '" + arc.name + "' in graph '" + graph.name + "'");
+    }
+    auto parent = node_index.find(arc.parent);
+    if (parent == node_index.end()) {
+      throw GraphError(arc.where, "hyper-arc '" + arc.name + "': unknown parent node '" +
+                                      arc.parent + "' in graph '" + graph.name + "'");
+    }
+    arc_parent[a] = parent->second;
+    if (arc.children.empty()) {
+      throw GraphError(arc.where, "hyper-arc '" + arc.name + "' has no children");
+    }
+    for (std::size_t c = 0; c < arc.children.size(); ++c) {
+      const SourceLocation& where = c < arc.child_where.size() ? arc.child_where[c] : arc.where;
+      auto child = node_index.find(arc.children[c]);
+      if (child == node_index.end()) {
+        throw GraphError(where, "hyper-arc '" + arc.name + "': unknown child node '" +
+                                    arc.children[c] + "' in graph '" + graph.name + "'");
+      }
+      if (std::find(all_children.begin() + child_begin[a], all_children.end(), child->second) !=
+          all_children.end()) {
+        throw GraphError(
+            where, "hyper-arc '" + arc.name + "' lists child '" + arc.children[c] + "' twice");
+      }
+      all_children.push_back(child->second);
+      is_child[static_cast<std::size_t>(child->second)] = static_cast<int>(a);
+      out[static_cast<std::size_t>(child->second)].push_back(static_cast<int>(a));
+    }
+    child_begin[a + 1] = static_cast<int>(all_children.size());
+    in[static_cast<std::size_t>(parent->second)].push_back(static_cast<int>(a));
+
+    // Actions and precedence.
+    if (arc.actions.empty() && arc.lower.empty()) continue;
+    std::unordered_map<std::string, int> action_index;
+    for (std::size_t i = 0; i < arc.actions.size(); ++i) {
+      const ActionSpec& action = arc.actions[i];
+      CheckName(action.name, "action", action.where);
+      if (!action_index.emplace(action.name, static_cast<int>(i)).second) {
+        throw GraphError(action.where,
+                         "hyper-arc '" + arc.name + "': duplicate action '" + action.name + "'");
+      }
+      for (const std::string& agent : action.agents) {
+        const auto known =
+            std::find_if(model.agents.begin(), model.agents.end(),
+                         [&](const AgentSpec& known_agent) { return known_agent.name == agent; });
+        if (known == model.agents.end()) {
+          throw GraphError(action.where,
+                           "action '" + action.name + "': unknown agent '" + agent + "'");
+        }
+        if (!action.capability.empty() &&
+            std::find(known->capabilities.begin(), known->capabilities.end(), action.capability) ==
+                known->capabilities.end()) {
+          throw GraphError(action.where, "action '" + action.name + "': agent '" + agent +
+                                             "' lacks capability '" + action.capability + "'");
+        }
+      }
+      for (const auto& [agent, cost] : action.agent_costs) {
+        if (std::find(action.agents.begin(), action.agents.end(), agent) == action.agents.end() &&
+            std::find_if(model.agents.begin(), model.agents.end(),
+                         [&](const AgentSpec& known_agent) { return known_agent.name == agent; }) ==
+                model.agents.end()) {
+          throw GraphError(action.where,
+                           "action '" + action.name + "': cost for unknown agent '" + agent + "'");
+        }
+        (void)cost;
+      }
+    }
+    for (const ActionSpec& action : arc.actions) {
+      for (const std::string& before : action.after) {
+        if (!action_index.contains(before)) {
+          throw GraphError(action.where, "action '" + action.name + "': 'after' names unknown " +
+                                             "action '" + before + "' of hyper-arc '" + arc.name +
+                                             "'");
+        }
+      }
+    }
+    // precedence cycle check (Kahn)
+    {
+      const std::size_t k = arc.actions.size();
+      std::vector<int> indegree(k, 0);
+      std::vector<std::vector<int>> next(k);
+      for (std::size_t i = 0; i < k; ++i) {
+        const ActionSpec& action = arc.actions[i];
+        if (action.has_after) {
+          for (const std::string& before : action.after) {
+            next[static_cast<std::size_t>(action_index[before])].push_back(static_cast<int>(i));
+            ++indegree[i];
+          }
+        } else if (i > 0) {
+          next[i - 1].push_back(static_cast<int>(i));
+          ++indegree[i];
+        }
+      }
+      std::vector<int> ready;
+      for (std::size_t i = 0; i < k; ++i)
+        if (indegree[i] == 0) ready.push_back(static_cast<int>(i));
+      std::size_t done = 0;
+      while (!ready.empty()) {
+        const int i = ready.back();
+        ready.pop_back();
+        ++done;
+        for (int j : next[static_cast<std::size_t>(i)])
+          if (--indegree[static_cast<std::size_t>(j)] == 0) ready.push_back(j);
+      }
+      if (done != k) {
+        throw GraphError(arc.where,
+                         "hyper-arc '" + arc.name + "': the action precedence has a cycle");
+      }
+    }
+
+    // Lower layer.
+    if (!arc.lower.empty()) {
+      const GraphSpec* lower = FindSpec(specs, arc.lower);
+      if (lower == nullptr) {
+        throw GraphError(arc.where, "hyper-arc '" + arc.name + "': unknown lower-layer graph '" +
+                                        arc.lower + "'");
+      }
+      if (!arc.actions.empty()) {
+        throw GraphError(arc.where, "hyper-arc '" + arc.name +
+                                        "' is refined by a lower graph and cannot also list "
+                                        "actions (the lower graph's arcs hold them)");
+      }
+    }
+  }
+
+  for (const std::string& agent : graph.agents) {
+    if (std::find_if(model.agents.begin(), model.agents.end(), [&](const AgentSpec& known_agent) {
+          return known_agent.name == agent;
+        }) == model.agents.end()) {
+      throw GraphError(graph.where, "graph '" + graph.name + "': unknown agent '" + agent + "'");
+    }
+  }
+
+  // Reachability from the leaves (AND over children, OR over arcs).
+  {
+    std::vector<char> reached(static_cast<std::size_t>(n), 0);
+    std::vector<int> missing(graph.arcs.size());
+    std::vector<int> queue;
+    for (int v = 0; v < n; ++v) {
+      if (in[static_cast<std::size_t>(v)].empty()) {
+        reached[static_cast<std::size_t>(v)] = 1;
+        queue.push_back(v);
+      }
+    }
+    for (std::size_t a = 0; a < graph.arcs.size(); ++a)
+      missing[a] = static_cast<int>(arc_children(a).size());
+    while (!queue.empty()) {
+      const int v = queue.back();
+      queue.pop_back();
+      for (int a : out[static_cast<std::size_t>(v)]) {
+        if (--missing[static_cast<std::size_t>(a)] == 0) {
+          const int p = arc_parent[static_cast<std::size_t>(a)];
+          if (!reached[static_cast<std::size_t>(p)]) {
+            reached[static_cast<std::size_t>(p)] = 1;
+            queue.push_back(p);
+          }
+        }
+      }
+    }
+    for (int v = 0; v < n; ++v) {
+      if (!reached[static_cast<std::size_t>(v)]) {
+        throw GraphError(graph.nodes[static_cast<std::size_t>(v)].where,
+                         "graph '" + graph.name + "': node '" +
+                             graph.nodes[static_cast<std::size_t>(v)].name +
+                             "' cannot be reached from the leaves");
+      }
+    }
+  }
+
+  // Cycle check: iterative DFS over child -> parent edges (generated graphs can be 100,000 deep).
+  {
+    std::vector<int> colour(static_cast<std::size_t>(n), 0);
+    std::vector<std::pair<int, std::size_t>> stack;  // (node, next out-arc index)
+    for (int start = 0; start < n; ++start) {
+      if (colour[static_cast<std::size_t>(start)] != 0) continue;
+      stack.emplace_back(start, 0);
+      colour[static_cast<std::size_t>(start)] = 1;
+      while (!stack.empty()) {
+        auto& [v, next] = stack.back();
+        const std::vector<int>& arcs = out[static_cast<std::size_t>(v)];
+        if (next == arcs.size()) {
+          colour[static_cast<std::size_t>(v)] = 2;
+          stack.pop_back();
+          continue;
+        }
+        const int a = arcs[next++];
+        const int p = arc_parent[static_cast<std::size_t>(a)];
+        if (colour[static_cast<std::size_t>(p)] == 1) {
+          throw GraphError(graph.arcs[static_cast<std::size_t>(a)].where,
+                           "graph '" + graph.name + "' has a cycle: hyper-arc '" +
+                               graph.arcs[static_cast<std::size_t>(a)].name + "' leads from '" +
+                               graph.nodes[static_cast<std::size_t>(v)].name + "' back to '" +
+                               graph.nodes[static_cast<std::size_t>(p)].name + "'");
+        }
+        if (colour[static_cast<std::size_t>(p)] == 0) {
+          colour[static_cast<std::size_t>(p)] = 1;
+          stack.emplace_back(p, 0);
+        }
+      }
+    }
+  }
+
+  // Root: the only node that is not a child of any arc.
+  std::vector<int> roots;
+  for (int v = 0; v < n; ++v)
+    if (is_child[static_cast<std::size_t>(v)] == kNone) roots.push_back(v);
+  int root = kNone;
+  if (!graph.root.empty()) {
+    auto declared = node_index.find(graph.root);
+    if (declared == node_index.end()) {
+      throw GraphError(graph.root_where.line > 0 ? graph.root_where : graph.where,
+                       "graph '" + graph.name + "': unknown root node '" + graph.root + "'");
+    }
+    root = declared->second;
+    const int arc_of = is_child[static_cast<std::size_t>(root)];
+    if (arc_of != kNone) {
+      throw GraphError(graph.root_where.line > 0 ? graph.root_where : graph.where,
+                       "graph '" + graph.name + "': root '" + graph.root +
+                           "' is a child of hyper-arc '" +
+                           graph.arcs[static_cast<std::size_t>(arc_of)].name + "'");
+    }
+  }
+  if (roots.empty()) {
+    throw GraphError(graph.where, "graph '" + graph.name + "' has no root (every node is a child)");
+  }
+  if (roots.size() > 1 && root != kNone && graph.declared_root_wins) {
+    // The declared root is taken (the original library's rule); every node that is neither the
+    // root nor below it (through the hyper-arcs into it) cannot contribute: name them.
+    std::vector<char> below(static_cast<std::size_t>(n), 0);
+    std::vector<int> stack{root};
+    below[static_cast<std::size_t>(root)] = 1;
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      for (int a : in[static_cast<std::size_t>(v)]) {
+        for (int c : arc_children(static_cast<std::size_t>(a))) {
+          if (below[static_cast<std::size_t>(c)]) continue;
+          below[static_cast<std::size_t>(c)] = 1;
+          stack.push_back(c);
+        }
+      }
+    }
+    std::string others, unused;
+    int count = 0;
+    for (int v = 0; v < n; ++v) {
+      if (below[static_cast<std::size_t>(v)]) continue;
+      const std::string quoted = "'" + graph.nodes[static_cast<std::size_t>(v)].name + "'";
+      ++count;
+      if (is_child[static_cast<std::size_t>(v)] == kNone) {
+        others += (others.empty() ? "" : ", ") + quoted;
+      } else {
+        unused += (unused.empty() ? "" : ", ") + quoted;
+      }
+    }
+    warnings->push_back(Where(graph.root_where.line > 0 ? graph.root_where : graph.where) +
+                        ": graph '" + graph.name + "': the declared root '" + graph.root +
+                        "' is taken; " + std::to_string(count) +
+                        " node(s) cannot contribute to it: " + others + " (no hyper-arc's child)" +
+                        (unused.empty() ? "" : ", " + unused + " (needed only by those)"));
+  } else if (roots.size() > 1) {
+    std::string list;
+    int other = kNone;
+    for (int r : roots) {
+      list += (list.empty() ? "'" : ", '") + graph.nodes[static_cast<std::size_t>(r)].name + "'";
+      if (r != root && other == kNone) other = r;
+    }
+    throw GraphError(graph.nodes[static_cast<std::size_t>(other)].where,
+                     "graph '" + graph.name +
+                         "' has several roots (nodes that are no hyper-arc's "
+                         "child): " +
+                         list);
+  } else {
+    root = roots.front();
+  }
+
+  // Entangled nodes must be leaves.
+  for (int v = 0; v < n; ++v) {
+    const NodeSpec& node = graph.nodes[static_cast<std::size_t>(v)];
+    if (!node.entangled_graph.empty() && !in[static_cast<std::size_t>(v)].empty()) {
+      throw GraphError(
+          node.where,
+          "node '" + node.name + "' is entangled but is not a leaf (hyper-arc '" +
+              graph.arcs[static_cast<std::size_t>(in[static_cast<std::size_t>(v)].front())].name +
+              "' leads into it)");
+    }
+  }
+  return root;
+}
+
+}  // namespace conchrc::planning::internal

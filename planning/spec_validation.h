@@ -1,0 +1,43 @@
+// Checks of a ModelSpec on names, before anything is built (planning/model_builder.cc): the
+// per-graph rules (unique node and arc names, arcs between known nodes, one root or the declared
+// one, no cycles) and the lookups the builder shares with them. Internal to planning/: the
+// public entry point is BuildModel (planning/model.h), which throws GraphError.
+#ifndef CONCHRC_PLANNING_SPEC_VALIDATION_H_
+#define CONCHRC_PLANNING_SPEC_VALIDATION_H_
+
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "planning/model.h"
+
+namespace conchrc::planning::internal {
+
+// "FILE:LINE" ("<graph>" for a spec built in code; no line when it is 0).
+std::string Where(const SourceLocation& where);
+
+// Throws GraphError at `where` unless `name` is non-empty and has no '/', '"' or line break.
+void CheckName(const std::string& name, const char* what, const SourceLocation& where);
+
+// Graph specs by name (the first of each name; duplicates are rejected by the builder).
+using SpecIndex = std::unordered_map<std::string_view, const GraphSpec*>;
+SpecIndex IndexSpecs(const ModelSpec& spec);
+const GraphSpec* FindSpec(const SpecIndex& index, const std::string& name);
+
+// A graph spec's hyper-arcs by node index (so instantiating a spec, possibly many times, needs no
+// name lookups): arc a's parent and its children children[child_begin[a] .. child_begin[a + 1]).
+struct ResolvedArcs {
+  std::vector<int> parent;
+  std::vector<int> child_begin;
+  std::vector<int> children;
+};
+
+// Per-graph validation on names; returns the index of the root node. Warnings go to *warnings;
+// the arcs by node index to *resolved. Throws GraphError.
+int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const GraphSpec& graph,
+                      std::vector<std::string>* warnings, ResolvedArcs* resolved);
+
+}  // namespace conchrc::planning::internal
+
+#endif  // CONCHRC_PLANNING_SPEC_VALIDATION_H_
