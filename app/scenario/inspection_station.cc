@@ -45,7 +45,9 @@ bool InspectionStation::TakeView(int view) {
   if (inspecting_ < 0) return true;
   if (!renderer_) {
     context_ = std::make_unique<twin::EglContext>();
-    renderer_ = std::make_unique<twin::OffscreenRenderer>(*context_, loop_.model());
+    // a buffer of the views' size: the model's is sized for videos (49 MB at 1280x960)
+    renderer_ = std::make_unique<twin::OffscreenRenderer>(*context_, loop_.model(),
+                                                          config_.view_width, config_.view_height);
   } else if (!context_->IsCurrent()) {
     context_->MakeCurrent();  // an observer's renderer may have its own context current
   }
