@@ -232,8 +232,8 @@ class ExecutionAgents : public RobotAgents {
     prediction.gravity_compensated_dofs = loop.cell().gravity_compensated_dofs();
     prediction.execution = execution;
     // the tiers never render: their copies take the cell's model without its textures
-    predictor_ = std::make_unique<control::Predictor>(loop.cell().physics_model(), *loop.data(),
-                                                      prediction);
+    predictor_ =
+        std::make_unique<control::Predictor>(loop.cell().physics_model(), *loop.data(), prediction);
   }
 
   std::vector<RobotForecast> Forecast(const std::vector<RobotTask>& plan) override {
