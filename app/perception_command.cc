@@ -132,8 +132,10 @@ void Run(const EvalOptions& options, perception::InspectionMode mode) {
 
 void AddEvalOptions(CLI::App* command, EvalOptions* options, bool visual) {
   AddCellOptions(command, &options->cell);
-  command->add_option("--objects", options->objects, "objects to render and classify")
-      ->check(CLI::PositiveNumber);
+  // bounded: about 0.1-0.4 s of rendering and decoding each, so 10^5 objects are hours, and a
+  // million only ended in bad_alloc (issue 20)
+  command->add_option("--objects", options->objects, "objects to render and classify (1 to 100000)")
+      ->check(CLI::Range(1, 100000));
   command->add_option("--seed", options->seed, "seed of the textures, labels and poses");
   command->add_option("--views", options->config.views, "views per object, 2 pi / views apart")
       ->check(CLI::Range(1, 36));

@@ -412,6 +412,16 @@ TEST(ConchrcRender, SettleAndOutputAreCheckedBeforeAnyWork) {
       << under_file.output;
 }
 
+TEST(ConchrcPerception, AnObjectCountBeyondTheBoundIsRefusedBeforeAnyWork) {
+  TempFolder temp;
+  for (const char* command : {"eval-tags", "eval-visual"}) {
+    const Outcome outcome = Conchrc({"perception", command, "--objects", "1000000"}, temp / "log");
+    EXPECT_EQ(outcome.code, kExitBadInput) << command << ": " << outcome.output;
+    EXPECT_NE(outcome.output.find("--objects"), std::string::npos) << outcome.output;
+    EXPECT_LT(outcome.output.size(), 300u) << outcome.output;
+  }
+}
+
 TEST(ConchrcModel, ExportOnAFullDiskLeavesNothingAndNamesTheFolder) {
   TempFolder temp;
   const fs::path out = temp / "export";
