@@ -107,6 +107,52 @@ std::string Tail(const fs::path& path, std::size_t chars = 1500) {
   return text.size() > chars ? "..." + text.substr(text.size() - chars) : text;
 }
 
+// The cell exported into `folder` with a keyframe `test` copied from `home` (mujoco-testspeed
+// starts from a keyframe of that name); returns the model file to give it.
+fs::path ExportForTestspeed(const twin::Cell& cell, const fs::path& folder) {
+  cell.Export(folder.string());
+  const fs::path model_file = folder / "testspeed.xml";
+  WriteFile(model_file, bench::WithTestKeyframe(ReadFile(folder / "cell.xml")));
+  return model_file;
+}
+
+// One `mujoco-testspeed MODEL STEPS 1 0 0` (1 thread, no control noise, no profiler), parsed.
+bench::TestspeedResult RunTestspeed(const std::string& testspeed, const fs::path& model_file,
+                                    long steps) {
+  const bench::ProcessResult run =
+      bench::RunProcess({testspeed, model_file.string(), std::to_string(steps), "1", "0", "0"});
+  if (run.exit_code != 0) {
+    throw std::runtime_error("mujoco-testspeed exited with " + std::to_string(run.exit_code) +
+                             ":\n" + run.output);
+  }
+  return bench::ParseTestspeedOutput(run.output);
+}
+
+// The default `conchrc run --out FOLDER` in a child, stopped at `max_time` simulated seconds
+// when that is positive (it then ends as stalled: exit 3, app/signals.h, its folder written).
+bench::ProcessResult RunDefaultRun(const fs::path& folder, double max_time,
+                                   const std::string& what) {
+  std::vector<std::string> argv = {bench::SelfExecutable(), "run", "--out", folder.string()};
+  std::string set;
+  if (max_time > 0) {
+    std::ostringstream value;
+    value << "max_time=" << max_time;
+    set = value.str();
+    argv.insert(argv.end(), {"--set", set});
+  }
+  Progress(what + ": conchrc run" + (set.empty() ? "" : " --set " + set));
+  bench::ProcessOptions process;
+  process.stderr_file = folder.string() + ".err";
+  process.capture_output = false;
+  const bench::ProcessResult run = bench::RunProcess(argv, process);
+  if (run.exit_code != 0 && !(max_time > 0 && run.exit_code == kExitStalled)) {
+    throw std::runtime_error("conchrc run failed (exit " + std::to_string(run.exit_code) +
+                             (run.signal ? ", signal " + std::to_string(run.signal) : "") + "):\n" +
+                             Tail(process.stderr_file));
+  }
+  return run;
+}
+
 // The default cell with its offscreen buffer at width x height (mujoco-record renders the
 // whole buffer, so the size is part of the model both sides render).
 twin::Cell BuildCell(int width, int height) {
@@ -186,9 +232,7 @@ json Physics(const BenchOptions& options, const twin::Cell& cell) {
   const long steps = options.quick ? 200 : 20000;
   const int repetitions = options.repetitions > 0 ? options.repetitions : (options.quick ? 1 : 3);
   ScratchDir scratch;
-  cell.Export((scratch.path() / "cell").string());
-  const fs::path model_file = scratch.path() / "cell" / "testspeed.xml";
-  WriteFile(model_file, bench::WithTestKeyframe(ReadFile(scratch.path() / "cell" / "cell.xml")));
+  const fs::path model_file = ExportForTestspeed(cell, scratch.path() / "cell");
   const std::string testspeed = bench::FindOnPath("mujoco-testspeed");
 
   const double dt = cell.model().opt.timestep;
@@ -207,13 +251,7 @@ json Physics(const BenchOptions& options, const twin::Cell& cell) {
     const StepFigures twin = TwinLoop(cell, steps);
     if (twin.ms_per_step < twin_best.ms_per_step) twin_best = twin;
     if (!testspeed.empty()) {
-      const bench::ProcessResult run =
-          bench::RunProcess({testspeed, model_file.string(), std::to_string(steps), "1", "0", "0"});
-      if (run.exit_code != 0) {
-        throw std::runtime_error("mujoco-testspeed exited with " + std::to_string(run.exit_code) +
-                                 ":\n" + run.output);
-      }
-      const bench::TestspeedResult reference = bench::ParseTestspeedOutput(run.output);
+      const bench::TestspeedResult reference = RunTestspeed(testspeed, model_file, steps);
       if (reference.ms_per_step < reference_best.ms_per_step) reference_best = reference;
     }
     const StepFigures bare = BareSteps(cell, steps);
@@ -406,21 +444,9 @@ json Render(const BenchOptions& options, const twin::Cell& cell) {
 
 json Memory(const BenchOptions& options) {
   ScratchDir scratch;
-  std::vector<std::string> argv = {bench::SelfExecutable(), "run", "--out",
-                                   (scratch.path() / "run").string()};
   // --quick: the same default run, stopped after 1 s of simulated time
-  if (options.quick) argv.insert(argv.end(), {"--set", "max_time=1"});
-  Progress("memory: conchrc run" + std::string(options.quick ? " --set max_time=1" : ""));
-  bench::ProcessOptions process;
-  process.stderr_file = (scratch.path() / "run.err").string();
-  process.capture_output = false;
-  const bench::ProcessResult run = bench::RunProcess(argv, process);
-  // a run stopped at --quick's time limit ends as stalled: exit 3 (app/signals.h), folder written
-  if (run.exit_code != 0 && !(options.quick && run.exit_code == kExitStalled)) {
-    throw std::runtime_error("conchrc run failed (exit " + std::to_string(run.exit_code) +
-                             (run.signal ? ", signal " + std::to_string(run.signal) : "") + "):\n" +
-                             Tail(process.stderr_file));
-  }
+  const bench::ProcessResult run =
+      RunDefaultRun(scratch.path() / "run", options.quick ? 1.0 : 0.0, "memory");
   return {{"benchmark", "memory"},
           {"quick", options.quick},
           {"command",
@@ -441,18 +467,7 @@ json Memory(const BenchOptions& options) {
 json Scenario(const BenchOptions& options, const twin::Cell& cell) {
   ScratchDir scratch;
   const fs::path folder = scratch.path() / "run";
-  std::vector<std::string> argv = {bench::SelfExecutable(), "run", "--out", folder.string()};
-  if (options.quick) argv.insert(argv.end(), {"--set", "max_time=2"});
-  Progress("scenario: conchrc run" + std::string(options.quick ? " --set max_time=2" : ""));
-  bench::ProcessOptions process;
-  process.stderr_file = (scratch.path() / "run.err").string();
-  process.capture_output = false;
-  const bench::ProcessResult run = bench::RunProcess(argv, process);
-  if (run.exit_code != 0 && !(options.quick && run.exit_code == kExitStalled)) {
-    throw std::runtime_error("conchrc run failed (exit " + std::to_string(run.exit_code) +
-                             (run.signal ? ", signal " + std::to_string(run.signal) : "") + "):\n" +
-                             Tail(process.stderr_file));
-  }
+  const bench::ProcessResult run = RunDefaultRun(folder, options.quick ? 2.0 : 0.0, "scenario");
   const json summary = json::parse(ReadFile(folder / "summary.json"));
   const json& first = summary.at("runs").at(0);
   // a --quick run stops at its time limit, where its makespan is not written
@@ -489,18 +504,11 @@ json Scenario(const BenchOptions& options, const twin::Cell& cell) {
         "missing: mujoco-testspeed not found on PATH (Debian package libmujoco-samples)";
     return out;
   }
-  cell.Export((scratch.path() / "cell").string());
-  const fs::path model_file = scratch.path() / "cell" / "testspeed.xml";
-  WriteFile(model_file, bench::WithTestKeyframe(ReadFile(scratch.path() / "cell" / "cell.xml")));
   Progress("scenario: mujoco-testspeed, " + std::to_string(steps) + " steps");
-  const bench::ProcessResult reference =
-      bench::RunProcess({testspeed, model_file.string(), std::to_string(steps), "1", "0", "0"});
-  if (reference.exit_code != 0) {
-    throw std::runtime_error("mujoco-testspeed exited with " + std::to_string(reference.exit_code) +
-                             ":\n" + reference.output);
-  }
   const double testspeed_wall_per_sim =
-      bench::ParseTestspeedOutput(reference.output).ms_per_step * 1e-3 / dt;
+      RunTestspeed(testspeed, ExportForTestspeed(cell, scratch.path() / "cell"), steps)
+          .ms_per_step *
+      1e-3 / dt;
   out["reference"] = "mujoco-testspeed";
   out["testspeed_real_time_factor"] = 1.0 / testspeed_wall_per_sim;
   out["overhead_vs_testspeed"] = (run.wall_seconds / simulated) / testspeed_wall_per_sim;
