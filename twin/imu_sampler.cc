@@ -81,4 +81,17 @@ std::optional<perception::ImuSample> ImuSampler::Poll(const mjData& data) {
   return sample;
 }
 
+bool ImuSampler::NeedsReadingsAt(double step_time) const {
+  const double due = static_cast<double>(next_index_) / config_.rate_hz;
+  return due <= step_time + 2.0 * timestep_ + 1e-12;
+}
+
+void SetSensorsForNextStep(const ImuSampler& sampler, const mjData& data, mjModel* model) {
+  if (sampler.NeedsReadingsAt(data.time)) {
+    model->opt.disableflags &= ~mjDSBL_SENSOR;
+  } else {
+    model->opt.disableflags |= mjDSBL_SENSOR;
+  }
+}
+
 }  // namespace conchrc::twin

@@ -67,6 +67,15 @@ class ImuSampler {
   // allocate.
   std::optional<perception::ImuSample> Poll(const mjData& data);
 
+  // Whether the readings of the physics step that starts at simulated time `step_time` [s] (the
+  // state before its integration, which Poll dates them at) can reach a sample: the step in which
+  // the next sample falls and the one before it (the other end of the interpolation), with a
+  // margin of a step. Sensors are the accelerometer's whole-body pass (mj_rnePostConstraint): a
+  // loop that only feeds this sampler may skip them on the other steps (mjDSBL_SENSOR, see
+  // SetSensorsForNextStep), about 5 of every 6 steps at 32 Hz and 500 Hz; Poll then keeps stale
+  // readings it never uses, so the samples are bit-identical.
+  bool NeedsReadingsAt(double step_time) const;
+
   // Noise-free reading of the present sensordata in the watch frame (g, rad/s).
   Eigen::Vector3d AccelG(const mjData& data) const;
   Eigen::Vector3d Gyro(const mjData& data) const;
@@ -87,6 +96,11 @@ class ImuSampler {
   Eigen::Vector3d previous_accel_ = Eigen::Vector3d::Zero(),
                   previous_gyro_ = Eigen::Vector3d::Zero();
 };
+
+// Clears mjDSBL_SENSOR in `model` when `sampler` needs the readings of the step that starts at
+// data.time, sets it otherwise. For a loop whose only sensor reader is `sampler` (the cell's
+// only sensors are the watch's); call it after Poll, before the next step.
+void SetSensorsForNextStep(const ImuSampler& sampler, const mjData& data, mjModel* model);
 
 }  // namespace conchrc::twin
 

@@ -260,6 +260,9 @@ void SimulatedOperator::Sense() {
       if (recognised_.size() > 32) recognised_.pop_front();
     }
   }
+  // the watch is the cell's only sensor reader: the next step computes sensors only if a sample
+  // can use them (bit-identical samples, about a sixth of the steps; issue 19)
+  twin::SetSensorsForNextStep(*imu_, *loop_.data(), loop_.mutable_model());
 }
 
 void SimulatedOperator::PollActions() {

@@ -14,5 +14,6 @@ conchrc_add_test(twin_tests
     operator_motion_test.cc
     operator_route_test.cc
     scene_observer_test.cc
+    imu_sampler_test.cc
     ../control/allocation_counter.cc
   LIBS conchrc::twin conchrc::perception)
