@@ -46,7 +46,7 @@ bool InspectionStation::TakeView(int view) {
   if (!renderer_) {
     context_ = std::make_unique<twin::EglContext>();
     // a buffer of the views' size: the model's is sized for videos (49 MB at 1280x960)
-    renderer_ = std::make_unique<twin::OffscreenRenderer>(*context_, loop_.model(),
+    renderer_ = std::make_unique<twin::OffscreenRenderer>(*context_, loop_.cell().model(),
                                                           config_.view_width, config_.view_height);
   } else if (!context_->IsCurrent()) {
     context_->MakeCurrent();  // an observer's renderer may have its own context current

@@ -135,7 +135,8 @@ class ScenarioRun {
     double last_progress = 0.0;
     double last_report = -1e9;
     RunOutcome outcome;
-    bool watching = !observer_ || observer_->OnStep(m, *loop_.data());
+    // observers (video, viewer) render: the cell's textured model (twin/physics_loop.h)
+    bool watching = !observer_ || observer_->OnStep(cell_.model(), *loop_.data());
     bool interrupted = false;
     while (true) {
       // a stop request (SIGINT, SIGTERM: app/signals.h) ends the run before the next step
@@ -152,7 +153,7 @@ class ScenarioRun {
         outcome.reason = "MuJoCo warning: " + loop_.warnings();
         break;
       }
-      if (observer_) watching = observer_->OnStep(m, *loop_.data());
+      if (observer_) watching = observer_->OnStep(cell_.model(), *loop_.data());
       operator_->Sense();
       scene_->Poll(*loop_.data());
       progress_made_ = false;

@@ -42,7 +42,7 @@ TEST_F(CellRenderTest, EveryCameraRendersAnUprightNonEmptyImage) {
   PhysicsLoop loop(cell);
   mj_forward(&loop.model(), loop.data());
   EglContext context;
-  OffscreenRenderer renderer(context, loop.model());
+  OffscreenRenderer renderer(context, loop.cell().model());
   // The table top's centre is in view of the table, head and inspection cameras; the youBot
   // in the overview. Its colour where the projection puts it proves the image is not flipped.
   const Eigen::Vector3d table_top(cell.config().table_position.x() - 0.15,
@@ -93,7 +93,7 @@ TEST_F(CellRenderTest, TagOnACylinderUnderTheInspectionCameraDecodesToItsPayload
       loop.data()->cam_xmat + 9 * camera);
   const Eigen::Vector3d position(loop.data()->cam_xpos + 3 * camera);
   EglContext context;
-  OffscreenRenderer renderer(context, m);
+  OffscreenRenderer renderer(context, cell.model());  // textured (twin/physics_loop.h)
   for (std::size_t i = 0; i < cell.objects().size(); ++i) {
     const CellObject& object = cell.objects()[i];
     // Hold the object 0.3 m in front of the camera (control::kPresentingDistance), its axis

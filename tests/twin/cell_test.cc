@@ -204,6 +204,15 @@ TEST_F(CellTest, PhysicsModelIsTheModelWithoutItsTextureImages) {
   EXPECT_EQ(differing, textures);
 }
 
+// The physics loop steps a copy of physics_model() (20 MB less than model()); renderers take the
+// cell's textured model() with the loop's data (CellRenderTest, the inspection station).
+TEST_F(CellTest, PhysicsLoopStepsTheUntexturedModel) {
+  const PhysicsLoop loop(DefaultCell());
+  EXPECT_EQ(loop.model().ntexdata, DefaultCell().physics_model().ntexdata);
+  EXPECT_LT(loop.model().ntexdata, DefaultCell().model().ntexdata / 20);
+  EXPECT_EQ(loop.model().nq, DefaultCell().model().nq);
+}
+
 TEST_F(CellTest, ObjectPlacementFollowsTheSeed) {
   CellConfig config = LoadCellConfig(DefaultCellPath());
   const Cell first = Cell::Build(config);
