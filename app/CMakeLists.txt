@@ -103,6 +103,19 @@ target_link_libraries(conchrc_video
          ${OpenCV_LIBS})
 target_link_libraries(conchrc PRIVATE conchrc::video)
 
+# `conchrc calibrate` (issue 16): the target, the fit and the report in a library so that
+# tests/app can test them; the command runs its candidates through `conchrc run`.
+add_library(conchrc_calibrate
+  calibrate_target.cc
+  calibrate_fit.cc
+  calibrate_report.cc
+)
+add_library(conchrc::calibrate ALIAS conchrc_calibrate)
+target_link_libraries(conchrc_calibrate
+  PUBLIC conchrc::options conchrc::report conchrc::scenario nlohmann_json::nlohmann_json)
+target_sources(conchrc PRIVATE calibrate_command.cc)
+target_link_libraries(conchrc PRIVATE conchrc::calibrate)
+
 # `conchrc view`: the live viewer (GLFW, Debian's libglfw3-dev).
 find_package(glfw3 REQUIRED)
 target_sources(conchrc PRIVATE view_command.cc video/viewer.cc)

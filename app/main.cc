@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/bench_command.h"
+#include "app/calibrate_command.h"
 #include "app/cell_commands.h"
 #include "app/graph_command.h"
 #include "app/har_command.h"
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   conchrc::app::RegisterPerceptionCommand(app);
   conchrc::app::RegisterBenchCommand(app);
   conchrc::app::RegisterViewCommand(app);
+  conchrc::app::RegisterCalibrateCommand(app);
 #ifdef CONCHRC_WITH_ROS
   conchrc::app::RegisterServeRosCommand(app);
 #endif

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <utility>
 
 #include "control/attachment.h"
 #include "control/site_kinematics.h"
@@ -191,6 +192,15 @@ ExecutionManager::ExecutionManager(ExecutionConfig config, mjModel* model, const
   if (config_.inspection_views < 1) {
     throw ControllerConfigError("execution manager: inspection_views must be >= 1");
   }
+  for (const auto& [scale, key] : {std::pair{config_.baxter_speed_scale, "baxter_speed_scale"},
+                                   std::pair{config_.youbot_speed_scale, "youbot_speed_scale"}}) {
+    if (!(scale > 0.0 && scale <= 1.0)) {
+      throw ControllerConfigError(std::string("execution manager: ") + key + " must be in (0, 1]");
+    }
+  }
+  if (!(config_.gripper_settle_time >= 0.0)) {
+    throw ControllerConfigError("execution manager: gripper_settle_time must be >= 0");
+  }
   if (!(config_.action_timeout > 0.0)) {
     throw ControllerConfigError("execution manager: action_timeout must be > 0");
   }
@@ -205,6 +215,11 @@ ExecutionManager::ExecutionManager(ExecutionConfig config, mjModel* model, const
     arm.site = names[i]->site;
     arm.position_tolerance =
         i == 2 ? config_.youbot_arm_position_tolerance : config_.arm_position_tolerance;
+    const double scale = i == 2 ? config_.youbot_speed_scale : config_.baxter_speed_scale;
+    arm.speed_margin *= scale;
+    // a slower arm takes longer through the parts of a joint-space move where its Cartesian
+    // error does not shrink: the no-progress window grows with it
+    arm.stall_time /= scale;
     arms_[i].arm = &manager_->Add(std::make_unique<ArmController>(arm), *model_, data);
     arms_[i].arm_index = manager_->size() - 1;
     GripperControllerConfig gripper;
@@ -213,6 +228,7 @@ ExecutionManager::ExecutionManager(ExecutionConfig config, mjModel* model, const
     gripper.finger_bodies = names[i]->finger_bodies;
     gripper.open_position = names[i]->finger_open;
     gripper.closed_position = names[i]->finger_closed;
+    gripper.settle_time = config_.gripper_settle_time;
     arms_[i].gripper = &manager_->Add(std::make_unique<GripperController>(gripper), *model_, data);
     arms_[i].gripper_index = manager_->size() - 1;
     arms_[i].holder_body = model_->site_bodyid[arms_[i].arm->site()];
@@ -221,6 +237,8 @@ ExecutionManager::ExecutionManager(ExecutionConfig config, mjModel* model, const
   BaseControllerConfig base;
   base.name = "youbot_base";
   base.actuators = config_.base_actuators;
+  base.speed_margin *= config_.youbot_speed_scale;
+  base.stall_time /= config_.youbot_speed_scale;
   base_ = &manager_->Add(std::make_unique<BaseController>(base), *model_, data);
   base_index_ = manager_->size() - 1;
   base_body_ = mj_name2id(model_, mjOBJ_BODY, config_.base_body.c_str());

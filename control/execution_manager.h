@@ -175,6 +175,17 @@ struct ExecutionConfig {
   double drop_distance = 0.06;   // m from the gripper site: the object has left it
   double action_timeout = 60.0;  // s of simulated time per action, > 0
 
+  // Timing (the parameters `conchrc calibrate` fits, app/calibrate_fit.h): the fraction of the
+  // paper's speed limits the references cruise at, in (0, 1]; it multiplies the controllers'
+  // speed_margin (0.95 of the limit at 1), so the limits themselves, the governors and the
+  // command limiter stay the paper's and a scale never takes a robot above them. Baxter's arms;
+  // the youBot's arm and base.
+  double baxter_speed_scale = 1.0;
+  double youbot_speed_scale = 1.0;
+  // Fingers still this long before an open or close is done, s, >= 0 (a real gripper's time to
+  // report its state).
+  double gripper_settle_time = 0.05;
+
   // Fault probabilities in [0, 1].
   double youbot_grasp_failure = 0.0;
   double youbot_drop = 0.0;

@@ -66,14 +66,15 @@ OperatorModel::OperatorModel(OperatorModelConfig config, std::mt19937_64& rng, O
       !(config.walk_speed_min > 0 && config.walk_speed_min <= config.walk_speed_max) ||
       !(config.side_step_max >= 0) || !(config.side_step_speed > 0) || !(config.turn_base_s >= 0) ||
       !(config.fitts_a_s >= 0) || !(config.fitts_b_s > 0) || !(config.arm_min_s > 0) ||
-      !(config.arm_duration_log_sigma >= 0) || !(config.pace_log_sigma >= 0)) {
+      !(config.arm_duration_log_sigma >= 0) || !(config.pace_log_sigma >= 0) ||
+      !(config.pace_median > 0)) {
     throw control::ControllerConfigError(
         "operator model: probabilities must be 0..1, durations, speeds and tolerances > 0, "
         "minima <= maxima");
   }
   // this run's operator: one pace for all their motions (drawn first, from the caller's seed)
   std::normal_distribution<double> normal(0.0, 1.0);
-  pace_ = std::clamp(std::exp(config.pace_log_sigma * normal(rng_)), 0.7, 1.4);
+  pace_ = config.pace_median * std::clamp(std::exp(config.pace_log_sigma * normal(rng_)), 0.7, 1.4);
 }
 
 OperatorModel::~OperatorModel() = default;

@@ -15,8 +15,9 @@
 // the operator body's position in the model (operator_x = world x - body x).
 //
 // Natural variability (all drawn from the caller's std::mt19937_64, so one seed gives one run):
-// - the run's pace: every motion duration times one log-normal factor (median 1, log-sigma
-//   pace_log_sigma 0.12, clamped 0.7 .. 1.4), drawn when the model is made;
+// - the run's pace: every motion duration times one log-normal factor (median pace_median,
+//   default 1, log-sigma pace_log_sigma 0.12, clamped to 0.7 .. 1.4 times the median), drawn
+//   when the model is made;
 // - reaction time before a behaviour that reacts (the first of an action): log-normal, median
 //   0.5 s, log-sigma 0.35, clamped to 0.15 .. 2.0 s (choice reactions to a suggestion on a
 //   screen, right-skewed);
@@ -135,6 +136,10 @@ struct OperatorModelConfig {
   // The operator's pace in this run: every motion duration times a log-normal factor (median
   // 1) drawn once per model.
   double pace_log_sigma = 0.12;
+  // The median of that factor, > 0: the operator's typical pace (calibrated against a real
+  // cell's timings: `conchrc calibrate`, operator.pace in the scenario file; 1 is the
+  // literature's average person). The per-run factor is pace_median times the clamped draw.
+  double pace_median = 1.0;
   double gesture_amplitude_sd = 0.08;
   double gesture_stroke_mean_s = 0.55, gesture_stroke_sd_s = 0.07;
   double gesture_hold_mean_s = 0.3, gesture_hold_sd_s = 0.08;

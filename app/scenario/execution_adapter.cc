@@ -210,6 +210,10 @@ class ExecutionAgents : public RobotAgents {
     execution.youbot_drop = config.youbot_drop;
     execution.baxter_grasp_failure = config.baxter_grasp_failure;
     execution.inspection_views = config.views;
+    execution.baxter_speed_scale = config.baxter_speed;
+    execution.youbot_speed_scale = config.youbot_speed;
+    execution.gripper_settle_time = config.gripper_settle;
+    execution.inspection_settle_time = config.view_settle;
     manager_ = std::make_unique<control::ExecutionManager>(
         execution, loop.mutable_model(), *loop.data(), &loop.controllers(), &faults);
     control::KnowledgeBase& knowledge = manager_->knowledge();

@@ -64,7 +64,16 @@ void Parse(const YAML::Node& root, const std::string& source, const std::string&
     o.ReadNumber("reaction_median", &config->reaction_median, 0.05, 5);
     o.ReadNumber("walk_speed", &config->walk_speed, 0.3, 2);
     o.ReadNumber("deviation", &config->deviation, 0, 1);
+    o.ReadNumber("pace", &config->operator_pace, 0.7, 1.4);
     o.Finish();
+  }
+  if (const YAML::Node timing = reader.Get("timing")) {
+    twin::YamlReader t(timing, source, "timing");
+    t.ReadNumber("baxter_speed", &config->baxter_speed, 0.2, 1);
+    t.ReadNumber("youbot_speed", &config->youbot_speed, 0.2, 1);
+    t.ReadNumber("gripper_settle", &config->gripper_settle, 0, 2);
+    t.ReadNumber("view_settle", &config->view_settle, 0.05, 2);
+    t.Finish();
   }
   if (const YAML::Node scene = reader.Get("scene")) {
     twin::YamlReader s(scene, source, "scene");
@@ -159,7 +168,13 @@ nlohmann::json ToJson(const ScenarioConfig& c) {
           {"operator",
            {{"reaction_median", c.reaction_median},
             {"walk_speed", c.walk_speed},
-            {"deviation", c.deviation}}},
+            {"deviation", c.deviation},
+            {"pace", c.operator_pace}}},
+          {"timing",
+           {{"baxter_speed", c.baxter_speed},
+            {"youbot_speed", c.youbot_speed},
+            {"gripper_settle", c.gripper_settle},
+            {"view_settle", c.view_settle}}},
           {"scene",
            {{"position_noise", c.position_noise},
             {"orientation_noise", c.orientation_noise},

@@ -42,6 +42,16 @@ struct ScenarioConfig {
   double reaction_median = 0.5;  // [s]
   double walk_speed = 1.3;       // [m/s] (comfortable adult gait, docs/operator.md)
   double deviation = 0.0;        // probability of not following a suggestion
+  // The operator's pace: median of the per-run factor on every motion duration (walking speed
+  // divided by it), 0.7 .. 1.4, the range the per-run factor is clamped to (docs/operator.md).
+  double operator_pace = 1.0;
+  // Timing of the robots (the parameters `conchrc calibrate` fits; docs/calibration.md):
+  // fraction of the paper's speed limits the references cruise at (Baxter's arms; the youBot's
+  // arm and base), 0.2 .. 1: never above the paper's limits.
+  double baxter_speed = 1.0;
+  double youbot_speed = 1.0;
+  double gripper_settle = 0.05;  // [s] fingers still before an open or close is done, 0 .. 2
+  double view_settle = 0.2;      // [s] the arm still before each inspection view, 0.05 .. 2
   // Scene perception: the motion-capture stand-in that grounds the robots' knowledge base
   // (app/scenario/execution_adapter.h, SceneFeed; docs/scenario.md). The noise defaults are of
   // the order of an eight-camera OptiTrack system's sub-millimetre precision; at 2 mm the

@@ -33,6 +33,7 @@ SimulatedOperator::SimulatedOperator(twin::PhysicsLoop& loop, const ScenarioConf
   twin::OperatorModelConfig human;
   human.reaction_median_s = config.reaction_median;
   human.walk_speed_mean = config.walk_speed;
+  human.pace_median = config.operator_pace;
   human.sloppy_gesture_probability = config.sloppy_gesture;
   human.deviation_probability = config.deviation;
   // the operator walks around the cell's table

@@ -34,6 +34,13 @@ operator:
   reaction_median: 0.5           # [s]
   walk_speed: 1.3                # [m/s] comfortable adult gait (docs/operator.md)
   deviation: 0.05                # probability of not following a suggestion at once
+  pace: 1.0                      # median pace factor on the operator's motion durations, 0.7 .. 1.4
+
+timing:                          # the robots' timing; `conchrc calibrate` fits the speeds (docs/calibration.md)
+  baxter_speed: 1.0              # fraction of the paper's 0.6 rad/s Baxter's arms cruise at, 0.2 .. 1
+  youbot_speed: 1.0              # the same for the youBot's arm and base (0.6 rad/s, 0.4 m/s, 0.3 rad/s)
+  gripper_settle: 0.05           # [s] fingers still before an open or close is done, 0 .. 2
+  view_settle: 0.2               # [s] the arm still before each inspection view, 0.05 .. 2
 
 scene:                           # the motion-capture stand-in (paper: 8 OptiTrack Flex 13 cameras)
   # The robots' actions are grounded in these observations of the objects and boxes, never in

@@ -59,3 +59,12 @@ conchrc_add_test(video_tests
 )
 add_dependencies(video_tests conchrc)
 target_compile_definitions(video_tests PRIVATE CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>")
+
+# `conchrc calibrate` (issue 16 part 2): targets, the fit's steps, and end to end through the
+# executable (bad targets, a fit that recovers known parameters on a one-object cell).
+conchrc_add_test(calibrate_tests
+  SOURCES calibrate_test.cc
+  LIBS conchrc::calibrate conchrc::bench_tools
+)
+add_dependencies(calibrate_tests conchrc)
+target_compile_definitions(calibrate_tests PRIVATE CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>")

@@ -1,0 +1,227 @@
+// `conchrc calibrate` (app/calibrate_*.h): the targets it accepts and refuses, the optimiser's
+// steps, and, end to end through the executable, a fit that recovers parameters the twin itself
+// was run with (the answer is known).
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "app/bench/process.h"
+#include "app/calibrate_fit.h"
+#include "app/calibrate_report.h"
+#include "app/calibrate_target.h"
+#include "app/report/run_summary.h"
+#include "gtest/gtest.h"
+#include "temp_folder.h"
+
+namespace conchrc::app {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using testing::TempFolder;
+
+void Write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+std::string Message(const std::string& yaml) {
+  try {
+    ParseTargetYaml(yaml, "target.yaml");
+  } catch (const CalibrationTargetError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(CalibrationTarget, ThePaperTableShipsAsATarget) {
+  const CalibrationTarget target =
+      LoadCalibrationTarget(fs::path(CONCHRC_MODELS_DIR) / "calibration/paper_table1.yaml");
+  EXPECT_EQ(target.runs, 5);
+  ASSERT_TRUE(target.row(TargetRow::kBaxterActions));
+  EXPECT_DOUBLE_EQ(target.row(TargetRow::kBaxterActions)->mean, 203.0);
+  // one sd or 10 %, whichever is larger
+  EXPECT_DOUBLE_EQ(target.row(TargetRow::kBaxterActions)->Tolerance(), 20.3);
+  EXPECT_DOUBLE_EQ(target.row(TargetRow::kHumanActions)->Tolerance(), 6.0);
+  EXPECT_DOUBLE_EQ(target.row(TargetRow::kYoubotActions)->Tolerance(), 26.8);
+  EXPECT_DOUBLE_EQ(target.row(TargetRow::kCollaboration)->mean, 310.19);
+}
+
+TEST(CalibrationTarget, AnUnknownRowIsNamedWithItsLine) {
+  const std::string message =
+      Message("rows:\n  baxter_actions: {mean: 203, sd: 5}\n  makespan: {mean: 300, sd: 1}\n");
+  EXPECT_NE(message.find("target.yaml:3"), std::string::npos) << message;
+  EXPECT_NE(message.find("rows.makespan"), std::string::npos) << message;
+  EXPECT_NE(message.find("unknown row"), std::string::npos) << message;
+}
+
+TEST(CalibrationTarget, NegativeOrMissingTimesAreNamed) {
+  std::string message = Message("rows:\n  human_actions: {mean: -39, sd: 6}\n");
+  EXPECT_NE(message.find("rows.human_actions.mean"), std::string::npos) << message;
+  EXPECT_NE(message.find("above 0"), std::string::npos) << message;
+  message = Message("rows:\n  youbot_actions: {mean: 268, sd: -1}\n");
+  EXPECT_NE(message.find("rows.youbot_actions.sd"), std::string::npos) << message;
+  message = Message("rows:\n  youbot_actions: {sd: 14}\n");
+  EXPECT_NE(message.find("rows.youbot_actions.mean"), std::string::npos) << message;
+  message = Message("rows:\n  youbot_actions: {mean: 268, sd: 14, median: 3}\n");
+  EXPECT_NE(message.find("rows.youbot_actions.median"), std::string::npos) << message;
+  message = Message("runs: 5\n");
+  EXPECT_NE(message.find("rows"), std::string::npos) << message;
+}
+
+TEST(CalibrationFit, StepsProportionallyThenBySecantWithinBounds) {
+  CalibrationTarget target;
+  target.rows[static_cast<int>(TargetRow::kBaxterActions)] = RowTarget{200.0, 5.0};
+  target.rows[static_cast<int>(TargetRow::kHumanActions)] = RowTarget{60.0, 5.0};
+  Evaluation first;
+  first.parameters = {1.0, 1.0, 1.0};
+  first.mean = {100.0, 50.0, 80.0, 130.0};
+  // Baxter time ~ 1 / speed: half the speed for twice the time; the pace ~ time; no youBot row
+  ParameterVector next = NextCandidate(target, {first});
+  EXPECT_DOUBLE_EQ(next[0], 0.5);
+  EXPECT_DOUBLE_EQ(next[1], 1.0);
+  EXPECT_DOUBLE_EQ(next[2], 0.75);
+  // second point: Baxter took 180 s at 0.5 (a fixed 20 s part): the secant through
+  // (1, 100) and (2, 180) in 1 / speed reaches 200 s at 1 / speed 2.25
+  Evaluation second;
+  second.parameters = next;
+  second.mean = {180.0, 50.0, 66.0, 116.0};
+  next = NextCandidate(target, {first, second});
+  EXPECT_DOUBLE_EQ(next[0], 0.444);
+  // pace: (1, 80), (0.75, 66): 60 s at 0.643, below the bound 0.7
+  EXPECT_DOUBLE_EQ(next[2], 0.7);
+}
+
+TEST(CalibrationFit, LossIsInToleranceUnitsAndInfiniteForAStalledCandidate) {
+  CalibrationTarget target;
+  target.rows[static_cast<int>(TargetRow::kBaxterActions)] = RowTarget{200.0, 5.0};  // tol 20
+  target.rows[static_cast<int>(TargetRow::kHumanActions)] = RowTarget{40.0, 6.0};    // tol 6
+  Evaluation e;
+  e.runs = 2;
+  e.completed = 2;
+  e.mean = {220.0, 0.0, 46.0, 0.0};
+  EXPECT_DOUBLE_EQ(Loss(target, e), 2.0);
+  e.completed = 1;
+  EXPECT_TRUE(std::isinf(Loss(target, e)));
+}
+
+TEST(CalibrationReport, TheScenarioFileReadsBackToTheSameConfiguration) {
+  TempFolder temp;
+  ScenarioConfig config = LoadScenarioConfig("");
+  config = WithParameters(config, {0.612, 0.43, 0.8});
+  const fs::path file = temp.path() / "calibrated.yaml";
+  Write(file, ScenarioYaml(config, file, {"a header", ""}));
+  const ScenarioConfig back = LoadScenarioConfig(file.string());
+  json a = ToJson(config);
+  json b = ToJson(back);
+  a.erase("source");
+  b.erase("source");
+  EXPECT_EQ(a, b);
+  EXPECT_DOUBLE_EQ(back.baxter_speed, 0.612);
+  EXPECT_DOUBLE_EQ(back.operator_pace, 0.8);
+}
+
+// --- end to end, through the executable -------------------------------------------------
+
+bench::ProcessResult Conchrc(const std::vector<std::string>& arguments,
+                             const fs::path& stderr_file) {
+  std::vector<std::string> argv = {CONCHRC_EXECUTABLE};
+  argv.reserve(arguments.size() + 1);
+  for (const std::string& argument : arguments) argv.push_back(argument);
+  bench::ProcessOptions options;
+  options.stderr_file = stderr_file.string();
+  return bench::RunProcess(argv, options);
+}
+
+std::string ReadText(const fs::path& path) { return testing::ReadFile(path); }
+
+TEST(CalibrateCommand, BadTargetsExitTwoNamingTheRowOrFile) {
+  TempFolder temp;
+  const fs::path err = temp.path() / "stderr.txt";
+  Write(temp.path() / "unknown.yaml", "rows:\n  makespan: {mean: 300, sd: 2}\n");
+  bench::ProcessResult result = Conchrc(
+      {"calibrate", (temp.path() / "unknown.yaml").string(), "--out", (temp.path() / "a").string()},
+      err);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(ReadText(err).find("rows.makespan: unknown row"), std::string::npos) << ReadText(err);
+  EXPECT_FALSE(fs::exists(temp.path() / "a"));  // refused before anything was made
+
+  Write(temp.path() / "negative.yaml", "rows:\n  baxter_actions: {mean: -203, sd: 5}\n");
+  result = Conchrc({"calibrate", (temp.path() / "negative.yaml").string(), "--out",
+                    (temp.path() / "b").string()},
+                   err);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(ReadText(err).find("rows.baxter_actions.mean"), std::string::npos) << ReadText(err);
+
+  // a run folder whose run used another model (the hash of a cell that is not this one)
+  report::RunRecord run;
+  run.seed = 1;
+  run.mode = "concurrent";
+  run.status = "completed";
+  run.makespan = 100.0;
+  run.baxter_actions = 50.0;
+  run.youbot_actions = 60.0;
+  run.human_actions = 20.0;
+  run.events_file = "events.jsonl";
+  run.model_hash = "0123456789abcdef";
+  const fs::path folder = temp.path() / "other-cell";
+  fs::create_directories(folder);
+  Write(folder / "summary.json", report::SummaryText(report::ComputeSummary({run})));
+  result = Conchrc({"calibrate", folder.string(), "--out", (temp.path() / "c").string()}, err);
+  EXPECT_EQ(result.exit_code, 2);
+  const std::string message = ReadText(err);
+  EXPECT_NE(message.find((folder / "summary.json").string()), std::string::npos) << message;
+  EXPECT_NE(message.find("another cell"), std::string::npos) << message;
+}
+
+// The twin run at known parameters on a one-object cell, without faults, is the target; the
+// fit starts at the defaults (1, 1, 1) with the same seed and must find the parameters again:
+// speeds within 0.03, the pace within 0.05, and every row within 2 % of the target's.
+TEST(CalibrateCommand, RecoversKnownParametersFromATwinMadeTarget) {
+  TempFolder temp;
+  const std::vector<std::string> cell = {"--set", "objects.count=1",
+                                         "--set", "objects.labels=FAULTY",
+                                         "--set", "faults.youbot_grasp_failure=0",
+                                         "--set", "faults.youbot_drop=0",
+                                         "--set", "faults.sloppy_gesture=0",
+                                         "--set", "operator.deviation=0"};
+  std::vector<std::string> run = {
+      "run", "--runs", "1", "--seed", "3", "--out", (temp.path() / "target").string()};
+  run.insert(run.end(), cell.begin(), cell.end());
+  for (const char* known :
+       {"timing.baxter_speed=0.6", "timing.youbot_speed=0.5", "operator.pace=1.2"}) {
+    run.insert(run.end(), {"--set", known});
+  }
+  const fs::path err = temp.path() / "stderr.txt";
+  ASSERT_EQ(Conchrc(run, err).exit_code, 0) << ReadText(err);
+
+  std::vector<std::string> calibrate = {"calibrate",     (temp.path() / "target").string(),
+                                        "--seed",        "3",
+                                        "--seeds",       "1",
+                                        "--jobs",        "1",
+                                        "--evaluations", "5",
+                                        "--out",         (temp.path() / "fit").string()};
+  calibrate.insert(calibrate.end(), cell.begin(), cell.end());
+  const bench::ProcessResult result = Conchrc(calibrate, err);
+  ASSERT_EQ(result.exit_code, 0) << ReadText(err);
+  // progress went to standard error, one line per evaluation
+  EXPECT_NE(ReadText(err).find("calibrate: evaluation 1/5"), std::string::npos);
+
+  const json fit = json::parse(ReadText(temp.path() / "fit/calibration.json"));
+  const json& best = fit.at("best").at("parameters");
+  EXPECT_NEAR(best.at("timing.baxter_speed").get<double>(), 0.6, 0.03) << fit.dump(2);
+  EXPECT_NEAR(best.at("timing.youbot_speed").get<double>(), 0.5, 0.03) << fit.dump(2);
+  EXPECT_NEAR(best.at("operator.pace").get<double>(), 1.2, 0.05) << fit.dump(2);
+  const json& evaluation = fit.at("evaluations").at(fit.at("best").at("index").get<int>());
+  for (const auto& [row, wanted] : fit.at("target").at("rows").items()) {
+    const double mean = wanted.at("mean").get<double>();
+    EXPECT_NEAR(evaluation.at("mean").at(row).get<double>(), mean, 0.02 * mean) << row;
+  }
+  // the calibrated scenario runs as it is
+  const ScenarioConfig calibrated =
+      LoadScenarioConfig((temp.path() / "fit/scenario.yaml").string());
+  EXPECT_DOUBLE_EQ(calibrated.youbot_speed, best.at("timing.youbot_speed").get<double>());
+}
+
+}  // namespace
+}  // namespace conchrc::app
