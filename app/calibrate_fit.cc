@@ -10,8 +10,8 @@ namespace conchrc::app {
 namespace {
 
 const std::array<ParameterSpec, kCalibrationParameters> kSpecs = {{
-    {"timing.baxter_speed", 0.2, 1.0, 1.0, TargetRow::kBaxterActions, -1},
-    {"timing.youbot_speed", 0.2, 1.0, 1.0, TargetRow::kYoubotActions, -1},
+    {"timing.baxter_speed", 0.5, 1.0, 1.0, TargetRow::kBaxterActions, -1},
+    {"timing.youbot_speed", 0.5, 1.0, 1.0, TargetRow::kYoubotActions, -1},
     {"operator.pace", 0.7, 1.4, 1.0, TargetRow::kHumanActions, 1},
 }};
 

@@ -2,11 +2,11 @@
 // optimiser.
 //
 // Parameters (scenario keys; docs/calibration.md says why each and its bounds):
-// - timing.baxter_speed in [0.2, 1]: the fraction of the paper's 0.6 rad/s joint limit Baxter's
+// - timing.baxter_speed in [0.5, 1]: the fraction of the paper's 0.6 rad/s joint limit Baxter's
 //   arms cruise at (x the controllers' 0.95 margin). Never above 1: the paper's limits are the
 //   real robots' (Section V), and the twin's controllers keep them as hard limits anyway.
 //   Drives the Baxter actions row (time ~ a + b / speed).
-// - timing.youbot_speed in [0.2, 1]: the same for the youBot's arm (0.6 rad/s) and base
+// - timing.youbot_speed in [0.5, 1]: the same for the youBot's arm (0.6 rad/s) and base
 //   (0.4 m/s, 0.3 rad/s). Drives the youBot actions row.
 // - operator.pace in [0.7, 1.4]: the median of the operator's per-run pace factor, which
 //   multiplies every motion duration of the operator (docs/operator.md); the bounds are the

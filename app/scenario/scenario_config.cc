@@ -69,8 +69,8 @@ void Parse(const YAML::Node& root, const std::string& source, const std::string&
   }
   if (const YAML::Node timing = reader.Get("timing")) {
     twin::YamlReader t(timing, source, "timing");
-    t.ReadNumber("baxter_speed", &config->baxter_speed, 0.2, 1);
-    t.ReadNumber("youbot_speed", &config->youbot_speed, 0.2, 1);
+    t.ReadNumber("baxter_speed", &config->baxter_speed, 0.5, 1);
+    t.ReadNumber("youbot_speed", &config->youbot_speed, 0.5, 1);
     t.ReadNumber("gripper_settle", &config->gripper_settle, 0, 2);
     t.ReadNumber("view_settle", &config->view_settle, 0.05, 2);
     t.Finish();

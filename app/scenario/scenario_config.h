@@ -47,7 +47,7 @@ struct ScenarioConfig {
   double operator_pace = 1.0;
   // Timing of the robots (the parameters `conchrc calibrate` fits; docs/calibration.md):
   // fraction of the paper's speed limits the references cruise at (Baxter's arms; the youBot's
-  // arm and base), 0.2 .. 1: never above the paper's limits.
+  // arm and base), 0.5 .. 1: never above the paper's limits (docs/calibration.md: why not lower).
   double baxter_speed = 1.0;
   double youbot_speed = 1.0;
   double gripper_settle = 0.05;  // [s] fingers still before an open or close is done, 0 .. 2

@@ -37,7 +37,7 @@ operator:
   pace: 1.0                      # median pace factor on the operator's motion durations, 0.7 .. 1.4
 
 timing:                          # the robots' timing; `conchrc calibrate` fits the speeds (docs/calibration.md)
-  baxter_speed: 1.0              # fraction of the paper's 0.6 rad/s Baxter's arms cruise at, 0.2 .. 1
+  baxter_speed: 1.0              # fraction of the paper's 0.6 rad/s Baxter's arms cruise at, 0.5 .. 1
   youbot_speed: 1.0              # the same for the youBot's arm and base (0.6 rad/s, 0.4 m/s, 0.3 rad/s)
   gripper_settle: 0.05           # [s] fingers still before an open or close is done, 0 .. 2
   view_settle: 0.2               # [s] the arm still before each inspection view, 0.05 .. 2

@@ -71,23 +71,23 @@ TEST(CalibrationTarget, NegativeOrMissingTimesAreNamed) {
 
 TEST(CalibrationFit, StepsProportionallyThenBySecantWithinBounds) {
   CalibrationTarget target;
-  target.rows[static_cast<int>(TargetRow::kBaxterActions)] = RowTarget{200.0, 5.0};
+  target.rows[static_cast<int>(TargetRow::kBaxterActions)] = RowTarget{160.0, 5.0};
   target.rows[static_cast<int>(TargetRow::kHumanActions)] = RowTarget{60.0, 5.0};
   Evaluation first;
   first.parameters = {1.0, 1.0, 1.0};
   first.mean = {100.0, 50.0, 80.0, 130.0};
   // Baxter time ~ 1 / speed: half the speed for twice the time; the pace ~ time; no youBot row
   ParameterVector next = NextCandidate(target, {first});
-  EXPECT_DOUBLE_EQ(next[0], 0.5);
+  EXPECT_DOUBLE_EQ(next[0], 0.625);
   EXPECT_DOUBLE_EQ(next[1], 1.0);
   EXPECT_DOUBLE_EQ(next[2], 0.75);
-  // second point: Baxter took 180 s at 0.5 (a fixed 20 s part): the secant through
-  // (1, 100) and (2, 180) in 1 / speed reaches 200 s at 1 / speed 2.25
+  // second point: Baxter took 150 s at 0.625 (a fixed part): the secant through (1, 100) and
+  // (1.6, 150) in 1 / speed reaches 160 s at 1 / speed 1.72
   Evaluation second;
   second.parameters = next;
-  second.mean = {180.0, 50.0, 66.0, 116.0};
+  second.mean = {150.0, 50.0, 66.0, 116.0};
   next = NextCandidate(target, {first, second});
-  EXPECT_DOUBLE_EQ(next[0], 0.444);
+  EXPECT_DOUBLE_EQ(next[0], 0.581);
   // pace: (1, 80), (0.75, 66): 60 s at 0.643, below the bound 0.7
   EXPECT_DOUBLE_EQ(next[2], 0.7);
 }
@@ -108,7 +108,7 @@ TEST(CalibrationFit, LossIsInToleranceUnitsAndInfiniteForAStalledCandidate) {
 TEST(CalibrationReport, TheScenarioFileReadsBackToTheSameConfiguration) {
   TempFolder temp;
   ScenarioConfig config = LoadScenarioConfig("");
-  config = WithParameters(config, {0.612, 0.43, 0.8});
+  config = WithParameters(config, {0.612, 0.53, 0.8});
   const fs::path file = temp.path() / "calibrated.yaml";
   Write(file, ScenarioYaml(config, file, {"a header", ""}));
   const ScenarioConfig back = LoadScenarioConfig(file.string());
@@ -175,8 +175,10 @@ TEST(CalibrateCommand, BadTargetsExitTwoNamingTheRowOrFile) {
 }
 
 // The twin run at known parameters on a one-object cell, without faults, is the target; the
-// fit starts at the defaults (1, 1, 1) with the same seed and must find the parameters again:
-// speeds within 0.03, the pace within 0.05, and every row within 2 % of the target's.
+// fit starts at speeds 1 and pace 1.2 (the scenario's values, given with --set) on the same seed
+// and must find the parameters again: speeds within 0.03, the pace within 0.05, every row
+// within 2 % of the target's. (Known parameters of slower robots with a slow operator, e.g.
+// 0.6 / 0.5 / 1.2, stall this one-object run: docs/calibration.md.)
 TEST(CalibrateCommand, RecoversKnownParametersFromATwinMadeTarget) {
   TempFolder temp;
   const std::vector<std::string> cell = {"--set", "objects.count=1",
@@ -189,7 +191,7 @@ TEST(CalibrateCommand, RecoversKnownParametersFromATwinMadeTarget) {
       "run", "--runs", "1", "--seed", "3", "--out", (temp.path() / "target").string()};
   run.insert(run.end(), cell.begin(), cell.end());
   for (const char* known :
-       {"timing.baxter_speed=0.6", "timing.youbot_speed=0.5", "operator.pace=1.2"}) {
+       {"timing.baxter_speed=0.6", "timing.youbot_speed=0.5", "operator.pace=1.0"}) {
     run.insert(run.end(), {"--set", known});
   }
   const fs::path err = temp.path() / "stderr.txt";
@@ -199,19 +201,20 @@ TEST(CalibrateCommand, RecoversKnownParametersFromATwinMadeTarget) {
                                         "--seed",        "3",
                                         "--seeds",       "1",
                                         "--jobs",        "1",
-                                        "--evaluations", "5",
+                                        "--evaluations", "4",
                                         "--out",         (temp.path() / "fit").string()};
   calibrate.insert(calibrate.end(), cell.begin(), cell.end());
+  calibrate.insert(calibrate.end(), {"--set", "operator.pace=1.2"});
   const bench::ProcessResult result = Conchrc(calibrate, err);
   ASSERT_EQ(result.exit_code, 0) << ReadText(err);
   // progress went to standard error, one line per evaluation
-  EXPECT_NE(ReadText(err).find("calibrate: evaluation 1/5"), std::string::npos);
+  EXPECT_NE(ReadText(err).find("calibrate: evaluation 1/4"), std::string::npos);
 
   const json fit = json::parse(ReadText(temp.path() / "fit/calibration.json"));
   const json& best = fit.at("best").at("parameters");
   EXPECT_NEAR(best.at("timing.baxter_speed").get<double>(), 0.6, 0.03) << fit.dump(2);
   EXPECT_NEAR(best.at("timing.youbot_speed").get<double>(), 0.5, 0.03) << fit.dump(2);
-  EXPECT_NEAR(best.at("operator.pace").get<double>(), 1.2, 0.05) << fit.dump(2);
+  EXPECT_NEAR(best.at("operator.pace").get<double>(), 1.0, 0.05) << fit.dump(2);
   const json& evaluation = fit.at("evaluations").at(fit.at("best").at("index").get<int>());
   for (const auto& [row, wanted] : fit.at("target").at("rows").items()) {
     const double mean = wanted.at("mean").get<double>();
