@@ -372,6 +372,11 @@ json Render(const BenchOptions& options, const twin::Cell& cell) {
   double record_ms = HUGE_VAL, record_cpu_ms = HUGE_VAL;
   long record_frames = 0, record_expected = 0;
   bool whole_run = false;
+  // each repetition's pair, side by side: mujoco-record's ms per frame over the twin's (its
+  // frame rate over mujoco-record's)
+  std::vector<double> fps_ratios;
+  // the images are reused from frame to frame, as mujoco-record reuses its buffers
+  cv::Mat bgr(height, width, CV_8UC3), depth;
   for (int r = 0; r < repetitions; ++r) {
     Progress("render " + size + ": repetition " + std::to_string(r + 1) + "/" +
              std::to_string(repetitions) + ", the twin " + std::to_string(frames) + " frames");
@@ -381,10 +386,10 @@ json Render(const BenchOptions& options, const twin::Cell& cell) {
       if (!loop.StepFor(1.0 / kFramesPerSecond)) {
         throw std::runtime_error("MuJoCo warning in the render loop: " + loop.warnings());
       }
-      const twin::Frame frame = renderer.Render(loop.data(), camera, width, height, true);
-      if (frame.bgr.empty() || frame.depth.empty()) throw std::runtime_error("empty frame");
+      renderer.RenderInto(loop.data(), camera, &bgr, &depth);
     }
-    twin_ms = std::min(twin_ms, 1e3 * Since(start) / frames);
+    const double repetition_ms = 1e3 * Since(start) / frames;
+    twin_ms = std::min(twin_ms, repetition_ms);
     twin_cpu_ms = std::min(twin_cpu_ms, 1e3 * (ProcessCpuSeconds() - cpu_start) / frames);
     if (!missing.empty()) continue;
 
@@ -399,6 +404,7 @@ json Render(const BenchOptions& options, const twin::Cell& cell) {
     whole_run = whole_run || !difference;
     const long n = b.frames - a.frames;
     const double ms = 1e3 * (b.wall - a.wall) / static_cast<double>(n);
+    fps_ratios.push_back(ms / repetition_ms);
     if (ms < record_ms) {
       record_ms = ms;
       record_frames = n;
@@ -432,6 +438,10 @@ json Render(const BenchOptions& options, const twin::Cell& cell) {
   out["record_fps"] = 1e3 / record_ms;
   out["record_ms_per_frame"] = record_ms;
   out["ratio"] = twin_ms / record_ms;
+  // the aim (issue 19): the twin's frame rate at least mujoco-record's, the median of the pairs
+  std::sort(fps_ratios.begin(), fps_ratios.end());
+  out["fps_ratios"] = fps_ratios;
+  out["fps_ratio_median"] = fps_ratios[fps_ratios.size() / 2];
   if (std::isfinite(record_cpu_ms)) {
     out["record_cpu_ms_per_frame"] = record_cpu_ms;
     out["cpu_ratio"] = twin_cpu_ms / record_cpu_ms;
@@ -550,6 +560,8 @@ void PrintTable(const std::vector<json>& results) {
                   Number(r, "twin_fps", "%.2f").c_str(),
                   (Number(r, "record_fps", "%.2f") + " mujoco-record").c_str(),
                   Number(r, "ratio", "%.3f").c_str());
+      std::printf("%-30s %-22s\n", "  fps ratio, median of pairs",
+                  Number(r, "fps_ratio_median", "%.3f").c_str());
       std::printf("%-30s %-22s %-22s %-8s\n", "  CPU ms per frame",
                   Number(r, "twin_cpu_ms_per_frame", "%.1f").c_str(),
                   Number(r, "record_cpu_ms_per_frame", "%.1f").c_str(),

@@ -15,6 +15,7 @@ packages=(
   libexpat1-dev  # app_tests parse timeline.svg with expat
   libglfw3-dev  # conchrc view: the live viewer's window
   x11-apps  # xwd: the viewer test's screenshot of its window under Xvfb
+  xdotool  # the viewer test's real X key and mouse events
   # ROS 1 bridge (issue 14, CONCHRC_WITH_ROS): roscpp, the standard messages, the master, rosbag,
   # cv_bridge, and gencpp/genmsg to generate baxter_core_msgs and brics_actuator (not packaged)
   libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libnav-msgs-dev

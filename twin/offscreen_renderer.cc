@@ -1,7 +1,6 @@
 #include "twin/offscreen_renderer.h"
 
 #include <algorithm>
-#include <opencv2/imgproc.hpp>
 #include <string>
 
 #include "twin/mujoco_hooks.h"
@@ -37,8 +36,19 @@ OffscreenRenderer::OffscreenRenderer(const EglContext& context, const mjModel& m
 
 OffscreenRenderer::OffscreenRenderer(const EglContext& context, const mjModel& model,
                                      int buffer_width, int buffer_height, int max_geoms)
+    : OffscreenRenderer(context, model, buffer_width, buffer_height, RenderQuality{}, max_geoms) {}
+
+OffscreenRenderer::OffscreenRenderer(const EglContext& context, const mjModel& model,
+                                     int buffer_width, int buffer_height,
+                                     const RenderQuality& quality, int max_geoms)
     : context_(context), model_(model) {
   RequireCurrent(context_, "OffscreenRenderer");
+  if (quality.samples > 16 ||
+      (quality.shadow_size >= 0 && (quality.shadow_size < 16 || quality.shadow_size > 8192))) {
+    throw std::invalid_argument("render quality: samples " + std::to_string(quality.samples) +
+                                ", shadow size " + std::to_string(quality.shadow_size) +
+                                "; expected samples 0..16 and a shadow size 16..8192 (or -1)");
+  }
   if (buffer_width <= 0 || buffer_height <= 0 || buffer_width > model.vis.global.offwidth ||
       buffer_height > model.vis.global.offheight) {
     throw RenderSizeError("offscreen buffer of " + std::to_string(buffer_width) + "x" +
@@ -54,6 +64,8 @@ OffscreenRenderer::OffscreenRenderer(const EglContext& context, const mjModel& m
   mjModel sized = model;
   sized.vis.global.offwidth = buffer_width;
   sized.vis.global.offheight = buffer_height;
+  if (quality.samples >= 0) sized.vis.quality.offsamples = quality.samples;
+  if (quality.shadow_size >= 0) sized.vis.quality.shadowsize = quality.shadow_size;
   InstallMujocoHooks();  // mjr_makeContext reports unusable OpenGL through mju_error
   mjv_defaultScene(&scene_);
   mjv_defaultOption(&option_);
@@ -136,8 +148,7 @@ Frame OffscreenRenderer::RenderCameraId(mjData* data, int camera_id, int width, 
   return RenderCurrentCamera(data, width, height, with_depth);
 }
 
-Frame OffscreenRenderer::Render(mjData* data, const FreeCamera& camera, int width, int height,
-                                bool with_depth) {
+void OffscreenRenderer::SetFreeCamera(const FreeCamera& camera) {
   camera_.type = mjCAMERA_FREE;
   camera_.fixedcamid = -1;
   camera_.trackbodyid = -1;
@@ -145,37 +156,91 @@ Frame OffscreenRenderer::Render(mjData* data, const FreeCamera& camera, int widt
   camera_.distance = camera.distance;
   camera_.azimuth = camera.azimuth_deg;
   camera_.elevation = camera.elevation_deg;
+}
+
+Frame OffscreenRenderer::Render(mjData* data, const FreeCamera& camera, int width, int height,
+                                bool with_depth) {
+  SetFreeCamera(camera);
   return RenderCurrentCamera(data, width, height, with_depth);
 }
 
-Frame OffscreenRenderer::RenderCurrentCamera(mjData* data, int width, int height, bool with_depth) {
+void OffscreenRenderer::RenderInto(mjData* data, int camera_id, cv::Mat* bgr) {
+  if (camera_id < 0 || camera_id >= model_.ncam) {
+    throw UnknownCameraError("camera id " + std::to_string(camera_id) +
+                             " is out of range: " + CameraNames(model_));
+  }
+  if (bgr == nullptr || bgr->type() != CV_8UC3) {
+    throw std::invalid_argument("OffscreenRenderer::RenderInto: expected a CV_8UC3 image");
+  }
+  camera_.type = mjCAMERA_FIXED;
+  camera_.fixedcamid = camera_id;
+  DrawAndRead(data, bgr->cols, bgr->rows, false);
+  ConvertColour(bgr);
+}
+
+void OffscreenRenderer::RenderInto(mjData* data, const FreeCamera& camera, cv::Mat* bgr,
+                                   cv::Mat* depth) {
+  if (bgr == nullptr || bgr->type() != CV_8UC3) {
+    throw std::invalid_argument("OffscreenRenderer::RenderInto: expected a CV_8UC3 image");
+  }
+  SetFreeCamera(camera);
+  DrawAndRead(data, bgr->cols, bgr->rows, depth != nullptr);
+  ConvertColour(bgr);
+  if (depth != nullptr) {
+    depth->create(bgr->rows, bgr->cols, CV_32F);
+    ConvertDepth(depth);
+  }
+}
+
+void OffscreenRenderer::DrawAndRead(mjData* data, int width, int height, bool with_depth) {
   RequireCurrent(context_, "OffscreenRenderer::Render");
   CheckSize(width, height);
-
   // build the abstract scene, draw it into the offscreen buffer, read it back (rows bottom-up)
   mjv_updateScene(&model_, data, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   const mjrRect viewport = {0, 0, width, height};
   mjr_setBuffer(mjFB_OFFSCREEN, &gpu_);
   mjr_render(viewport, &scene_, &gpu_);
   mjr_readPixels(rgb_buffer_.get(), with_depth ? depth_buffer_.get() : nullptr, viewport, &gpu_);
+}
 
-  // flip to top-down and convert RGB to BGR, once, here
+void OffscreenRenderer::ConvertColour(cv::Mat* bgr) const {
+  // one pass: row y of the image is row height-1-y of the buffer, R and B swapped
+  const int width = bgr->cols, height = bgr->rows;
+  for (int y = 0; y < height; ++y) {
+    const unsigned char* from = rgb_buffer_.get() + 3 * static_cast<size_t>(height - 1 - y) * width;
+    unsigned char* to = bgr->ptr<unsigned char>(y);
+    for (int x = 0; x < 3 * width; x += 3) {
+      to[x] = from[x + 2];
+      to[x + 1] = from[x + 1];
+      to[x + 2] = from[x];
+    }
+  }
+}
+
+void OffscreenRenderer::ConvertDepth(cv::Mat* depth) const {
+  // MuJoCo 2.2.2 uses the standard OpenGL depth range: a window depth d in [0, 1] of a
+  // perspective frustum [near, far] is d = (1 - near / z) * far / (far - near), hence
+  // z = near / (1 - d * (1 - near / far)). near and far are those mjr_render used.
+  const float near = scene_.camera[0].frustum_near;
+  const float far = scene_.camera[0].frustum_far;
+  const float k = 1.0f - near / far;
+  const int width = depth->cols, height = depth->rows;
+  for (int y = 0; y < height; ++y) {
+    const float* from = depth_buffer_.get() + static_cast<size_t>(height - 1 - y) * width;
+    float* to = depth->ptr<float>(y);
+    for (int x = 0; x < width; ++x) to[x] = near / (1.0f - from[x] * k);
+  }
+}
+
+Frame OffscreenRenderer::RenderCurrentCamera(mjData* data, int width, int height, bool with_depth) {
+  DrawAndRead(data, width, height, with_depth);
+  // fresh images: callers may keep them
   Frame frame;
-  const cv::Mat rgb_bottom_up(height, width, CV_8UC3, rgb_buffer_.get());
-  cv::Mat rgb;
-  cv::flip(rgb_bottom_up, rgb, 0);
-  cv::cvtColor(rgb, frame.bgr, cv::COLOR_RGB2BGR);
-
+  frame.bgr.create(height, width, CV_8UC3);
+  ConvertColour(&frame.bgr);
   if (with_depth) {
-    // MuJoCo 2.2.2 uses the standard OpenGL depth range: a window depth d in [0, 1] of a
-    // perspective frustum [near, far] is d = (1 - near / z) * far / (far - near), hence
-    // z = near / (1 - d * (1 - near / far)). near and far are those mjr_render used.
-    const float near = scene_.camera[0].frustum_near;
-    const float far = scene_.camera[0].frustum_far;
-    const cv::Mat depth_bottom_up(height, width, CV_32F, depth_buffer_.get());
-    cv::flip(depth_bottom_up, frame.depth, 0);
-    const float k = 1.0f - near / far;
-    frame.depth.forEach<float>([near, k](float& d, const int*) { d = near / (1.0f - d * k); });
+    frame.depth.create(height, width, CV_32F);
+    ConvertDepth(&frame.depth);
   }
   return frame;
 }

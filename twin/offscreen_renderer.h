@@ -58,6 +58,15 @@ struct Frame {
   cv::Mat depth;
 };
 
+// MuJoCo's visual quality settings of a renderer's buffer (<visual><quality/>), for renderers
+// that may trade picture for speed (video): -1 keeps the model's value. `samples`: the offscreen
+// buffer's multisampling (offsamples, 0 = none); `shadow_size`: the shadow map's side in pixels
+// (shadowsize; only lights with castshadow draw into it).
+struct RenderQuality {
+  int samples = -1;
+  int shadow_size = -1;
+};
+
 class OffscreenRenderer {
  public:
   // Precondition: `context` is current on the calling thread. `max_geoms` bounds the geoms per
@@ -72,6 +81,11 @@ class OffscreenRenderer {
   // Throws RenderSizeError when the size is not positive or exceeds the model's buffer.
   OffscreenRenderer(const EglContext& context, const mjModel& model, int buffer_width,
                     int buffer_height, int max_geoms = 5000);
+  // Same, with the buffer's quality settings changed (the model itself is not touched). Throws
+  // RenderSizeError as above, std::invalid_argument for samples above 16 or a shadow size
+  // outside 16..8192.
+  OffscreenRenderer(const EglContext& context, const mjModel& model, int buffer_width,
+                    int buffer_height, const RenderQuality& quality, int max_geoms = 5000);
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
@@ -90,6 +104,15 @@ class OffscreenRenderer {
   // Same from a camera id (0 <= id < model.ncam), for loops that resolved the name once.
   Frame RenderCameraId(mjData* data, int camera_id, int width, int height, bool with_depth = false);
 
+  // Renders model camera `camera_id` at bgr->cols x bgr->rows straight into `*bgr` (CV_8UC3,
+  // allocated by the caller; it may be a region of a larger image), upright and BGR: the pixels
+  // RenderCameraId returns, without allocating. For loops that render every frame (video).
+  // Throws as RenderCameraId, std::invalid_argument when `bgr` is not CV_8UC3.
+  void RenderInto(mjData* data, int camera_id, cv::Mat* bgr);
+  // Same from a free camera; with `depth` (CV_32F of the same size, or empty: allocated) the
+  // depth as in Frame.
+  void RenderInto(mjData* data, const FreeCamera& camera, cv::Mat* bgr, cv::Mat* depth = nullptr);
+
   // The id of the model camera `name`; throws UnknownCameraError listing the model's cameras.
   int CameraId(std::string_view name) const;
 
@@ -107,6 +130,12 @@ class OffscreenRenderer {
 
  private:
   Frame RenderCurrentCamera(mjData* data, int width, int height, bool with_depth);
+  // Draws the current camera and reads it back into the buffers below (rows bottom-up, RGB).
+  void DrawAndRead(mjData* data, int width, int height, bool with_depth);
+  // From the buffers to upright BGR (bgr: CV_8UC3 of the drawn size) and metric depth.
+  void ConvertColour(cv::Mat* bgr) const;
+  void ConvertDepth(cv::Mat* depth) const;
+  void SetFreeCamera(const FreeCamera& camera);
 
   const EglContext& context_;
   const mjModel& model_;

@@ -17,8 +17,10 @@ void CopyStateForRendering(const mjModel& model, const mjData& from, mjData* to)
 
 FrameComposer::FrameComposer(const mjModel& model, const ResolvedVideo& video)
     : model_(model), video_(video), scratch_(twin::MakeData(model)) {
-  renderer_ = std::make_unique<twin::OffscreenRenderer>(context_, model_);
-  renderer_->CheckSize(video_.tile_width, video_.tile_height);
+  // a buffer of the tile's size (the model's is the largest any view may need); resolving the
+  // options checked the tile against the model's buffer
+  renderer_ = std::make_unique<twin::OffscreenRenderer>(context_, model_, video_.tile_width,
+                                                        video_.tile_height, video_.quality);
   frame_ = cv::Mat(video_.height, video_.width, CV_8UC3, cv::Scalar(0, 0, 0));
 }
 
@@ -37,10 +39,10 @@ cv::Mat& FrameComposer::Compose(const mjData& data) {
   for (std::size_t i = 0; i < video_.camera_ids.size(); ++i) {
     const int column = static_cast<int>(i) % video_.columns;
     const int row = static_cast<int>(i) / video_.columns;
-    const twin::Frame tile =
-        renderer_->RenderCameraId(d, video_.camera_ids[i], video_.tile_width, video_.tile_height);
-    tile.bgr.copyTo(frame_(cv::Rect(column * video_.tile_width, row * video_.tile_height,
-                                    video_.tile_width, video_.tile_height)));
+    // straight into the frame's tile: no image allocated or copied per frame
+    cv::Mat tile = frame_(cv::Rect(column * video_.tile_width, row * video_.tile_height,
+                                   video_.tile_width, video_.tile_height));
+    renderer_->RenderInto(d, video_.camera_ids[i], &tile);
   }
   return frame_;
 }

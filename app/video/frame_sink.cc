@@ -14,8 +14,13 @@ namespace conchrc::app::video {
 
 namespace fs = std::filesystem;
 
-FrameSink::FrameSink(fs::path path, bool raw, int width, int height, double fps)
+FrameSink::FrameSink(fs::path path, bool raw, int width, int height, double fps, bool threaded)
     : path_(std::move(path)), raw_(raw), width_(width), height_(height), fps_(fps) {
+  Open();
+  if (threaded) worker_ = std::thread([this] { Work(); });
+}
+
+void FrameSink::Open() {
   partial_ =
       path_.parent_path() / (path_.stem().string() + ".partial" + path_.extension().string());
   std::error_code error;
@@ -59,6 +64,71 @@ void FrameSink::Write(const cv::Mat& bgr) {
     throw std::logic_error("FrameSink::Write: frame of the wrong size or type for " +
                            path_.string());
   }
+  ++frames_;
+  if (!worker_.joinable()) {
+    Encode(bgr);
+    return;
+  }
+  cv::Mat copy;
+  {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [this] { return queue_.size() < kQueueDepth || error_; });
+    if (error_) std::rethrow_exception(error_);
+    if (!spare_.empty()) {
+      copy = std::move(spare_.back());
+      spare_.pop_back();
+    }
+  }
+  bgr.copyTo(copy);  // reuses the spare buffer (same size and type)
+  {
+    std::lock_guard lock(mutex_);
+    queue_.push_back(std::move(copy));
+  }
+  changed_.notify_all();
+}
+
+void FrameSink::Work() {
+  while (true) {
+    cv::Mat frame;
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [this] { return !queue_.empty() || stopping_; });
+      if (queue_.empty()) return;  // stopping, and every frame encoded
+      frame = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    bool failed = false;
+    {
+      std::lock_guard lock(mutex_);
+      failed = static_cast<bool>(error_);
+    }
+    if (!failed) {  // after an error the frames are dropped: Write and Close throw it
+      try {
+        Encode(frame);
+      } catch (...) {
+        std::lock_guard lock(mutex_);
+        error_ = std::current_exception();
+      }
+    }
+    {
+      std::lock_guard lock(mutex_);
+      spare_.push_back(std::move(frame));
+    }
+    changed_.notify_all();
+  }
+}
+
+void FrameSink::StopWorker() noexcept {
+  if (!worker_.joinable()) return;
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  worker_.join();
+}
+
+void FrameSink::Encode(const cv::Mat& bgr) {
   if (raw_) {
     cv::cvtColor(bgr, rgb_, cv::COLOR_BGR2RGB);
     const std::size_t bytes = rgb_.total() * rgb_.elemSize();
@@ -69,11 +139,15 @@ void FrameSink::Write(const cv::Mat& bgr) {
   } else {
     writer_.write(bgr);
   }
-  ++frames_;
 }
 
 void FrameSink::Close() {
   if (closed_) return;
+  StopWorker();  // every frame written so far encoded
+  if (error_) {
+    Discard();
+    std::rethrow_exception(error_);
+  }
   closed_ = true;
   bool ok = true;
   if (raw_) {
@@ -116,6 +190,7 @@ void FrameSink::Close() {
 }
 
 void FrameSink::Discard() noexcept {
+  StopWorker();
   closed_ = true;
   if (file_ != nullptr) std::fclose(file_);
   file_ = nullptr;

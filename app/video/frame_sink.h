@@ -8,14 +8,26 @@
 //
 // Nothing half-written: frames go to "<stem>.partial<ext>"; Close() renames it (and writes the
 // header) into place. A sink destroyed without Close() deletes the partial file.
+//
+// Encoding on a second thread (`threaded`, the default): Write copies the frame into one of a
+// few reused buffers and returns; one worker encodes them in the order written, so the file is
+// the one the run's thread would have written itself (tested byte for byte). Write blocks while
+// kQueueDepth frames wait. An encoder or disk error on the worker is thrown by the next Write or
+// by Close.
 #ifndef CONCHRC_APP_VIDEO_FRAME_SINK_H_
 #define CONCHRC_APP_VIDEO_FRAME_SINK_H_
 
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
+#include <exception>
 #include <filesystem>
+#include <mutex>
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace conchrc::app::video {
 
@@ -23,13 +35,17 @@ class FrameSink {
  public:
   // Opens the partial output. Throws VideoOptionError naming --video when it cannot be created
   // (no usable encoder, an unwritable folder).
-  FrameSink(std::filesystem::path path, bool raw, int width, int height, double fps);
+  FrameSink(std::filesystem::path path, bool raw, int width, int height, double fps,
+            bool threaded = true);
   ~FrameSink();
   FrameSink(const FrameSink&) = delete;
   FrameSink& operator=(const FrameSink&) = delete;
 
-  // Appends one frame (CV_8UC3 BGR of the constructor's size). Throws std::runtime_error when
-  // the disk refuses.
+  // Frames waiting for the encoder at most (threaded).
+  static constexpr std::size_t kQueueDepth = 2;
+
+  // Appends one frame (CV_8UC3 BGR of the constructor's size; copied, `bgr` may be reused at
+  // once). Throws std::runtime_error when the disk refuses.
   void Write(const cv::Mat& bgr);
 
   // Finishes the file and moves it into place; idempotent. Throws std::runtime_error on failure
@@ -41,7 +57,11 @@ class FrameSink {
   long long frames() const { return frames_; }
 
  private:
+  void Open();  // the partial file and the encoder
   void Discard() noexcept;
+  void Encode(const cv::Mat& bgr);  // the frame into the file (the worker's, or Write's)
+  void Work();                      // the worker's loop
+  void StopWorker() noexcept;
 
   std::filesystem::path path_, partial_;
   bool raw_ = false;
@@ -53,6 +73,14 @@ class FrameSink {
   cv::Mat rgb_;
   long long frames_ = 0;
   bool closed_ = false;
+  // the worker and what it shares with Write
+  std::thread worker_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<cv::Mat> queue_;   // written, not yet encoded, oldest first
+  std::vector<cv::Mat> spare_;  // encoded buffers for the next frames
+  bool stopping_ = false;
+  std::exception_ptr error_;
 };
 
 }  // namespace conchrc::app::video

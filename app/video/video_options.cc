@@ -66,6 +66,12 @@ void AddVideoOptions(CLI::App* command, VideoOptions* options) {
       ->capture_default_str();
   command->add_flag("--video-no-overlay{false}", options->overlay,
                     "no overlay (time, actions, nodes, inspection, gesture, fault)");
+  command->add_option("--video-samples", options->samples,
+                      "multisampling of the recording's renderer, 0 (none) .. 16; default: the "
+                      "model's (MuJoCo's 4)");
+  command->add_flag("--video-sync-encode{false}", options->encoder_thread,
+                    "encode on the run's thread instead of a second one (same file; for "
+                    "measurements)");
 }
 
 void ParseVideoSize(const std::string& text, int* width, int* height) {
@@ -106,6 +112,12 @@ ResolvedVideo ResolveVideoOptions(const VideoOptions& options, const mjModel& mo
   video.end = options.end;
   video.raw = options.raw;
   video.overlay = options.overlay;
+  video.encoder_thread = options.encoder_thread;
+  if (options.samples < -1 || options.samples > 16) {
+    throw VideoOptionError("--video-samples " + std::to_string(options.samples) +
+                           ": expected 0 (no multisampling) to 16");
+  }
+  video.quality.samples = options.samples;
 
   for (const std::string& name : SplitCommas(options.cameras)) {
     const int id = name.empty() ? -1 : mj_name2id(&model, mjOBJ_CAMERA, name.c_str());

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "twin/offscreen_renderer.h"
+
 namespace conchrc::app::video {
 
 class VideoOptionError : public std::invalid_argument {
@@ -35,6 +37,10 @@ struct VideoOptions {
   double end = -1.0;             // --video-end: simulated s after which no frame; < 0: run's end
   double speed = 1.0;            // --video-speed: simulated seconds per video second, > 0
   bool overlay = true;           // --video-no-overlay clears it
+  // --video-samples: multisampling of the recording renderer's buffer, 0..16; -1: the model's
+  // (<visual><quality offsamples/>, MuJoCo's default 4)
+  int samples = -1;
+  bool encoder_thread = true;  // --video-sync-encode clears it: encode on the run's thread
 };
 
 // Registers the options above on `command`.
@@ -50,6 +56,8 @@ struct ResolvedVideo {
   double fps = 30.0, start = 0.0, end = -1.0, speed = 1.0;
   bool raw = false;
   bool overlay = true;
+  twin::RenderQuality quality;  // the recording renderer's buffer (see AddVideoOptions)
+  bool encoder_thread = true;
 };
 
 // Parses "WxH" (positive integers). Throws VideoOptionError naming --video-size.

@@ -17,6 +17,7 @@ using Clock = std::chrono::steady_clock;
 constexpr double kDrawPeriod = 1.0 / 60.0;   // wall s between redraws while running
 constexpr double kPausePeriod = 1.0 / 30.0;  // and while paused
 constexpr int kMaxGeoms = 10000;
+constexpr int kWindowSamples = 4;  // mjVisual's default offsamples
 
 double Seconds(Clock::duration duration) { return std::chrono::duration<double>(duration).count(); }
 
@@ -61,9 +62,17 @@ Viewer::Viewer(const ViewerOptions& options, const planning::Model* graphs)
     throw NoDisplayError("conchrc view: GLFW cannot use the display (" + LastGlfwError() + ")" +
                          kHeadless);
   }
-  // EGL first: MuJoCo 2.2.2 asks the process's libEGL for GL functions (see the header)
+  // EGL first: MuJoCo 2.2.2 asks the process's libEGL for GL functions (see the header). 4x
+  // multisampling as MuJoCo's offscreen buffer has by default (and its `simulate`): the window
+  // shows what `conchrc render` and the videos show.
   glfwWindowHint(GLFW_CONTEXT_CREATION_API, GLFW_EGL_CONTEXT_API);
+  glfwWindowHint(GLFW_SAMPLES, kWindowSamples);
   window_ = glfwCreateWindow(options_.width, options_.height, "conchrc view", nullptr, nullptr);
+  if (window_ == nullptr) {
+    glfwDefaultWindowHints();
+    glfwWindowHint(GLFW_SAMPLES, kWindowSamples);
+    window_ = glfwCreateWindow(options_.width, options_.height, "conchrc view", nullptr, nullptr);
+  }
   if (window_ == nullptr) {
     glfwDefaultWindowHints();
     window_ = glfwCreateWindow(options_.width, options_.height, "conchrc view", nullptr, nullptr);
@@ -81,12 +90,19 @@ Viewer::Viewer(const ViewerOptions& options, const planning::Model* graphs)
   });
   glfwSetCursorPosCallback(window_,
                            [](GLFWwindow* w, double x, double y) { Self(w)->OnCursor(x, y); });
-  glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int, int, int) {
+  glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int, int action, int) {
     Viewer* self = Self(w);
     self->left_ = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
     self->right_ = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
     self->middle_ = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
-    glfwGetCursorPos(w, &self->cursor_x_, &self->cursor_y_);
+    // no glfwGetCursorPos here: on X11 it asks the server where the pointer is now, which may
+    // already be past the motion events still queued; the drag starts where the last one left
+    if (action == GLFW_PRESS) {
+      self->dragged_ = false;
+    } else if (self->dragged_) {
+      self->dragged_ = false;
+      self->AnnounceFreeCamera();
+    }
   });
   glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double dy) { Self(w)->OnScroll(dy); });
   mjv_defaultScene(&gl_->scene);
@@ -123,14 +139,23 @@ bool Viewer::OnStep(const mjModel& model, const mjData& data) {
     pace_wall_ = Clock::now();
     Draw(data);
   }
+  if (stepped_) {  // the state after the step the right arrow asked for
+    stepped_ = false;
+    Announce("stepped");
+    Draw(data);
+  }
   while (true) {
     glfwPollEvents();
-    if (quit_ || glfwWindowShouldClose(window_)) return false;
+    if (quit_ || glfwWindowShouldClose(window_)) {
+      std::fprintf(stderr, "view: quit at t=%.6f s\n", data.time);
+      std::fflush(stderr);
+      return false;
+    }
     const Clock::time_point now = Clock::now();
     if (paused_) {
       if (step_once_) {
         step_once_ = false;
-        Draw(data);
+        stepped_ = true;
         pace_sim_ = data.time;
         pace_wall_ = now;
         return true;
@@ -188,6 +213,20 @@ void Viewer::Draw(const mjData& data) {
   }
   glfwSwapBuffers(window_);
   ++frames_drawn_;
+  char title[96];
+  std::snprintf(title, sizeof title, "conchrc view - t %.3f s - x%g real time%s", data.time, rtf_,
+                paused_ ? " - paused" : "");
+  if (title_ != title) {
+    title_ = title;
+    glfwSetWindowTitle(window_, title);
+  }
+  if (!announcements_.empty()) {
+    for (const std::string& what : announcements_) {
+      std::fprintf(stderr, "view: %s at t=%.6f s\n", what.c_str(), data.time);
+    }
+    std::fflush(stderr);
+    announcements_.clear();
+  }
   if (frames_drawn_ == 10 && !announced_) {
     announced_ = true;
     std::fprintf(stderr, "view: window open, %lld frames drawn\n", frames_drawn_);
@@ -197,24 +236,28 @@ void Viewer::Draw(const mjData& data) {
 
 void Viewer::OnKey(int key, int action, int /*mods*/) {
   if (action == GLFW_RELEASE) return;
+  char factor[48];
   switch (key) {
     case GLFW_KEY_SPACE:
       paused_ = !paused_;
+      Announce(paused_ ? "paused" : "resumed");
       break;
     case GLFW_KEY_RIGHT:
-      if (paused_) step_once_ = true;
+      if (paused_) step_once_ = true;  // announced once the step is drawn
       break;
     case GLFW_KEY_LEFT_BRACKET:
-      rtf_ = std::max(rtf_ / 2.0, 1.0 / 64.0);
-      break;
     case GLFW_KEY_RIGHT_BRACKET:
-      rtf_ = std::min(rtf_ * 2.0, 64.0);
+      rtf_ = key == GLFW_KEY_LEFT_BRACKET ? std::max(rtf_ / 2.0, 1.0 / 64.0)
+                                          : std::min(rtf_ * 2.0, 64.0);
+      std::snprintf(factor, sizeof factor, "real-time factor x%g", rtf_);
+      Announce(factor);
       break;
     case GLFW_KEY_C:
       CycleCamera();
       break;
     case GLFW_KEY_O:
       options_.overlay = !options_.overlay;
+      Announce(options_.overlay ? "overlay on" : "overlay off");
       break;
     case GLFW_KEY_ESCAPE:
       quit_ = true;
@@ -230,6 +273,17 @@ void Viewer::OnKey(int key, int action, int /*mods*/) {
 void Viewer::CycleCamera() {
   if (model_ == nullptr) return;
   camera_ = camera_ + 1 < model_->ncam ? camera_ + 1 : -1;
+  const char* name = camera_ >= 0 ? mj_id2name(model_, mjOBJ_CAMERA, camera_) : "free";
+  Announce(std::string("camera ") + (name != nullptr ? name : "#" + std::to_string(camera_)));
+}
+
+void Viewer::Announce(const std::string& what) { announcements_.push_back(what); }
+
+void Viewer::AnnounceFreeCamera() {
+  char what[128];
+  std::snprintf(what, sizeof what, "free camera azimuth %.1f elevation %.1f distance %.3f",
+                gl_->camera.azimuth, gl_->camera.elevation, gl_->camera.distance);
+  Announce(what);
 }
 
 void Viewer::OnCursor(double x, double y) {
@@ -246,11 +300,13 @@ void Viewer::OnCursor(double x, double y) {
                      : left_ ? (shift ? mjMOUSE_ROTATE_H : mjMOUSE_ROTATE_V)
                              : mjMOUSE_ZOOM;
   mjv_moveCamera(model_, action, dx / height, dy / height, &gl_->scene, &gl_->camera);
+  dragged_ = true;
 }
 
 void Viewer::OnScroll(double dy) {
   if (model_ == nullptr || camera_ >= 0) return;
   mjv_moveCamera(model_, mjMOUSE_ZOOM, 0.0, -0.05 * dy, &gl_->scene, &gl_->camera);
+  AnnounceFreeCamera();
 }
 
 }  // namespace conchrc::app::video

@@ -11,6 +11,14 @@
 // model's cameras; o toggles the overlay (app/video/overlay.h, the videos' drawing code); Esc or
 // closing the window ends the run, which then writes its folder as far as it got.
 //
+// What a key or the mouse changed is reported on stderr once the window shows it (after the
+// buffer swap of the first frame drawn with it), one line each, with the simulated time of the
+// state shown: "view: paused at t=1.234000 s", "view: resumed ...", "view: stepped ...",
+// "view: real-time factor x2 ...", "view: camera overview ..." (or "free"), "view: overlay on
+// ...", "view: free camera azimuth A elevation E distance D ..." (a drag, at the button's
+// release, or a wheel turn), "view: quit ...". The window title carries the simulated time, the
+// factor and "paused". Scripts (and the viewer's test) wait on these.
+//
 // The OpenGL context is GLFW's, made with EGL where GLFW can (MuJoCo 2.2.2 finds GL functions
 // through the process's libEGL), else GLX.
 #ifndef CONCHRC_APP_VIDEO_VIEWER_H_
@@ -73,6 +81,9 @@ class Viewer : public RunObserver {
   void OnCursor(double x, double y);
   void OnScroll(double dy);
   void CycleCamera();
+  // Reports `what` once the next frame is on screen (see the header comment).
+  void Announce(const std::string& what);
+  void AnnounceFreeCamera();
 
   ViewerOptions options_;
   GLFWwindow* window_ = nullptr;
@@ -83,16 +94,20 @@ class Viewer : public RunObserver {
   double rtf_ = 1.0;
   bool paused_ = false;
   bool step_once_ = false;
+  bool stepped_ = false;  // the step asked for by the right arrow was taken: draw it at once
   bool quit_ = false;
   int camera_ = -1;  // -1: the free camera, else a model camera id
   double cursor_x_ = 0, cursor_y_ = 0;
   bool left_ = false, right_ = false, middle_ = false;
+  bool dragged_ = false;  // the free camera moved since the last button press
   long long frames_drawn_ = 0;
   bool announced_ = false;
   // pacing: the simulated time at `pace_wall_` and the wall clock then
   double pace_sim_ = 0.0;
   std::chrono::steady_clock::time_point pace_wall_, last_draw_;
   cv::Mat pixels_;
+  std::vector<std::string> announcements_;  // reported after the next swap
+  std::string title_;
 };
 
 }  // namespace conchrc::app::video

@@ -54,8 +54,8 @@ conchrc_add_test(evaluation_tests
 # `conchrc run --video` and `conchrc view` (app/video): options, overlay, recordings and the viewer
 # through the executable.
 conchrc_add_test(video_tests
-  SOURCES video_test.cc
-  LIBS conchrc::video
+  SOURCES video_test.cc viewer_test.cc frame_sink_test.cc
+  LIBS conchrc::video conchrc::bench_tools
 )
 add_dependencies(video_tests conchrc)
 target_compile_definitions(video_tests PRIVATE CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>")

@@ -1,5 +1,6 @@
 // `conchrc run --video`: the options' checks, the overlay, and short recordings end to end
 // through the conchrc executable (read back with OpenCV, compared with `conchrc render`).
+// The viewer's tests are in viewer_test.cc.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -297,100 +298,6 @@ TEST(VideoCommand, RecordingDoesNotChangeTheRun) {
   const std::string b = ReadFile(folder / "recorded/events.jsonl");
   EXPECT_GT(a.size(), 100u);
   EXPECT_TRUE(a == b) << "events.jsonl differ with --video";
-}
-
-TEST(ViewCommand, WithoutADisplayFailsAtOnceNamingRunVideo) {
-  const TempFolder folder;
-  const Result result = Conchrc("view --out " + (folder / "run").string(), folder.path(),
-                                "env -u DISPLAY -u WAYLAND_DISPLAY ");
-  EXPECT_EQ(result.code, 2) << result.output;
-  EXPECT_NE(result.output.find("no display"), std::string::npos) << result.output;
-  EXPECT_NE(result.output.find("run --video"), std::string::npos) << result.output;
-  EXPECT_FALSE(fs::exists(folder / "run"));  // nothing started
-}
-
-// An X window dump (xwd's format: a big-endian header, then pixels in the header's byte order)
-// as an RGB image; empty when it is not a dump of 4 bytes per pixel.
-cv::Mat ReadXwd(const fs::path& path) {
-  const std::string bytes = ReadFile(path);
-  const auto u32 = [&](std::size_t offset) {
-    const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + offset);
-    return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
-           std::uint32_t{p[3]};
-  };
-  if (bytes.size() < 100) return {};
-  const std::uint32_t header = u32(0), width = u32(16), height = u32(20), byte_order = u32(28);
-  const std::uint32_t bits_per_pixel = u32(44), bytes_per_line = u32(48);
-  const std::uint32_t masks[3] = {u32(56), u32(60), u32(64)}, colours = u32(76);
-  const std::size_t data = header + 12u * colours;
-  // Xvfb's depth 24 comes as 4 bytes per pixel (bits_per_pixel says 24 or 32)
-  if ((bits_per_pixel != 24 && bits_per_pixel != 32) || bytes_per_line < 4 * width ||
-      bytes.size() < data + std::size_t{bytes_per_line} * height) {
-    return {};
-  }
-  cv::Mat rgb(static_cast<int>(height), static_cast<int>(width), CV_8UC3);
-  for (std::uint32_t y = 0; y < height; ++y) {
-    for (std::uint32_t x = 0; x < width; ++x) {
-      const auto* p =
-          reinterpret_cast<const unsigned char*>(bytes.data() + data + y * bytes_per_line + 4 * x);
-      const std::uint32_t v = byte_order == 0
-                                  ? (std::uint32_t{p[3]} << 24 | std::uint32_t{p[2]} << 16 |
-                                     std::uint32_t{p[1]} << 8 | p[0])
-                                  : (std::uint32_t{p[0]} << 24 | std::uint32_t{p[1]} << 16 |
-                                     std::uint32_t{p[2]} << 8 | p[3]);
-      cv::Vec3b& out = rgb.at<cv::Vec3b>(static_cast<int>(y), static_cast<int>(x));
-      for (int c = 0; c < 3; ++c) {
-        int shift = 0;
-        while (shift < 32 && ((masks[c] >> shift) & 1u) == 0) ++shift;
-        out[c] = static_cast<unsigned char>((v & masks[c]) >> shift);
-      }
-    }
-  }
-  return rgb;
-}
-
-TEST(ViewCommand, ShowsTheCellInAWindowUnderXvfb) {
-  if (std::system("command -v xvfb-run > /dev/null 2>&1 && command -v xwd > /dev/null 2>&1") != 0) {
-    GTEST_SKIP() << "xvfb-run or xwd is not installed (scripts/install-deps.sh installs both)";
-  }
-  const TempFolder folder;
-  const fs::path log = folder / "view.log", shot = folder / "shot.xwd";
-  // The viewer on the overview camera without the overlay, screenshotted once it has drawn ten
-  // frames, then stopped (SIGTERM). The wait has no time limit of its own: the loop ends when
-  // the viewer has drawn or has exited.
-  const std::string script =
-      std::string(CONCHRC_EXECUTABLE) +
-      " view --window 640x360 --camera overview --no-overlay --real-time-factor 0.25"
-      " --set objects.labels=FAULTY,NON_FAULTY --out " +
-      (folder / "run").string() + " > " + log.string() +
-      " 2>&1 & pid=$!; "
-      "while kill -0 $pid 2> /dev/null && ! grep -q \"frames drawn\" " +
-      log.string() +
-      "; do sleep 0.1; done; "
-      "xwd -root -silent > " +
-      shot.string() + "; kill -TERM $pid 2> /dev/null; wait $pid; exit 0";
-  // single quotes: $pid and $! belong to the inner shell
-  const std::string command = "xvfb-run -a -s '-screen 0 800x600x24' sh -c '" + script + "'";
-  ASSERT_EQ(std::system(command.c_str()), 0);
-  const std::string output = ReadFile(log);
-  ASSERT_NE(output.find("frames drawn"), std::string::npos) << output;
-  const cv::Mat screen = ReadXwd(shot);
-  ASSERT_EQ(screen.cols, 800) << "not a 4-byte-per-pixel xwd dump";
-  ASSERT_EQ(screen.rows, 600);
-
-  // the screen is Xvfb's black but for the 640x360 window, which shows a rendered scene: lit
-  // (most of its area), not one flat colour
-  cv::Mat gray, lit;
-  cv::cvtColor(screen, gray, cv::COLOR_RGB2GRAY);
-  lit = gray > 20;
-  const int lit_pixels = cv::countNonZero(lit);
-  cv::Scalar mean, deviation;
-  cv::meanStdDev(screen, mean, deviation, lit);
-  std::printf("  window: %d lit pixels, mean RGB %.1f %.1f %.1f, sd %.1f\n", lit_pixels, mean[0],
-              mean[1], mean[2], deviation[0]);
-  EXPECT_GT(lit_pixels, 640 * 360 / 2);          // the window is drawn, not black
-  EXPECT_LE(lit_pixels, 640 * 360);              // and nothing beyond it
-  EXPECT_GT(deviation[0] + deviation[1], 20.0);  // a scene, not one flat colour
 }
 
 }  // namespace
