@@ -57,6 +57,7 @@ add_library(conchrc_scenario
   scenario/simulated_operator.cc
   scenario/run_audit.cc
   scenario/scenario_run.cc
+  scenario/twin_backend.cc
 )
 add_library(conchrc::scenario ALIAS conchrc_scenario)
 target_link_libraries(conchrc_scenario

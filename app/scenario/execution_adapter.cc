@@ -202,7 +202,7 @@ namespace {
 // grounded through the SceneFeed.
 class ExecutionAgents : public RobotAgents {
  public:
-  ExecutionAgents(twin::PhysicsLoop& loop, const ScenarioConfig& config, std::mt19937_64& faults,
+  ExecutionAgents(ScenarioLoop& loop, const ScenarioConfig& config, std::mt19937_64& faults,
                   SceneFeed& scene)
       : loop_(loop), scene_(scene) {
     control::ExecutionConfig execution;
@@ -371,7 +371,7 @@ class ExecutionAgents : public RobotAgents {
     }
   }
 
-  twin::PhysicsLoop& loop_;
+  ScenarioLoop& loop_;
   SceneFeed& scene_;
   std::unique_ptr<control::ExecutionManager> manager_;
   std::unique_ptr<control::Predictor> predictor_;
@@ -387,7 +387,7 @@ class ExecutionAgents : public RobotAgents {
 
 }  // namespace
 
-std::unique_ptr<RobotAgents> MakeRobotAgents(twin::PhysicsLoop& loop, const ScenarioConfig& config,
+std::unique_ptr<RobotAgents> MakeRobotAgents(ScenarioLoop& loop, const ScenarioConfig& config,
                                              std::mt19937_64& faults, SceneFeed& scene) {
   return std::make_unique<ExecutionAgents>(loop, config, faults, scene);
 }

@@ -15,10 +15,10 @@
 
 #include "app/scenario/robot_agents.h"
 #include "app/scenario/scenario_config.h"
+#include "app/scenario/scenario_loop.h"
 #include "control/execution_manager.h"
 #include "control/knowledge.h"
 #include "twin/cell.h"
-#include "twin/physics_loop.h"
 #include "twin/scene_observer.h"
 
 namespace conchrc::app {
@@ -100,7 +100,7 @@ class SceneFeed {
 // `faults` (kept by reference); actions are grounded through `scene` (kept by reference; the
 // caller polls it after every physics step). The agents' PopAck, polled every physics step, also
 // starts the actions that wait for the scene, or fails them after scene.max_wait.
-std::unique_ptr<RobotAgents> MakeRobotAgents(twin::PhysicsLoop& loop, const ScenarioConfig& config,
+std::unique_ptr<RobotAgents> MakeRobotAgents(ScenarioLoop& loop, const ScenarioConfig& config,
                                              std::mt19937_64& faults, SceneFeed& scene);
 
 // Where the operator stands and where objects go, shared by the robots and the operator.

@@ -14,11 +14,12 @@ double Round6(double value) { return std::round(value * 1e6) / 1e6; }
 
 }  // namespace
 
-InspectionStation::InspectionStation(twin::PhysicsLoop& loop, const ScenarioConfig& config,
-                                     std::mt19937_64& faults, EventFn event)
-    : loop_(loop), config_(config), faults_(faults), event_(std::move(event)) {
-  const twin::CellConfig& cell = loop.cell().config();
-  visual_ = cell.objects.surface == "visual";
+InspectionStation::InspectionStation(const twin::Cell& cell, CameraSource& camera,
+                                     const ScenarioConfig& config, std::mt19937_64& faults,
+                                     EventFn event)
+    : cell_(cell), camera_(camera), config_(config), faults_(faults), event_(std::move(event)) {
+  const twin::CellConfig& cell_config = cell.config();
+  visual_ = cell_config.objects.surface == "visual";
   presenting_depth_ = control::kPresentingDistance;
   perception::DefectInspectorConfig inspection;
   // tagged objects are read by their QR tags, visual ones classified from their surface
@@ -27,9 +28,9 @@ InspectionStation::InspectionStation(twin::PhysicsLoop& loop, const ScenarioConf
   inspection.max_views = config.views;
   inspection.min_confidence = config.min_confidence;
   // the cylinder's proportions tell how far its axis is turned from the image plane (unwrap)
-  inspection.visual.object_aspect = cell.objects.height / (2.0 * cell.objects.radius);
+  inspection.visual.object_aspect = cell_config.objects.height / (2.0 * cell_config.objects.radius);
   inspector_ = std::make_unique<perception::DefectInspector>(inspection);
-  readings_.assign(loop.cell().objects().size(), std::nullopt);
+  readings_.assign(cell.objects().size(), std::nullopt);
 }
 
 InspectionStation::~InspectionStation() = default;
@@ -39,21 +40,12 @@ void InspectionStation::Begin(int object) {
   inspecting_ = object;
 }
 
-// Runs inside the physics step (the execution manager's tick, after mj_step1): the kinematics
-// the renderer draws are current, no mj_forward needed.
+// Runs inside the control tick (the execution manager's view callback).
 bool InspectionStation::TakeView(int view) {
   if (inspecting_ < 0) return true;
-  if (!renderer_) {
-    context_ = std::make_unique<twin::EglContext>();
-    // a buffer of the views' size: the model's is sized for videos (49 MB at 1280x960)
-    renderer_ = std::make_unique<twin::OffscreenRenderer>(*context_, loop_.cell().model(),
-                                                          config_.view_width, config_.view_height);
-  } else if (!context_->IsCurrent()) {
-    context_->MakeCurrent();  // an observer's renderer may have its own context current
-  }
-  const twin::Frame frame = renderer_->Render(loop_.data(), config_.inspection_camera,
-                                              config_.view_width, config_.view_height,
-                                              /*with_depth=*/true);
+  const twin::Frame frame =
+      camera_.View(config_.inspection_camera, config_.view_width, config_.view_height);
+  if (frame.bgr.empty()) return false;  // no image: the next view
   ++views_rendered_;
   inspector_->AddView(frame.bgr, view, PresentedObjectMask(frame, presenting_depth_, !visual_));
   return inspector_->Done();
@@ -63,7 +55,7 @@ void InspectionStation::Finish(int object) {
   if (object < 0) return;
   perception::InspectionResult result = inspector_->Result();
   perception::InspectionLabel label = result.label;
-  const std::string truth = loop_.cell().objects()[static_cast<std::size_t>(object)].label;
+  const std::string truth = cell_.objects()[static_cast<std::size_t>(object)].label;
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   if (uniform(faults_) < config_.misclassification) {
     // An injected wrong answer: the next label in faulty -> non_faulty -> na -> faulty.

@@ -24,12 +24,11 @@
 #include "app/scenario/predicted_costs.h"
 #include "app/scenario/robot_agents.h"
 #include "app/scenario/run_audit.h"
-#include "app/scenario/simulated_operator.h"
+#include "app/scenario/twin_backend.h"
 #include "app/signals.h"
 #include "planning/engine.h"
 #include "planning/task_planner.h"
 #include "planning/yaml_format.h"
-#include "twin/physics_loop.h"
 
 namespace conchrc::app {
 namespace {
@@ -67,17 +66,17 @@ report::Side SideOf(const std::string& group) {
 
 class ScenarioRun {
  public:
-  ScenarioRun(const twin::Cell& cell, const ScenarioConfig& config, std::uint64_t seed,
+  ScenarioRun(ScenarioBackend& backend, const ScenarioConfig& config, std::uint64_t seed,
               const std::string& mode, report::RunRecorder& recorder, const ProgressFn& progress,
               RunObserver* observer)
-      : cell_(cell),
+      : cell_(backend.loop.cell()),
         config_(config),
         seed_(seed),
         mode_(mode),
         recorder_(recorder),
         progress_(progress),
         observer_(observer),
-        loop_(cell, config.control_period),
+        loop_(backend.loop),
         operator_rng_(SubSeed(seed, 1)),
         fault_rng_(SubSeed(seed, 2)),
         judgement_rng_(SubSeed(seed, 3)),
@@ -86,7 +85,8 @@ class ScenarioRun {
     if (mode != "concurrent" && mode != "sequential") {
       throw std::invalid_argument("mode: expected concurrent or sequential, got '" + mode + "'");
     }
-    const int objects = static_cast<int>(cell.objects().size());
+    loop_.AttachEvents(event_fn_);
+    const int objects = static_cast<int>(cell_.objects().size());
     const auto start = Clock::now();
     model_ = std::make_shared<const planning::Model>(planning::LoadModel(
         mode == "sequential" ? config.sequential_graph : config.graph, objects));
@@ -106,17 +106,19 @@ class ScenarioRun {
     AddModuleTime(report::Side::kBaxter, report::Module::kTaskRepresentation, Since(start) / 2);
     AddModuleTime(report::Side::kYoubot, report::Module::kTaskRepresentation, Since(start) / 2);
 
-    // The simulated operator (its body is the first controller after the loop's own), with the
-    // smartwatch on stream 4.
-    operator_ = std::make_unique<SimulatedOperator>(
-        loop_, config, operator_rng_, judgement_rng_, SubSeed(seed, 4), event_fn_,
-        [this](int id, bool done, const std::string& reason, double duration) {
-          OperatorFinished(id, done, reason, duration);
-        });
+    // The operator (the simulated one's body is the first controller after the loop's own),
+    // with the smartwatch on stream 4.
+    operator_ = backend.make_operator(
+        loop_,
+        OperatorContext{config, operator_rng_, judgement_rng_, SubSeed(seed, 4), event_fn_,
+                        [this](int id, bool done, const std::string& reason, double duration) {
+                          OperatorFinished(id, done, reason, duration);
+                        }});
     // Scene perception (the motion-capture stand-in) on its own stream: stream 5.
     scene_ = std::make_unique<SceneFeed>(loop_.model(), config, SubSeed(seed, 5));
     robots_ = MakeRobotAgents(loop_, config, fault_rng_, *scene_);
-    station_ = std::make_unique<InspectionStation>(loop_, config, fault_rng_, event_fn_);
+    station_ =
+        std::make_unique<InspectionStation>(cell_, backend.camera, config, fault_rng_, event_fn_);
     robots_->SetViewCallback([this](int view) { return station_->TakeView(view); });
     predicted_ = std::make_unique<PredictedCosts>(robots_.get(), table_.get(),
                                                   planning_options.failure_penalty);
@@ -129,9 +131,6 @@ class ScenarioRun {
       objects.push_back({{"name", object.name}, {"label", object.label}});
     }
     Event("run_started", {{"mode", mode_}, {"seed", seed_}, {"objects", objects}});
-    const mjModel& m = loop_.model();
-    const int decimation =
-        std::max(1, static_cast<int>(std::lround(config_.control_period / m.opt.timestep)));
     double last_progress = 0.0;
     double last_report = -1e9;
     RunOutcome outcome;
@@ -149,18 +148,27 @@ class ScenarioRun {
         outcome.reason = "stopped by the observer";
         break;
       }
-      if (!loop_.Step()) {
-        outcome.reason = "MuJoCo warning: " + loop_.warnings();
+      const LoopStatus status = loop_.Step();
+      if (status == LoopStatus::kFailed) {
+        outcome.reason = loop_.status_text();
         break;
       }
       if (observer_) watching = observer_->OnStep(cell_.model(), *loop_.data());
+      if (status == LoopStatus::kPaused) {
+        if (!paused_) Event("paused", {{"reason", loop_.status_text()}});
+        paused_ = true;
+        last_progress = loop_.time();  // held by the watchdog: not a stall
+        continue;
+      }
+      if (paused_) Event("resumed", json::object());
+      paused_ = false;
       operator_->Sense();
       scene_->Poll(*loop_.data());
       progress_made_ = false;
       operator_->PollActions();
       HandleRobotAcks();
       operator_->PollGestures();
-      if (loop_.steps() % decimation == 0) Plan();
+      if (loop_.plan_due()) Plan();
       if (progress_made_) last_progress = loop_.time();
       if (engine_->solved()) {
         outcome.completed = true;
@@ -192,6 +200,7 @@ class ScenarioRun {
                   wall > 0 ? loop_.time() / wall : 0.0);
       }
     }
+    if (json loop = loop_.Summary(); !loop.is_null()) Event("loop", std::move(loop));
     Event("scene_perception", scene_->Summary());
     AuditObjects(cell_, *loop_.data(), event_fn_);
     outcome.status = outcome.completed ? "completed" : interrupted ? "interrupted" : "stalled";
@@ -450,7 +459,7 @@ class ScenarioRun {
   report::RunRecorder& recorder_;
   ProgressFn progress_;
   RunObserver* observer_ = nullptr;
-  twin::PhysicsLoop loop_;
+  ScenarioLoop& loop_;
   std::mt19937_64 operator_rng_, fault_rng_, judgement_rng_;
   EventFn event_fn_;
   std::shared_ptr<const planning::Model> model_;
@@ -470,6 +479,7 @@ class ScenarioRun {
   int next_task_id_ = 0;
   int next_operator_id_ = 0;
   bool progress_made_ = false;
+  bool paused_ = false;  // the loop held the robots at the last step
 };
 
 }  // namespace
@@ -477,8 +487,16 @@ class ScenarioRun {
 RunOutcome RunScenario(const twin::Cell& cell, const ScenarioConfig& config, std::uint64_t seed,
                        const std::string& mode, report::RunRecorder& recorder,
                        const ProgressFn& progress, RunObserver* observer) {
-  recorder.SetModelHash(cell.ModelHash());
-  ScenarioRun run(cell, config, seed, mode, recorder, progress, observer);
+  TwinBackend twin(cell, config.control_period);
+  ScenarioBackend backend = twin.backend();
+  return RunScenario(backend, config, seed, mode, recorder, progress, observer);
+}
+
+RunOutcome RunScenario(ScenarioBackend& backend, const ScenarioConfig& config, std::uint64_t seed,
+                       const std::string& mode, report::RunRecorder& recorder,
+                       const ProgressFn& progress, RunObserver* observer) {
+  recorder.SetModelHash(backend.loop.cell().ModelHash());
+  ScenarioRun run(backend, config, seed, mode, recorder, progress, observer);
   return run.Run();
 }
 

@@ -13,6 +13,7 @@
 
 #include "app/report/run_recorder.h"
 #include "app/scenario/scenario_config.h"
+#include "app/scenario/scenario_loop.h"
 #include "twin/cell.h"
 
 namespace conchrc::app {
@@ -44,9 +45,19 @@ class RunObserver {
 };
 
 // Runs the scenario on `cell` (whose objects and labels it inspects) in `mode` ("concurrent" or
-// "sequential"), every random choice drawn from `seed`. Bad configuration throws
-// std::invalid_argument; a run that cannot finish ends as stalled with a reason, never hangs.
+// "sequential"), every random choice drawn from `seed`, in the twin (twin_backend.h). Bad
+// configuration throws std::invalid_argument; a run that cannot finish ends as stalled with a
+// reason, never hangs.
 RunOutcome RunScenario(const twin::Cell& cell, const ScenarioConfig& config, std::uint64_t seed,
+                       const std::string& mode, report::RunRecorder& recorder,
+                       const ProgressFn& progress = {}, RunObserver* observer = nullptr);
+
+// The same run over `backend` (the twin's, or the real cell's: app/bridge_backend.h), whose
+// loop's cell is the one inspected. While the loop pauses (LoopStatus::kPaused) nothing of the
+// scenario runs: no sensing, no acknowledgements, no plans, and the pause does not count as a
+// stall; its start and end are `paused` and `resumed` events. The observer's OnStep sees every
+// step.
+RunOutcome RunScenario(ScenarioBackend& backend, const ScenarioConfig& config, std::uint64_t seed,
                        const std::string& mode, report::RunRecorder& recorder,
                        const ProgressFn& progress = {}, RunObserver* observer = nullptr);
 

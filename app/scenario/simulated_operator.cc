@@ -18,7 +18,7 @@ constexpr double kSpotClearance = 0.1;
 
 }  // namespace
 
-SimulatedOperator::SimulatedOperator(twin::PhysicsLoop& loop, const ScenarioConfig& config,
+SimulatedOperator::SimulatedOperator(ScenarioLoop& loop, const ScenarioConfig& config,
                                      std::mt19937_64& body, std::mt19937_64& judgement,
                                      std::uint64_t watch_seed, EventFn event,
                                      OperatorFinishFn finish)

@@ -20,10 +20,10 @@
 #include "app/scenario/execution_adapter.h"
 #include "app/scenario/operator_agent.h"
 #include "app/scenario/scenario_config.h"
+#include "app/scenario/scenario_loop.h"
 #include "perception/gesture_classifier.h"
 #include "twin/imu_sampler.h"
 #include "twin/operator_model.h"
-#include "twin/physics_loop.h"
 
 namespace conchrc::app {
 
@@ -34,7 +34,7 @@ class SimulatedOperator final : public OperatorAgent {
   // `judgement` for the operator's own calls on na objects, `watch_seed` for the watch's noise.
   // Keeps references to `loop`, `config`, `body` and `judgement`. Throws std::invalid_argument
   // for gesture models that cannot be loaded (config.har_models). Allocates.
-  SimulatedOperator(twin::PhysicsLoop& loop, const ScenarioConfig& config, std::mt19937_64& body,
+  SimulatedOperator(ScenarioLoop& loop, const ScenarioConfig& config, std::mt19937_64& body,
                     std::mt19937_64& judgement, std::uint64_t watch_seed, EventFn event,
                     OperatorFinishFn finish);
 
@@ -71,7 +71,7 @@ class SimulatedOperator final : public OperatorAgent {
   double ObjectSpeed(int index) const;
   void FinishFront(bool done, const std::string& reason);
 
-  twin::PhysicsLoop& loop_;
+  ScenarioLoop& loop_;
   const twin::Cell& cell_;
   const ScenarioConfig& config_;
   CellPlaces places_;

@@ -16,6 +16,7 @@
 #include "app/scenario/execution_adapter.h"
 #include "app/scenario/scenario_config.h"
 #include "app/scenario/scenario_run.h"
+#include "app/scenario/twin_backend.h"
 #include "control/knowledge.h"
 #include "twin/cell.h"
 #include "twin/physics_loop.h"
@@ -456,7 +457,8 @@ TEST(SceneFeedTest, AnActionWaitsForTheSceneThenStartsOrFailsNamingThePose) {
     twin::PhysicsLoop loop(cell);
     const ScenarioConfig config = SceneConfig({"scene.dropout=1", "scene.max_wait=0"});
     SceneFeed feed(loop.model(), config, 1);
-    const std::unique_ptr<RobotAgents> agents = MakeRobotAgents(loop, config, faults, feed);
+    TwinLoop twin_loop(loop, config.control_period);
+    const std::unique_ptr<RobotAgents> agents = MakeRobotAgents(twin_loop, config, faults, feed);
     EXPECT_FALSE(agents->Start(fetch, &reason));
     EXPECT_EQ(reason, "scene perception: object_0 never observed");
   }
@@ -465,7 +467,8 @@ TEST(SceneFeedTest, AnActionWaitsForTheSceneThenStartsOrFailsNamingThePose) {
     twin::PhysicsLoop loop(cell);
     const ScenarioConfig config = SceneConfig({"scene.dropout=1", "scene.max_wait=0.1"});
     SceneFeed feed(loop.model(), config, 1);
-    const std::unique_ptr<RobotAgents> agents = MakeRobotAgents(loop, config, faults, feed);
+    TwinLoop twin_loop(loop, config.control_period);
+    const std::unique_ptr<RobotAgents> agents = MakeRobotAgents(twin_loop, config, faults, feed);
     ASSERT_TRUE(agents->Start(fetch, &reason)) << reason;
     EXPECT_FALSE(agents->Start(other, &reason));
     EXPECT_EQ(reason, "busy (waiting for scene perception)");
@@ -490,7 +493,8 @@ TEST(SceneFeedTest, AnActionWaitsForTheSceneThenStartsOrFailsNamingThePose) {
     twin::PhysicsLoop loop(cell);
     const ScenarioConfig config = SceneConfig({});
     SceneFeed feed(loop.model(), config, 1);
-    const std::unique_ptr<RobotAgents> agents = MakeRobotAgents(loop, config, faults, feed);
+    TwinLoop twin_loop(loop, config.control_period);
+    const std::unique_ptr<RobotAgents> agents = MakeRobotAgents(twin_loop, config, faults, feed);
     ASSERT_TRUE(agents->Start(fetch, &reason)) << reason;
     ASSERT_TRUE(loop.Step());
     ASSERT_TRUE(feed.Poll(*loop.data()));
