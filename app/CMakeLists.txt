@@ -124,7 +124,8 @@ target_link_libraries(conchrc PRIVATE glfw)
 
 # `conchrc serve-ros` (issue 14): only when the ROS 1 bridge is built (CONCHRC_WITH_ROS).
 if(TARGET conchrc::bridge)
-  target_sources(conchrc PRIVATE serve_ros_command.cc)
+  target_sources(conchrc PRIVATE serve_ros_command.cc serve_ros_operator.cc bridge_command.cc
+                                 bridge_backend.cc bridge_operator.cc)
   target_link_libraries(conchrc PRIVATE conchrc::bridge)
   target_compile_definitions(conchrc PRIVATE CONCHRC_WITH_ROS=1)
 endif()

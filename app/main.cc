@@ -15,6 +15,7 @@
 #include "app/signals.h"
 #include "app/view_command.h"
 #ifdef CONCHRC_WITH_ROS
+#include "app/bridge_command.h"
 #include "app/serve_ros_command.h"
 #endif
 
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   conchrc::app::RegisterCalibrateCommand(app);
 #ifdef CONCHRC_WITH_ROS
   conchrc::app::RegisterServeRosCommand(app);
+  conchrc::app::RegisterBridgeCommand(app, std::vector<std::string>(argv + 1, argv + argc));
 #endif
 
   return conchrc::app::RunToExitCode(app, "conchrc", [&] { app.parse(argc, argv); });

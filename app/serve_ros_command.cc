@@ -6,6 +6,8 @@
 
 #include "app/cell_options.h"
 #include "app/cli_checks.h"
+#include "app/scenario/scenario_config.h"
+#include "app/serve_ros_operator.h"
 #include "app/signals.h"
 #include "bridge/bridge_config.h"
 #include "bridge/serve_ros.h"
@@ -20,6 +22,8 @@ struct ServeRosCommandOptions {
   bridge::ServeRosOptions serve;
   double real_time_factor = 0.0;  // 0: the bridge file's
   bool no_camera = false;
+  bool simulated_operator = false;  // --operator
+  std::string scenario_file;        // the operator's parameters
 };
 
 void RunServeRos(const ServeRosCommandOptions& options) {
@@ -28,19 +32,27 @@ void RunServeRos(const ServeRosCommandOptions& options) {
                                : options.bridge_file;
   bridge::BridgeConfig config = bridge::LoadBridgeConfig(path);
   if (options.real_time_factor > 0.0) config.real_time_factor = options.real_time_factor;
-  const twin::Cell cell = twin::Cell::Build(ResolveCellConfig(options.cell));
+  ScenarioConfig scenario = LoadScenarioConfig(options.scenario_file);
+  const CellOptions cell_options =
+      options.simulated_operator ? SplitScenarioOverrides(options.cell, &scenario) : options.cell;
+  const twin::Cell cell = twin::Cell::Build(ResolveCellConfig(cell_options));
+  std::unique_ptr<ServeRosOperator> simulated;
+  if (options.simulated_operator) {
+    simulated = std::make_unique<ServeRosOperator>(scenario, options.serve.seed);
+  }
   bridge::ServeRosOptions serve = options.serve;
   serve.camera = !options.no_camera;
   InstallStopHandlers();
   std::cerr << "serve-ros: serving the twin (" << path << ", real-time factor "
             << config.real_time_factor << ")\n";
-  const bridge::ServeRosStats stats =
-      bridge::ServeRos(cell, config, serve, [] { return StopRequested(); });
+  const bridge::ServeRosStats stats = bridge::ServeRos(
+      cell, config, serve, [] { return StopRequested(); }, simulated.get());
   std::cerr << "serve-ros: " << stats.simulated_seconds << " s simulated in " << stats.wall_seconds
             << " s wall, " << stats.steps << " steps; commands " << stats.commands_accepted
             << " accepted, " << stats.commands_rejected << " rejected; "
             << stats.joint_states_published << " joint states, " << stats.images_published
-            << " images published\n";
+            << " images published; grasps held " << stats.grasp_holds << ", released "
+            << stats.grasp_releases << "\n";
 }
 
 }  // namespace
@@ -65,6 +77,12 @@ void RegisterServeRosCommand(CLI::App& app) {
       ->check(FiniteNumberIn(1e-3, 100));
   command->add_option("--node-name", options->serve.node_name, "ROS node name");
   command->add_option("--seed", options->serve.seed, "seed of the watch's noise (default 1)");
+  command->add_flag("--operator", options->simulated_operator,
+                    "the simulated operator acts on `conchrc bridge`'s instructions "
+                    "(/conchrc/operator/instruction, reports on /conchrc/operator/done)");
+  command->add_option("--scenario", options->scenario_file,
+                      "scenario file of the operator's parameters (with --operator; --set "
+                      "takes its keys too)");
   command->add_flag("--no-camera", options->no_camera,
                     "do not render or publish the head camera (no EGL needed)");
   command->callback([options] { RunServeRos(*options); });

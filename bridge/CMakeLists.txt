@@ -100,6 +100,7 @@ target_link_libraries(conchrc_ros_io
 add_library(conchrc_bridge
   bridge_config.cc
   commanded_servos.cc
+  grasp_holds.cc
   ros_hardware.cc
   serve_ros.cc
   twin_messages.cc

@@ -132,30 +132,31 @@ void RosHardware::Connect(control::MirrorHardware* mirror, const mjModel& model,
           const auto& p = m.pose.position;
           const auto& q = m.pose.orientation;  // (w, x, y, z)
           const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-          if (!Finite(p) || !std::isfinite(norm) || norm < 1e-6 || !std::isfinite(m.header.stamp) ||
-              !(std::abs(now_ - m.header.stamp) <= config_.watchdog_age)) {
+          const double stamp = m.header.stamp - origin_;
+          if (!Finite(p) || !std::isfinite(norm) || norm < 1e-6 || !std::isfinite(stamp) ||
+              !(std::abs(now_ - stamp) <= config_.watchdog_age)) {
             ++counts_.rejected_poses;
             return;
           }
           ++counts_.poses;
           mirror_->SetBodyPose(index, Eigen::Vector3d(p[0], p[1], p[2]),
-                               Eigen::Quaterniond(q[0], q[1], q[2], q[3]), m.header.stamp);
+                               Eigen::Quaterniond(q[0], q[1], q[2], q[3]), stamp);
         }));
   }
 }
 
 void RosHardware::OnJointState(const JointStateMsg& message, control::StateValidator* validator,
                                const RobotJoints& joints) {
-  const control::JointStateView view{message.header.stamp, message.name, message.position,
-                                     message.velocity, message.effort};
+  const double stamp = message.header.stamp - origin_;
+  const control::JointStateView view{stamp, message.name, message.position, message.velocity,
+                                     message.effort};
   if (validator->Check(view, now_) != control::StateRejection::kNone) return;
   const std::span<const int> indices = validator->indices();
   for (size_t i = 0; i < indices.size(); ++i) {
     const int k = indices[i];
     if (k < 0) continue;
     const double velocity = message.velocity.empty() ? 0.0 : message.velocity[i];
-    mirror_->SetJoint(joints.mirror[static_cast<size_t>(k)], message.position[i], velocity,
-                      message.header.stamp);
+    mirror_->SetJoint(joints.mirror[static_cast<size_t>(k)], message.position[i], velocity, stamp);
   }
   ++counts_.joint_states;
 }
@@ -166,7 +167,8 @@ void RosHardware::OnOdometry(const OdometryMsg& message) {
   const bool finite = Finite(p) && std::isfinite(q[0]) && std::isfinite(q[1]) &&
                       std::isfinite(q[2]) && std::isfinite(q[3]) && Finite(message.twist.linear) &&
                       Finite(message.twist.angular) && std::isfinite(message.header.stamp);
-  if (!finite || !(std::abs(now_ - message.header.stamp) <= config_.watchdog_age)) {
+  const double stamp = message.header.stamp - origin_;
+  if (!finite || !(std::abs(now_ - stamp) <= config_.watchdog_age)) {
     ++counts_.rejected_odometry;
     return;
   }
@@ -176,7 +178,7 @@ void RosHardware::OnOdometry(const OdometryMsg& message) {
   const double c = std::cos(odom_origin_[2]), s = std::sin(odom_origin_[2]);
   mirror_->SetBasePose(odom_origin_[0] + c * p[0] - s * p[1], odom_origin_[1] + s * p[0] + c * p[1],
                        odom_origin_[2] + yaw, message.twist.linear[0], message.twist.linear[1],
-                       message.twist.angular[2], message.header.stamp);
+                       message.twist.angular[2], stamp);
   ++counts_.odometry;
 }
 

@@ -69,6 +69,9 @@ class RosHardware final : public control::CommandSink {
 
   // The clock the mirror runs on (set each cycle by the caller): stamps are checked against it.
   void SetTime(double now) { now_ = now; }
+  // [s] the ROS time of the mirror's zero: every message stamp is taken as stamp - origin on
+  // the mirror's clock (0, the default: the mirror runs on ROS time itself).
+  void SetClockOrigin(double origin) { origin_ = origin; }
 
   const RosHardwareCounts& counts() const { return counts_; }
   const control::StateValidator& baxter_validator() const { return *baxter_validator_; }
@@ -89,6 +92,7 @@ class RosHardware final : public control::CommandSink {
   bool dry_run_;
   control::MirrorHardware* mirror_ = nullptr;
   double now_ = 0.0;
+  double origin_ = 0.0;
   double odom_origin_[3] = {0.0, 0.0, 0.0};  // world x, y, yaw of the odometry's zero
   RobotJoints baxter_, youbot_;
   std::unique_ptr<control::StateValidator> baxter_validator_, youbot_validator_;

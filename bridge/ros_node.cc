@@ -431,6 +431,9 @@ void RosNode::SpinFor(double seconds) {
   }
 }
 
+double RosNode::Now() const { return ros::Time::now().toSec(); }
+bool RosNode::SimTime() const { return ros::Time::isSimTime(); }
+
 bool RosNode::ok() const { return ros::ok(); }
 bool RosNode::MasterReachable() const { return ros::master::check(); }
 

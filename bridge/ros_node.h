@@ -90,6 +90,12 @@ class RosNode {
   // Runs callbacks as they come for up to `seconds` of wall time (tests waiting for messages).
   void SpinFor(double seconds);
 
+  // [s] the ROS clock now: simulated time from /clock when /use_sim_time was set at the node's
+  // start (0 until the first /clock message), else wall time.
+  double Now() const;
+  // Whether the node runs on /clock (/use_sim_time was set when it started).
+  bool SimTime() const;
+
   // Whether roscpp is running and the master answers now.
   bool ok() const;
   bool MasterReachable() const;

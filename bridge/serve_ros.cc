@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bridge/commanded_servos.h"
+#include "bridge/grasp_holds.h"
 #include "bridge/ros_node.h"
 #include "bridge/twin_messages.h"
 #include "twin/egl_context.h"
@@ -103,7 +104,7 @@ class Server {
                     data.qpos[base_joints_.theta_qpos]};
   }
 
-  ServeRosStats Run(const std::function<bool()>& stop) {
+  ServeRosStats Run(const std::function<bool()>& stop, ServeRosExtension* extension) {
     RosNode node(options_.node_name, options_.master_uri, options_.wait_for_master);
     node.SetParam("/use_sim_time", true);
     Advertise(node);
@@ -125,6 +126,9 @@ class Server {
     imu_config.seed = options_.seed;
     twin::ImuSampler imu(loop_.model(), imu_config, loop_.time());
 
+    std::optional<GraspHolds> holds;
+    if (options_.grasp_holds) holds.emplace(cell_, loop_.model());
+    if (extension != nullptr) extension->Start(loop_, node);
     const double t0 = loop_.time();
     const auto wall0 = std::chrono::steady_clock::now();
     Schedule clock(t0, config_.clock_rate), states(t0, config_.joint_state_rate),
@@ -136,6 +140,8 @@ class Server {
       ApplyTwist();
       if (!loop_.Step()) throw std::runtime_error("MuJoCo warning: " + loop_.warnings());
       ++stats_.steps;
+      if (holds) holds->Update(loop_.mutable_model(), *loop_.data());
+      if (extension != nullptr) extension->AfterStep();
       const double t = loop_.time();
       if (const std::optional<perception::ImuSample> sample = imu.Poll(*loop_.data())) {
         imu_.Publish(WatchImu(*sample, config_.operator_imu.frame_id));
@@ -152,6 +158,10 @@ class Server {
     }
     // the robots stop first: every command dropped, the servos hold
     for (ServoSet* set : AllSets()) set->servos->StopAll();
+    if (holds) {
+      stats_.grasp_holds = holds->holds();
+      stats_.grasp_releases = holds->releases();
+    }
     stats_.simulated_seconds = loop_.time() - t0;
     stats_.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -506,9 +516,10 @@ class Server {
 }  // namespace
 
 ServeRosStats ServeRos(const twin::Cell& cell, const BridgeConfig& config,
-                       const ServeRosOptions& options, const std::function<bool()>& stop) {
+                       const ServeRosOptions& options, const std::function<bool()>& stop,
+                       ServeRosExtension* extension) {
   Server server(cell, config, options);
-  return server.Run(stop);
+  return server.Run(stop, extension);
 }
 
 }  // namespace conchrc::bridge

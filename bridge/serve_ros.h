@@ -15,8 +15,10 @@
 // Commands are clamped to the configured limits and the joint ranges; a velocity command that is
 // not renewed within command_timeout stops its joints (as Baxter's velocity mode falls back). A
 // malformed command (lengths that differ, an unknown joint or one of another limb, NaN or
-// infinity, a wrong unit, an unknown gripper id, torque mode) is rejected whole and counted. The
-// operator stands at its home pose (no behaviour runs here); the objects lie where the cell puts
+// infinity, a wrong unit, an unknown gripper id, torque mode) is rejected whole and counted. A
+// gripper that squeezes an object with every finger holds it (bridge/grasp_holds.h). The
+// operator stands at its home pose unless an extension moves it (app/serve_ros_operator.h: the
+// simulated operator acting on the bridge's instructions); the objects lie where the cell puts
 // them until something moves them.
 //
 // Frames: odom starts at the youBot's start pose (the real driver's odometry starts at zero);
@@ -30,6 +32,7 @@
 
 #include "bridge/bridge_config.h"
 #include "twin/cell.h"
+#include "twin/physics_loop.h"
 
 namespace conchrc::bridge {
 
@@ -40,6 +43,19 @@ struct ServeRosOptions {
   double wait_for_master = 10.0;  // wall seconds to wait for the master at start
   bool camera = true;             // render and publish the head camera
   std::uint64_t seed = 1;         // the watch's noise (the only randomness here)
+  bool grasp_holds = true;        // grippers hold what they squeeze (grasp_holds.h)
+};
+
+class RosNode;
+
+// More of the cell, stepped with the twin on serve-ros's thread (the simulated operator).
+class ServeRosExtension {
+ public:
+  virtual ~ServeRosExtension() = default;
+  // Once, with the node up, before the first step: controllers may be added to `loop`.
+  virtual void Start(twin::PhysicsLoop& loop, RosNode& node) = 0;
+  // After every physics step (the node's callbacks of this step have run).
+  virtual void AfterStep() = 0;
 };
 
 struct ServeRosStats {
@@ -50,6 +66,8 @@ struct ServeRosStats {
   long long commands_rejected = 0;  // malformed, never acted on
   long long joint_states_published = 0;
   long long images_published = 0;
+  long long grasp_holds = 0;     // objects a gripper took hold of (grasp_holds.h)
+  long long grasp_releases = 0;
 };
 
 // Serves until `duration` of simulated time has passed or `stop()` returns true (polled every
@@ -58,7 +76,8 @@ struct ServeRosStats {
 // unknown body or camera), RosError when there is no master, std::runtime_error on a MuJoCo
 // warning.
 ServeRosStats ServeRos(const twin::Cell& cell, const BridgeConfig& config,
-                       const ServeRosOptions& options, const std::function<bool()>& stop);
+                       const ServeRosOptions& options, const std::function<bool()>& stop,
+                       ServeRosExtension* extension = nullptr);
 
 }  // namespace conchrc::bridge
 

@@ -28,3 +28,12 @@ target_link_libraries(bridge_msgs_tests PRIVATE conchrc::ros_options conchrc::br
 target_compile_definitions(bridge_msgs_tests PRIVATE
   CONCHRC_MSG_MD5_FILE="${CONCHRC_MSG_MD5_FILE}")
 gtest_discover_tests(bridge_msgs_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# `conchrc bridge` against serve-ros (child processes, a real rosmaster): its own binary.
+find_package(nlohmann_json REQUIRED)
+conchrc_add_test(bridge_run_tests
+  SOURCES bridge_run_test.cc
+  LIBS conchrc::bridge nlohmann_json::nlohmann_json
+)
+add_dependencies(bridge_run_tests conchrc)
+target_compile_definitions(bridge_run_tests PRIVATE CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>")

@@ -1,0 +1,251 @@
+#include "app/bridge_backend.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <opencv2/imgproc.hpp>
+#include <optional>
+#include <utility>
+
+namespace conchrc::app {
+namespace {
+
+using WallClock = std::chrono::steady_clock;
+
+double Seconds(WallClock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+}  // namespace
+
+BridgeLoop::BridgeLoop(const twin::Cell& cell, const bridge::BridgeConfig& config,
+                       bridge::RosNode& node, BridgeLoopOptions options)
+    : cell_(cell),
+      config_(config),
+      node_(node),
+      options_(std::move(options)),
+      model_(mj_copyModel(nullptr, &cell.model())),
+      data_(twin::MakeData(*model_, cell.home_key())),
+      controllers_(*model_, 1.0 / config.control_rate),
+      period_(1.0 / config.control_rate) {
+  mj_forward(model_.get(), data_.get());
+  data_->time = 0.0;
+  hardware_ = std::make_unique<bridge::RosHardware>(node_, config_, options_.dry_run,
+                                                    options_.confirm_topic);
+  mirror_ = std::make_unique<control::MirrorHardware>(
+      *model_, *data_, bridge::MirrorConfigFromBridge(config_, control::ExecutionConfig{}, *model_),
+      hardware_.get());
+  hardware_->Connect(mirror_.get(), *model_, *data_);
+  cycle_ = std::make_unique<control::ControlCycle>(*model_, &controllers_, mirror_.get());
+}
+
+BridgeLoop::~BridgeLoop() = default;
+
+double BridgeLoop::Clock() {
+  const double ros = node_.Now();
+  const WallClock::time_point wall = WallClock::now();
+  if (ros < last_ros_ - 1e-9) {
+    // the robots' clock went back (serve-ros restarted): carry on from the run clock
+    ++clock_restarts_;
+    last_ros_ = ros;
+    base_ = run_;
+    last_advance_ = wall;
+    extrapolating_ = false;
+  } else if (ros > last_ros_) {
+    if (extrapolating_) {
+      base_ = run_;  // the clock is back: from where the wall time took it
+      extrapolating_ = false;
+    } else {
+      base_ += ros - last_ros_;
+    }
+    last_ros_ = ros;
+    last_advance_ = wall;
+  } else if (Seconds(wall - last_advance_) > options_.clock_timeout) {
+    extrapolating_ = true;  // the clock stands still: the robots' side is gone
+  }
+  const double run =
+      extrapolating_ ? base_ + Seconds(wall - last_advance_) - options_.clock_timeout : base_;
+  run_ = std::max(run_, run);
+  origin_ = last_ros_ - base_;
+  return run_;
+}
+
+LoopStatus BridgeLoop::Step() {
+  if (!started_) {
+    started_ = true;
+    last_ros_ = node_.Now();
+    last_advance_ = last_master_check_ = WallClock::now();
+    base_ = run_ = 0.0;
+    origin_ = last_ros_;
+  }
+  const double target = data_->time + period_;
+  double now = Clock();
+  while (now < target) {
+    if (!node_.ok()) {
+      status_ = "ROS shut down";
+      return LoopStatus::kFailed;
+    }
+    // messages are checked against the clock as it is when they are handled
+    hardware_->SetClockOrigin(origin_);
+    hardware_->SetTime(now);
+    node_.SpinFor(std::min(0.002, std::max(1e-4, target - now)));
+    now = Clock();
+  }
+  const WallClock::time_point wall = WallClock::now();
+  if (Seconds(wall - last_master_check_) >= options_.master_check_period) {
+    last_master_check_ = wall;
+    if (!node_.MasterReachable()) {
+      status_ = "lost the ROS master";
+      return LoopStatus::kFailed;
+    }
+  }
+  // Held up longer than the watchdog age (a forecast, a view): the messages in flight are as
+  // old as the hold-up; the robots' newest states arrive within a few periods of wall time.
+  if (now - data_->time > config_.watchdog_age) {
+    ++late_cycles_;
+    longest_gap_ = std::max(longest_gap_, now - data_->time);
+    const long long before = hardware_->counts().joint_states;
+    const auto until = WallClock::now() + std::chrono::duration<double>(options_.catch_up);
+    while (hardware_->counts().joint_states < before + 4 && WallClock::now() < until) {
+      hardware_->SetClockOrigin(origin_);
+      hardware_->SetTime(Clock());
+      node_.SpinFor(0.002);
+    }
+  }
+  now = Clock();
+  hardware_->SetClockOrigin(origin_);
+  hardware_->SetTime(now);
+  node_.Spin();
+  mirror_->SetTime(now);
+  ++steps_;
+  if (!cycle_->Run(*model_, data_.get())) {
+    status_ = "the mirror cannot go on";
+    return LoopStatus::kFailed;
+  }
+  ReportEvents();
+  if (cycle_->last_read() == control::ReadStatus::kStale) {
+    const control::StateWatchdog& watchdog = mirror_->watchdog();
+    status_ = "robots held: watchdog " + std::string(control::ToString(watchdog.state()));
+    if (watchdog.stale_source() >= 0) {
+      status_ += " (" + watchdog.source_name(watchdog.stale_source()) + " stale)";
+    }
+    return LoopStatus::kPaused;
+  }
+  status_.clear();
+  return LoopStatus::kOk;
+}
+
+void BridgeLoop::ReportEvents() {
+  const control::StateWatchdog& watchdog = mirror_->watchdog();
+  if (watchdog.state() != watchdog_state_) {
+    watchdog_state_ = watchdog.state();
+    nlohmann::json fields = {{"state", std::string(control::ToString(watchdog_state_))},
+                             {"trips", watchdog.trips()}};
+    if (watchdog.stale_source() >= 0) {
+      fields["stale"] = watchdog.source_name(watchdog.stale_source());
+    }
+    if (event_) event_("watchdog", std::move(fields));
+  }
+  while (const std::optional<control::DivergenceEvent> e = mirror_->divergence().Poll()) {
+    if (e->started) ++divergences_;
+    if (event_) {
+      event_("divergence", {{"joint", mirror_->divergence().name(e->joint)},
+                            {"started", e->started},
+                            {"error", e->error},
+                            {"since", e->since}});
+    }
+  }
+}
+
+nlohmann::json BridgeLoop::Summary() const {
+  const bridge::RosHardwareCounts& c = hardware_->counts();
+  return {{"backend", "ros"},
+          {"dry_run", options_.dry_run},
+          {"cycles", steps_},
+          {"frames", c.frames},
+          {"published", c.published},
+          {"joint_states", c.joint_states},
+          {"odometry", c.odometry},
+          {"poses", c.poses},
+          {"rejected", hardware_->rejected_total()},
+          {"watchdog_trips", mirror_->watchdog().trips()},
+          {"confirmations", c.confirmations},
+          {"divergences", divergences_},
+          {"clock_restarts", clock_restarts_},
+          {"late_cycles", late_cycles_},
+          {"longest_gap", std::round(longest_gap_ * 1e6) / 1e6}};
+}
+
+void BridgeLoop::SpinFor(double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  do {
+    hardware_->SetClockOrigin(origin_);
+    hardware_->SetTime(Clock());
+    node_.SpinFor(0.001);
+  } while (std::chrono::steady_clock::now() < end);
+}
+
+void BridgeLoop::StopRobots() {
+  control::CycleCommands stop;
+  stop.read = control::ReadStatus::kStale;
+  mirror_->Write(*model_, data_.get(), stop);
+}
+
+BridgeCamera::BridgeCamera(BridgeLoop& loop, double wait) : loop_(loop), wait_(wait) {}
+
+BridgeCamera::~BridgeCamera() = default;
+
+void BridgeCamera::Open() {
+  if (open_) return;
+  open_ = true;
+  have_ = false;
+  subscription_ = loop_.node().Subscribe<bridge::ImageMsg>(loop_.config().baxter.head_camera, 1,
+                                                           [this](const bridge::ImageMsg& image) {
+                                                             latest_ = image;
+                                                             have_ = true;
+                                                             ++images_;
+                                                           });
+}
+
+void BridgeCamera::Close() {
+  subscription_.Reset();
+  open_ = false;
+  have_ = false;
+}
+
+twin::Frame BridgeCamera::View(const std::string& camera, int width, int height) {
+  Open();
+  // an image taken at or after the settled view (on the ROS clock)
+  const double wanted = loop_.time() + loop_.origin() - 1e-6;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_);
+  while (!(have_ && latest_.header.stamp >= wanted)) {
+    if (std::chrono::steady_clock::now() > deadline || !loop_.node().ok()) {
+      ++missed_;
+      return {};
+    }
+    loop_.SpinFor(0.005);
+  }
+  const bool rgb = latest_.encoding == "rgb8", bgr = latest_.encoding == "bgr8";
+  if (static_cast<int>(latest_.width) != width || static_cast<int>(latest_.height) != height ||
+      !(rgb || bgr) || latest_.step < 3 * latest_.width ||
+      latest_.data.size() < static_cast<std::size_t>(latest_.step) * latest_.height) {
+    ++rejected_;
+    return {};
+  }
+  twin::Frame frame;
+  const cv::Mat image(height, width, CV_8UC3, latest_.data.data(), latest_.step);
+  if (rgb) {
+    cv::cvtColor(image, frame.bgr, cv::COLOR_RGB2BGR);
+  } else {
+    frame.bgr = image.clone();
+  }
+  // the depth of the same camera in the mirror (the measured arm, the tracked object)
+  if (!renderer_) {
+    context_ = std::make_unique<twin::EglContext>();
+    renderer_ = std::make_unique<twin::OffscreenRenderer>(*context_, loop_.model(), width, height);
+  } else if (!context_->IsCurrent()) {
+    context_->MakeCurrent();
+  }
+  frame.depth = renderer_->Render(loop_.data(), camera, width, height, /*with_depth=*/true).depth;
+  return frame;
+}
+
+}  // namespace conchrc::app

@@ -1,0 +1,223 @@
+#include "app/bridge_command.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "app/batch.h"
+#include "app/bridge_backend.h"
+#include "app/bridge_operator.h"
+#include "app/cell_options.h"
+#include "app/cli_checks.h"
+#include "app/scenario/scenario_config.h"
+#include "app/scenario/scenario_run.h"
+#include "app/signals.h"
+#include "bridge/bridge_config.h"
+#include "bridge/ros_node.h"
+#include "twin/cell.h"
+
+namespace conchrc::app {
+namespace {
+
+using nlohmann::json;
+
+struct BridgeOptions {
+  CellOptions cell;
+  std::string scenario_file;
+  std::string mode = "concurrent";
+  BatchOptions batch;
+  std::vector<std::string> arguments;
+  std::string bridge_file;  // empty: models/bridge/paper_cell.yaml
+  bool dry_run = false;
+  std::string node_name = "conchrc_bridge";
+  double wait_for_master = 10.0;  // s wall
+  std::string topic_prefix = "/conchrc";
+};
+
+// The planners' state for people watching with ROS tools (std_msgs/String JSON): every event
+// of the run on <prefix>/events as it is logged, and on <prefix>/state (latched) the present
+// suggestion, each agent's action, the graph arcs solved so far and whether the robots are held.
+// Closes the camera's subscription when an inspection ends.
+class PlannerStatePublisher final : public RunObserver {
+ public:
+  PlannerStatePublisher(bridge::RosNode& node, const std::string& prefix, BridgeCamera& camera)
+      : events_(node.Advertise<bridge::StringMsg>(prefix + "/events", 100)),
+        state_(node.Advertise<bridge::StringMsg>(prefix + "/state", 1, /*latch=*/true)),
+        camera_(camera) {
+    state_json_ = {{"t", 0.0},
+                   {"suggestion", nullptr},
+                   {"agents", json::object()},
+                   {"solved", json::array()},
+                   {"paused", false}};
+  }
+  bool OnStep(const mjModel& /*model*/, const mjData& /*data*/) override { return true; }
+  void OnEvent(const json& event) override {
+    events_.Publish({event.dump()});
+    const std::string type = event.value("type", "");
+    bool changed = true;
+    if (type == "suggestion") {
+      state_json_["suggestion"] = event;
+    } else if (type == "action_started") {
+      state_json_["agents"][event.value("agent", "")] = {{"action", event.value("action", "")},
+                                                         {"graph", event.value("graph", "")},
+                                                         {"object", event.value("object", -1)},
+                                                         {"since", event.value("t", 0.0)}};
+    } else if (type == "action_finished") {
+      state_json_["agents"][event.value("agent", "")] = nullptr;
+    } else if (type == "graph" && event.value("kind", "") == "arc_solved") {
+      state_json_["solved"].push_back(event.value("graph", "") + ": " + event.value("name", ""));
+    } else if (type == "paused" || type == "resumed") {
+      state_json_["paused"] = type == "paused";
+    } else if (type == "perception") {
+      camera_.Close();
+    } else {
+      changed = type == "run_finished";
+    }
+    if (type == "run_finished") state_json_["finished"] = event;
+    if (changed) {
+      state_json_["t"] = event.value("t", 0.0);
+      state_.Publish({state_json_.dump()});
+    }
+  }
+
+ private:
+  bridge::Publisher<bridge::StringMsg> events_, state_;
+  BridgeCamera& camera_;
+  json state_json_;
+};
+
+void RunBridge(const BridgeOptions& options) {
+  if (options.batch.runs != 1 || options.batch.jobs != 1 || !options.batch.shard.empty()) {
+    throw BatchOptionError("--runs, --jobs, --shard: the bridge runs one seed on one cell");
+  }
+  ScenarioConfig scenario = LoadScenarioConfig(options.scenario_file);
+  const CellOptions cell_options = SplitScenarioOverrides(options.cell, &scenario);
+  const twin::CellConfig base_cell = ResolveCellConfig(cell_options);
+  const std::string path = options.bridge_file.empty()
+                               ? bridge::DefaultBridgeConfigPath(twin::DefaultModelsDir())
+                               : options.bridge_file;
+  const bridge::BridgeConfig config = bridge::LoadBridgeConfig(path);
+  // The inspection looks through the robots' camera, at its size (the bridge file's).
+  scenario.inspection_camera = config.baxter.camera;
+  scenario.view_width = config.baxter.camera_width;
+  scenario.view_height = config.baxter.camera_height;
+  // The scenario's faults are the twin's injections (a grasp nudged aside, a dropped object, a
+  // wrong answer, a sloppy gesture): never injected into real robots or a real operator.
+  scenario.youbot_grasp_failure = 0.0;
+  scenario.youbot_drop = 0.0;
+  scenario.baxter_grasp_failure = 0.0;
+  scenario.misclassification = 0.0;
+  scenario.sloppy_gesture = 0.0;
+  scenario.deviation = 0.0;
+  // The control period is the bridge's; the scene is the tracker's (no stand-in noise added).
+  scenario.control_period = 1.0 / config.control_rate;
+  scenario.position_noise = 0.0;
+  scenario.orientation_noise = 0.0;
+  scenario.dropout = 0.0;
+  scenario.scene_rate = std::min(scenario.scene_rate, config.control_rate);
+  const bool explicit_seed =
+      std::any_of(options.cell.overrides.begin(), options.cell.overrides.end(),
+                  [](const std::string& a) { return a.rfind("objects.seed=", 0) == 0; });
+
+  InstallStopHandlers();
+  std::cerr << "bridge: " << path << (options.dry_run ? " (dry run: nothing to the robots)" : "")
+            << ", waiting for the ROS master\n";
+  bridge::RosNode node(options.node_name, "", options.wait_for_master);
+  BatchSetup setup;
+  setup.modes = {options.mode};
+  setup.config = {{"scenario", ToJson(scenario)},
+                  {"cell", base_cell.source},
+                  {"cell_overrides", cell_options.overrides},
+                  {"mode", options.mode},
+                  {"bridge", path},
+                  {"dry_run", options.dry_run},
+                  {"sim_time", node.SimTime()}};
+  setup.arguments = options.arguments;
+  const BatchResult result = RunBatch(
+      options.batch, setup,
+      [&](std::uint64_t seed, const std::string& mode, report::RunRecorder& recorder) {
+        twin::CellConfig cell_config = base_cell;
+        if (!explicit_seed) cell_config.objects.seed = seed;
+        const twin::Cell cell = twin::Cell::Build(cell_config);
+        const std::vector<std::string> cameras = cell.CameraNames();
+        if (std::find(cameras.begin(), cameras.end(), scenario.inspection_camera) ==
+            cameras.end()) {
+          throw bridge::BridgeConfigError(config.source + ": baxter.camera: no camera '" +
+                                          scenario.inspection_camera + "' in the cell " +
+                                          cell.config().source);
+        }
+        BridgeLoop loop(
+            cell, config, node,
+            {.dry_run = options.dry_run, .confirm_topic = options.topic_prefix + "/confirm"});
+        BridgeCamera camera(loop);
+        BridgeOperatorOptions operator_options;
+        operator_options.instruction_topic = options.topic_prefix + "/operator/instruction";
+        operator_options.done_topic = options.topic_prefix + "/operator/done";
+        ScenarioBackend backend{
+            loop, camera,
+            [&](ScenarioLoop& l, const OperatorContext& c) -> std::unique_ptr<OperatorAgent> {
+              return std::make_unique<BridgeOperator>(
+                  l, node, config, c.config, [&loop] { return loop.origin(); }, c.event, c.finish,
+                  operator_options);
+            }};
+        PlannerStatePublisher state(node, options.topic_prefix, camera);
+        const ProgressFn progress = [&](int done, int total, double t, double rtf) {
+          std::printf("bridge seed %llu: %d/%d objects, %.0f s, %.2fx real time\n",
+                      static_cast<unsigned long long>(seed), done, total, t, rtf);
+          std::fflush(stdout);
+        };
+        const RunOutcome outcome =
+            RunScenario(backend, scenario, seed, mode, recorder, progress, &state);
+        // the robots stand still before anything else (the run folder is written after this)
+        loop.StopRobots();
+        node.SpinFor(0.05);
+        std::printf("bridge seed %llu: %s after %.2f s (%.1f s wall)%s%s\n",
+                    static_cast<unsigned long long>(seed), outcome.status.c_str(), outcome.total,
+                    outcome.wall, outcome.reason.empty() ? "" : ": ", outcome.reason.c_str());
+      });
+  ThrowUnlessEveryRunCompleted(result.summary);
+}
+
+}  // namespace
+
+void RegisterBridgeCommand(CLI::App& app, std::vector<std::string> arguments) {
+  auto options = std::make_shared<BridgeOptions>();
+  options->arguments = std::move(arguments);
+  CLI::App* command = app.add_subcommand(
+      "bridge",
+      "drive the real cell over ROS 1 (or `conchrc serve-ros`): the planners, the execution "
+      "manager and perception as in `run`, the run folder as `run` writes it");
+  AddCellOptions(command, &options->cell);
+  command->add_option("--scenario", options->scenario_file,
+                      "scenario file (YAML); default: the shipped inspection scenario");
+  command->add_option("--mode", options->mode, "concurrent or sequential")
+      ->check(CLI::IsMember({"concurrent", "sequential"}));
+  AddBatchOptions(command, &options->batch);
+  command->add_option("--bridge", options->bridge_file,
+                      "bridge file (topics, joint names, rates, limits, watchdog; default "
+                      "models/bridge/paper_cell.yaml)");
+  command->add_flag("--dry-run", options->dry_run,
+                    "subscribe, mirror and plan, but publish nothing to the robots");
+  command->add_option("--node-name", options->node_name, "ROS node name");
+  command
+      ->add_option("--wait-for-master", options->wait_for_master,
+                   "seconds to wait for the ROS master (default 10)")
+      ->check(FiniteNumberIn(0, 3600));
+  command->add_option("--topic-prefix", options->topic_prefix,
+                      "namespace of the bridge's own topics: <prefix>/events, /state, /confirm, "
+                      "/operator/instruction, /operator/done (default /conchrc)");
+  command->footer(
+      "Exit codes: 0 the run completed; 1 internal error or no ROS master; 2 bad input (a file, "
+      "a key, a flag); 3 the run stalled or lost the master (summary.json says why); 130 / 143 "
+      "SIGINT / SIGTERM: the robots are commanded to stand still, then the run folder is "
+      "written with status interrupted.");
+  command->callback([options] { RunBridge(*options); });
+}
+
+}  // namespace conchrc::app
