@@ -83,6 +83,12 @@ control::UpdateResult CommandedServos::Update(double t, double dt, const mjModel
     } else if (command.mode == Mode::kPosition) {
       const double speed = std::min(command.speed, limit);
       v = std::clamp((command.value - rest(i) - carried) / hold, -speed, speed);
+      // A joint held short of its target (fingers on an object) squeezes with the servo's force
+      // at most at its range's end, as the twin's own gripper controller and the robots' position
+      // loops do: the reference stops at the range instead of winding on past it (it took as
+      // long to come back: a youBot gripper squeezing for 30 s then took over 60 s to open).
+      const double reference = group_.reference()(i);
+      v = std::clamp(v, (group_.lower(i) - reference) / dt, (group_.upper(i) - reference) / dt);
     }
     // the joint stays inside its range (a real robot's joint limits)
     const double upper = (group_.upper(i) - rest(i) - carried) / hold;
