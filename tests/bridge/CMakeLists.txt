@@ -37,3 +37,11 @@ conchrc_add_test(bridge_run_tests
 )
 add_dependencies(bridge_run_tests conchrc)
 target_compile_definitions(bridge_run_tests PRIVATE CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>")
+# the lost-master test stops its master: a process of its own (roscpp allows one node per process)
+conchrc_add_test(bridge_master_tests
+  SOURCES bridge_run_test.cc
+  LIBS conchrc::bridge nlohmann_json::nlohmann_json
+)
+add_dependencies(bridge_master_tests conchrc)
+target_compile_definitions(bridge_master_tests PRIVATE CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>"
+                                                       CONCHRC_BRIDGE_OWN_MASTER=1)

@@ -1,5 +1,7 @@
-// `conchrc bridge` over a real rosmaster with `conchrc serve-ros` as the robots: SIGTERM and a
-// lost master stop the robots first, then the run folder is written.
+// `conchrc bridge` end to end over a real rosmaster, `conchrc serve-ros` as the robots (with
+// --operator, the motion-capture system, the watch and the person too): the bridge drives a
+// one-object inspection through ROS alone and a test subscriber checks every command message;
+// SIGTERM and a lost master stop the robots first, then the run folder is written.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -19,6 +21,7 @@
 #include "bridge/ros_node.h"
 #include "control/velocity_limits.h"
 #include "ros_test_env.h"
+#include "shared_ros.h"
 #include "temp_folder.h"
 
 namespace conchrc::bridge {
@@ -26,6 +29,41 @@ namespace {
 
 using conchrc::testing::ChildProcess;
 using nlohmann::json;
+
+// Every command message the bridge publishes, and the largest values in them.
+struct CommandWatch {
+  long long messages = 0;
+  long long non_finite = 0;
+  double arm = 0.0, planar = 0.0, yaw = 0.0;
+  std::vector<Subscription> subscriptions;
+
+  void Watch(RosNode& node) {
+    for (const char* topic :
+         {"/robot/limb/left/joint_command", "/robot/limb/right/joint_command"}) {
+      subscriptions.push_back(
+          node.Subscribe<JointCommandMsg>(topic, 1000, [this](const JointCommandMsg& m) {
+            ++messages;
+            EXPECT_EQ(m.mode, JointCommandMsg::kVelocityMode);
+            for (const double v : m.command) Arm(v);
+          }));
+    }
+    subscriptions.push_back(node.Subscribe<JointVelocitiesMsg>(
+        "arm_1/arm_controller/velocity_command", 1000, [this](const JointVelocitiesMsg& m) {
+          ++messages;
+          for (const JointValueMsg& v : m.velocities) Arm(v.value);
+        }));
+    subscriptions.push_back(node.Subscribe<TwistMsg>("cmd_vel", 1000, [this](const TwistMsg& m) {
+      ++messages;
+      if (!std::isfinite(m.linear[0] + m.linear[1] + m.angular[2])) ++non_finite;
+      planar = std::max(planar, std::hypot(m.linear[0], m.linear[1]));
+      yaw = std::max(yaw, std::abs(m.angular[2]));
+    }));
+  }
+  void Arm(double v) {
+    if (!std::isfinite(v)) ++non_finite;
+    arm = std::max(arm, std::abs(v));
+  }
+};
 
 std::vector<json> ReadEvents(const std::filesystem::path& file) {
   std::vector<json> events;
@@ -41,7 +79,14 @@ std::vector<json> ReadEvents(const std::filesystem::path& file) {
 class BridgeStopTest : public ::testing::Test {
  protected:
   void StartUntilTheBaseMoves() {
+#ifdef CONCHRC_BRIDGE_OWN_MASTER
+    // this binary's own master (the test stops it) and its one node
     master_ = std::make_unique<conchrc::testing::RosMaster>(folder_.path() / "ros");
+    own_node_ = std::make_unique<RosNode>("conchrc_bridge_master_test", master_->uri(), 30.0);
+    node_ = own_node_.get();
+#else
+    node_ = &conchrc::testing::Ros().node;
+#endif
     bridge_file_ = (folder_.path() / "bridge.yaml").string();
     // one object: the motion-capture bodies the cell has
     std::ofstream(bridge_file_) << "real_time_factor: 1.0\nmotion_capture:\n  bodies:\n"
@@ -50,7 +95,6 @@ class BridgeStopTest : public ::testing::Test {
     robots_.Start({CONCHRC_EXECUTABLE, "serve-ros", "--bridge", bridge_file_, "--no-camera",
                    "--set", "objects.count=1"},
                   (folder_.path() / "serve-ros.log").string());
-    node_ = std::make_unique<RosNode>("conchrc_bridge_stop_test", master_->uri(), 30.0);
     twists_ = node_->Subscribe<TwistMsg>("cmd_vel", 1000, [this](const TwistMsg& m) {
       last_ = m;
       ++count_;
@@ -83,11 +127,95 @@ class BridgeStopTest : public ::testing::Test {
   std::unique_ptr<conchrc::testing::RosMaster> master_;
   std::string bridge_file_;
   ChildProcess robots_, bridge_;
-  std::unique_ptr<RosNode> node_;
+  std::unique_ptr<RosNode> own_node_;
+  RosNode* node_ = nullptr;
   Subscription twists_;
   TwistMsg last_;
   long long count_ = 0, moving_ = 0;
 };
+
+#ifndef CONCHRC_BRIDGE_OWN_MASTER
+// serve-ros's simulated seconds per wall second (the bridge follows on /clock). At 3 the
+// watchdog's 0.1 s of simulated time is 33 ms of wall time, and a loaded 2-core machine held the
+// bridge longer than that at an inspection view (a stop, waiting for a confirmation).
+constexpr double kRealTimeFactor = 1.0;
+
+TEST(BridgeRunTest, TheBridgeDrivesServeRosThroughAOneObjectInspection) {
+  conchrc::testing::TempFolder folder;
+  RosNode& node = conchrc::testing::Ros().node;  // one node per process (roscpp)
+  const std::string bridge_file = (folder.path() / "bridge.yaml").string();
+  // the inspection camera as the twin's scenario uses it, the views' size
+  std::ofstream(bridge_file) << "real_time_factor: " << kRealTimeFactor
+                             << "\nbaxter:\n  camera: inspection_camera\n  camera_width: 640\n"
+                                "  camera_height: 480\n  camera_rate: 10\n"
+                                "motion_capture:\n  bodies:\n    object_0: object_0\n"
+                                "    faulty_box: faulty_box\n    non_faulty_box: non_faulty_box\n";
+  const std::vector<std::string> cell = {"--set", "objects.labels=FAULTY", "--set",
+                                         "objects.seed=1"};
+  std::vector<std::string> serve = {CONCHRC_EXECUTABLE,
+                                    "serve-ros",
+                                    "--bridge",
+                                    bridge_file,
+                                    "--operator",
+                                    "--set",
+                                    "operator.deviation=0",
+                                    "--set",
+                                    "faults.sloppy_gesture=0"};
+  serve.insert(serve.end(), cell.begin(), cell.end());
+  ChildProcess robots(serve, (folder.path() / "serve-ros.log").string());
+
+  CommandWatch commands;
+  commands.Watch(node);
+  // serve-ros is up when its joint states arrive
+  int states = 0;
+  Subscription joint_states = node.Subscribe<JointStateMsg>(
+      "/robot/joint_states", 10, [&](const JointStateMsg&) { ++states; });
+  for (int i = 0; i < 6000 && states == 0 && robots.running(); ++i) node.SpinFor(0.01);
+  ASSERT_GT(states, 0) << "no joint states from serve-ros; see " << folder.path() / "serve-ros.log";
+  int instructions = 0;
+  Subscription instruction = node.Subscribe<StringMsg>("/conchrc/operator/instruction", 10,
+                                                       [&](const StringMsg&) { ++instructions; });
+
+  const std::filesystem::path out = folder.path() / "run";
+  std::vector<std::string> run = {CONCHRC_EXECUTABLE, "bridge", "--bridge",
+                                  bridge_file,        "--out",  out.string()};
+  run.insert(run.end(), cell.begin(), cell.end());
+  ChildProcess bridge(run, (folder.path() / "bridge.log").string());
+  // a guard against a hang, not a timing requirement
+  for (int i = 0; i < 180000 && bridge.running(); ++i) node.SpinFor(0.01);
+  const int status = bridge.Stop();
+  node.SpinFor(0.2);
+  ASSERT_TRUE(WIFEXITED(status)) << "see " << folder.path() / "bridge.log";
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "see " << folder.path() / "bridge.log";
+
+  const std::vector<json> events = ReadEvents(out / "events.jsonl");
+  ASSERT_FALSE(events.empty());
+  std::string where, result;
+  json loop;
+  for (const json& e : events) {
+    if (e["type"] == "object_final") where = e["where"];
+    if (e["type"] == "perception") result = e["result"];
+    if (e["type"] == "loop") loop = e;
+  }
+  EXPECT_EQ(result, "faulty");
+  EXPECT_EQ(where, "faulty_box");
+  EXPECT_EQ(events.back()["type"], "run_finished");
+  EXPECT_EQ(events.back()["status"], "completed");
+  std::ifstream summary_file(out / "summary.json");
+  const json summary = json::parse(summary_file);
+  EXPECT_EQ(summary.dump().find("stalled"), std::string::npos);
+  ASSERT_TRUE(loop.is_object());
+  EXPECT_EQ(loop["watchdog_trips"], 0);
+  EXPECT_GT(instructions, 0);  // the operator's part went through the display topic
+
+  // every command within the paper's limits, none NaN
+  EXPECT_GT(commands.messages, 1000);
+  EXPECT_EQ(commands.non_finite, 0);
+  EXPECT_GT(commands.arm, 0.05);  // the arms moved
+  EXPECT_LE(commands.arm, control::kArmJointSpeedLimit);
+  EXPECT_LE(commands.planar, control::kBaseLinearSpeedLimit);
+  EXPECT_LE(commands.yaw, control::kBaseAngularSpeedLimit);
+}
 
 TEST_F(BridgeStopTest, SigtermStopsTheRobotsThenWritesTheRunFolder) {
   StartUntilTheBaseMoves();
@@ -95,6 +223,7 @@ TEST_F(BridgeStopTest, SigtermStopsTheRobotsThenWritesTheRunFolder) {
   ExpectStoppedAndWritten(status, 128 + SIGTERM, "interrupted");
 }
 
+#else
 TEST_F(BridgeStopTest, ALostMasterStopsTheRobotsThenEndsTheRunAsStalled) {
   StartUntilTheBaseMoves();
   master_->process().Stop();
@@ -105,6 +234,8 @@ TEST_F(BridgeStopTest, ALostMasterStopsTheRobotsThenEndsTheRunAsStalled) {
   EXPECT_NE(events.back()["reason"].get<std::string>().find("lost the ROS master"),
             std::string::npos);
 }
+
+#endif  // CONCHRC_BRIDGE_OWN_MASTER
 
 }  // namespace
 }  // namespace conchrc::bridge
