@@ -95,6 +95,12 @@ class BridgeStopTest : public ::testing::Test {
     robots_.Start({CONCHRC_EXECUTABLE, "serve-ros", "--bridge", bridge_file_, "--no-camera",
                    "--set", "objects.count=1"},
                   (folder_.path() / "serve-ros.log").string());
+    // the bridge starts once serve-ros is up (its /use_sim_time is read when a node starts)
+    int states = 0;
+    Subscription joint_states = node_->Subscribe<JointStateMsg>(
+        "/robot/joint_states", 10, [&](const JointStateMsg&) { ++states; });
+    for (int i = 0; i < 6000 && states == 0 && robots_.running(); ++i) node_->SpinFor(0.01);
+    ASSERT_GT(states, 0) << "no joint states from serve-ros; see " << folder_.path();
     twists_ = node_->Subscribe<TwistMsg>("cmd_vel", 1000, [this](const TwistMsg& m) {
       last_ = m;
       ++count_;
