@@ -14,6 +14,7 @@
 #include "planning/engine.h"
 #include "planning/events.h"
 #include "planning/model.h"
+#include "planning/traversal.h"
 #include "planning/yaml_format.h"
 
 namespace conchrc::app {
@@ -86,8 +87,8 @@ void PrintSuggestions(const planning::Engine& engine, std::ostream& out) {
     return;
   }
   out << "  cost to the root: " << Cost(engine.remaining_cost()) << '\n';
-  for (const planning::Step& step : engine.Suggest())
-    out << "  suggest " << engine.Describe(step) << '\n';
+  for (const planning::Step& step : planning::Suggest(engine))
+    out << "  suggest " << planning::Describe(engine.model(), step) << '\n';
 }
 
 // Loads a model and reports its warnings (nodes that cannot contribute, ...) on stderr.

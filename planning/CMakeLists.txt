@@ -6,6 +6,7 @@ add_library(conchrc_planning
   model_builder.cc
   spec_validation.cc
   engine.cc
+  traversal.cc
   cost_forest.cc
   graph_source.cc
   text_format.cc

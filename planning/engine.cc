@@ -4,8 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
-#include <unordered_set>
 #include <utility>
 
 namespace conchrc::planning {
@@ -73,20 +71,6 @@ const char* ToString(GraphStatus status) {
       return "inactive";
     case GraphStatus::kFailed:
       return "failed";
-  }
-  return "?";
-}
-
-const char* ToString(StepKind kind) {
-  switch (kind) {
-    case StepKind::kMeetNode:
-      return "meet";
-    case StepKind::kSolveArc:
-      return "solve";
-    case StepKind::kDoAction:
-      return "do";
-    case StepKind::kWait:
-      return "wait";
   }
   return "?";
 }
@@ -598,156 +582,6 @@ std::size_t Engine::MemoryBytes() const {
       heap_.capacity() * sizeof(int) + queued_.capacity() + lazy_.MemoryBytes();
   if (forest_) bytes += forest_->MemoryBytes();
   return bytes;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Suggestions.
-
-std::vector<Step> Engine::Suggest(GraphId g, std::size_t limit) const {
-  std::vector<Step> steps;
-  const Model& m = *model_;
-  std::unordered_set<NodeId> visited;
-  std::vector<NodeId> stack{m.graph(g).root};
-  while (!stack.empty() && steps.size() < limit) {
-    const NodeId n = stack.back();
-    stack.pop_back();
-    if (state_.met[Index(n)] || !visited.insert(n).second) continue;
-    const Node& node = m.node(n);
-    if (state_.node_feasible[Index(n)]) {
-      steps.push_back(Step{StepKind::kMeetNode, node.graph, n, kNone, kNone, kNone, {}});
-      continue;
-    }
-    if (node.mirror_of != kNone) {
-      if (node.entangled) {
-        steps.push_back(Step{StepKind::kWait, node.graph, n, kNone, kNone, node.mirror_of, {}});
-      } else {
-        stack.push_back(node.mirror_of);  // a lower leaf: the upper child has to be met first
-      }
-      continue;
-    }
-    const ArcId a = best_arc(n);
-    if (a == kNone) continue;  // a leaf of an inactive graph, a dead node, or fed by a solved arc
-    const Arc& arc = m.arc(a);
-    if (state_.arc_feasible[Index(a)]) {
-      if (arc.lower != kNone) {
-        stack.push_back(m.graph(arc.lower).root);
-      } else if (arc.action_count == 0) {
-        steps.push_back(Step{StepKind::kSolveArc, arc.graph, kNone, a, kNone, kNone, {}});
-      } else {
-        for (ActionId i = arc.first_action;
-             i < arc.first_action + arc.action_count && steps.size() < limit; ++i) {
-          if (state_.done[Index(i)]) continue;
-          const Action& action = m.action(i);
-          bool ready = true;
-          for (int p : action.predecessors)
-            ready = ready && state_.done[Index(arc.first_action + p)];
-          if (!ready) continue;
-          Step step{StepKind::kDoAction, arc.graph, kNone, a, i, kNone, {}};
-          for (AgentId agent : action.agents) step.agents.push_back({agent, ActionCost(i, agent)});
-          std::stable_sort(
-              step.agents.begin(), step.agents.end(),
-              [](const AgentOption& x, const AgentOption& y) { return x.cost < y.cost; });
-          steps.push_back(std::move(step));
-        }
-      }
-      continue;
-    }
-    // not feasible yet: its children (or, for an enabled refined arc, its lower graph) come first
-    if (arc.lower != kNone && state_.active[Index(arc.lower)]) {
-      stack.push_back(m.graph(arc.lower).root);
-    } else {
-      for (auto it = arc.children.rbegin(); it != arc.children.rend(); ++it) stack.push_back(*it);
-    }
-  }
-  return steps;
-}
-
-std::vector<Step> Engine::SuggestUpTo(std::size_t limit) const {
-  std::vector<Step> steps;
-  for (GraphId g : model_->concurrent()) {
-    if (steps.size() >= limit) break;
-    std::vector<Step> more = Suggest(g, limit - steps.size());
-    steps.insert(steps.end(), std::make_move_iterator(more.begin()),
-                 std::make_move_iterator(more.end()));
-  }
-  if (steps.size() < limit && model_->graph(model_->top()).role == GraphRole::kTermination) {
-    for (Step& step : Suggest(model_->top(), limit - steps.size()))
-      if (step.kind != StepKind::kWait) steps.push_back(std::move(step));
-  }
-  return steps;
-}
-
-PathSummary Engine::SelectedPath(GraphId g) const {
-  PathSummary path;
-  const Model& m = *model_;
-  std::unordered_set<NodeId> seen_nodes;
-  std::unordered_set<ArcId> seen_arcs;
-  std::vector<NodeId> stack{m.graph(g).root};
-  bool dead = false;
-  while (!stack.empty()) {
-    const NodeId n = stack.back();
-    stack.pop_back();
-    if (state_.met[Index(n)] || !seen_nodes.insert(n).second) continue;
-    const Node& node = m.node(n);
-    if (node.mirror_of != kNone &&
-        (node.entangled || m.refined_arc_cost() == RefinedArcCost::kAdditive)) {
-      stack.push_back(node.mirror_of);
-      continue;
-    }
-    path.nodes.push_back(n);  // (a lower leaf counts its own cost when costs substitute)
-    path.cost += node.cost;
-    if (node.leaf || state_.has_solved_in[Index(n)]) continue;
-    const ArcId a = best_arc(n);
-    if (a == kNone) {
-      dead = true;
-      continue;
-    }
-    if (!seen_arcs.insert(a).second) continue;
-    path.arcs.push_back(a);
-    path.cost += RemainingArcCost(a);
-    const Arc& arc = m.arc(a);
-    if (arc.lower != kNone) {
-      stack.push_back(m.graph(arc.lower).root);
-      const bool all = m.refined_arc_cost() == RefinedArcCost::kSubstitute;
-      for (NodeId c : all ? arc.children : arc.unmapped_children) stack.push_back(c);
-    } else {
-      for (NodeId c : arc.children) stack.push_back(c);
-    }
-  }
-  if (dead) path.cost = kInfinity;
-  return path;
-}
-
-std::string Engine::Describe(const Step& step) const {
-  const Model& m = *model_;
-  std::ostringstream out;
-  out << ToString(step.kind) << ' ';
-  switch (step.kind) {
-    case StepKind::kMeetNode:
-      out << '"' << m.QualifiedName(step.node) << '"';
-      break;
-    case StepKind::kSolveArc:
-      out << '"' << m.QualifiedArcName(step.arc) << '"';
-      break;
-    case StepKind::kDoAction: {
-      out << '"' << m.QualifiedArcName(step.arc) << "\" \"" << m.action(step.action).name << '"';
-      if (!step.agents.empty()) {
-        out << " by " << m.agent(step.agents.front().agent).name << " (cost "
-            << step.agents.front().cost << ")";
-        if (step.agents.size() > 1) {
-          out << ", or";
-          for (std::size_t i = 1; i < step.agents.size(); ++i)
-            out << ' ' << m.agent(step.agents[i].agent).name << " (" << step.agents[i].cost << ")";
-        }
-      }
-      break;
-    }
-    case StepKind::kWait:
-      out << '"' << m.QualifiedName(step.node) << "\" for \"" << m.QualifiedName(step.waits_for)
-          << '"';
-      break;
-  }
-  return out.str();
 }
 
 }  // namespace conchrc::planning

@@ -123,35 +123,6 @@ enum class GraphStatus {
 };
 const char* ToString(GraphStatus status);
 
-enum class StepKind {
-  kMeetNode,  // report `node` met (a feasible node)
-  kSolveArc,  // perform and report `arc` (a feasible arc without actions)
-  kDoAction,  // an agent performs `action` of the feasible arc `arc`
-  kWait,      // `node` mirrors `waits_for` in another graph, which is not met yet
-};
-const char* ToString(StepKind kind);
-
-struct AgentOption {
-  AgentId agent = kNone;
-  double cost = 0.0;
-};
-
-struct Step {
-  StepKind kind = StepKind::kMeetNode;
-  GraphId graph = kNone;
-  NodeId node = kNone;
-  ArcId arc = kNone;
-  ActionId action = kNone;
-  NodeId waits_for = kNone;
-  std::vector<AgentOption> agents;  // allowed agents, cheapest first: agents[0] is the allocation
-};
-
-struct PathSummary {
-  std::vector<NodeId> nodes;  // unmet nodes of the followed solution graph (distinct)
-  std::vector<ArcId> arcs;    // unsolved arcs of it (distinct)
-  double cost = 0.0;          // sum of their remaining costs, each counted once; inf if none
-};
-
 struct EngineOptions {
   // Meet the parent of an unrefined arc as soon as the arc is solved (the paper keeps it feasible
   // until reported met; refined arcs always meet it, M2).
@@ -213,16 +184,7 @@ class Engine {
   // c(h) + remaining action costs (not children); 0 for a refined arc when costs substitute.
   double RemainingArcCost(ArcId arc) const;
 
-  // Next feasible steps along the cheapest path of one graph instance (from its root), or of every
-  // top-level graph and the termination layer. Walks only the cheapest path's frontier.
-  // At most `limit` steps are returned (the walk stops there), in the order of a depth-first
-  // walk of the cheapest derivation (children in declaration order).
-  std::vector<Step> Suggest(GraphId graph, std::size_t limit = kAllSteps) const;
-  std::vector<Step> Suggest() const { return SuggestUpTo(kAllSteps); }
-  std::vector<Step> SuggestUpTo(std::size_t limit) const;
-  static constexpr std::size_t kAllSteps = static_cast<std::size_t>(-1);
-  // The solution graph the engine follows from `graph`'s root, with its distinct-element cost.
-  PathSummary SelectedPath(GraphId graph) const;
+  // (What the cheapest path suggests next, and the path itself: planning/traversal.h.)
 
   // Cost hook: replaces the model's action costs; recomputes every cost. Call RefreshCosts() when
   // the hook's answers change (e.g. new simulator predictions).
@@ -230,8 +192,6 @@ class Engine {
   void RefreshCosts();
   // Costs recomputed from scratch for the current state (tests compare them to the incremental).
   std::vector<double> CostsFromScratch() const;
-
-  std::string Describe(const Step& step) const;
 
   // Bytes held by the state, the costs and (lazy costs) the shift forest: for benchmarks.
   std::size_t MemoryBytes() const;

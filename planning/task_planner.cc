@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <tuple>
 
+#include "planning/traversal.h"
+
 namespace conchrc::planning {
 namespace {
 
@@ -66,7 +68,7 @@ bool TaskPlanner::Started(GraphId graph) const {
 bool TaskPlanner::NeedsRobot(GraphId graph) const {
   const Model& model = engine_->model();
   if (engine_->met(model.graph(graph).root)) return false;
-  const PathSummary path = engine_->SelectedPath(graph);
+  const PathSummary path = SelectedPath(*engine_, graph);
   for (const ArcId arc : path.arcs) {
     const Arc& a = model.arc(arc);
     for (int i = 0; i < a.action_count; ++i) {
@@ -101,7 +103,7 @@ void TaskPlanner::MeetReachedNodes() {
   // Structural arcs without actions (not choices) hold as soon as they are feasible.
   for (bool progress = true; progress;) {
     progress = false;
-    for (const Step& step : engine_->Suggest()) {
+    for (const Step& step : Suggest(*engine_)) {
       if (step.kind == StepKind::kMeetNode && engine_->MeetNode(step.node).ok()) progress = true;
       if (step.kind == StepKind::kSolveArc && !IsChoice(step.arc) &&
           engine_->SolveArc(step.arc).ok()) {
@@ -137,7 +139,7 @@ std::vector<Assignment> TaskPlanner::Assign() {
     GraphId instance;
   };
   std::vector<Candidate> candidates;
-  for (Step& step : engine_->Suggest()) {
+  for (Step& step : Suggest(*engine_)) {
     if (step.kind != StepKind::kDoAction || blocked_[Index(step.action)]) continue;
     if (std::any_of(in_flight_.begin(), in_flight_.end(),
                     [&](const Assignment& a) { return a.action == step.action; })) {

@@ -12,6 +12,7 @@
 #include "planning/generator.h"
 #include "planning/model.h"
 #include "planning/text_format.h"
+#include "planning/traversal.h"
 
 namespace conchrc::app::bench {
 namespace {
@@ -67,7 +68,7 @@ json PlanningScaling(int legs, int max_events) {
   int count = 0;
   while (count < max_events && !engine.solved()) {
     auto start = Clock::now();
-    const std::vector<planning::Step> steps = engine.SuggestUpTo(8);
+    const std::vector<planning::Step> steps = planning::SuggestUpTo(engine, 8);
     suggest += Since(start);
     if (steps.empty() || steps.front().kind == planning::StepKind::kWait) break;
     const planning::Step& s = steps.front();

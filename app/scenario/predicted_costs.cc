@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include "planning/traversal.h"
+
 namespace conchrc::app {
 namespace {
 
@@ -43,7 +45,7 @@ std::vector<std::pair<ActionId, AgentId>> PredictedCosts::Chain(
   std::vector<std::pair<ActionId, AgentId>> chain;
   if (engine.met(model.graph(instance).root)) return chain;
   if (!planner.Started(instance) && !planner.MayStart(instance)) return chain;
-  const planning::PathSummary path = engine.SelectedPath(instance);
+  const planning::PathSummary path = planning::SelectedPath(engine, instance);
   if (!(path.cost < planning::kInfinity)) return chain;
   std::vector<ArcId> arcs = path.arcs;
   std::stable_sort(arcs.begin(), arcs.end(), [&](ArcId a, ArcId b) {

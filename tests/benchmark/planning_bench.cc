@@ -16,6 +16,7 @@
 #include "planning/engine.h"
 #include "planning/generator.h"
 #include "planning/text_format.h"
+#include "planning/traversal.h"
 
 namespace conchrc::planning {
 namespace {
@@ -59,7 +60,7 @@ Script MakeScript(const Engine& start, std::size_t limit, bool frontier = false)
   while (script.events.size() < limit && !e.solved()) {
     // prefer steps that move the frontier (arcs, actions, reached states) over meeting leaves,
     // so that the script exercises cost propagation, not only leaf events
-    const std::vector<Step> steps = frontier ? e.Suggest() : e.SuggestUpTo(64);
+    const std::vector<Step> steps = frontier ? Suggest(e) : SuggestUpTo(e, 64);
     if (steps.empty()) break;
     // (all leaf meets: with `frontier` take the last, the deepest of the walk, which is the one
     // that unblocks an arc on the table's chain)
@@ -171,7 +172,7 @@ void BM_Suggest(benchmark::State& state) {
   const std::size_t limit = static_cast<std::size_t>(state.range(2));
   std::size_t steps = 0;
   for (auto _ : state) {
-    const std::vector<Step> suggested = e.SuggestUpTo(limit == 0 ? Engine::kAllSteps : limit);
+    const std::vector<Step> suggested = SuggestUpTo(e, limit == 0 ? kAllSteps : limit);
     steps = suggested.size();
     benchmark::DoNotOptimize(suggested.data());
   }

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "planning/traversal.h"
 #include "planning/yaml_format.h"
 
 namespace conchrc::planning {
@@ -143,7 +144,7 @@ graphs:
   ASSERT_TRUE(e.MeetNode("b").ok());
   EXPECT_TRUE(e.failed());
   EXPECT_EQ(e.status(0), GraphStatus::kFailed);
-  EXPECT_TRUE(e.Suggest().empty());
+  EXPECT_TRUE(Suggest(e).empty());
 }
 
 TEST(Definitions, NodesCarryProcesses) {
@@ -239,7 +240,7 @@ TEST(Definitions, NLayerAnyDepth) {
   for (const char* layer : {"L0", "L1", "L2", "L3", "L4", "L5"})
     EXPECT_TRUE(e.active(m.FindGraph(layer))) << layer;
   EXPECT_TRUE(e.arc_feasible(m.FindArc("h0")));  // feasible because the deepest graph is
-  const std::vector<Step> steps = e.Suggest(m.top());
+  const std::vector<Step> steps = Suggest(e, m.top());
   ASSERT_EQ(steps.size(), 1u);
   EXPECT_EQ(steps[0].kind, StepKind::kSolveArc);
   EXPECT_EQ(steps[0].arc, m.FindArc("h5"));
@@ -296,7 +297,7 @@ graphs:
   - {name: g1, nodes: [a, b], arcs: [{name: h1, children: [a], parent: b}]}
   - {name: g2, nodes: [c, d], arcs: [{name: h2, children: [c], parent: d}]}
 )"));
-  const std::vector<Step> steps = e.Suggest();
+  const std::vector<Step> steps = Suggest(e);
   ASSERT_EQ(steps.size(), 2u);  // one step for each graph at the same time
   EXPECT_EQ(steps[0].graph, e.model().FindGraph("g1"));
   EXPECT_EQ(steps[1].graph, e.model().FindGraph("g2"));
@@ -339,54 +340,21 @@ TEST(Traversal, OverrideOffThePathMovesTheEngineOntoTheNewPath) {
   ASSERT_TRUE(e.MeetNode("a").ok());
   ASSERT_TRUE(e.MeetNode("c").ok());
   EXPECT_EQ(e.best_arc(m.FindNode("b")), m.FindArc("h1"));  // cheaper: 1 against 3
-  std::vector<Step> steps = e.Suggest(m.top());
+  std::vector<Step> steps = Suggest(e, m.top());
   ASSERT_EQ(steps.size(), 1u);
   EXPECT_EQ(steps[0].arc, m.FindArc("h1"));
   EXPECT_EQ(e.remaining_cost(), 3.0);
   ASSERT_TRUE(e.SolveArc("h2").ok());  // the operator does the other thing
   EXPECT_TRUE(e.disabled(m.FindArc("h1")));
   EXPECT_EQ(e.remaining_cost(), 2.0);
-  steps = e.Suggest(m.top());
+  steps = Suggest(e, m.top());
   ASSERT_EQ(steps.size(), 1u);
   EXPECT_EQ(steps[0].kind, StepKind::kMeetNode);
   EXPECT_EQ(steps[0].node, m.FindNode("b"));
   ASSERT_TRUE(e.MeetNode("b").ok());
-  steps = e.Suggest(m.top());
+  steps = Suggest(e, m.top());
   ASSERT_EQ(steps.size(), 1u);
   EXPECT_EQ(steps[0].arc, m.FindArc("h3"));
-}
-
-TEST(Traversal, AllocationByCapabilityAndCostAndTheCostHook) {
-  Engine e(Yaml(R"(
-agents:
-  - {name: human, human: true, capabilities: [carry]}
-  - {name: robot, capabilities: [carry]}
-  - {name: camera, capabilities: [look]}
-graphs:
-  - name: g
-    nodes: [a, b]
-    arcs:
-      - name: h
-        children: [a]
-        parent: b
-        actions: [{name: move, capability: carry, cost: 4, costs: {robot: 2}}]
-)"));
-  ASSERT_TRUE(e.MeetNode("a").ok());
-  std::vector<Step> steps = e.Suggest();
-  ASSERT_EQ(steps.size(), 1u);
-  ASSERT_EQ(steps[0].agents.size(), 2u);  // the camera cannot carry
-  EXPECT_EQ(e.model().agent(steps[0].agents[0].agent).name, "robot");
-  EXPECT_EQ(e.remaining_cost(), 2.0);
-  // A simulator predicts the robot is slow today.
-  e.SetActionCostFn([](const Model& m, ActionId, AgentId agent) -> std::optional<double> {
-    if (agent != kNone && m.agent(agent).name == "robot") return 9.0;
-    return std::nullopt;
-  });
-  steps = e.Suggest();
-  EXPECT_EQ(e.model().agent(steps[0].agents[0].agent).name, "human");
-  EXPECT_EQ(steps[0].agents[0].cost, 4.0);
-  EXPECT_EQ(e.remaining_cost(), 4.0);
-  EXPECT_EQ(e.CostsFromScratch()[static_cast<std::size_t>(e.model().FindNode("b"))], 4.0);
 }
 
 TEST(Traversal, WhatIfCopiesAreIndependent) {

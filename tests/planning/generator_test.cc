@@ -7,6 +7,7 @@
 
 #include "planning/engine.h"
 #include "planning/text_format.h"
+#include "planning/traversal.h"
 
 namespace conchrc::planning {
 namespace {
@@ -39,7 +40,7 @@ TEST(Generator, TableAssemblyRoundTripsThroughTheOriginalTextFormat) {
 TEST(Generator, TableAssemblySolvesAlongTheSuggestions) {
   Engine e(std::make_shared<const Model>(BuildModel(TableAssembly(10))), EngineOptions{true});
   for (int step = 0; step < 200 && !e.solved(); ++step) {
-    const std::vector<Step> steps = e.Suggest();
+    const std::vector<Step> steps = Suggest(e);
     ASSERT_FALSE(steps.empty());
     const Step& s = steps.front();
     ASSERT_TRUE((s.kind == StepKind::kMeetNode ? e.MeetNode(s.node) : e.SolveArc(s.arc)).ok());
@@ -63,7 +64,7 @@ TEST(Generator, WideAndDeepHierarchies) {
   EXPECT_EQ(deep.graph(static_cast<GraphId>(deep.graphs().size() - 1)).depth, 19);
   Engine d(std::make_shared<const Model>(deep), EngineOptions{true});
   for (int step = 0; step < 1000 && !d.solved(); ++step) {
-    const std::vector<Step> steps = d.Suggest();
+    const std::vector<Step> steps = Suggest(d);
     ASSERT_FALSE(steps.empty());
     const Step& s = steps.front();
     ASSERT_TRUE((s.kind == StepKind::kMeetNode ? d.MeetNode(s.node) : d.SolveArc(s.arc)).ok());

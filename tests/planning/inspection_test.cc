@@ -5,6 +5,7 @@
 #include <string>
 
 #include "planning/engine.h"
+#include "planning/traversal.h"
 #include "planning/yaml_format.h"
 
 namespace conchrc::planning {
@@ -74,7 +75,7 @@ TEST(Inspection, ConcurrentGraphsSolveUnderAScriptedRunIncludingTheNaBranch) {
   EXPECT_EQ(e.status(m.FindGraph("baxter#1")), GraphStatus::kActive);
   // Concurrency: the youBot's next object and Baxter's first one are suggested together.
   bool youbot_step = false, baxter_step = false;
-  for (const Step& step : e.Suggest()) {
+  for (const Step& step : Suggest(e)) {
     youbot_step = youbot_step || step.graph == m.FindGraph("youbot#2");
     baxter_step = baxter_step || step.graph == m.FindGraph("baxter#1");
   }
@@ -100,7 +101,7 @@ TEST(Inspection, ConcurrentGraphsSolveUnderAScriptedRunIncludingTheNaBranch) {
   EXPECT_TRUE(e.met(m.FindNode("end/all inspected")) == false);
   Perform(e, "end/all objects");
   // The final check by the operator.
-  const std::vector<Step> steps = e.Suggest();
+  const std::vector<Step> steps = Suggest(e);
   ASSERT_EQ(steps.size(), 1u);
   EXPECT_EQ(steps[0].kind, StepKind::kDoAction);
   EXPECT_EQ(m.agent(steps[0].agents.front().agent).name, "operator");
@@ -146,7 +147,7 @@ TEST(Inspection, SequentialVariantHandlesObjectsOneAfterTheOther) {
           "put on table", "grasp", "check", "classified non faulty", "hand-over", "left arm box",
           "sorted non faulty"}) {
       int actions = 0;
-      for (const Step& step : e.Suggest()) actions += step.kind != StepKind::kWait ? 1 : 0;
+      for (const Step& step : Suggest(e)) actions += step.kind != StepKind::kWait ? 1 : 0;
       EXPECT_LE(actions, 1) << arc;
       Perform(e, g + arc);
     }

@@ -14,6 +14,7 @@
 #include "planning/cost_forest.h"
 #include "planning/engine.h"
 #include "planning/generator.h"
+#include "planning/traversal.h"
 
 namespace conchrc::planning {
 namespace {
@@ -166,7 +167,7 @@ void CheckInvariants(const Engine& e, bool enumerate) {
     if (!paths.any_sharing) {
       ASSERT_EQ(paths.min_distinct, e.remaining_cost());
     }
-    const PathSummary selected = e.SelectedPath(m.top());
+    const PathSummary selected = SelectedPath(e, m.top());
     ASSERT_GE(selected.cost, paths.min_distinct);
     ASSERT_LE(selected.cost, e.remaining_cost());
   }
@@ -256,9 +257,10 @@ void PlayLazy(const ModelSpec& spec, std::uint64_t seed, bool meet_parent, int s
       ASSERT_EQ(lazy.best_arc(n), eager.best_arc(n)) << model->QualifiedName(n);
     }
     ASSERT_EQ(lazy.remaining_cost(), eager.remaining_cost());
-    const std::vector<Step> a = lazy.SuggestUpTo(16), b = eager.SuggestUpTo(16);
+    const std::vector<Step> a = SuggestUpTo(lazy, 16), b = SuggestUpTo(eager, 16);
     ASSERT_EQ(a.size(), b.size());
-    for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(lazy.Describe(a[i]), eager.Describe(b[i]));
+    for (std::size_t i = 0; i < a.size(); ++i)
+      ASSERT_EQ(Describe(lazy.model(), a[i]), Describe(eager.model(), b[i]));
   };
   check();
   for (int step = 0; step < steps && !lazy.solved(); ++step) {
@@ -378,7 +380,7 @@ TEST(Property, AndSharingIsCountedPerUseAndDocumentedAsAnUpperBound) {
   spec.graphs.push_back(g);
   Engine e(std::make_shared<const Model>(BuildModel(spec)));
   EXPECT_EQ(e.remaining_cost(), 12.0);  // 1 + 5 + (1 + 5)
-  EXPECT_EQ(e.SelectedPath(e.model().top()).cost, 7.0);
+  EXPECT_EQ(SelectedPath(e, e.model().top()).cost, 7.0);
   const Enumeration paths = Enumerate(e);
   EXPECT_TRUE(paths.any_sharing);
   EXPECT_EQ(paths.min_tree, 12.0);

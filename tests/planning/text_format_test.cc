@@ -11,6 +11,7 @@
 
 #include "planning/engine.h"
 #include "planning/generator.h"
+#include "planning/traversal.h"
 #include "planning/yaml_format.h"
 
 namespace conchrc::planning {
@@ -237,7 +238,7 @@ TEST(TextFormat, RefinedArcsCountTheirLowerGraphsCostInPlaceOfTheirOwn) {
   EXPECT_EQ(engine.remaining_cost(model->FindNode("Mid/M_root")), 16.0);
   EXPECT_EQ(engine.remaining_cost(model->FindNode("Nested/T_mid")), 19.0);
   EXPECT_EQ(engine.remaining_cost(), 27.0);
-  EXPECT_EQ(engine.SelectedPath(model->top()).cost, 27.0);
+  EXPECT_EQ(SelectedPath(engine, model->top()).cost, 27.0);
   // T_leaf met: its mirrors M_leaf and L_leaf are met too, their own costs stop counting:
   // Low 1 + min(1 + 1 + 3, 10) = 6, M_int 2 + 6, M_root 3 + 2 + 8, T_mid 2 + 13, T_root 3 + 5 + 15
   ASSERT_TRUE(engine.MeetNode("T_leaf").ok());
