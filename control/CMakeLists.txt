@@ -10,6 +10,8 @@ add_library(conchrc_control
   controller_manager.cc
   divergence_monitor.cc
   execution_manager.cc
+  execution_grounding.cc
+  execution_steps.cc
   finger_contact.cc
   gripper_controller.cc
   hardware_interface.cc
@@ -17,6 +19,7 @@ add_library(conchrc_control
   mirror_hardware.cc
   predictor.cc
   resolved_rate.cc
+  robot_action.cc
   servo_group.cc
   site_kinematics.cc
   state_validator.cc

@@ -43,155 +43,13 @@
 #include "control/base_controller.h"
 #include "control/controller.h"
 #include "control/controller_manager.h"
+#include "control/execution_config.h"
 #include "control/gripper_controller.h"
 #include "control/knowledge.h"
 #include "control/resolved_rate.h"
+#include "control/robot_action.h"
 
 namespace conchrc::control {
-
-enum class Agent { kBaxterLeft = 0, kBaxterRight = 1, kYoubotBase = 2, kYoubotArm = 3 };
-inline constexpr int kAgentCount = 4;
-std::string_view ToString(Agent agent);  // the graph's agent names: baxter_left, ...
-// The agent of a graph's agent name; nullopt for others (the operator is not a robot agent).
-// (The graph's action names become requests in the app: app/scenario/action_table.h.)
-std::optional<Agent> AgentFromName(std::string_view name);
-
-enum class ActionKind {
-  kApproach,     // arms: move the gripper to `target` (carrying what it holds)
-  kGrasp,        // arms: close on `object`; done only with both fingers on it, then attached
-  kUngrasp,      // arms: open and detach (the youBot's `release`)
-  kHoldOn,       // arms: keep the present pose (done at the next tick)
-  kStop,         // any agent: halt what runs (acknowledged as stopped) and hold
-  kCheckStatus,  // right arm: to the inspection pose, then N views turning wrist w2
-  kPlaceInBox,   // arms: approach above the box `target`, release (the object falls in)
-  kMoveTo,       // youBot base: to `target` (kObject: next to it; kOperator: the hand-over spot)
-};
-std::string_view ToString(ActionKind kind);
-
-enum class Target {
-  kNone,
-  kObject,        // object `object` where it stands (Baxter: on the table; youBot: on the floor)
-  kInspection,    // before the inspection camera
-  kFaultyBox,     // above the faulty box
-  kNonFaultyBox,  // above the non-faulty box
-  kHandover,      // arm-to-arm hand-over (right presents; left grasps what the right holds)
-  kOperator,      // Baxter: the hand-back point; youBot base: the spot by the operator;
-                  // youBot arm: the hand-over configuration
-  kCarry,         // youBot arm: the carry configuration
-};
-std::string_view ToString(Target target);
-
-struct ActionRequest {
-  ActionKind kind = ActionKind::kHoldOn;
-  Target target = Target::kNone;
-  int object = -1;  // index into KnowledgeBase::objects, for kObject targets and grasps
-};
-
-enum class Rejection { kNone, kBusy, kUnknownAction, kBadParameter };
-std::string_view ToString(Rejection rejection);
-
-struct StartResult {
-  bool accepted = false;
-  Rejection reason = Rejection::kNone;
-  explicit operator bool() const { return accepted; }
-};
-
-enum class ActionResult { kDone, kFailed };
-enum class FailReason { kNone, kUnreachable, kGraspFailed, kObjectDropped, kTimedOut, kStopped };
-std::string_view ToString(ActionResult result);
-std::string_view ToString(FailReason reason);  // unreachable, grasp_failed, ... ("" for kNone)
-
-struct Acknowledgement {
-  Agent agent = Agent::kBaxterLeft;
-  ActionRequest request;
-  ActionResult result = ActionResult::kDone;
-  FailReason reason = FailReason::kNone;
-  bool injected_fault = false;  // the failure was an injected fault (grasp miss, drop)
-  double start_time = 0.0;      // simulated s
-  double duration = 0.0;        // simulated s
-};
-
-// A settled inspection view: the app renders the inspection camera and classifies.
-struct InspectionView {
-  int object = -1;
-  int index = 0;       // 0 .. views-1
-  double angle = 0.0;  // wrist w2 angle, rad
-};
-
-struct ArmNames {
-  std::vector<std::string> actuators;
-  std::string site;
-  std::vector<std::string> finger_actuators;
-  std::vector<std::string> finger_bodies;
-  double finger_open = 0.020833;  // m
-  double finger_closed = 0.0;     // m
-};
-
-struct ExecutionConfig {
-  // Controller names of the cell (defaults: the inspection cell's).
-  ArmNames baxter_left{
-      {"left_s0", "left_s1", "left_e0", "left_e1", "left_w0", "left_w1", "left_w2"},
-      "left_gripper_site",
-      {"left_gripper_l_finger_joint", "left_gripper_r_finger_joint"},
-      {"left_gripper_l_finger", "left_gripper_r_finger"}};
-  ArmNames baxter_right{
-      {"right_s0", "right_s1", "right_e0", "right_e1", "right_w0", "right_w1", "right_w2"},
-      "right_gripper_site",
-      {"right_gripper_l_finger_joint", "right_gripper_r_finger_joint"},
-      {"right_gripper_l_finger", "right_gripper_r_finger"}};
-  ArmNames youbot_arm{{"arm_joint_1", "arm_joint_2", "arm_joint_3", "arm_joint_4", "arm_joint_5"},
-                      "youbot_gripper_site",
-                      {"gripper_finger_joint_l", "gripper_finger_joint_r"},
-                      {"gripper_finger_link_l", "gripper_finger_link_r"},
-                      0.0115,
-                      0.0};
-  std::vector<std::string> base_actuators = {"base_x", "base_y", "base_theta"};
-  // The body whose world pose the base joints move (its pose at zero joints is the origin).
-  std::string base_body = "base_link";
-
-  // Controller tuning (the arm/base structs' defaults otherwise; the paper's speed limits).
-  double arm_position_tolerance = 0.002;  // m
-  double youbot_arm_position_tolerance = 0.003;
-
-  // Grasp geometry (top-down grasps of standing cylinders). Depth of the fingertip site below
-  // the object's top, m: Baxter's fingers are 0.113 m long, the youBot's 0.046 m.
-  double baxter_grasp_depth = 0.045;
-  double youbot_grasp_depth = 0.03;
-  double pregrasp_height = 0.12;   // approach from this far above (or behind, for side grasps), m
-  double retreat_distance = 0.10;  // back off along the gripper axis before leaving an object, m
-  // youBot: the object's distance ahead of the base centre when the base stops next to it, m.
-  double youbot_reach_ahead = 0.40;
-
-  int inspection_views = 4;             // N views of check object status, >= 1
-  double inspection_settle_time = 0.2;  // s still before each view
-  // Named points (camera, boxes, hand-over, operator): a stalled approach this close (m)
-  // counts as arrived.
-  double point_tolerance = 0.02;
-  // Above a box (0.3 m wide; the object falls in): a stalled approach this close counts, m.
-  double box_tolerance = 0.06;
-  // Where a side-grasping gripper (the left arm after the hand-over) points over a box: yaw of
-  // its axis about world z, rad (0 = +x).
-  double side_grasp_box_yaw = 0.0;
-  double drop_distance = 0.06;   // m from the gripper site: the object has left it
-  double action_timeout = 60.0;  // s of simulated time per action, > 0
-
-  // Timing (the parameters `conchrc calibrate` fits, app/calibrate_fit.h): the fraction of the
-  // paper's speed limits the references cruise at, in (0, 1]; it multiplies the controllers'
-  // speed_margin (0.95 of the limit at 1), so the limits themselves, the governors and the
-  // command limiter stay the paper's and a scale never takes a robot above them. Baxter's arms;
-  // the youBot's arm and base.
-  double baxter_speed_scale = 1.0;
-  double youbot_speed_scale = 1.0;
-  // Fingers still this long before an open or close is done, s, >= 0 (a real gripper's time to
-  // report its state).
-  double gripper_settle_time = 0.05;
-
-  // Fault probabilities in [0, 1].
-  double youbot_grasp_failure = 0.0;
-  double youbot_drop = 0.0;
-  double baxter_grasp_failure = 0.0;
-  double grasp_miss_offset = 0.045;  // m, sideways shift of a failing grasp
-};
 
 class ExecutionManager {
  public:
@@ -323,7 +181,7 @@ class ExecutionManager {
   static int ArmIndex(Agent agent);
   int WeldFor(int holder_body, int object_body) const;
 
-  // Grounding: fills the steps of `run`; false for a bad parameter.
+  // Grounding (execution_grounding.cc): fills the steps of `run`; false for a bad parameter.
   bool Ground(Agent agent, const ActionRequest& request, Running* run);
   void AddApproachSteps(Agent agent, Target target, int object, Running* run);
   bool AddStep(Running* run, const Step& step);
@@ -332,6 +190,7 @@ class ExecutionManager {
                      const Eigen::Matrix3d& rotation) const;
 
   void Finish(Agent agent, ActionResult result, FailReason reason, double t, bool injected);
+  // Running one step (execution_steps.cc): its controller goals, then its end.
   void EnterStep(Agent agent, const Step& step, double t, const mjModel& model, mjData* data);
   // Polls the current step: kRunning, kDone (next step) or kFailed with *reason.
   Status PollStep(Agent agent, const Step& step, double t, const mjModel& model, mjData* data,

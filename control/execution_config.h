@@ -1,0 +1,89 @@
+// The execution manager's configuration: the controller names of the cell's robots, the grasp
+// geometry, the inspection's views, tolerances, the timing `conchrc calibrate` fits and the
+// seeded fault probabilities. The defaults are the inspection cell's (models/cell).
+#ifndef CONCHRC_CONTROL_EXECUTION_CONFIG_H_
+#define CONCHRC_CONTROL_EXECUTION_CONFIG_H_
+
+#include <string>
+#include <vector>
+
+namespace conchrc::control {
+
+struct ArmNames {
+  std::vector<std::string> actuators;
+  std::string site;
+  std::vector<std::string> finger_actuators;
+  std::vector<std::string> finger_bodies;
+  double finger_open = 0.020833;  // m
+  double finger_closed = 0.0;     // m
+};
+
+struct ExecutionConfig {
+  // Controller names of the cell (defaults: the inspection cell's).
+  ArmNames baxter_left{
+      {"left_s0", "left_s1", "left_e0", "left_e1", "left_w0", "left_w1", "left_w2"},
+      "left_gripper_site",
+      {"left_gripper_l_finger_joint", "left_gripper_r_finger_joint"},
+      {"left_gripper_l_finger", "left_gripper_r_finger"}};
+  ArmNames baxter_right{
+      {"right_s0", "right_s1", "right_e0", "right_e1", "right_w0", "right_w1", "right_w2"},
+      "right_gripper_site",
+      {"right_gripper_l_finger_joint", "right_gripper_r_finger_joint"},
+      {"right_gripper_l_finger", "right_gripper_r_finger"}};
+  ArmNames youbot_arm{{"arm_joint_1", "arm_joint_2", "arm_joint_3", "arm_joint_4", "arm_joint_5"},
+                      "youbot_gripper_site",
+                      {"gripper_finger_joint_l", "gripper_finger_joint_r"},
+                      {"gripper_finger_link_l", "gripper_finger_link_r"},
+                      0.0115,
+                      0.0};
+  std::vector<std::string> base_actuators = {"base_x", "base_y", "base_theta"};
+  // The body whose world pose the base joints move (its pose at zero joints is the origin).
+  std::string base_body = "base_link";
+
+  // Controller tuning (the arm/base structs' defaults otherwise; the paper's speed limits).
+  double arm_position_tolerance = 0.002;  // m
+  double youbot_arm_position_tolerance = 0.003;
+
+  // Grasp geometry (top-down grasps of standing cylinders). Depth of the fingertip site below
+  // the object's top, m: Baxter's fingers are 0.113 m long, the youBot's 0.046 m.
+  double baxter_grasp_depth = 0.045;
+  double youbot_grasp_depth = 0.03;
+  double pregrasp_height = 0.12;   // approach from this far above (or behind, for side grasps), m
+  double retreat_distance = 0.10;  // back off along the gripper axis before leaving an object, m
+  // youBot: the object's distance ahead of the base centre when the base stops next to it, m.
+  double youbot_reach_ahead = 0.40;
+
+  int inspection_views = 4;             // N views of check object status, >= 1
+  double inspection_settle_time = 0.2;  // s still before each view
+  // Named points (camera, boxes, hand-over, operator): a stalled approach this close (m)
+  // counts as arrived.
+  double point_tolerance = 0.02;
+  // Above a box (0.3 m wide; the object falls in): a stalled approach this close counts, m.
+  double box_tolerance = 0.06;
+  // Where a side-grasping gripper (the left arm after the hand-over) points over a box: yaw of
+  // its axis about world z, rad (0 = +x).
+  double side_grasp_box_yaw = 0.0;
+  double drop_distance = 0.06;   // m from the gripper site: the object has left it
+  double action_timeout = 60.0;  // s of simulated time per action, > 0
+
+  // Timing (the parameters `conchrc calibrate` fits, app/calibrate_fit.h): the fraction of the
+  // paper's speed limits the references cruise at, in (0, 1]; it multiplies the controllers'
+  // speed_margin (0.95 of the limit at 1), so the limits themselves, the governors and the
+  // command limiter stay the paper's and a scale never takes a robot above them. Baxter's arms;
+  // the youBot's arm and base.
+  double baxter_speed_scale = 1.0;
+  double youbot_speed_scale = 1.0;
+  // Fingers still this long before an open or close is done, s, >= 0 (a real gripper's time to
+  // report its state).
+  double gripper_settle_time = 0.05;
+
+  // Fault probabilities in [0, 1].
+  double youbot_grasp_failure = 0.0;
+  double youbot_drop = 0.0;
+  double baxter_grasp_failure = 0.0;
+  double grasp_miss_offset = 0.045;  // m, sideways shift of a failing grasp
+};
+
+}  // namespace conchrc::control
+
+#endif  // CONCHRC_CONTROL_EXECUTION_CONFIG_H_
