@@ -197,13 +197,19 @@ TEST(BridgeRunTest, TheBridgeDrivesServeRosThroughAOneObjectInspection) {
   const std::vector<json> events = ReadEvents(out / "events.jsonl");
   ASSERT_FALSE(events.empty());
   std::string where, result;
+  bool by_hand = false;
   json loop;
   for (const json& e : events) {
     if (e["type"] == "object_final") where = e["where"];
     if (e["type"] == "perception") result = e["result"];
     if (e["type"] == "loop") loop = e;
+    if (e.contains("action") && e["action"] == "inspect by hand") by_hand = true;
   }
-  EXPECT_EQ(result, "faulty");
+  // The planners decide from forecasts of the measured state, which follows the wall clock: on
+  // a loaded machine they may give the check to the operator (seen once in a CI run). Either way
+  // the object is decided and ends in the right box; a camera reading must be the right one.
+  EXPECT_TRUE(result == "faulty" || (result.empty() && by_hand))
+      << "camera read '" << result << "'; see " << out / "events.jsonl";
   EXPECT_EQ(where, "faulty_box");
   EXPECT_EQ(events.back()["type"], "run_finished");
   EXPECT_EQ(events.back()["status"], "completed");
