@@ -121,10 +121,6 @@ void RunBridge(const BridgeOptions& options) {
   scenario.orientation_noise = 0.0;
   scenario.dropout = 0.0;
   scenario.scene_rate = std::min(scenario.scene_rate, config.control_rate);
-  const bool explicit_seed =
-      std::any_of(options.cell.overrides.begin(), options.cell.overrides.end(),
-                  [](const std::string& a) { return a.rfind("objects.seed=", 0) == 0; });
-
   InstallStopHandlers();
   std::cerr << "bridge: " << path << (options.dry_run ? " (dry run: nothing to the robots)" : "")
             << ", waiting for the ROS master\n";
@@ -142,8 +138,7 @@ void RunBridge(const BridgeOptions& options) {
   const BatchResult result = RunBatch(
       options.batch, setup,
       [&](std::uint64_t seed, const std::string& mode, report::RunRecorder& recorder) {
-        twin::CellConfig cell_config = base_cell;
-        if (!explicit_seed) cell_config.objects.seed = seed;
+        const twin::CellConfig cell_config = CellForSeed(base_cell, options.cell, seed);
         const twin::Cell cell = twin::Cell::Build(cell_config);
         const std::vector<std::string> cameras = cell.CameraNames();
         if (std::find(cameras.begin(), cameras.end(), scenario.inspection_camera) ==

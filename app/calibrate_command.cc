@@ -64,11 +64,7 @@ std::string Tail(const fs::path& log, std::size_t lines) {
 void CheckSameCell(const CalibrationTarget& target, const CellOptions& cell_options) {
   if (target.model_hashes.empty()) return;
   const auto& [seed, hash] = target.model_hashes.front();
-  twin::CellConfig config = ResolveCellConfig(cell_options);
-  const bool explicit_seed =
-      std::any_of(cell_options.overrides.begin(), cell_options.overrides.end(),
-                  [](const std::string& a) { return a.rfind("objects.seed=", 0) == 0; });
-  if (!explicit_seed) config.objects.seed = seed;
+  const twin::CellConfig config = CellForSeed(ResolveCellConfig(cell_options), cell_options, seed);
   const std::string ours = twin::Cell::Build(config).ModelHash();
   if (ours != hash) {
     throw CalibrationTargetError(

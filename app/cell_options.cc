@@ -1,5 +1,7 @@
 #include "app/cell_options.h"
 
+#include <algorithm>
+
 #include "twin/cell.h"
 
 namespace conchrc::app {
@@ -33,6 +35,16 @@ CellOptions SplitScenarioOverrides(const CellOptions& options, ScenarioConfig* s
   }
   if (cell.cell_file.empty()) cell.cell_file = scenario->cell;
   return cell;
+}
+
+twin::CellConfig CellForSeed(const twin::CellConfig& base, const CellOptions& options,
+                             std::uint64_t seed) {
+  twin::CellConfig config = base;
+  const bool explicit_seed =
+      std::any_of(options.overrides.begin(), options.overrides.end(),
+                  [](const std::string& a) { return a.rfind("objects.seed=", 0) == 0; });
+  if (!explicit_seed) config.objects.seed = seed;
+  return config;
 }
 
 }  // namespace conchrc::app

@@ -3,6 +3,7 @@
 #define CONCHRC_APP_CELL_OPTIONS_H_
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,11 @@ twin::CellConfig ResolveCellConfig(const CellOptions& options);
 // (objects.*, timestep=), kept in the returned options, and every other key, applied to
 // `scenario` (twin::ConfigError naming the key). The cell file defaults to the scenario's.
 CellOptions SplitScenarioOverrides(const CellOptions& options, ScenarioConfig* scenario);
+
+// The cell of the run with `seed`: one seed drives every random choice, so `seed` places the
+// objects, unless the overrides of `options` fixed the placement (`--set objects.seed=N`).
+twin::CellConfig CellForSeed(const twin::CellConfig& base, const CellOptions& options,
+                             std::uint64_t seed);
 
 }  // namespace conchrc::app
 

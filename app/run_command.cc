@@ -86,10 +86,6 @@ void RunScenarios(const RunOptions& options) {
   ScenarioConfig scenario = LoadScenarioConfig(options.scenario_file);
   const CellOptions cell_options = SplitScenarioOverrides(options.cell, &scenario);
   const twin::CellConfig base_cell = ResolveCellConfig(cell_options);
-  const bool explicit_seed =
-      std::any_of(options.cell.overrides.begin(), options.cell.overrides.end(),
-                  [](const std::string& a) { return a.rfind("objects.seed=", 0) == 0; });
-
   BatchSetup setup;
   if (options.mode == "both") {
     setup.modes = {"concurrent", "sequential"};
@@ -107,10 +103,7 @@ void RunScenarios(const RunOptions& options) {
   const BatchResult result = RunBatch(
       options.batch, setup,
       [&](std::uint64_t seed, const std::string& mode, report::RunRecorder& recorder) {
-        twin::CellConfig cell_config = base_cell;
-        // One seed drives every random choice, the objects' placement included (unless
-        // the placement seed was set explicitly).
-        if (!explicit_seed) cell_config.objects.seed = seed;
+        const twin::CellConfig cell_config = CellForSeed(base_cell, options.cell, seed);
         const twin::Cell cell = twin::Cell::Build(cell_config);
         // everything the run needs is checked before its first step (issue 20: an unknown
         // camera was found 5.7 s into the run)

@@ -50,10 +50,6 @@ void RunView(ViewOptions options) {
       throw video::VideoOptionError("--camera" + message.substr(message.find(' ')));
     }
   }
-  const bool explicit_seed =
-      std::any_of(options.cell.overrides.begin(), options.cell.overrides.end(),
-                  [](const std::string& a) { return a.rfind("objects.seed=", 0) == 0; });
-
   BatchSetup setup;
   setup.modes = {options.mode};
   setup.config = {{"scenario", ToJson(scenario)},
@@ -63,8 +59,7 @@ void RunView(ViewOptions options) {
                   {"viewer", true}};
   RunBatch(options.batch, setup,
            [&](std::uint64_t seed, const std::string& mode, report::RunRecorder& recorder) {
-             twin::CellConfig cell_config = base_cell;
-             if (!explicit_seed) cell_config.objects.seed = seed;
+             const twin::CellConfig cell_config = CellForSeed(base_cell, options.cell, seed);
              const twin::Cell cell = twin::Cell::Build(cell_config);
              const planning::Model graphs = planning::LoadModel(
                  mode == "sequential" ? scenario.sequential_graph : scenario.graph,
