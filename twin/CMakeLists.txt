@@ -14,6 +14,7 @@ add_library(conchrc_twin
   urdf_to_mjcf.cc
   cell_config.cc
   operator_body.cc
+  cell_assembly.cc
   cell.cc
   physics_loop.cc
   tag_texture.cc

@@ -1,0 +1,45 @@
+// Assembling the inspection cell's MJCF from its description: the robots converted from their
+// URDFs with a position servo per joint, the operator's body, the furniture and boxes, the
+// cameras, and the tagged objects (labels and places drawn from objects.seed) with their cube-map
+// textures and the inactive welds a grasp attaches. Cell::Build (twin/cell.h) compiles the result.
+#ifndef CONCHRC_TWIN_CELL_ASSEMBLY_H_
+#define CONCHRC_TWIN_CELL_ASSEMBLY_H_
+
+#include <Eigen/Core>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "twin/cell.h"
+#include "twin/cell_config.h"
+
+namespace conchrc::twin {
+
+// The cell as assembled, with the names Cell::Build resolves to ids once it has compiled it.
+struct CellAssembly {
+  // The MJCF up to and including </sensor>, without the keyframe and the closing </mujoco>:
+  // the home keyframe needs qpos addresses, known only after a first compile.
+  AssembledCell cell;
+  std::vector<std::pair<std::string, double>> home_qpos;  // joint -> home value (hinge/slide)
+  // Each robot's joints in URDF order ("operator" last); every joint has a servo of its name.
+  std::vector<std::pair<std::string, std::vector<std::string>>> robot_joints;
+  std::vector<std::string> gravity_joints;        // joints whose gravity load is cancelled
+  std::vector<std::string> labels;                // one per object
+  std::vector<Eigen::Vector3d> object_positions;  // world [m], cylinder centre
+  std::vector<std::pair<std::string, std::string>> holder_sites;  // site, its body
+};
+
+// Throws CellConfigError / UrdfError (std::invalid_argument) naming the file and key.
+CellAssembly AssembleCell(const CellConfig& config);
+
+// MuJoCo's contact and constraint-row capacities (nconmax, njmax) for a cell of `objects`
+// objects: they grow with the objects rather than being fixed (see cell_assembly.cc for why).
+int ContactCapacity(int objects);
+int ConstraintRowCapacity(int objects);
+
+// PNG bytes of the 8x8 grey image that stands in for every object texture in the physics model.
+std::vector<unsigned char> PlaceholderTexturePng();
+
+}  // namespace conchrc::twin
+
+#endif  // CONCHRC_TWIN_CELL_ASSEMBLY_H_
