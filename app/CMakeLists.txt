@@ -81,10 +81,15 @@ target_link_libraries(conchrc PRIVATE conchrc::evaluation)
 add_library(conchrc_bench_tools
   bench/process.cc
   bench/mujoco_samples.cc
+  bench/measurement.cc
+  bench/bench_report.cc
 )
 add_library(conchrc::bench_tools ALIAS conchrc_bench_tools)
-target_link_libraries(conchrc_bench_tools PUBLIC conchrc::options)
-target_sources(conchrc PRIVATE bench_command.cc bench/planning_bench.cc)
+target_link_libraries(conchrc_bench_tools PUBLIC conchrc::options nlohmann_json::nlohmann_json)
+# each benchmark in its own pair (app/bench/*_bench.h), the child runs they compare against
+target_sources(conchrc PRIVATE bench_command.cc bench/planning_bench.cc bench/machine_bench.cc
+                               bench/physics_bench.cc bench/render_bench.cc bench/memory_bench.cc
+                               bench/scenario_bench.cc bench/reference_runs.cc)
 target_link_libraries(conchrc PRIVATE conchrc::bench_tools)
 
 # Seeing a run (`conchrc run --video`, `conchrc view`): recording, overlay, tiling; a library so

@@ -24,7 +24,7 @@ target_compile_definitions(app_tests PRIVATE
 # `conchrc bench --quick` end to end, and the helpers bench runs MuJoCo's sample programs with.
 find_package(nlohmann_json REQUIRED)
 conchrc_add_test(app_bench_tests
-  SOURCES bench_test.cc
+  SOURCES bench_test.cc bench_report_test.cc
   LIBS conchrc::bench_tools nlohmann_json::nlohmann_json
 )
 add_dependencies(app_bench_tests conchrc)
