@@ -6,6 +6,8 @@ add_library(conchrc_planning
   model_builder.cc
   spec_validation.cc
   engine.cc
+  engine_costs.cc
+  cost_units.cc
   traversal.cc
   cost_forest.cc
   graph_source.cc

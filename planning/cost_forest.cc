@@ -9,8 +9,6 @@ namespace conchrc::planning {
 
 namespace {
 
-constexpr double kInfinityCost = std::numeric_limits<double>::infinity();
-
 // Calls fn(t) for every cost term t of V(a) (engine.h): the children of an unrefined arc; the
 // lower root and the children (substitution) or the unmapped children (additive) of a refined one.
 template <typename Fn>
@@ -172,27 +170,28 @@ std::size_t CostForest::MemoryBytes() const {
 // root met by reporting its refined arc solved, while an unmet node below it is dead) gets the
 // count that cancels its parent's; its parent never changes again (that lower graph is inactive
 // for good), so the pair stays exact.
-void LazyCosts::Reset(const CostForest& forest, const std::vector<double>& cost) {
+void LazyCosts::Reset(const CostForest& forest, const std::vector<CostUnits>& cost) {
   const std::size_t n = cost.size();
-  own_.assign(n, 0.0);
+  own_.assign(n, 0);
   own_count_.assign(n, 0);
-  sum_.assign(n + 1, 0.0);
+  sum_.assign(n + 1, 0);
   inf_.assign(n + 1, 0);
-  std::vector<double> finite(n, 0.0);  // per Euler position: the path's pair
+  std::vector<std::uint64_t> finite(n, 0);  // per Euler position: the path's pair
   std::vector<std::int32_t> infinite(n, 0);
   const std::vector<NodeId>& order = forest.order();
   for (std::size_t i = 0; i < n; ++i) {  // parents come before their children
     const NodeId v = order[i];
     const std::size_t vi = static_cast<std::size_t>(v);
     const NodeId p = forest.parent(v);
-    const double base_finite = p == kNone ? 0.0 : finite[static_cast<std::size_t>(forest.begin(p))];
+    const std::uint64_t base_finite =
+        p == kNone ? 0 : finite[static_cast<std::size_t>(forest.begin(p))];
     const std::int32_t base_count =
         p == kNone ? 0 : infinite[static_cast<std::size_t>(forest.begin(p))];
-    if (std::isinf(cost[vi])) {
-      own_[vi] = 0.0;
+    if (cost[vi] == kInfiniteUnits) {
+      own_[vi] = 0;
       own_count_[vi] = 1;
     } else {
-      own_[vi] = cost[vi] - base_finite;
+      own_[vi] = static_cast<std::uint64_t>(cost[vi]) - base_finite;
       own_count_[vi] = -base_count;
     }
     finite[i] = base_finite + own_[vi];
@@ -200,7 +199,7 @@ void LazyCosts::Reset(const CostForest& forest, const std::vector<double>& cost)
   }
   // Fenwick trees of the differences between consecutive positions, built in linear time
   for (std::size_t i = 1; i <= n; ++i) {
-    sum_[i] += finite[i - 1] - (i > 1 ? finite[i - 2] : 0.0);
+    sum_[i] += finite[i - 1] - (i > 1 ? finite[i - 2] : 0);
     inf_[i] += infinite[i - 1] - (i > 1 ? infinite[i - 2] : 0);
     const std::size_t up = i + (i & (~i + 1));
     if (up <= n) {
@@ -210,8 +209,8 @@ void LazyCosts::Reset(const CostForest& forest, const std::vector<double>& cost)
   }
 }
 
-std::pair<double, std::int32_t> LazyCosts::Path(const CostForest& forest, NodeId n) const {
-  double finite = 0.0;
+std::pair<std::uint64_t, std::int32_t> LazyCosts::Path(const CostForest& forest, NodeId n) const {
+  std::uint64_t finite = 0;
   std::int32_t infinite = 0;
   for (std::size_t i = static_cast<std::size_t>(forest.begin(n)) + 1; i > 0; i &= i - 1) {
     finite += sum_[i];
@@ -220,40 +219,40 @@ std::pair<double, std::int32_t> LazyCosts::Path(const CostForest& forest, NodeId
   return {finite, infinite};
 }
 
-double LazyCosts::Get(const CostForest& forest, NodeId n) const {
+CostUnits LazyCosts::Get(const CostForest& forest, NodeId n) const {
   const auto [finite, infinite] = Path(forest, n);
-  return infinite > 0 ? kInfinityCost : finite;
+  return infinite > 0 ? kInfiniteUnits : static_cast<CostUnits>(finite);
 }
 
-void LazyCosts::Add(std::size_t position, double finite, std::int32_t infinite) {
+void LazyCosts::Add(std::size_t position, std::uint64_t finite, std::int32_t infinite) {
   for (std::size_t i = position + 1; i < sum_.size(); i += i & (~i + 1)) {
     sum_[i] += finite;
     inf_[i] += infinite;
   }
 }
 
-void LazyCosts::Set(const CostForest& forest, NodeId x, double value) {
+void LazyCosts::Set(const CostForest& forest, NodeId x, CostUnits value) {
   const std::size_t xi = static_cast<std::size_t>(x);
   const NodeId p = forest.parent(x);
-  double own = 0.0;
+  std::uint64_t own = 0;
   std::int32_t count = 1;
-  if (!std::isinf(value)) {
+  if (value != kInfiniteUnits) {
     const auto [base_finite, base_count] =
-        p == kNone ? std::pair<double, std::int32_t>{0.0, 0} : Path(forest, p);
-    own = value - base_finite;
+        p == kNone ? std::pair<std::uint64_t, std::int32_t>{0, 0} : Path(forest, p);
+    own = static_cast<std::uint64_t>(value) - base_finite;
     count = -base_count;
   }
-  const double finite_delta = own - own_[xi];
+  const std::uint64_t finite_delta = own - own_[xi];
   const std::int32_t count_delta = count - own_count_[xi];
-  if (finite_delta == 0.0 && count_delta == 0) return;
+  if (finite_delta == 0 && count_delta == 0) return;
   own_[xi] = own;
   own_count_[xi] = count;
   Add(static_cast<std::size_t>(forest.begin(x)), finite_delta, count_delta);
-  Add(static_cast<std::size_t>(forest.end(x)), -finite_delta, -count_delta);
+  Add(static_cast<std::size_t>(forest.end(x)), std::uint64_t{0} - finite_delta, -count_delta);
 }
 
 std::size_t LazyCosts::MemoryBytes() const {
-  return (own_.capacity() + sum_.capacity()) * sizeof(double) +
+  return (own_.capacity() + sum_.capacity()) * sizeof(std::uint64_t) +
          (own_count_.capacity() + inf_.capacity()) * sizeof(std::int32_t);
 }
 

@@ -27,9 +27,9 @@
 //
 // Cost of an event: O((k + 1) log n) where k is the number of nodes whose F changes (the nodes the
 // event touches, the alternatives whose minimum may switch, and the boundary of each subtree), NOT
-// the number of ancestors whose R shifts. Values equal the from-scratch DP exactly for costs that
-// are integers (or sums exact in binary floating point); otherwise up to rounding of the reordered
-// sums, which is why the default engine keeps eager propagation (bit-identical, engine.h).
+// the number of ancestors whose R shifts. Values equal the from-scratch DP exactly: costs are
+// integers of 1e-6 (cost_units.h), and the Fenwick sums are taken modulo 2^64 (unsigned), which
+// is exact whenever the true value fits in 64 bits, as the engine's range check guarantees.
 #ifndef CONCHRC_PLANNING_COST_FOREST_H_
 #define CONCHRC_PLANNING_COST_FOREST_H_
 
@@ -38,6 +38,7 @@
 #include <utility>
 #include <vector>
 
+#include "planning/cost_units.h"
 #include "planning/model.h"
 
 namespace conchrc::planning {
@@ -115,19 +116,20 @@ class CostForest {
 // (three vectors), so Engine copies stay cheap "what if" states.
 class LazyCosts {
  public:
-  // Sets every node's R (cost[n]; +infinity allowed) for the given forest.
-  void Reset(const CostForest& forest, const std::vector<double>& cost);
-  double Get(const CostForest& forest, NodeId n) const;
+  // Sets every node's R (cost[n]; kInfiniteUnits allowed) for the given forest.
+  void Reset(const CostForest& forest, const std::vector<CostUnits>& cost);
+  CostUnits Get(const CostForest& forest, NodeId n) const;
   // Sets F(x) so that R(x) becomes `value` (R of x's tree parent unchanged); the subtree shifts.
-  void Set(const CostForest& forest, NodeId x, double value);
+  void Set(const CostForest& forest, NodeId x, CostUnits value);
   std::size_t MemoryBytes() const;
 
  private:
-  std::pair<double, std::int32_t> Path(const CostForest& forest, NodeId n) const;
-  void Add(std::size_t position, double finite, std::int32_t infinite);
-  std::vector<double> own_;              // F per node: finite part
+  // finite parts in wrapping unsigned arithmetic (exact modulo 2^64, see above)
+  std::pair<std::uint64_t, std::int32_t> Path(const CostForest& forest, NodeId n) const;
+  void Add(std::size_t position, std::uint64_t finite, std::int32_t infinite);
+  std::vector<std::uint64_t> own_;       // F per node: finite part
   std::vector<std::int32_t> own_count_;  // F per node: infinite count (see cost_forest.cc)
-  std::vector<double> sum_;              // Fenwick tree (1-based) of the finite parts
+  std::vector<std::uint64_t> sum_;       // Fenwick tree (1-based) of the finite parts
   std::vector<std::int32_t> inf_;        // Fenwick tree (1-based) of the infinite counts
 };
 

@@ -55,11 +55,15 @@
 //  minimum-cost solution graph of an AND/OR DAG, which is NP-hard; SelectedPath() reports the
 //  distinct-element cost of the path the engine follows. Unfeasibility that only arises later
 //  (two arcs that will share a child when both become feasible) is not anticipated by R.
-//  R is updated incrementally after each event: only nodes whose inputs changed are recomputed,
-//  in topological order, and propagation stops where R does not change. Incremental values are
-//  bit-identical to CostsFromScratch() (same arithmetic in the same order). With
-//  EngineOptions::lazy_costs, R is kept in a shift forest instead (cost_forest.h): an event that
-//  shifts a whole chain costs O(log n), not one recomputation per ancestor.
+//  Costs are exact integers of 1e-6 (cost_units.h): a file's costs must be representable so (else
+//  the load is refused, file:line), a cost hook's answers are rounded to 1e-6, and sums are exact
+//  in any order. R is kept by default in a shift forest (cost_forest.h, EngineOptions::lazy_costs):
+//  an event that shifts a whole chain of ancestors costs O(log n), not one recomputation per
+//  ancestor. With lazy_costs off, only nodes whose inputs changed are recomputed, in topological
+//  order, and propagation stops where R does not change. Either way the values are exactly
+//  CostsFromScratch(), and the best arcs are the same (the first cheapest in in_arcs order).
+//  Every recomputation of all costs (construction, SetActionCostFn, RefreshCosts) first checks a
+//  bound on |R| over all states; beyond cost_units.h's range it throws CostRangeError.
 #ifndef CONCHRC_PLANNING_ENGINE_H_
 #define CONCHRC_PLANNING_ENGINE_H_
 
@@ -73,6 +77,7 @@
 #include <vector>
 
 #include "planning/cost_forest.h"
+#include "planning/cost_units.h"
 #include "planning/model.h"
 
 namespace conchrc::planning {
@@ -129,10 +134,9 @@ struct EngineOptions {
   bool meet_parent_on_solve = false;
   // Keep R lazily in a shift forest (cost_forest.h): an event costs O(k log n) for the k nodes
   // whose cost changes other than by a shift of their whole alternative set, instead of one
-  // recomputation per ancestor whose R changes. Exact for integer costs; otherwise equal to
-  // CostsFromScratch() up to rounding of reordered sums (the default keeps eager propagation,
-  // bit-identical, so the scenario's choices never depend on rounding).
-  bool lazy_costs = false;
+  // recomputation per ancestor whose R changes. Off: eager propagation (one recomputation per
+  // changed node; no forest to build at load). Both are exact (integer costs, cost_units.h).
+  bool lazy_costs = true;
 };
 
 // Action cost per agent: return nullopt to use the model's cost. Used for allocation and for R.
@@ -168,26 +172,31 @@ class Engine {
   std::int64_t feasible_count() const { return state_.total_feasible; }
 
   // Remaining cost R(n) (see the header comment).
-  double remaining_cost(NodeId n) const {
+  double remaining_cost(NodeId n) const { return CostOf(remaining_units(n)); }
+  // The same in exact units of 1e-6 (cost_units.h; kInfiniteUnits for +infinity).
+  CostUnits remaining_units(NodeId n) const {
     return forest_ ? lazy_.Get(*forest_, n) : cost_[Index(n)];
   }
   // The model's remaining cost: the sum of R(root) over the top-level graph instances (the
   // concurrent graphs and the termination layer), each graph's own work counted once.
   double remaining_cost() const;
+  CostUnits remaining_units() const;
   // The arc the cheapest derivation uses into n (kNone if met, fed by a solved arc, or a leaf).
   // (kNone when R(n) is +infinity: no arc leads anywhere; with lazy costs a node whose R became
   // infinite by a shift keeps a stale best_ entry, never read.)
   ArcId best_arc(NodeId n) const {
-    return remaining_cost(n) == kInfinity ? kNone : best_[Index(n)];
+    return remaining_units(n) == kInfiniteUnits ? kNone : best_[Index(n)];
   }
   double ActionCost(ActionId action, AgentId agent) const;
   // c(h) + remaining action costs (not children); 0 for a refined arc when costs substitute.
   double RemainingArcCost(ArcId arc) const;
+  CostUnits RemainingArcUnits(ArcId arc) const;
 
   // (What the cheapest path suggests next, and the path itself: planning/traversal.h.)
 
-  // Cost hook: replaces the model's action costs; recomputes every cost. Call RefreshCosts() when
-  // the hook's answers change (e.g. new simulator predictions).
+  // Cost hook: replaces the model's action costs (rounded to 1e-6, cost_units.h); recomputes
+  // every cost (CostRangeError, and the previous hook kept, when they leave the range). Call
+  // RefreshCosts() when the hook's answers change (e.g. new simulator predictions).
   void SetActionCostFn(ActionCostFn fn);
   void RefreshCosts();
   // Costs recomputed from scratch for the current state (tests compare them to the incremental).
@@ -215,9 +224,10 @@ class Engine {
   std::string WhyNodeNotFeasible(NodeId n) const;
   std::string WhyArcNotFeasible(ArcId a) const;
   template <typename Cost>
-  double ArcValue(ArcId a, const Cost& cost) const;
+  CostUnits ArcValue(ArcId a, const Cost& cost) const;
   template <typename Cost>
-  double ComputeCost(NodeId n, const Cost& cost, ArcId* best) const;
+  CostUnits ComputeCost(NodeId n, const Cost& cost, ArcId* best) const;
+  void CheckCostRange() const;
   void MarkCostDirty(NodeId n);
   void PropagateCosts();
   void PropagateLazyCosts();
@@ -225,7 +235,7 @@ class Engine {
   std::shared_ptr<const Model> model_;
   EngineOptions options_;
   State state_;
-  std::vector<double> cost_;  // eager costs (empty meaning when forest_ is set: see lazy_)
+  std::vector<CostUnits> cost_;  // eager costs (empty when forest_ is set: see lazy_)
   std::vector<ArcId> best_;
   std::shared_ptr<const CostForest> forest_;  // set with EngineOptions::lazy_costs
   LazyCosts lazy_;

@@ -8,6 +8,8 @@
 #include <unordered_set>
 #include <utility>
 
+#include "planning/cost_units.h"
+
 namespace conchrc::planning::internal {
 
 std::string Where(const SourceLocation& where) {
@@ -23,6 +25,15 @@ void CheckName(const std::string& name, const char* what, const SourceLocation& 
     throw GraphError(where, std::string(what) + " name '" + name +
                                 "' must not contain '/', '\"' or a line break");
   }
+}
+
+void CheckCost(double cost, const std::string& what, const SourceLocation& where) {
+  if (ExactUnits(cost)) return;
+  std::ostringstream out;
+  out.precision(17);
+  out << what << " " << cost << " cannot be kept exactly: costs are whole numbers of 1e-6 (at "
+      << "most 6 decimals) of magnitude at most " << kMaxCost << " (planning/cost_units.h)";
+  throw GraphError(where, out.str());
 }
 
 SpecIndex IndexSpecs(const ModelSpec& spec) {
@@ -46,6 +57,7 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
   for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
     const NodeSpec& node = graph.nodes[i];
     CheckName(node.name, "node", node.where);
+    CheckCost(node.cost, "node '" + node.name + "': cost", node.where);
     if (!node_index.emplace(node.name, static_cast<int>(i)).second) {
       throw GraphError(
           node.where,
@@ -73,6 +85,7 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
   for (std::size_t a = 0; a < graph.arcs.size(); ++a) {
     const ArcSpec& arc = graph.arcs[a];
     CheckName(arc.name, "hyper-arc", arc.where);
+    CheckCost(arc.cost, "hyper-arc '" + arc.name + "': cost", arc.where);
     if (!arc_names.insert(arc.name).second) {
       throw GraphError(arc.where,
                        "duplicate hyper-arc '" + arc.name + "' in graph '" + graph.name + "'");
@@ -111,6 +124,7 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
     for (std::size_t i = 0; i < arc.actions.size(); ++i) {
       const ActionSpec& action = arc.actions[i];
       CheckName(action.name, "action", action.where);
+      CheckCost(action.cost, "action '" + action.name + "': cost", action.where);
       if (!action_index.emplace(action.name, static_cast<int>(i)).second) {
         throw GraphError(action.where,
                          "hyper-arc '" + arc.name + "': duplicate action '" + action.name + "'");
@@ -138,7 +152,8 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
           throw GraphError(action.where,
                            "action '" + action.name + "': cost for unknown agent '" + agent + "'");
         }
-        (void)cost;
+        CheckCost(cost, "action '" + action.name + "': cost for agent '" + agent + "'",
+                  action.where);
       }
     }
     for (const ActionSpec& action : arc.actions) {

@@ -5,6 +5,7 @@ conchrc_add_test(planning_tests
     text_format_test.cc
     yaml_format_test.cc
     engine_test.cc
+    cost_units_test.cc
     traversal_test.cc
     inspection_test.cc
     property_test.cc

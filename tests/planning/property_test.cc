@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <memory>
@@ -241,19 +242,29 @@ TEST(Property, LargerRandomGraphsIncrementalEqualsScratch) {
   }
 }
 
-// ---- lazy costs (EngineOptions::lazy_costs, cost_forest.h): the same random events applied to an
-// eager and a lazy engine; after each, the lazy costs equal the costs from scratch exactly (the
-// generators' costs are integers), and both engines agree on every best arc and suggestion.
-void PlayLazy(const ModelSpec& spec, std::uint64_t seed, bool meet_parent, int steps = 400) {
+// ---- lazy costs (EngineOptions::lazy_costs, the default; cost_forest.h): the same random events
+// applied to an eager and a lazy engine; after each, both engines' costs equal the costs from
+// scratch exactly (integer units of 1e-6, cost_units.h, whatever the costs' decimals), and both
+// agree on every best arc and suggestion. A cost hook, when given, answers with arbitrary doubles
+// (rounded to units on entry, as a simulator's predictions are).
+void PlayLazy(const ModelSpec& spec, std::uint64_t seed, bool meet_parent, int steps = 400,
+              ActionCostFn hook = nullptr) {
   const auto model = std::make_shared<const Model>(BuildModel(spec));
   Engine eager(model, EngineOptions{meet_parent, false});
   Engine lazy(model, EngineOptions{meet_parent, true});
+  if (hook) {
+    eager.SetActionCostFn(hook);
+    lazy.SetActionCostFn(hook);
+  }
   std::mt19937_64 rng(seed);
   auto check = [&]() {
     const std::vector<double> scratch = lazy.CostsFromScratch();
     for (NodeId n = 0; n < static_cast<NodeId>(model->nodes().size()); ++n) {
       ASSERT_EQ(lazy.remaining_cost(n), scratch[static_cast<std::size_t>(n)])
           << model->QualifiedName(n);
+      ASSERT_EQ(eager.remaining_cost(n), scratch[static_cast<std::size_t>(n)])
+          << model->QualifiedName(n);
+      ASSERT_EQ(lazy.remaining_units(n), eager.remaining_units(n)) << model->QualifiedName(n);
       ASSERT_EQ(lazy.best_arc(n), eager.best_arc(n)) << model->QualifiedName(n);
     }
     ASSERT_EQ(lazy.remaining_cost(), eager.remaining_cost());
@@ -314,6 +325,45 @@ TEST(Property, LazyCostsOnDeepRandomChains) {
     PlayLazy(RandomModel(options, 7000 + seed), seed, seed % 3 == 0, 600);
     if (HasFatalFailure()) return;
   }
+}
+
+// Every cost c of a generated spec becomes the decimal (10 c + 7) / 100 (0.07, 0.17, ...): none
+// is a binary fraction, so sums of doubles in another order would round differently.
+ModelSpec WithDecimalCosts(ModelSpec spec) {
+  const auto decimal = [](double c) { return (10.0 * c + 7.0) / 100.0; };
+  for (GraphSpec& graph : spec.graphs) {
+    for (NodeSpec& node : graph.nodes) node.cost = decimal(node.cost);
+    for (ArcSpec& arc : graph.arcs) {
+      arc.cost = decimal(arc.cost);
+      for (ActionSpec& action : arc.actions) {
+        action.cost = decimal(action.cost);
+        for (auto& [agent, cost] : action.agent_costs) cost = decimal(cost);
+      }
+    }
+  }
+  return spec;
+}
+
+TEST(Property, LazyCostsAreExactWithDecimalCostsAndAHooksArbitraryDoubles) {
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    RandomGraphOptions options;
+    options.nodes = seed < 20 ? 8 + static_cast<int>(seed) : 200 + static_cast<int>(seed * 5);
+    options.window = seed < 20 ? 0 : 2;
+    options.max_children = seed < 20 ? 3 : 1;
+    options.lower_probability = seed % 3 == 0 ? 0.0 : 0.3;
+    options.max_actions = 2;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    ActionCostFn hook;
+    if (seed % 2 == 1) {
+      hook = [](const Model&, ActionId action, AgentId) -> std::optional<double> {
+        return std::sqrt(2.0 + action) / 3.0;  // irrational: rounded to 1e-6 on entry
+      };
+    }
+    PlayLazy(WithDecimalCosts(RandomModel(options, 11000 + seed)), seed, seed % 4 == 0, 400, hook);
+    if (HasFatalFailure()) return;
+  }
+  PlayLazy(WithDecimalCosts(TableAssembly(40)), 1, true);
+  PlayLazy(WithDecimalCosts(DeepHierarchy(30, 4)), 2, false);
 }
 
 TEST(Property, LazyCostsOnGeneratedShapes) {
