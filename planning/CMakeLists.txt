@@ -8,6 +8,7 @@ add_library(conchrc_planning
   engine.cc
   engine_costs.cc
   cost_units.cc
+  name_index.cc
   traversal.cc
   cost_forest.cc
   graph_source.cc

@@ -142,21 +142,38 @@ GraphSpec RandomGraph(const RandomGraphOptions& options, std::mt19937_64& rng,
     graph.nodes.push_back(MakeNode("n" + std::to_string(i), uniform(0, options.max_cost)));
   std::vector<int> used(static_cast<std::size_t>(n), 0);
   std::vector<std::vector<int>> arcs_of(static_cast<std::size_t>(n));
+  // bounded sharing: the distinct parents of each node so far (max_parents > 0)
+  std::vector<int> parents(static_cast<std::size_t>(n), 0),
+      last_parent(static_cast<std::size_t>(n), -1);
+  const auto free_for = [&](int c, int i) {
+    return options.max_parents <= 0 || last_parent[static_cast<std::size_t>(c)] == i ||
+           parents[static_cast<std::size_t>(c)] < options.max_parents;
+  };
   for (int i = leaves; i < n; ++i) {
     const int count = uniform(1, std::max(1, options.max_arcs_per_node));
     for (int k = 0; k < count; ++k) {
       const int lo = options.window > 0 ? std::max(0, i - options.window) : 0;
-      const int want = uniform(1, std::max(1, std::min(options.max_children, i - lo)));
       std::vector<int> pool;
-      for (int c = lo; c < i; ++c) pool.push_back(c);
+      for (int c = lo; c < i; ++c)
+        if (free_for(c, i)) pool.push_back(c);
+      if (pool.empty() && i + 1 == n) {
+        for (int c = lo; c < i; ++c) pool.push_back(c);  // the root shares rather than be a leaf
+      }
+      if (pool.empty()) break;  // (bounded sharing) nothing free: i stays a leaf
+      const int want =
+          uniform(1, std::max(1, std::min(options.max_children, static_cast<int>(pool.size()))));
       std::shuffle(pool.begin(), pool.end(), rng);
       ArcSpec arc =
           MakeArc("h" + std::to_string(graph.arcs.size()), {},
                   graph.nodes[static_cast<std::size_t>(i)].name, uniform(0, options.max_cost));
       for (int c = 0; c < want; ++c) {
-        arc.children.push_back(
-            graph.nodes[static_cast<std::size_t>(pool[static_cast<std::size_t>(c)])].name);
-        used[static_cast<std::size_t>(pool[static_cast<std::size_t>(c)])] = 1;
+        const std::size_t child = static_cast<std::size_t>(pool[static_cast<std::size_t>(c)]);
+        arc.children.push_back(graph.nodes[child].name);
+        used[child] = 1;
+        if (last_parent[child] != i) {
+          last_parent[child] = i;
+          ++parents[child];
+        }
       }
       arcs_of[static_cast<std::size_t>(i)].push_back(static_cast<int>(graph.arcs.size()));
       graph.arcs.push_back(std::move(arc));
@@ -165,7 +182,8 @@ GraphSpec RandomGraph(const RandomGraphOptions& options, std::mt19937_64& rng,
   // every node but the root is a child of some arc into a later node
   for (int v = 0; v + 1 < n; ++v) {
     if (used[static_cast<std::size_t>(v)]) continue;
-    const int u = uniform(std::max(v + 1, leaves), n - 1);
+    int u = uniform(std::max(v + 1, leaves), n - 1);
+    while (arcs_of[static_cast<std::size_t>(u)].empty()) ++u;  // (bounded sharing: leaves)
     const std::vector<int>& choices = arcs_of[static_cast<std::size_t>(u)];
     ArcSpec& arc = graph.arcs[static_cast<std::size_t>(
         choices[static_cast<std::size_t>(uniform(0, static_cast<int>(choices.size()) - 1))])];

@@ -39,6 +39,12 @@ struct RandomGraphOptions {
   int max_actions = 0;             // actions per arc in [0, max_actions], each with a cost
   double lower_probability = 0.0;  // chance that a one-child arc is refined by a random lower graph
   int lower_nodes = 4;
+  // Bounded sharing: a node is a child of arcs into at most this many distinct parents (0 = any
+  // number). With 1, the OR alternatives of one parent may share children but no node is needed
+  // twice by one derivation, so every remaining cost stays below the sum of all costs (with AND-
+  // sharing the per-use costs of engine.h grow geometrically with the depth). A node whose window
+  // has no free node left gets no arc (it becomes a leaf); the root always gets one.
+  int max_parents = 0;
 };
 
 // A random single top-level graph (possibly with random lower graphs): leaves first, every node

@@ -32,27 +32,26 @@ namespace {
 // Finds `name` (unqualified, or "graph/name") among ids [first, end) of each graph: the short
 // index answers unique names at once; an ambiguous one is looked up in the named graph's range.
 template <typename Items, typename Range>
-std::int32_t Lookup(const Model& model, const Items& items,
-                    const std::unordered_map<std::string_view, std::int32_t>& short_names,
+std::int32_t Lookup(const Model& model, const Items& items, const NameIndex& short_names,
                     std::string_view name, bool* ambiguous, Range&& range) {
   if (ambiguous != nullptr) *ambiguous = false;
   const std::size_t slash = name.find('/');
   if (slash == std::string_view::npos) {
-    const auto it = short_names.find(name);
-    if (it == short_names.end()) return kNone;
-    if (it->second == kAmbiguous) {
+    const std::int32_t* it = short_names.Find(name);
+    if (it == nullptr) return kNone;
+    if (*it == kAmbiguous) {
       if (ambiguous != nullptr) *ambiguous = true;
       return kNone;
     }
-    return it->second;
+    return *it;
   }
   const GraphId g = model.FindGraph(name.substr(0, slash));
   const std::string_view item = name.substr(slash + 1);
   if (g == kNone) return kNone;
   const auto [first, end] = range(model.graph(g));
-  const auto it = short_names.find(item);
-  if (it == short_names.end()) return kNone;
-  if (it->second != kAmbiguous) return it->second >= first && it->second < end ? it->second : kNone;
+  const std::int32_t* it = short_names.Find(item);
+  if (it == nullptr) return kNone;
+  if (*it != kAmbiguous) return *it >= first && *it < end ? *it : kNone;
   for (std::int32_t i = first; i < end; ++i)
     if (items[static_cast<std::size_t>(i)].name == item) return i;
   return kNone;
@@ -85,17 +84,17 @@ Model& Model::operator=(const Model& other) {
 }
 
 void Model::IndexNames() {
-  node_by_short_.clear();
-  arc_by_short_.clear();
-  node_by_short_.reserve(nodes_.size());
-  arc_by_short_.reserve(arcs_.size());
+  node_by_short_.Clear();
+  arc_by_short_.Clear();
+  node_by_short_.Reserve(nodes_.size());
+  arc_by_short_.Reserve(arcs_.size());
   for (NodeId v = 0; v < static_cast<NodeId>(nodes_.size()); ++v) {
-    auto [it, inserted] = node_by_short_.emplace(nodes_[static_cast<std::size_t>(v)].name, v);
-    if (!inserted) it->second = kAmbiguous;
+    auto [it, inserted] = node_by_short_.Emplace(nodes_[static_cast<std::size_t>(v)].name, v);
+    if (!inserted) *it = kAmbiguous;
   }
   for (ArcId a = 0; a < static_cast<ArcId>(arcs_.size()); ++a) {
-    auto [it, inserted] = arc_by_short_.emplace(arcs_[static_cast<std::size_t>(a)].name, a);
-    if (!inserted) it->second = kAmbiguous;
+    auto [it, inserted] = arc_by_short_.Emplace(arcs_[static_cast<std::size_t>(a)].name, a);
+    if (!inserted) *it = kAmbiguous;
   }
 }
 

@@ -32,6 +32,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "planning/name_index.h"
+
 namespace conchrc::planning {
 
 using NodeId = std::int32_t;
@@ -287,8 +289,8 @@ class Model {
   void IndexNames();
   // Unqualified names (kNone - 1 marks ambiguity); the keys view nodes_[i].name and
   // arcs_[i].name. A qualified "graph/name" is found through graph_by_name_ and the graph's range.
-  std::unordered_map<std::string_view, NodeId> node_by_short_;
-  std::unordered_map<std::string_view, ArcId> arc_by_short_;
+  NameIndex node_by_short_;
+  NameIndex arc_by_short_;
   std::unordered_map<std::string, GraphId> graph_by_name_;
   std::unordered_map<std::string, AgentId> agent_by_name_;
 };

@@ -31,6 +31,19 @@ class ModelBuilder {
     model_.name_ = spec_.name;
     model_.refined_arc_cost_ = spec_.refined_arc_cost;
     ValidateModelLevel();
+    {  // room for one instance of every spec (exact for flat models): no regrowth of big arrays
+      std::size_t nodes = 0, arcs = 0, actions = 0;
+      for (const GraphSpec& graph : spec_.graphs) {
+        const std::size_t copies =
+            graph.per_object ? static_cast<std::size_t>(model_.objects_) : std::size_t{1};
+        nodes += copies * graph.nodes.size();
+        arcs += copies * graph.arcs.size();
+        for (const ArcSpec& arc : graph.arcs) actions += copies * arc.actions.size();
+      }
+      model_.nodes_.reserve(nodes + spec_.graphs.size() + 1);
+      model_.arcs_.reserve(arcs + 1);
+      model_.actions_.reserve(actions);
+    }
     for (const AgentSpec& agent : spec_.agents) {
       model_.agent_by_name_[agent.name] = static_cast<AgentId>(model_.agents_.size());
       model_.agents_.push_back(Agent{agent.name, agent.human, agent.capabilities});
@@ -313,11 +326,12 @@ class ModelBuilder {
       arc.first_action = static_cast<ActionId>(model_.actions_.size());
       arc.action_count = static_cast<int>(spec_arc.actions.size());
       const ArcId aid = static_cast<ArcId>(model_.arcs_.size());
-      std::unordered_map<std::string, int> index;
-      if (!spec_arc.actions.empty()) {
-        for (std::size_t i = 0; i < spec_arc.actions.size(); ++i)
-          index[spec_arc.actions[i].name] = static_cast<int>(i);
-      }
+      // (`after` names were checked by the validation: a linear search finds each)
+      const auto index_of = [&](const std::string& name) {
+        int found = 0;
+        while (spec_arc.actions[static_cast<std::size_t>(found)].name != name) ++found;
+        return found;
+      };
       for (std::size_t i = 0; i < spec_arc.actions.size(); ++i) {
         const ActionSpec& s = spec_arc.actions[i];
         Action action;
@@ -347,7 +361,7 @@ class ModelBuilder {
           action.agent_costs.push_back(it == s.agent_costs.end() ? s.cost : it->second);
         }
         if (s.has_after) {
-          for (const std::string& before : s.after) action.predecessors.push_back(index[before]);
+          for (const std::string& before : s.after) action.predecessors.push_back(index_of(before));
         } else if (i > 0) {
           action.predecessors.push_back(static_cast<int>(i) - 1);
         }
@@ -512,6 +526,17 @@ class ModelBuilder {
       node.in_arcs.clear();
       node.out_arcs.clear();
       node.mirrors.clear();
+    }
+    {  // exact sizes first: one allocation per list
+      std::vector<std::pair<int, int>> counts(m.nodes_.size(), {0, 0});
+      for (const Arc& arc : m.arcs_) {
+        ++counts[static_cast<std::size_t>(arc.parent)].first;
+        for (NodeId c : arc.children) ++counts[static_cast<std::size_t>(c)].second;
+      }
+      for (std::size_t v = 0; v < m.nodes_.size(); ++v) {
+        m.nodes_[v].in_arcs.reserve(static_cast<std::size_t>(counts[v].first));
+        m.nodes_[v].out_arcs.reserve(static_cast<std::size_t>(counts[v].second));
+      }
     }
     for (ArcId a = 0; a < static_cast<ArcId>(m.arcs_.size()); ++a) {
       const Arc& arc = m.arcs_[static_cast<std::size_t>(a)];

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "planning/cost_units.h"
+#include "planning/name_index.h"
 
 namespace conchrc::planning::internal {
 
@@ -27,11 +28,13 @@ void CheckName(const std::string& name, const char* what, const SourceLocation& 
   }
 }
 
-void CheckCost(double cost, const std::string& what, const SourceLocation& where) {
+void CheckCost(double cost, const char* kind, const std::string& name, const SourceLocation& where,
+               const std::string& agent) {
   if (ExactUnits(cost)) return;
   std::ostringstream out;
   out.precision(17);
-  out << what << " " << cost << " cannot be kept exactly: costs are whole numbers of 1e-6 (at "
+  out << kind << " '" << name << "': cost" << (agent.empty() ? "" : " for agent '" + agent + "'")
+      << " " << cost << " cannot be kept exactly: costs are whole numbers of 1e-6 (at "
       << "most 6 decimals) of magnitude at most " << kMaxCost << " (planning/cost_units.h)";
   throw GraphError(where, out.str());
 }
@@ -52,25 +55,25 @@ const GraphSpec* FindSpec(const SpecIndex& index, const std::string& name) {
 int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const GraphSpec& graph,
                       std::vector<std::string>* warnings, ResolvedArcs* resolved) {
   CheckName(graph.name, "graph", graph.where);
-  std::unordered_map<std::string_view, int> node_index;
-  node_index.reserve(graph.nodes.size());
+  NameIndex node_index;
+  node_index.Reserve(graph.nodes.size());
   for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
     const NodeSpec& node = graph.nodes[i];
     CheckName(node.name, "node", node.where);
-    CheckCost(node.cost, "node '" + node.name + "': cost", node.where);
-    if (!node_index.emplace(node.name, static_cast<int>(i)).second) {
-      throw GraphError(
-          node.where,
-          "duplicate node '" + node.name + "' in graph '" + graph.name + "' (first at " +
-              Where(graph.nodes[static_cast<std::size_t>(node_index[node.name])].where) + ")");
+    CheckCost(node.cost, "node", node.name, node.where);
+    const auto [first, inserted] = node_index.Emplace(node.name, static_cast<int>(i));
+    if (!inserted) {
+      throw GraphError(node.where, "duplicate node '" + node.name + "' in graph '" + graph.name +
+                                       "' (first at " +
+                                       Where(graph.nodes[static_cast<std::size_t>(*first)].where) +
+                                       ")");
     }
   }
   if (graph.nodes.empty()) throw GraphError(graph.where, "graph '" + graph.name + "' has no nodes");
   const int n = static_cast<int>(graph.nodes.size());
-  std::vector<std::vector<int>> in(static_cast<std::size_t>(n)), out(static_cast<std::size_t>(n));
   std::vector<int> is_child(static_cast<std::size_t>(n), kNone);
-  std::unordered_set<std::string_view> arc_names;
-  arc_names.reserve(graph.arcs.size());
+  NameIndex arc_names;
+  arc_names.Reserve(graph.arcs.size());
   std::vector<int>& arc_parent = resolved->parent;
   std::vector<int>& child_begin = resolved->child_begin;
   std::vector<int>& all_children = resolved->children;
@@ -85,47 +88,58 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
   for (std::size_t a = 0; a < graph.arcs.size(); ++a) {
     const ArcSpec& arc = graph.arcs[a];
     CheckName(arc.name, "hyper-arc", arc.where);
-    CheckCost(arc.cost, "hyper-arc '" + arc.name + "': cost", arc.where);
-    if (!arc_names.insert(arc.name).second) {
+    CheckCost(arc.cost, "hyper-arc", arc.name, arc.where);
+    if (!arc_names.Emplace(arc.name, 0).second) {
       throw GraphError(arc.where,
                        "duplicate hyper-arc '" + arc.name + "' in graph '" + graph.name + "'");
     }
-    auto parent = node_index.find(arc.parent);
-    if (parent == node_index.end()) {
+    const int* parent = node_index.Find(arc.parent);
+    if (parent == nullptr) {
       throw GraphError(arc.where, "hyper-arc '" + arc.name + "': unknown parent node '" +
                                       arc.parent + "' in graph '" + graph.name + "'");
     }
-    arc_parent[a] = parent->second;
+    arc_parent[a] = *parent;
     if (arc.children.empty()) {
       throw GraphError(arc.where, "hyper-arc '" + arc.name + "' has no children");
     }
     for (std::size_t c = 0; c < arc.children.size(); ++c) {
       const SourceLocation& where = c < arc.child_where.size() ? arc.child_where[c] : arc.where;
-      auto child = node_index.find(arc.children[c]);
-      if (child == node_index.end()) {
+      const int* child = node_index.Find(arc.children[c]);
+      if (child == nullptr) {
         throw GraphError(where, "hyper-arc '" + arc.name + "': unknown child node '" +
                                     arc.children[c] + "' in graph '" + graph.name + "'");
       }
-      if (std::find(all_children.begin() + child_begin[a], all_children.end(), child->second) !=
+      if (std::find(all_children.begin() + child_begin[a], all_children.end(), *child) !=
           all_children.end()) {
         throw GraphError(
             where, "hyper-arc '" + arc.name + "' lists child '" + arc.children[c] + "' twice");
       }
-      all_children.push_back(child->second);
-      is_child[static_cast<std::size_t>(child->second)] = static_cast<int>(a);
-      out[static_cast<std::size_t>(child->second)].push_back(static_cast<int>(a));
+      all_children.push_back(*child);
+      is_child[static_cast<std::size_t>(*child)] = static_cast<int>(a);
     }
     child_begin[a + 1] = static_cast<int>(all_children.size());
-    in[static_cast<std::size_t>(parent->second)].push_back(static_cast<int>(a));
 
     // Actions and precedence.
     if (arc.actions.empty() && arc.lower.empty()) continue;
-    std::unordered_map<std::string, int> action_index;
+    // names -> index: a linear search for the usual handful of actions, a map beyond
+    std::unordered_map<std::string_view, int> action_map;
+    const bool use_map = arc.actions.size() > 16;
+    const auto action_index = [&](const std::string& name) {
+      if (use_map) {
+        const auto it = action_map.find(name);
+        return it == action_map.end() ? -1 : it->second;
+      }
+      for (std::size_t i = 0; i < arc.actions.size(); ++i)
+        if (arc.actions[i].name == name) return static_cast<int>(i);
+      return -1;
+    };
     for (std::size_t i = 0; i < arc.actions.size(); ++i) {
       const ActionSpec& action = arc.actions[i];
       CheckName(action.name, "action", action.where);
-      CheckCost(action.cost, "action '" + action.name + "': cost", action.where);
-      if (!action_index.emplace(action.name, static_cast<int>(i)).second) {
+      CheckCost(action.cost, "action", action.name, action.where);
+      const bool duplicate = use_map ? !action_map.emplace(action.name, static_cast<int>(i)).second
+                                     : action_index(action.name) != static_cast<int>(i);
+      if (duplicate) {
         throw GraphError(action.where,
                          "hyper-arc '" + arc.name + "': duplicate action '" + action.name + "'");
       }
@@ -152,21 +166,21 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
           throw GraphError(action.where,
                            "action '" + action.name + "': cost for unknown agent '" + agent + "'");
         }
-        CheckCost(cost, "action '" + action.name + "': cost for agent '" + agent + "'",
-                  action.where);
+        CheckCost(cost, "action", action.name, action.where, agent);
       }
     }
     for (const ActionSpec& action : arc.actions) {
       for (const std::string& before : action.after) {
-        if (!action_index.contains(before)) {
+        if (action_index(before) < 0) {
           throw GraphError(action.where, "action '" + action.name + "': 'after' names unknown " +
                                              "action '" + before + "' of hyper-arc '" + arc.name +
                                              "'");
         }
       }
     }
-    // precedence cycle check (Kahn)
-    {
+    // precedence cycle check (Kahn; a list without `after` is a total order, no cycle)
+    if (std::any_of(arc.actions.begin(), arc.actions.end(),
+                    [](const ActionSpec& action) { return action.has_after; })) {
       const std::size_t k = arc.actions.size();
       std::vector<int> indegree(k, 0);
       std::vector<std::vector<int>> next(k);
@@ -174,7 +188,7 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
         const ActionSpec& action = arc.actions[i];
         if (action.has_after) {
           for (const std::string& before : action.after) {
-            next[static_cast<std::size_t>(action_index[before])].push_back(static_cast<int>(i));
+            next[static_cast<std::size_t>(action_index(before))].push_back(static_cast<int>(i));
             ++indegree[i];
           }
         } else if (i > 0) {
@@ -222,13 +236,48 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
     }
   }
 
+  // The arcs into and out of each node as flat arrays (CSR, in arc order): one allocation each,
+  // not one per node.
+  std::vector<int> in_begin(static_cast<std::size_t>(n) + 1, 0), out_begin = in_begin;
+  for (std::size_t a = 0; a < graph.arcs.size(); ++a) {
+    ++in_begin[static_cast<std::size_t>(arc_parent[a]) + 1];
+    for (int c : arc_children(a)) ++out_begin[static_cast<std::size_t>(c) + 1];
+  }
+  for (std::size_t v = 0; v < static_cast<std::size_t>(n); ++v) {
+    in_begin[v + 1] += in_begin[v];
+    out_begin[v + 1] += out_begin[v];
+  }
+  std::vector<int> in_list(static_cast<std::size_t>(in_begin.back()));
+  std::vector<int> out_list(static_cast<std::size_t>(out_begin.back()));
+  {
+    std::vector<int> in_fill(in_begin.begin(), in_begin.end() - 1);
+    std::vector<int> out_fill(out_begin.begin(), out_begin.end() - 1);
+    for (std::size_t a = 0; a < graph.arcs.size(); ++a) {
+      in_list[static_cast<std::size_t>(in_fill[static_cast<std::size_t>(arc_parent[a])]++)] =
+          static_cast<int>(a);
+      for (int c : arc_children(a))
+        out_list[static_cast<std::size_t>(out_fill[static_cast<std::size_t>(c)]++)] =
+            static_cast<int>(a);
+    }
+  }
+  const auto in_of = [&](int v) {
+    const std::size_t i = static_cast<std::size_t>(v);
+    return std::span<const int>(in_list.data() + in_begin[i],
+                                static_cast<std::size_t>(in_begin[i + 1] - in_begin[i]));
+  };
+  const auto out_of = [&](int v) {
+    const std::size_t i = static_cast<std::size_t>(v);
+    return std::span<const int>(out_list.data() + out_begin[i],
+                                static_cast<std::size_t>(out_begin[i + 1] - out_begin[i]));
+  };
+
   // Reachability from the leaves (AND over children, OR over arcs).
   {
     std::vector<char> reached(static_cast<std::size_t>(n), 0);
     std::vector<int> missing(graph.arcs.size());
     std::vector<int> queue;
     for (int v = 0; v < n; ++v) {
-      if (in[static_cast<std::size_t>(v)].empty()) {
+      if (in_of(v).empty()) {
         reached[static_cast<std::size_t>(v)] = 1;
         queue.push_back(v);
       }
@@ -238,7 +287,7 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
     while (!queue.empty()) {
       const int v = queue.back();
       queue.pop_back();
-      for (int a : out[static_cast<std::size_t>(v)]) {
+      for (int a : out_of(v)) {
         if (--missing[static_cast<std::size_t>(a)] == 0) {
           const int p = arc_parent[static_cast<std::size_t>(a)];
           if (!reached[static_cast<std::size_t>(p)]) {
@@ -268,7 +317,7 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
       colour[static_cast<std::size_t>(start)] = 1;
       while (!stack.empty()) {
         auto& [v, next] = stack.back();
-        const std::vector<int>& arcs = out[static_cast<std::size_t>(v)];
+        const std::span<const int> arcs = out_of(v);
         if (next == arcs.size()) {
           colour[static_cast<std::size_t>(v)] = 2;
           stack.pop_back();
@@ -297,12 +346,12 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
     if (is_child[static_cast<std::size_t>(v)] == kNone) roots.push_back(v);
   int root = kNone;
   if (!graph.root.empty()) {
-    auto declared = node_index.find(graph.root);
-    if (declared == node_index.end()) {
+    const int* declared = node_index.Find(graph.root);
+    if (declared == nullptr) {
       throw GraphError(graph.root_where.line > 0 ? graph.root_where : graph.where,
                        "graph '" + graph.name + "': unknown root node '" + graph.root + "'");
     }
-    root = declared->second;
+    root = *declared;
     const int arc_of = is_child[static_cast<std::size_t>(root)];
     if (arc_of != kNone) {
       throw GraphError(graph.root_where.line > 0 ? graph.root_where : graph.where,
@@ -323,7 +372,7 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
     while (!stack.empty()) {
       const int v = stack.back();
       stack.pop_back();
-      for (int a : in[static_cast<std::size_t>(v)]) {
+      for (int a : in_of(v)) {
         for (int c : arc_children(static_cast<std::size_t>(a))) {
           if (below[static_cast<std::size_t>(c)]) continue;
           below[static_cast<std::size_t>(c)] = 1;
@@ -367,12 +416,11 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
   // Entangled nodes must be leaves.
   for (int v = 0; v < n; ++v) {
     const NodeSpec& node = graph.nodes[static_cast<std::size_t>(v)];
-    if (!node.entangled_graph.empty() && !in[static_cast<std::size_t>(v)].empty()) {
-      throw GraphError(
-          node.where,
-          "node '" + node.name + "' is entangled but is not a leaf (hyper-arc '" +
-              graph.arcs[static_cast<std::size_t>(in[static_cast<std::size_t>(v)].front())].name +
-              "' leads into it)");
+    if (!node.entangled_graph.empty() && !in_of(v).empty()) {
+      throw GraphError(node.where, "node '" + node.name +
+                                       "' is entangled but is not a leaf (hyper-arc '" +
+                                       graph.arcs[static_cast<std::size_t>(in_of(v).front())].name +
+                                       "' leads into it)");
     }
   }
   return root;

@@ -20,9 +20,10 @@ std::string Where(const SourceLocation& where);
 // Throws GraphError at `where` unless `name` is non-empty and has no '/', '"' or line break.
 void CheckName(const std::string& name, const char* what, const SourceLocation& where);
 
-// Throws GraphError at `where` unless `cost` is exactly representable (cost_units.h: ExactUnits);
-// `what` names it ("node 'a': cost").
-void CheckCost(double cost, const std::string& what, const SourceLocation& where);
+// Throws GraphError at `where` unless `cost` is exactly representable (cost_units.h: ExactUnits),
+// naming the element ("node 'a': cost ...", with the agent for a per-agent action cost).
+void CheckCost(double cost, const char* kind, const std::string& name, const SourceLocation& where,
+               const std::string& agent = {});
 
 // Graph specs by name (the first of each name; duplicates are rejected by the builder).
 using SpecIndex = std::unordered_map<std::string_view, const GraphSpec*>;

@@ -39,6 +39,7 @@ ModelSpec Generate(int shape, int nodes) {
       options.nodes = nodes;
       options.window = 16;
       options.max_actions = 1;
+      options.max_parents = 1;  // bounded sharing: per-use costs stay small (generator.h)
       return RandomModel(options, 7);
     }
   }

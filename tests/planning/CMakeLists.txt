@@ -6,6 +6,7 @@ conchrc_add_test(planning_tests
     yaml_format_test.cc
     engine_test.cc
     cost_units_test.cc
+    name_index_test.cc
     traversal_test.cc
     inspection_test.cc
     property_test.cc

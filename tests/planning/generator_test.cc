@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <set>
 
 #include "planning/engine.h"
 #include "planning/text_format.h"
@@ -81,6 +82,28 @@ TEST(Generator, RandomIsDeterministicAndValid) {
   ASSERT_EQ(a.graphs.size(), b.graphs.size());
   EXPECT_EQ(ToTextFormat(a.graphs[0]), ToTextFormat(b.graphs[0]));
   EXPECT_NO_THROW((void)BuildModel(a));
+}
+
+TEST(Generator, RandomWithBoundedSharingNeedsNoNodeTwiceAndItsCostsStaySmall) {
+  RandomGraphOptions options;
+  options.nodes = 20000;
+  options.window = 16;
+  options.max_actions = 1;
+  options.max_parents = 1;
+  const auto model = std::make_shared<const Model>(BuildModel(RandomModel(options, 7)));
+  std::size_t arcs_with_children = 0;
+  for (NodeId n = 0; n < static_cast<NodeId>(model->nodes().size()); ++n) {
+    std::set<NodeId> parents;
+    for (ArcId a : model->node(n).out_arcs) parents.insert(model->arc(a).parent);
+    EXPECT_LE(parents.size(), 1u) << model->QualifiedName(n);
+    arcs_with_children += model->node(n).in_arcs.size();
+  }
+  EXPECT_GT(arcs_with_children, model->nodes().size() / 2);
+  // every remaining cost is at most the sum of all costs: 4 per node, arc and action at most
+  const Engine engine(model);
+  const double bound = 4.0 * static_cast<double>(model->nodes().size() + 2 * model->arcs().size());
+  EXPECT_LE(engine.remaining_cost(), bound);
+  EXPECT_GT(engine.remaining_cost(), 0.0);
 }
 
 }  // namespace
