@@ -37,8 +37,8 @@ void RunModel(const ModelOptions& options) {
     std::cout << "robot " << robot.name << ": " << robot.joints.size() << " joints\n";
   }
   for (const twin::CellObject& object : cell.objects()) {
-    std::cout << object.name << " " << object.label << " at (" << object.home_position.x() << ", "
-              << object.home_position.y() << ")\n";
+    std::cout << object.name << " " << perception::Payload(object.label) << " at ("
+              << object.home_position.x() << ", " << object.home_position.y() << ")\n";
   }
   if (!options.export_dir.empty()) {
     cell.Export(options.export_dir);

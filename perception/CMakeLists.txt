@@ -17,6 +17,7 @@ add_library(conchrc_perception
   qr_decoder.cc
   cylinder_unwrap.cc
   visual_defect_classifier.cc
+  inspection_label.cc
   defect_inspector.cc
   # scene perception (motion-capture-like poses for the knowledge base)
   scene_perception.cc

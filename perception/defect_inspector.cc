@@ -13,13 +13,6 @@
 namespace conchrc::perception {
 namespace {
 
-std::string Trim(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) return "";
-  const auto last = s.find_last_not_of(" \t\r\n");
-  return s.substr(first, last - first + 1);
-}
-
 std::string Format(const char* format, double a, double b = 0.0) {
   char buffer[160];
   std::snprintf(buffer, sizeof(buffer), format, a, b);
@@ -27,26 +20,6 @@ std::string Format(const char* format, double a, double b = 0.0) {
 }
 
 }  // namespace
-
-std::string ToString(InspectionLabel label) {
-  switch (label) {
-    case InspectionLabel::kFaulty:
-      return "faulty";
-    case InspectionLabel::kNonFaulty:
-      return "non_faulty";
-    case InspectionLabel::kNa:
-      return "na";
-  }
-  return "na";
-}
-
-std::optional<InspectionLabel> LabelFromPayload(const std::string& payload) {
-  const std::string p = Trim(payload);
-  if (p == "FAULTY") return InspectionLabel::kFaulty;
-  if (p == "NON_FAULTY") return InspectionLabel::kNonFaulty;
-  if (p == "NA") return InspectionLabel::kNa;
-  return std::nullopt;
-}
 
 DefectInspector::DefectInspector(DefectInspectorConfig config)
     : config_(config), classifier_(config.visual) {

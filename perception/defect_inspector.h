@@ -14,21 +14,11 @@
 #include <string>
 #include <vector>
 
+#include "perception/inspection_label.h"
 #include "perception/qr_decoder.h"
 #include "perception/visual_defect_classifier.h"
 
 namespace conchrc::perception {
-
-enum class InspectionLabel { kFaulty, kNonFaulty, kNa };
-
-// "faulty", "non_faulty", "na".
-std::string ToString(InspectionLabel label);
-
-// The label a tag payload stands for: exactly "FAULTY", "NON_FAULTY" or "NA" (surrounding
-// whitespace ignored); nullopt for any other payload (a foreign QR code in the scene).
-std::optional<InspectionLabel> LabelFromPayload(const std::string& payload);
-
-enum class InspectionMode { kTag, kVisual };
 
 struct DefectInspectorConfig {
   InspectionMode mode = InspectionMode::kTag;

@@ -37,9 +37,9 @@ Cell Cell::Build(const CellConfig& config) {
   if (config.robots.empty()) {
     throw CellConfigError(config.source + ": robots: expected at least one robot");
   }
-  if (config.objects.surface == "visual" &&
-      std::find(config.objects.labels.begin(), config.objects.labels.end(), "NA") !=
-          config.objects.labels.end()) {
+  if (config.objects.surface == ObjectSurface::kVisual &&
+      std::find(config.objects.labels.begin(), config.objects.labels.end(),
+                perception::InspectionLabel::kNa) != config.objects.labels.end()) {
     throw CellConfigError(config.source +
                           ": objects.labels: NA has no visual meaning with objects.surface visual "
                           "(expected FAULTY or NON_FAULTY)");

@@ -29,8 +29,8 @@ struct CellRobot {
 
 // One tagged object.
 struct CellObject {
-  std::string name;   // "object_<i>"
-  std::string label;  // FAULTY, NON_FAULTY or NA
+  std::string name;  // "object_<i>"
+  perception::InspectionLabel label = perception::InspectionLabel::kNa;
   int body = -1;
   int joint = -1;                                           // its free joint
   Eigen::Vector3d home_position = Eigen::Vector3d::Zero();  // world [m], centre of the cylinder

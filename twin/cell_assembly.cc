@@ -73,13 +73,16 @@ std::string OpenBox(const BoxConfig& box) {
   return out.str();
 }
 
-std::vector<std::string> DrawLabels(const ObjectsConfig& objects, std::mt19937_64& random) {
+std::vector<perception::InspectionLabel> DrawLabels(const ObjectsConfig& objects,
+                                                    std::mt19937_64& random) {
+  using perception::InspectionLabel;
   if (!objects.labels.empty()) return objects.labels;
-  static const char* const kChoices[] = {"FAULTY", "NON_FAULTY", "NA"};
+  static constexpr InspectionLabel kChoices[] = {InspectionLabel::kFaulty,
+                                                 InspectionLabel::kNonFaulty, InspectionLabel::kNa};
   // a visual surface shows a defect or none (no NA)
-  std::uniform_int_distribution<int> pick(0, objects.surface == "visual" ? 1 : 2);
-  std::vector<std::string> labels;
-  for (int i = 0; i < objects.count; ++i) labels.emplace_back(kChoices[pick(random)]);
+  std::uniform_int_distribution<int> pick(0, objects.surface == ObjectSurface::kVisual ? 1 : 2);
+  std::vector<InspectionLabel> labels;
+  for (int i = 0; i < objects.count; ++i) labels.push_back(kChoices[pick(random)]);
   return labels;
 }
 
@@ -292,19 +295,20 @@ CellAssembly AssembleCell(const CellConfig& config) {
     const Eigen::Vector3d position(places[i].x(), places[i].y(), objects.height / 2);
     assembly.object_positions.push_back(position);
     TagTextureSpec spec;
-    spec.payload = assembly.labels[i];
+    spec.payload = perception::Payload(assembly.labels[i]);
     spec.radius_m = objects.radius;
     spec.height_m = objects.height;
     spec.wood_seed = objects.seed * 1000 + static_cast<std::uint64_t>(i);
     cv::Mat surface;
-    if (objects.surface == "visual") {
+    if (objects.surface == ObjectSurface::kVisual) {
       // the visual evaluation's texture density (twin/inspection_evaluation.h: 640 px round)
       const int width = 640;
       const int height = std::max(
           64, static_cast<int>(std::lround(width * objects.height / (2 * M_PI * objects.radius))));
       // FAULTY: one or two defects of random kinds; NON_FAULTY: sound wood
       const SurfaceTextureSpec visual = RandomSurfaceSpec(
-          spec.wood_seed, assembly.labels[i] == "FAULTY" ? 1.0 : 0.0, width, height);
+          spec.wood_seed, assembly.labels[i] == perception::InspectionLabel::kFaulty ? 1.0 : 0.0,
+          width, height);
       surface = GenerateSurfaceTexture(visual, spec.wood_seed).image;
     } else {
       surface = MakeTagTexture(spec);

@@ -23,9 +23,9 @@ struct CellAssembly {
   std::vector<std::pair<std::string, double>> home_qpos;  // joint -> home value (hinge/slide)
   // Each robot's joints in URDF order ("operator" last); every joint has a servo of its name.
   std::vector<std::pair<std::string, std::vector<std::string>>> robot_joints;
-  std::vector<std::string> gravity_joints;        // joints whose gravity load is cancelled
-  std::vector<std::string> labels;                // one per object
-  std::vector<Eigen::Vector3d> object_positions;  // world [m], cylinder centre
+  std::vector<std::string> gravity_joints;          // joints whose gravity load is cancelled
+  std::vector<perception::InspectionLabel> labels;  // one per object
+  std::vector<Eigen::Vector3d> object_positions;    // world [m], cylinder centre
   std::vector<std::pair<std::string, std::string>> holder_sites;  // site, its body
 };
 

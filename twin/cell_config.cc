@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <optional>
 #include <regex>
-#include <set>
 #include <sstream>
 #include <string>
 
@@ -17,7 +17,6 @@
 namespace conchrc::twin {
 namespace {
 
-const std::set<std::string> kLabels = {"FAULTY", "NON_FAULTY", "NA"};
 constexpr int kMaxObjects = 32;
 
 void ParseRobot(const YAML::Node& node, const std::string& source, const std::string& path,
@@ -98,9 +97,11 @@ void ParseCamera(const YAML::Node& node, const std::string& source, const std::s
 // Visual surfaces show a defect or none: an NA label cannot be rendered.
 template <typename Fail>
 void CheckSurfaceLabels(const ObjectsConfig& objects, Fail fail) {
-  if (objects.surface != "visual") return;
-  for (const std::string& label : objects.labels) {
-    if (label == "NA") fail("NA has no visual meaning with objects.surface visual");
+  if (objects.surface != ObjectSurface::kVisual) return;
+  for (const perception::InspectionLabel label : objects.labels) {
+    if (label == perception::InspectionLabel::kNa) {
+      fail("NA has no visual meaning with objects.surface visual");
+    }
   }
 }
 
@@ -120,13 +121,13 @@ void ParseObjects(const YAML::Node& node, const std::string& source, ObjectsConf
                     "expected a list of labels (FAULTY, NON_FAULTY, NA), got a nested list or "
                     "mapping");
       }
-      objects->labels.push_back(label.Scalar());
-    }
-  }
-  for (const std::string& label : objects->labels) {
-    if (!kLabels.count(label)) {
-      reader.Fail(reader.Get("labels"), "objects.labels",
-                  "unknown label '" + label + "' (expected FAULTY, NON_FAULTY or NA)");
+      const std::optional<perception::InspectionLabel> parsed =
+          perception::LabelFromPayload(label.Scalar());
+      if (!parsed || label.Scalar() != perception::Payload(*parsed)) {
+        reader.Fail(labels, "objects.labels",
+                    "unknown label '" + label.Scalar() + "' (expected FAULTY, NON_FAULTY or NA)");
+      }
+      objects->labels.push_back(*parsed);
     }
   }
   reader.Read("seed", &objects->seed);
@@ -134,10 +135,15 @@ void ParseObjects(const YAML::Node& node, const std::string& source, ObjectsConf
   reader.ReadNumber("height", &objects->height, 0.01, 0.5);
   reader.ReadNumber("mass", &objects->mass, 0.001, 10);
   reader.ReadNumber("min_separation", &objects->min_separation, 0, 10);
-  reader.Read("surface", &objects->surface);
-  if (objects->surface != "tag" && objects->surface != "visual") {
+  std::string surface = ToString(objects->surface);
+  reader.Read("surface", &surface);
+  if (surface == "tag") {
+    objects->surface = ObjectSurface::kTag;
+  } else if (surface == "visual") {
+    objects->surface = ObjectSurface::kVisual;
+  } else {
     reader.Fail(reader.Get("surface"), "objects.surface",
-                "expected tag or visual, got '" + objects->surface + "'");
+                "expected tag or visual, got '" + surface + "'");
   }
   reader.Finish();
   CheckSurfaceLabels(*objects, [&](const std::string& message) {
@@ -154,6 +160,10 @@ void ParseObjects(const YAML::Node& node, const std::string& source, ObjectsConf
 constexpr std::uintmax_t kMaxCellFileBytes = 16u << 20;
 
 }  // namespace
+
+std::string ToString(ObjectSurface surface) {
+  return surface == ObjectSurface::kVisual ? "visual" : "tag";
+}
 
 CellConfig ParseCellConfig(const std::string& yaml_text, const std::string& source,
                            const std::string& base_dir) {

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "perception/inspection_label.h"
 #include "twin/yaml_reader.h"
 
 namespace conchrc::twin {
@@ -57,19 +58,26 @@ struct CameraConfig {
   int height = 480;
 };
 
+// kTag: QR tags carrying the label (the paper's surrogate). kVisual: a wood surface with rendered
+// defects (cracks, knots, stains; FAULTY) or without (NON_FAULTY), from the seed; NA has no
+// visual meaning there and is rejected.
+enum class ObjectSurface { kTag, kVisual };
+
+// "tag", "visual": the file's spelling.
+std::string ToString(ObjectSurface surface);
+
 struct ObjectsConfig {
   int count = 4;  // 1 .. 32
-  // Labels in object order: FAULTY, NON_FAULTY or NA. Empty: drawn from the seed.
-  std::vector<std::string> labels;
+  // Labels in object order (the file spells them FAULTY, NON_FAULTY, NA). Empty: drawn from the
+  // seed.
+  std::vector<perception::InspectionLabel> labels;
   std::uint64_t seed = 1;        // drives placement and drawn labels
   double radius = 0.02;          // [m]
   double height = 0.10;          // [m]
   double mass = 0.08;            // [kg]
   double min_separation = 0.25;  // between object centres in the warehouse area [m]
-  // What the inspection looks at: "tag", QR tags carrying the label (the paper's surrogate), or
-  // "visual", a wood surface with rendered defects (cracks, knots, stains; FAULTY) or without
-  // (NON_FAULTY), from the seed; NA has no visual meaning there and is rejected.
-  std::string surface = "tag";
+  // What the inspection looks at (the file's objects.surface: tag or visual).
+  ObjectSurface surface = ObjectSurface::kTag;
 };
 
 struct OperatorConfig {

@@ -235,7 +235,7 @@ InspectionEvaluation EvaluateInspection(
   CellConfig batch_config = cell_config;
   batch_config.objects.count = std::min(kBatch, objects);
   batch_config.objects.labels.assign(static_cast<std::size_t>(batch_config.objects.count),
-                                     "NON_FAULTY");  // replaced below
+                                     perception::InspectionLabel::kNonFaulty);  // replaced below
   // 32 objects do not fit the warehouse at the scenario's separation; they never stand there
   batch_config.objects.min_separation = std::min(batch_config.objects.min_separation, 0.08);
   const Cell cell = Cell::Build(batch_config);

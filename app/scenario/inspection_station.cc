@@ -19,7 +19,7 @@ InspectionStation::InspectionStation(const twin::Cell& cell, CameraSource& camer
                                      EventFn event)
     : cell_(cell), camera_(camera), config_(config), faults_(faults), event_(std::move(event)) {
   const twin::CellConfig& cell_config = cell.config();
-  visual_ = cell_config.objects.surface == "visual";
+  visual_ = cell_config.objects.surface == twin::ObjectSurface::kVisual;
   presenting_depth_ = control::kPresentingDistance;
   perception::DefectInspectorConfig inspection;
   // tagged objects are read by their QR tags, visual ones classified from their surface
@@ -55,7 +55,8 @@ void InspectionStation::Finish(int object) {
   if (object < 0) return;
   perception::InspectionResult result = inspector_->Result();
   perception::InspectionLabel label = result.label;
-  const std::string truth = cell_.objects()[static_cast<std::size_t>(object)].label;
+  const std::string truth =
+      perception::Payload(cell_.objects()[static_cast<std::size_t>(object)].label);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   if (uniform(faults_) < config_.misclassification) {
     // An injected wrong answer: the next label in faulty -> non_faulty -> na -> faulty.

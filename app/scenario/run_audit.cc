@@ -35,12 +35,14 @@ void AuditObjects(const twin::Cell& cell, const mjData& data, const EventFn& eve
       std::snprintf(at, sizeof(at), "(at %.3f, %.3f, %.3f, tilted %.0f deg)", p.x(), p.y(), p.z(),
                     tilt);
       why = std::string("left with the operator: not in a box at the end of the run ") + at;
-    } else if ((where == "faulty_box") != (object.label == "FAULTY") && object.label != "NA") {
+    } else if ((where == "faulty_box") != (object.label == perception::InspectionLabel::kFaulty) &&
+               object.label != perception::InspectionLabel::kNa) {
       why = "in the wrong box";
     }
-    event(
-        "object_final",
-        {{"object", static_cast<int>(i)}, {"label", object.label}, {"where", where}, {"why", why}});
+    event("object_final", {{"object", static_cast<int>(i)},
+                           {"label", perception::Payload(object.label)},
+                           {"where", where},
+                           {"why", why}});
   }
 }
 

@@ -128,7 +128,7 @@ class ScenarioRun {
     const auto wall_start = Clock::now();
     json objects = json::array();
     for (const twin::CellObject& object : cell_.objects()) {
-      objects.push_back({{"name", object.name}, {"label", object.label}});
+      objects.push_back({{"name", object.name}, {"label", perception::Payload(object.label)}});
     }
     Event("run_started", {{"mode", mode_}, {"seed", seed_}, {"objects", objects}});
     double last_progress = 0.0;

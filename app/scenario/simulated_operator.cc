@@ -137,9 +137,11 @@ std::vector<SimulatedOperator::Step> SimulatedOperator::OperatorPlan(const Opera
       break;
     case OperatorAction::kPutIntoBox: {
       // The operator's own assessment: a tag's label when there is one, a judgement otherwise.
-      const std::string& truth = cell_.objects()[static_cast<std::size_t>(object)].label;
-      const bool faulty =
-          truth == "FAULTY" || (truth == "NA" && std::bernoulli_distribution(0.5)(judgement_rng_));
+      const perception::InspectionLabel truth =
+          cell_.objects()[static_cast<std::size_t>(object)].label;
+      const bool faulty = truth == perception::InspectionLabel::kFaulty ||
+                          (truth == perception::InspectionLabel::kNa &&
+                           std::bernoulli_distribution(0.5)(judgement_rng_));
       Step s = step(B::kPutIntoBox);
       s.request.point = faulty ? places_.faulty_box_top : places_.non_faulty_box_top;
       s.request.return_to = places_.operator_base;  // from the box straight back to the station
@@ -152,11 +154,13 @@ std::vector<SimulatedOperator::Step> SimulatedOperator::OperatorPlan(const Opera
       // right one.
       bool moved = false;
       for (int i = 0; i < static_cast<int>(cell_.objects().size()); ++i) {
-        const std::string& truth = cell_.objects()[static_cast<std::size_t>(i)].label;
+        const perception::InspectionLabel truth =
+            cell_.objects()[static_cast<std::size_t>(i)].label;
         const std::string in = BoxHolding(cell_, *loop_.data(), i);
-        const std::string right = truth == "FAULTY"       ? "faulty_box"
-                                  : truth == "NON_FAULTY" ? "non_faulty_box"
-                                                          : in;  // na: the operator's own call
+        const std::string right = truth == perception::InspectionLabel::kFaulty ? "faulty_box"
+                                  : truth == perception::InspectionLabel::kNonFaulty
+                                      ? "non_faulty_box"
+                                      : in;  // na: the operator's own call
         if (in.empty() || in == right) continue;
         event_("fault", {{"kind", "misplaced"}, {"agent", "operator"}, {"object", i}, {"in", in}});
         Step fetch = step(B::kFetch);

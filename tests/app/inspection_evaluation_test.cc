@@ -27,7 +27,7 @@ class InspectionEvaluationTest : public testing::MujocoTest {};
 TEST_F(InspectionEvaluationTest, ReplacedSurfacesChangeOnlyThoseObjectsTextures) {
   CellConfig config = LoadCellConfig(DefaultCellPath());
   config.objects.count = 2;
-  config.objects.labels = {"FAULTY", "NA"};
+  config.objects.labels = {perception::InspectionLabel::kFaulty, perception::InspectionLabel::kNa};
   const Cell cell = Cell::Build(config);
   SurfaceTextureSpec spec;
   spec.defects = {SurfaceDefectKind::kKnot};

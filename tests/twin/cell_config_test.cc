@@ -38,7 +38,7 @@ objects: {count: 2, labels: [FAULTY, NA], seed: 9}
   ASSERT_EQ(config.robots.size(), 1u);
   EXPECT_DOUBLE_EQ(config.robots[0].position.z(), 0.93);
   EXPECT_DOUBLE_EQ(config.robots[0].home.at("left_s1"), -0.55);
-  EXPECT_EQ(config.objects.labels[1], "NA");
+  EXPECT_EQ(config.objects.labels[1], perception::InspectionLabel::kNa);
   EXPECT_EQ(config.objects.seed, 9u);
 }
 
@@ -67,7 +67,7 @@ TEST(CellConfigTest, OverridesGoThroughTheSameValidation) {
   CellConfig config = ParseCellConfig("{}", "cell.yaml", "");
   ApplyOverride(&config, "objects.labels=FAULTY,NON_FAULTY");
   EXPECT_EQ(config.objects.count, 2);
-  EXPECT_EQ(config.objects.labels[1], "NON_FAULTY");
+  EXPECT_EQ(config.objects.labels[1], perception::InspectionLabel::kNonFaulty);
   ApplyOverride(&config, "objects.seed=42");
   EXPECT_EQ(config.objects.seed, 42u);
   EXPECT_THROW(ApplyOverride(&config, "objects.count=0"), CellConfigError);
@@ -78,10 +78,11 @@ TEST(CellConfigTest, OverridesGoThroughTheSameValidation) {
 // The objects' surface: QR tags (the default) or a rendered wood surface with or without
 // defects, where an NA label means nothing.
 TEST(CellConfigTest, SurfaceIsTagOrVisualAndVisualRejectsNa) {
-  EXPECT_EQ(ParseCellConfig("{}", "cell.yaml", "").objects.surface, "tag");
+  EXPECT_EQ(ParseCellConfig("{}", "cell.yaml", "").objects.surface, ObjectSurface::kTag);
   CellConfig config = ParseCellConfig("{}", "cell.yaml", "");
   ApplyOverride(&config, "objects.surface=visual");
-  EXPECT_EQ(config.objects.surface, "visual");
+  EXPECT_EQ(config.objects.surface, ObjectSurface::kVisual);
+  EXPECT_EQ(ToString(config.objects.surface), "visual");
   EXPECT_NE(ErrorOf("objects: {surface: paint}").find("objects.surface: expected tag or visual"),
             std::string::npos);
   EXPECT_NE(ErrorOf("objects: {surface: visual, count: 2, labels: [FAULTY, NA]}")

@@ -128,11 +128,8 @@ TEST_F(CellRenderTest, TagOnACylinderUnderTheInspectionCameraDecodesToItsPayload
       cv::imwrite("/tmp/insp_" + object.name + ".png", frame.bgr);
     }
     const perception::InspectionResult result = inspector.Result();
-    const std::string expected = object.label == "FAULTY"       ? "faulty"
-                                 : object.label == "NON_FAULTY" ? "non_faulty"
-                                                                : "na";
-    EXPECT_EQ(perception::ToString(result.label), expected) << object.name << ": " << result.reason;
-    if (expected != "na") {
+    EXPECT_EQ(result.label, object.label) << object.name << ": " << result.reason;
+    if (object.label != perception::InspectionLabel::kNa) {
       EXPECT_GE(result.confidence, 0.7) << object.name;
     }
     // The answer must come from reading the tag, an NA tag included (na is also the answer
@@ -140,9 +137,9 @@ TEST_F(CellRenderTest, TagOnACylinderUnderTheInspectionCameraDecodesToItsPayload
     bool read = false;
     for (const perception::InspectionView& view : inspector.views()) {
       for (const perception::QrSymbol& symbol : view.symbols)
-        read = read || symbol.payload == object.label;
+        read = read || symbol.payload == perception::Payload(object.label);
     }
-    EXPECT_TRUE(read) << object.name << ": no view decoded " << object.label;
+    EXPECT_TRUE(read) << object.name << ": no view decoded " << perception::Payload(object.label);
   }
 }
 
