@@ -4,6 +4,8 @@ find_package(yaml-cpp REQUIRED)
 add_library(conchrc_planning
   model.cc
   model_builder.cc
+  model_validation.cc
+  model_links.cc
   spec_validation.cc
   engine.cc
   engine_costs.cc

@@ -273,6 +273,10 @@ class Model {
 
  private:
   friend class ModelBuilder;
+  // Fills each node's in_arcs, out_arcs, mirrors and leaf flag, each graph's leaves, the cost
+  // dependencies' topological order and ranks, and the name indices (model_links.cc). Throws
+  // GraphError at `where` on a cycle through entanglements or lower layers.
+  void Link(const SourceLocation& where);
   std::string name_;
   std::vector<Node> nodes_;
   std::vector<Arc> arcs_;

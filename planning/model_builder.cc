@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "planning/model.h"
+#include "planning/model_validation.h"
 #include "planning/spec_validation.h"
 
 namespace conchrc::planning {
@@ -30,7 +31,10 @@ class ModelBuilder {
   Model Build() {
     model_.name_ = spec_.name;
     model_.refined_arc_cost_ = spec_.refined_arc_cost;
-    ValidateModelLevel();
+    internal::ValidatedSpecs validated =
+        internal::ValidateModelSpec(spec_, specs_, &model_.warnings_);
+    roots_ = std::move(validated.roots);
+    resolved_ = std::move(validated.resolved);
     {  // room for one instance of every spec (exact for flat models): no regrowth of big arrays
       std::size_t nodes = 0, arcs = 0, actions = 0;
       for (const GraphSpec& graph : spec_.graphs) {
@@ -83,127 +87,15 @@ class ModelBuilder {
       model_.top_ = model_.concurrent_.front();
     }
     ResolveEntanglements();
-    Finish();
+    model_.Link(spec_.where);
     return std::move(model_);
   }
 
  private:
-  void ValidateModelLevel() {
-    std::unordered_set<std::string> names;
-    for (const AgentSpec& agent : spec_.agents) {
-      CheckName(agent.name, "agent", agent.where);
-      if (!names.insert(agent.name).second)
-        throw GraphError(agent.where, "duplicate agent '" + agent.name + "'");
-    }
-    names.clear();
-    for (const GraphSpec& graph : spec_.graphs) {
-      if (!names.insert(graph.name).second)
-        throw GraphError(graph.where, "duplicate graph '" + graph.name + "'");
-    }
-    if (!spec_.termination.empty() && FindSpec(specs_, spec_.termination) == nullptr) {
-      throw GraphError(spec_.where, "unknown termination graph '" + spec_.termination + "'");
-    }
-    for (const GraphSpec& graph : spec_.graphs)
-      roots_[graph.name] =
-          ValidateGraphSpec(spec_, specs_, graph, &model_.warnings_, &resolved_[&graph]);
-    // Refinement cycles: a graph refining itself through lower layers.
-    // (iterative depth-first search: lower graphs may nest thousands of layers deep)
-    std::unordered_map<std::string_view, int> colour;
-    std::vector<std::pair<const GraphSpec*, std::size_t>> stack;  // (graph, next arc)
-    for (const GraphSpec& start : spec_.graphs) {
-      if (colour[start.name] != 0) continue;
-      colour[start.name] = 1;
-      stack.emplace_back(&start, 0);
-      while (!stack.empty()) {
-        auto& [graph, next] = stack.back();
-        if (next == graph->arcs.size()) {
-          colour[graph->name] = 2;
-          stack.pop_back();
-          continue;
-        }
-        const ArcSpec& arc = graph->arcs[next++];
-        if (arc.lower.empty()) continue;
-        int& state = colour[arc.lower];
-        if (state == 1) {
-          throw GraphError(arc.where, "cycle of lower layers: hyper-arc '" + arc.name +
-                                          "' of graph '" + graph->name + "' is refined by graph '" +
-                                          arc.lower + "', which contains it");
-        }
-        if (state == 0) {
-          state = 1;
-          stack.emplace_back(&SpecNamed(arc.lower), 0);
-        }
-      }
-    }
-    // Lower mappings and entanglement targets (by name).
-    for (const GraphSpec& graph : spec_.graphs) {
-      for (const ArcSpec& arc : graph.arcs) {
-        if (arc.lower.empty()) continue;
-        const GraphSpec& lower = SpecNamed(arc.lower);
-        const std::string& lower_root =
-            lower.nodes[static_cast<std::size_t>(roots_[lower.name])].name;
-        if (!arc.parent_to_root.empty() && arc.parent_to_root != lower_root) {
-          throw GraphError(arc.where, "hyper-arc '" + arc.name + "': parent maps to '" +
-                                          arc.parent_to_root + "' but the root of '" + lower.name +
-                                          "' is '" + lower_root + "'");
-        }
-        std::unordered_set<std::string> children(arc.children.begin(), arc.children.end());
-        std::unordered_set<std::string> used_child, used_leaf;
-        for (const auto& [child, leaf] : arc.child_to_leaf) {
-          if (!children.contains(child)) {
-            throw GraphError(arc.where, "hyper-arc '" + arc.name + "': mapping names '" + child +
-                                            "', which is not one of its children");
-          }
-          const auto it = std::find_if(lower.nodes.begin(), lower.nodes.end(),
-                                       [&](const NodeSpec& n) { return n.name == leaf; });
-          if (it == lower.nodes.end() || !IsLeaf(lower, leaf)) {
-            throw GraphError(arc.where, "hyper-arc '" + arc.name + "': mapping names '" + leaf +
-                                            "', which is not a leaf of lower graph '" + lower.name +
-                                            "'");
-          }
-          if (!it->entangled_graph.empty()) {
-            throw GraphError(arc.where, "hyper-arc '" + arc.name + "': lower leaf '" + leaf +
-                                            "' is entangled and cannot also be mapped");
-          }
-          if (!used_child.insert(child).second || !used_leaf.insert(leaf).second) {
-            throw GraphError(arc.where, "hyper-arc '" + arc.name + "': mapping uses '" + child +
-                                            "' or '" + leaf + "' twice");
-          }
-        }
-      }
-      for (const NodeSpec& node : graph.nodes) {
-        if (node.entangled_graph.empty()) continue;
-        const GraphSpec* target = FindSpec(specs_, node.entangled_graph);
-        if (target == nullptr) {
-          throw GraphError(node.where, "node '" + node.name + "' is entangled with graph '" +
-                                           node.entangled_graph + "', which does not exist");
-        }
-        if (std::none_of(target->nodes.begin(), target->nodes.end(),
-                         [&](const NodeSpec& n) { return n.name == node.entangled_node; })) {
-          throw GraphError(node.where, "node '" + node.name + "' is entangled with '" +
-                                           node.entangled_graph + "/" + node.entangled_node +
-                                           "', which does not exist");
-        }
-        if (target->name == graph.name &&
-            !(graph.per_object && node.entangled_instance == InstanceRef::kPrevious)) {
-          throw GraphError(node.where, "node '" + node.name +
-                                           "' is entangled with a node of its own graph "
-                                           "instance (only instance: previous of a per_object "
-                                           "graph may refer to its own graph)");
-        }
-      }
-    }
-  }
-
   const GraphSpec& SpecNamed(const std::string& name) const {
     const GraphSpec* found = FindSpec(specs_, name);
     if (found == nullptr) throw GraphError(spec_.where, "unknown graph '" + name + "'");
     return *found;
-  }
-
-  static bool IsLeaf(const GraphSpec& graph, const std::string& name) {
-    return std::none_of(graph.arcs.begin(), graph.arcs.end(),
-                        [&](const ArcSpec& a) { return a.parent == name; });
   }
 
   // Appends one instance of `spec` and, depth first, one instance of each of its lower graphs
@@ -518,86 +410,6 @@ class ModelBuilder {
       node.mirror_of = source;
       node.entangled = true;
     }
-  }
-
-  void Finish() {
-    Model& m = model_;
-    for (Node& node : m.nodes_) {
-      node.in_arcs.clear();
-      node.out_arcs.clear();
-      node.mirrors.clear();
-    }
-    {  // exact sizes first: one allocation per list
-      std::vector<std::pair<int, int>> counts(m.nodes_.size(), {0, 0});
-      for (const Arc& arc : m.arcs_) {
-        ++counts[static_cast<std::size_t>(arc.parent)].first;
-        for (NodeId c : arc.children) ++counts[static_cast<std::size_t>(c)].second;
-      }
-      for (std::size_t v = 0; v < m.nodes_.size(); ++v) {
-        m.nodes_[v].in_arcs.reserve(static_cast<std::size_t>(counts[v].first));
-        m.nodes_[v].out_arcs.reserve(static_cast<std::size_t>(counts[v].second));
-      }
-    }
-    for (ArcId a = 0; a < static_cast<ArcId>(m.arcs_.size()); ++a) {
-      const Arc& arc = m.arcs_[static_cast<std::size_t>(a)];
-      m.nodes_[static_cast<std::size_t>(arc.parent)].in_arcs.push_back(a);
-      for (NodeId c : arc.children) m.nodes_[static_cast<std::size_t>(c)].out_arcs.push_back(a);
-    }
-    for (NodeId v = 0; v < static_cast<NodeId>(m.nodes_.size()); ++v) {
-      Node& node = m.nodes_[static_cast<std::size_t>(v)];
-      node.leaf = node.in_arcs.empty();
-      if (node.mirror_of != kNone)
-        m.nodes_[static_cast<std::size_t>(node.mirror_of)].mirrors.push_back(v);
-    }
-    for (Graph& graph : m.graphs_) {
-      graph.leaves.clear();
-      for (NodeId v = graph.first_node; v < graph.end_node; ++v)
-        if (m.nodes_[static_cast<std::size_t>(v)].leaf) graph.leaves.push_back(v);
-    }
-    // Global topological order over cost dependencies (Kahn): child -> parent of an unrefined
-    // arc (of a refined one too when costs substitute, else only of its unmapped children),
-    // lower root -> parent of the refined arc, mirror source -> mirror.
-    const std::size_t n = m.nodes_.size();
-    std::vector<int> indegree(n, 0);
-    auto for_each_dependent = [&](NodeId v, auto&& fn) {
-      const Node& node = m.nodes_[static_cast<std::size_t>(v)];
-      for (ArcId a : node.out_arcs) {
-        const Arc& arc = m.arcs_[static_cast<std::size_t>(a)];
-        if (arc.lower == kNone || m.refined_arc_cost_ == RefinedArcCost::kSubstitute ||
-            std::find(arc.unmapped_children.begin(), arc.unmapped_children.end(), v) !=
-                arc.unmapped_children.end())
-          fn(arc.parent);
-      }
-      if (node.refined_root_of != kNone)
-        fn(m.arcs_[static_cast<std::size_t>(node.refined_root_of)].parent);
-      for (NodeId mirror : node.mirrors) fn(mirror);
-    };
-    for (NodeId v = 0; v < static_cast<NodeId>(n); ++v)
-      for_each_dependent(v, [&](NodeId d) { ++indegree[static_cast<std::size_t>(d)]; });
-    m.topo_.clear();
-    m.topo_.reserve(n);
-    for (NodeId v = 0; v < static_cast<NodeId>(n); ++v)
-      if (indegree[static_cast<std::size_t>(v)] == 0) m.topo_.push_back(v);
-    for (std::size_t i = 0; i < m.topo_.size(); ++i) {
-      for_each_dependent(m.topo_[i], [&](NodeId d) {
-        if (--indegree[static_cast<std::size_t>(d)] == 0) m.topo_.push_back(d);
-      });
-    }
-    if (m.topo_.size() != n) {
-      for (NodeId v = 0; v < static_cast<NodeId>(n); ++v) {
-        const Node& node = m.nodes_[static_cast<std::size_t>(v)];
-        if (indegree[static_cast<std::size_t>(v)] > 0 && node.entangled) {
-          throw GraphError(node.where, "cycle through entanglements: node '" + m.QualifiedName(v) +
-                                           "' mirrors '" + m.QualifiedName(node.mirror_of) +
-                                           "', which depends on it");
-        }
-      }
-      throw GraphError(spec_.where, "cycle through entanglements or lower layers");
-    }
-    m.rank_.assign(n, 0);
-    for (std::size_t i = 0; i < n; ++i)
-      m.rank_[static_cast<std::size_t>(m.topo_[i])] = static_cast<int>(i);
-    m.IndexNames();
   }
 
   struct Pending {

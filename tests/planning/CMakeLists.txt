@@ -1,6 +1,8 @@
 conchrc_add_test(planning_tests
   SOURCES
     model_test.cc
+    model_validation_test.cc
+    model_links_test.cc
     graph_source_test.cc
     text_format_test.cc
     yaml_format_test.cc
