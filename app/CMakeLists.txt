@@ -95,10 +95,13 @@ target_link_libraries(conchrc PRIVATE conchrc::bench_tools)
 # Seeing a run (`conchrc run --video`, `conchrc view`): recording, overlay, tiling; a library so
 # that tests/app can test it.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
+# H.264 with x264's preset chosen (video/h264_encoder.h: why not OpenCV's writer)
+pkg_check_modules(CONCHRC_AV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
 add_library(conchrc_video
   video/video_options.cc
   video/overlay.cc
   video/frame_composer.cc
+  video/h264_encoder.cc
   video/frame_sink.cc
   video/run_video.cc
   video/video_batch.cc
@@ -106,7 +109,8 @@ add_library(conchrc_video
 add_library(conchrc::video ALIAS conchrc_video)
 target_link_libraries(conchrc_video
   PUBLIC conchrc::options conchrc::scenario conchrc::report conchrc::twin CLI11::CLI11
-         ${OpenCV_LIBS})
+         ${OpenCV_LIBS}
+  PRIVATE PkgConfig::CONCHRC_AV)
 target_link_libraries(conchrc PRIVATE conchrc::video)
 
 # `conchrc calibrate` (issue 16): the target, the fit and the report in a library so that

@@ -30,6 +30,17 @@ std::string CameraNames(const mjModel& model) {
 
 }  // namespace
 
+FreeCamera DefaultFreeCamera(const mjModel& model) {
+  mjvCamera defaults;
+  mjv_defaultFreeCamera(&model, &defaults);
+  FreeCamera camera;
+  for (int i = 0; i < 3; ++i) camera.lookat[i] = defaults.lookat[i];
+  camera.distance = defaults.distance;
+  camera.azimuth_deg = defaults.azimuth;
+  camera.elevation_deg = defaults.elevation;
+  return camera;
+}
+
 OffscreenRenderer::OffscreenRenderer(const EglContext& context, const mjModel& model, int max_geoms)
     : OffscreenRenderer(context, model, model.vis.global.offwidth, model.vis.global.offheight,
                         max_geoms) {}

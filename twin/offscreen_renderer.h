@@ -49,6 +49,11 @@ struct FreeCamera {
   double elevation_deg = -45.0;
 };
 
+// MuJoCo's default free camera of `model` (mjv_defaultFreeCamera): it looks at the model's centre
+// (model.stat.center) from 1.5 extents away, at the model's default azimuth and elevation; the
+// view MuJoCo's `simulate` opens with and `mujoco-record` records.
+FreeCamera DefaultFreeCamera(const mjModel& model);
+
 // One rendered view. `bgr` is CV_8UC3, upright. `depth`, when requested, is CV_32F, upright, the
 // same size: per pixel the distance in metres from the camera plane along the viewing axis
 // (z-depth, not distance along the ray); pixels where nothing was drawn read as the far clipping

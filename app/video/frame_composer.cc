@@ -16,7 +16,10 @@ void CopyStateForRendering(const mjModel& model, const mjData& from, mjData* to)
 }
 
 FrameComposer::FrameComposer(const mjModel& model, const ResolvedVideo& video)
-    : model_(model), video_(video), scratch_(twin::MakeData(model)) {
+    : model_(model),
+      video_(video),
+      scratch_(twin::MakeData(model)),
+      free_camera_(twin::DefaultFreeCamera(model)) {
   // a buffer of the tile's size (the model's is the largest any view may need); resolving the
   // options checked the tile against the model's buffer
   renderer_ = std::make_unique<twin::OffscreenRenderer>(context_, model_, video_.tile_width,
@@ -42,7 +45,11 @@ cv::Mat& FrameComposer::Compose(const mjData& data) {
     // straight into the frame's tile: no image allocated or copied per frame
     cv::Mat tile = frame_(cv::Rect(column * video_.tile_width, row * video_.tile_height,
                                    video_.tile_width, video_.tile_height));
-    renderer_->RenderInto(d, video_.camera_ids[i], &tile);
+    if (video_.camera_ids[i] == kFreeCameraId) {
+      renderer_->RenderInto(d, free_camera_, &tile);
+    } else {
+      renderer_->RenderInto(d, video_.camera_ids[i], &tile);
+    }
   }
   return frame_;
 }

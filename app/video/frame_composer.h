@@ -48,6 +48,7 @@ class FrameComposer {
   ResolvedVideo video_;
   twin::EglContext context_;
   twin::MjDataPtr scratch_;
+  twin::FreeCamera free_camera_;  // for kFreeCameraId
   std::unique_ptr<twin::OffscreenRenderer> renderer_;
   cv::Mat frame_;
 };

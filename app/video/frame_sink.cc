@@ -14,8 +14,15 @@ namespace conchrc::app::video {
 
 namespace fs = std::filesystem;
 
-FrameSink::FrameSink(fs::path path, bool raw, int width, int height, double fps, bool threaded)
-    : path_(std::move(path)), raw_(raw), width_(width), height_(height), fps_(fps) {
+FrameSink::FrameSink(fs::path path, bool raw, int width, int height, double fps, bool threaded,
+                     const std::string& preset, int crf)
+    : path_(std::move(path)),
+      raw_(raw),
+      width_(width),
+      height_(height),
+      fps_(fps),
+      preset_(preset),
+      crf_(crf) {
   Open();
   if (threaded) worker_ = std::thread([this] { Work(); });
 }
@@ -33,8 +40,20 @@ void FrameSink::Open() {
     }
     return;
   }
-  const cv::Size size(width_, height_);
   codec_ = "avc1";
+  if (H264Encoder::Available()) {
+    try {
+      h264_ = std::make_unique<H264Encoder>(partial_, width_, height_, fps_, preset_, crf_);
+    } catch (const std::runtime_error& e) {
+      throw VideoOptionError("--video " + path_.string() + ": " + e.what());
+    }
+    return;
+  }
+  std::cerr << "conchrc: warning: --video " << path_.string()
+            << ": FFmpeg's libavcodec has no libx264; trying OpenCV's FFmpeg back end (x264's "
+               "default preset, --video-preset ignored)"
+            << std::endl;
+  const cv::Size size(width_, height_);
   writer_.open(partial_.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps_,
                size);
   if (!writer_.isOpened()) {
@@ -136,6 +155,8 @@ void FrameSink::Encode(const cv::Mat& bgr) {
       throw std::runtime_error("--video " + path_.string() + ": cannot write " + partial_.string() +
                                " (disk full?)");
     }
+  } else if (h264_) {
+    h264_->Write(bgr);
   } else {
     writer_.write(bgr);
   }
@@ -153,6 +174,13 @@ void FrameSink::Close() {
   if (raw_) {
     ok = std::fclose(file_) == 0;
     file_ = nullptr;
+  } else if (h264_) {
+    try {
+      h264_->Finish();
+    } catch (const std::runtime_error&) {
+      ok = false;
+    }
+    h264_.reset();
   } else {
     writer_.release();
   }
@@ -194,6 +222,7 @@ void FrameSink::Discard() noexcept {
   closed_ = true;
   if (file_ != nullptr) std::fclose(file_);
   file_ = nullptr;
+  h264_.reset();
   writer_.release();
   std::error_code error;
   fs::remove(partial_, error);

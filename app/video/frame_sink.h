@@ -1,7 +1,8 @@
 // Where video frames go: an MP4 file through OpenCV's FFmpeg back end, or raw rgb24 frames.
 //
-// MP4: H.264 (fourcc avc1, FFmpeg's libx264 encoder in Debian) when OpenCV's FFmpeg can open it,
-// else MPEG-4 part 2 (fourcc mp4v) with a warning on stderr naming the codec used.
+// MP4: H.264 through FFmpeg's libx264 at the given x264 preset (H264Encoder) when libavcodec has
+// it; else OpenCV's FFmpeg back end: H.264 (fourcc avc1, x264's default preset) when it can open
+// it, else MPEG-4 part 2 (fourcc mp4v), with a warning on stderr naming the codec used.
 // Raw: the frames back to back, rows top-down, 3 bytes per pixel R, G, B (ffmpeg's rawvideo
 // rgb24), and beside it "<path>.json": {"format": "rgb24", "width", "height", "fps", "frames",
 // "frame_bytes", "ffmpeg": a command line that encodes the file}.
@@ -22,6 +23,7 @@
 #include <deque>
 #include <exception>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
@@ -29,17 +31,25 @@
 #include <thread>
 #include <vector>
 
+#include "app/video/h264_encoder.h"
+
 namespace conchrc::app::video {
 
 class FrameSink {
  public:
   // Opens the partial output. Throws VideoOptionError naming --video when it cannot be created
   // (no usable encoder, an unwritable folder).
+  // `preset`: x264's speed preset for H.264 (kH264Presets); `crf` its constant rate factor.
   FrameSink(std::filesystem::path path, bool raw, int width, int height, double fps,
-            bool threaded = true);
+            bool threaded = true, const std::string& preset = kDefaultH264Preset,
+            int crf = kDefaultH264Crf);
   ~FrameSink();
   FrameSink(const FrameSink&) = delete;
   FrameSink& operator=(const FrameSink&) = delete;
+
+  // The recording's x264 settings unless told otherwise (docs/benchmarks.md: what each costs).
+  static constexpr const char* kDefaultH264Preset = "veryfast";
+  static constexpr int kDefaultH264Crf = 23;  // x264's default
 
   // Frames waiting for the encoder at most (threaded).
   static constexpr std::size_t kQueueDepth = 2;
@@ -67,7 +77,10 @@ class FrameSink {
   bool raw_ = false;
   int width_ = 0, height_ = 0;
   double fps_ = 0.0;
+  std::string preset_;
+  int crf_ = kDefaultH264Crf;
   std::string codec_;
+  std::unique_ptr<H264Encoder> h264_;  // H.264 at preset_, or else writer_
   cv::VideoWriter writer_;
   std::FILE* file_ = nullptr;
   cv::Mat rgb_;

@@ -21,7 +21,8 @@ double Seconds(Clock::duration duration) { return std::chrono::duration<double>(
 RunVideo::RunVideo(const ResolvedVideo& video, std::filesystem::path path,
                    const planning::Model* graphs)
     : video_(video),
-      sink_(std::move(path), video.raw, video.width, video.height, video.fps, video.encoder_thread),
+      sink_(std::move(path), video.raw, video.width, video.height, video.fps, video.encoder_thread,
+            video.preset),
       terminal_(isatty(STDERR_FILENO) != 0),
       wall_start_(Clock::now()),
       last_line_(wall_start_) {

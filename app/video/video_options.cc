@@ -2,10 +2,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
 #include <system_error>
+
+#include "app/video/frame_sink.h"
+#include "app/video/h264_encoder.h"
 
 namespace conchrc::app::video {
 namespace {
@@ -37,7 +41,8 @@ std::string CameraList(const mjModel& model) {
     if (name == nullptr || name[0] == '\0') continue;
     names += (names.empty() ? "" : ", ") + std::string(name);
   }
-  return names.empty() ? "the model has no named camera" : "the model's cameras are " + names;
+  return (names.empty() ? "the model has no named camera" : "the model's cameras are " + names) +
+         " (and '" + kFreeCameraName + "', MuJoCo's default free camera)";
 }
 
 }  // namespace
@@ -50,7 +55,9 @@ void AddVideoOptions(CLI::App* command, VideoOptions* options) {
                     "write raw rgb24 frames (no container) and a JSON header FILE.json instead");
   command
       ->add_option("--video-camera", options->cameras,
-                   "model camera(s), comma-separated; several are tiled in one frame")
+                   std::string("model camera(s), comma-separated; several are tiled in one "
+                               "frame; '") +
+                       kFreeCameraName + "': MuJoCo's default free camera (mujoco-record's view)")
       ->capture_default_str();
   command->add_option("--video-fps", options->fps, "video frames per second")
       ->capture_default_str();
@@ -69,6 +76,10 @@ void AddVideoOptions(CLI::App* command, VideoOptions* options) {
   command->add_option("--video-samples", options->samples,
                       "multisampling of the recording's renderer, 0 (none) .. 16; default: the "
                       "model's (MuJoCo's 4)");
+  command->add_option("--video-preset", options->preset,
+                      std::string("x264's speed preset for H.264, ultrafast .. veryslow (faster: "
+                                  "less CPU, a larger file); default ") +
+                          FrameSink::kDefaultH264Preset);
   command->add_flag("--video-sync-encode{false}", options->encoder_thread,
                     "encode on the run's thread instead of a second one (same file; for "
                     "measurements)");
@@ -118,10 +129,21 @@ ResolvedVideo ResolveVideoOptions(const VideoOptions& options, const mjModel& mo
                            ": expected 0 (no multisampling) to 16");
   }
   video.quality.samples = options.samples;
+  video.preset = options.preset.empty() ? FrameSink::kDefaultH264Preset : options.preset;
+  if (std::find(kH264Presets.begin(), kH264Presets.end(), video.preset) == kH264Presets.end()) {
+    std::string presets;
+    for (std::string_view preset : kH264Presets) {
+      presets += (presets.empty() ? "" : ", ") + std::string(preset);
+    }
+    throw VideoOptionError("--video-preset " + options.preset + ": expected one of x264's " +
+                           presets);
+  }
 
   for (const std::string& name : SplitCommas(options.cameras)) {
-    const int id = name.empty() ? -1 : mj_name2id(&model, mjOBJ_CAMERA, name.c_str());
-    if (id < 0) {
+    int id = name.empty() ? -1 : mj_name2id(&model, mjOBJ_CAMERA, name.c_str());
+    const bool free = id < 0 && name == kFreeCameraName;  // a model camera of the name wins
+    if (free) id = kFreeCameraId;
+    if (id < 0 && !free) {
       throw VideoOptionError("--video-camera " + options.cameras + ": unknown camera '" + name +
                              "'; " + CameraList(model));
     }

@@ -24,12 +24,18 @@ class VideoOptionError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+inline constexpr const char* kFreeCameraName = "free";
+// ResolvedVideo::camera_ids of the free camera
+inline constexpr int kFreeCameraId = -1;
+
 struct VideoOptions {
   // --video: the output file (one run), or a folder receiving video-<seed>.mp4 per seed (a batch,
   // or a path that is an existing folder); empty: no recording.
   std::string path;
   bool raw = false;  // --video-raw: rgb24 frames (no container) + "<path>.json" header
-  // --video-camera: model camera names, comma-separated; several are tiled in one frame
+  // --video-camera: model camera names, comma-separated; several are tiled in one frame.
+  // kFreeCameraName (unless the model has a camera of that name): MuJoCo's default free camera,
+  // the view mujoco-record records (twin::DefaultFreeCamera).
   std::string cameras = "overview";
   double fps = 30.0;             // --video-fps: video frames per second, in (0, 240]
   std::string size = "640x360";  // --video-size WxH: the whole frame, pixels
@@ -41,6 +47,8 @@ struct VideoOptions {
   // (<visual><quality offsamples/>, MuJoCo's default 4)
   int samples = -1;
   bool encoder_thread = true;  // --video-sync-encode clears it: encode on the run's thread
+  // --video-preset: x264's speed preset for H.264 (kH264Presets); empty: FrameSink's default
+  std::string preset;
 };
 
 // Registers the options above on `command`.
@@ -58,6 +66,7 @@ struct ResolvedVideo {
   bool overlay = true;
   twin::RenderQuality quality;  // the recording renderer's buffer (see AddVideoOptions)
   bool encoder_thread = true;
+  std::string preset;  // x264's, checked against kH264Presets
 };
 
 // Parses "WxH" (positive integers). Throws VideoOptionError naming --video-size.
@@ -66,7 +75,8 @@ void ParseVideoSize(const std::string& text, int* width, int* height);
 // Checks every option against `model` (its cameras, its offscreen buffer
 // <visual><global offwidth offheight>): an unknown camera names --video-camera and lists the
 // model's cameras; a tile larger than the buffer names --video-size; a non-positive or
-// non-finite fps names --video-fps; likewise --video-start, --video-end, --video-speed.
+// non-finite fps names --video-fps; likewise --video-start, --video-end, --video-speed; an
+// unknown x264 preset names --video-preset.
 ResolvedVideo ResolveVideoOptions(const VideoOptions& options, const mjModel& model);
 
 // Where the video of `seed` in `mode` goes: `options.path` itself for a single run, else

@@ -54,7 +54,7 @@ conchrc_add_test(evaluation_tests
 # `conchrc run --video` and `conchrc view` (app/video): options, overlay, recordings and the viewer
 # through the executable.
 conchrc_add_test(video_tests
-  SOURCES video_test.cc viewer_test.cc frame_sink_test.cc
+  SOURCES video_test.cc viewer_test.cc frame_sink_test.cc h264_encoder_test.cc
   LIBS conchrc::video conchrc::bench_tools
 )
 add_dependencies(video_tests conchrc)

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/report/timeline_svg.h"
+#include "app/video/frame_sink.h"
 #include "app/video/overlay.h"
 #include "app/video/video_options.h"
 #include "temp_folder.h"
@@ -118,6 +119,28 @@ TEST(VideoOptions, ChecksEveryOptionAgainstTheModel) {
   options.end = 2;
   EXPECT_NE(ErrorOf([&] { ResolveVideoOptions(options, model); }).find("--video-end"),
             std::string::npos);
+
+  // x264's presets: the default, any of x264's names, nothing else
+  options = VideoOptions();
+  EXPECT_EQ(ResolveVideoOptions(options, model).preset, FrameSink::kDefaultH264Preset);
+  options.preset = "ultrafast";
+  EXPECT_EQ(ResolveVideoOptions(options, model).preset, "ultrafast");
+  options.preset = "warp";
+  error = ErrorOf([&] { ResolveVideoOptions(options, model); });
+  EXPECT_NE(error.find("--video-preset warp"), std::string::npos) << error;
+  EXPECT_NE(error.find("veryslow"), std::string::npos) << error;  // lists the presets
+
+  // "free": MuJoCo's default free camera (the model has no camera of that name), beside others
+  options = VideoOptions();
+  options.cameras = "free,overview";
+  const ResolvedVideo free = ResolveVideoOptions(options, model);
+  EXPECT_EQ(free.camera_ids,
+            (std::vector<int>{kFreeCameraId, mj_name2id(&model, mjOBJ_CAMERA, "overview")}));
+  const twin::FreeCamera view = twin::DefaultFreeCamera(model);
+  EXPECT_DOUBLE_EQ(view.distance, 1.5 * model.stat.extent);
+  EXPECT_DOUBLE_EQ(view.lookat[0], model.stat.center[0]);
+  EXPECT_DOUBLE_EQ(view.azimuth_deg, model.vis.global.azimuth);
+  EXPECT_DOUBLE_EQ(view.elevation_deg, model.vis.global.elevation);
 }
 
 TEST(VideoOptions, BatchVideosAreNamedBySeed) {
@@ -188,6 +211,7 @@ TEST(VideoCommand, BadOptionsNameTheOptionExitTwoAndLeaveNoFile) {
       {" --video " + video + " --video-size 4000x3000", "--video-size"},
       {" --video " + video + " --video-fps 0", "--video-fps"},
       {" --video " + video + " --video-fps -5", "--video-fps"},
+      {" --video " + video + " --video-preset warp", "--video-preset"},
       {" --video " + (folder / "missing" / "v.mp4").string(), "--video"},
       {" --video " + (folder / "not-a-folder.txt" / "v.mp4").string(), "--video"},
   };
