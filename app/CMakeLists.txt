@@ -96,7 +96,7 @@ target_link_libraries(conchrc PRIVATE conchrc::bench_tools)
 # that tests/app can test it.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
 # H.264 with x264's preset chosen (video/h264_encoder.h: why not OpenCV's writer)
-pkg_check_modules(CONCHRC_AV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
+pkg_check_modules(CONCHRC_AV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
 add_library(conchrc_video
   video/video_options.cc
   video/overlay.cc

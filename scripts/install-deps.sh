@@ -16,7 +16,7 @@ packages=(
   libglfw3-dev  # conchrc view: the live viewer's window
   x11-apps  # xwd: the viewer test's screenshot of its window under Xvfb
   xdotool  # the viewer test's real X key and mouse events
-  libavformat-dev libavcodec-dev libavutil-dev libswscale-dev  # --video's H.264 at an x264 preset
+  libavformat-dev libavcodec-dev libavutil-dev  # --video's H.264 at an x264 preset
   # ROS 1 bridge (issue 14, CONCHRC_WITH_ROS): roscpp, the standard messages, the master, rosbag,
   # cv_bridge, and gencpp/genmsg to generate baxter_core_msgs and brics_actuator (not packaged)
   libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libnav-msgs-dev

@@ -1,6 +1,7 @@
 #include "app/video/h264_encoder.h"
 
 #include <algorithm>
+#include <opencv2/imgproc.hpp>
 #include <system_error>
 
 extern "C" {
@@ -9,7 +10,6 @@ extern "C" {
 #include <libavutil/imgutils.h>
 #include <libavutil/log.h>
 #include <libavutil/opt.h>
-#include <libswscale/swscale.h>
 }
 
 namespace conchrc::app::video {
@@ -29,11 +29,9 @@ struct H264Encoder::Av {
   AVStream* stream = nullptr;
   AVFrame* frame = nullptr;
   AVPacket* packet = nullptr;
-  SwsContext* scale = nullptr;
   bool header_written = false;
 
   ~Av() {
-    sws_freeContext(scale);
     av_packet_free(&packet);
     av_frame_free(&frame);
     avcodec_free_context(&codec);
@@ -80,7 +78,7 @@ H264Encoder::H264Encoder(const std::filesystem::path& path, int width, int heigh
   c->time_base = av_inv_q(rate);
   c->framerate = rate;
   c->color_range = AVCOL_RANGE_MPEG;
-  c->colorspace = AVCOL_SPC_SMPTE170M;  // BT.601, swscale's default matrix below
+  c->colorspace = AVCOL_SPC_SMPTE170M;  // BT.601, OpenCV's conversion in Write
   c->thread_count = 1;                  // see the header
   if (av_->format->oformat->flags & AVFMT_GLOBALHEADER) c->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   av_opt_set(c->priv_data, "preset", preset.c_str(), 0);
@@ -101,11 +99,6 @@ H264Encoder::H264Encoder(const std::filesystem::path& path, int width, int heigh
   av_->frame->height = height;
   code = av_frame_get_buffer(av_->frame, 0);
   if (code < 0) fail("cannot allocate a frame", code);
-  // equal sizes: a colour conversion only (swscale's unscaled path), as OpenCV's writer did
-  av_->scale = sws_getContext(width, height, AV_PIX_FMT_BGR24, width, height, AV_PIX_FMT_YUV420P,
-                              SWS_BICUBIC, nullptr, nullptr, nullptr);
-  if (av_->scale == nullptr) fail("cannot make the BGR -> YUV 4:2:0 conversion", 0);
-
   code = avio_open(&av_->format->pb, path_.c_str(), AVIO_FLAG_WRITE);
   if (code < 0) fail("cannot create the file", code);
   code = avformat_write_header(av_->format, nullptr);
@@ -122,9 +115,16 @@ void H264Encoder::Write(const cv::Mat& bgr) {
   }
   int code = av_frame_make_writable(av_->frame);
   if (code < 0) throw std::runtime_error("H.264 encoder: frame not writable: " + AvError(code));
-  const uint8_t* source[1] = {bgr.data};
-  const int source_stride[1] = {static_cast<int>(bgr.step[0])};
-  sws_scale(av_->scale, source, source_stride, 0, height_, av_->frame->data, av_->frame->linesize);
+  // BGR -> YUV 4:2:0 (I420: Y, then U, then V planes; BT.601 limited range, each chroma sample
+  // the mean of a 2x2 block) by OpenCV, then into the encoder's planes, which may have padded rows
+  cv::cvtColor(bgr, yuv_, cv::COLOR_BGR2YUV_I420);
+  const unsigned char* plane = yuv_.data;
+  for (int p = 0; p < 3; ++p) {
+    const int width = p == 0 ? width_ : width_ / 2, height = p == 0 ? height_ : height_ / 2;
+    for (int y = 0; y < height; ++y, plane += width) {
+      std::copy_n(plane, width, av_->frame->data[p] + y * av_->frame->linesize[p]);
+    }
+  }
   av_->frame->pts = next_pts_++;
   code = avcodec_send_frame(av_->codec, av_->frame);
   if (code < 0) {

@@ -1,6 +1,5 @@
 // H.264 in an MP4 file through FFmpeg's own libraries (libavformat's mp4 muxer, libavcodec's
-// libx264 encoder, libswscale for BGR -> YUV 4:2:0), with x264's speed preset chosen by the
-// caller.
+// libx264 encoder; BGR -> YUV 4:2:0 by OpenCV), with x264's speed preset chosen by the caller.
 //
 // Why not OpenCV's VideoWriter: OpenCV 4.6 opens the encoder without options (no preset, no
 // rate factor; OPENCV_FFMPEG_WRITER_OPTIONS only feeds its hardware-acceleration choice), so x264
@@ -8,11 +7,11 @@
 // a tenth of a recorded frame on the software renderer (docs/benchmarks.md). OpenCV's writer
 // stays the fallback when libx264 is missing (FrameSink).
 //
-// The stream: yuv420p, BT.601 limited range (what OpenCV's writer wrote), constant rate factor
-// `crf`, frame k at pts k in a time base of 1/fps (the frame rate as a rational within 1e-6), one
-// encoder thread (x264's own threads would make a file depend on timing less obviously and cost
-// CPU in synchronisation; the caller runs the encoder on a thread of its own), so the same frames
-// give the same file, byte for byte.
+// The stream: yuv420p, BT.601 limited range (what OpenCV's writer wrote and its reader assumes),
+// constant rate factor `crf`, frame k at pts k in a time base of 1/fps (the frame rate as a
+// rational within 1e-6), one encoder thread (x264's own threads would make a file depend on timing
+// less obviously and cost CPU in synchronisation; the caller runs the encoder on a thread of its
+// own), so the same frames give the same file, byte for byte.
 #ifndef CONCHRC_APP_VIDEO_H264_ENCODER_H_
 #define CONCHRC_APP_VIDEO_H264_ENCODER_H_
 
@@ -62,6 +61,7 @@ class H264Encoder {
   std::filesystem::path path_;
   int width_ = 0, height_ = 0;
   long long next_pts_ = 0;
+  cv::Mat yuv_;  // the frame in I420, reused
   bool finished_ = false;
   std::unique_ptr<Av> av_;
 };
