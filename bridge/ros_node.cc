@@ -20,10 +20,14 @@
 #include <std_msgs/Bool.h>
 #include <std_msgs/String.h>
 
+#include <array>
 #include <atomic>
+#include <boost/array.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <type_traits>
+#include <vector>
 
 namespace conchrc::bridge {
 namespace {
@@ -31,46 +35,7 @@ namespace {
 // roscpp allows one node per process.
 std::atomic<bool> g_node_alive{false};
 
-ros::Time ToRosTime(double seconds) {
-  // ros::Time refuses negative times (it throws); unset stays zero
-  return seconds > 0.0 ? ros::Time(seconds) : ros::Time();
-}
-double FromRosTime(const ros::Time& time) { return time.toSec(); }
-
-void ToRos(const Header& in, std_msgs::Header* out) {
-  out->stamp = ToRosTime(in.stamp);
-  out->frame_id = in.frame_id;
-}
-void FromRos(const std_msgs::Header& in, Header* out) {
-  out->stamp = FromRosTime(in.stamp);
-  out->frame_id = in.frame_id;
-}
-
-template <typename Vector3>
-void ToRos(const std::array<double, 3>& in, Vector3* out) {
-  out->x = in[0];
-  out->y = in[1];
-  out->z = in[2];
-}
-template <typename Vector3>
-void FromRos(const Vector3& in, std::array<double, 3>* out) {
-  *out = {in.x, in.y, in.z};
-}
-void ToRos(const std::array<double, 4>& in, geometry_msgs::Quaternion* out) {
-  out->w = in[0];
-  out->x = in[1];
-  out->y = in[2];
-  out->z = in[3];
-}
-void FromRos(const geometry_msgs::Quaternion& in, std::array<double, 4>* out) {
-  *out = {in.w, in.x, in.y, in.z};
-}
-template <typename Array, std::size_t N>
-void CopyArray(const Array& in, std::array<double, N>* out) {
-  for (std::size_t i = 0; i < N; ++i) (*out)[i] = in[i];
-}
-
-// Each plain message, its ROS type, and the two conversions.
+// Each plain message, its ROS type (the table Publisher and Subscribe instantiate over).
 template <typename Message>
 struct RosType;
 
@@ -96,227 +61,201 @@ CONCHRC_ROS_TYPE(JointPositionsMsg, brics_actuator::JointPositions)
 CONCHRC_ROS_TYPE(JointVelocitiesMsg, brics_actuator::JointVelocities)
 #undef CONCHRC_ROS_TYPE
 
-void ToRos(const ClockMsg& in, rosgraph_msgs::Clock* out) { out->clock = ToRosTime(in.clock); }
-void FromRos(const rosgraph_msgs::Clock& in, ClockMsg* out) { out->clock = FromRosTime(in.clock); }
+// The field lists. Each pair of a plain struct (ros_messages.h) and its ROS message is written
+// once, as Fields(plain, ros, link): `link(plain.a, ros.b)` for every field the cell uses. The
+// same list converts both ways: a Link<kToRos> copies each plain field onto the ROS one
+// (Publish), a Link<kFromRos> each ROS field onto the plain one (Subscribe). Plain and Ros are
+// deduced with their constness (const on the side read), so one body serves both.
+#define CONCHRC_FIELDS(PlainType, RosType)                                  \
+  template <typename Plain, typename Ros, typename Link>                    \
+  std::enable_if_t<std::is_same_v<std::remove_const_t<Plain>, PlainType> && \
+                   std::is_same_v<std::remove_const_t<Ros>, RosType>>       \
+  Fields(Plain& plain, Ros& ros, const Link& link)
 
-void ToRos(const BoolMsg& in, std_msgs::Bool* out) { out->data = in.data; }
-void FromRos(const std_msgs::Bool& in, BoolMsg* out) { out->data = in.data; }
+// Points and vectors as (x, y, z).
+template <typename Plain, typename Ros, typename Link>
+std::enable_if_t<std::is_same_v<std::remove_const_t<Plain>, std::array<double, 3>> &&
+                 (std::is_same_v<std::remove_const_t<Ros>, geometry_msgs::Vector3> ||
+                  std::is_same_v<std::remove_const_t<Ros>, geometry_msgs::Point>)>
+Fields(Plain& plain, Ros& ros, const Link& link) {
+  link(plain[0], ros.x);
+  link(plain[1], ros.y);
+  link(plain[2], ros.z);
+}
+// Quaternions: plain (w, x, y, z).
+using Wxyz = std::array<double, 4>;
+CONCHRC_FIELDS(Wxyz, geometry_msgs::Quaternion) {
+  link(plain[0], ros.w);
+  link(plain[1], ros.x);
+  link(plain[2], ros.y);
+  link(plain[3], ros.z);
+}
+CONCHRC_FIELDS(Header, std_msgs::Header) {
+  link(plain.stamp, ros.stamp);
+  link(plain.frame_id, ros.frame_id);
+}
+CONCHRC_FIELDS(ClockMsg, rosgraph_msgs::Clock) { link(plain.clock, ros.clock); }
+CONCHRC_FIELDS(BoolMsg, std_msgs::Bool) { link(plain.data, ros.data); }
+CONCHRC_FIELDS(StringMsg, std_msgs::String) { link(plain.data, ros.data); }
+CONCHRC_FIELDS(JointStateMsg, sensor_msgs::JointState) {
+  link(plain.header, ros.header);
+  link(plain.name, ros.name);
+  link(plain.position, ros.position);
+  link(plain.velocity, ros.velocity);
+  link(plain.effort, ros.effort);
+}
+CONCHRC_FIELDS(JointCommandMsg, baxter_core_msgs::JointCommand) {
+  link(plain.mode, ros.mode);
+  link(plain.command, ros.command);
+  link(plain.names, ros.names);
+}
+CONCHRC_FIELDS(EndEffectorCommandMsg, baxter_core_msgs::EndEffectorCommand) {
+  link(plain.id, ros.id);
+  link(plain.command, ros.command);
+  link(plain.args, ros.args);
+  link(plain.sender, ros.sender);
+  link(plain.sequence, ros.sequence);
+}
+CONCHRC_FIELDS(EndEffectorStateMsg, baxter_core_msgs::EndEffectorState) {
+  link(plain.timestamp, ros.timestamp);
+  link(plain.id, ros.id);
+  link(plain.enabled, ros.enabled);
+  link(plain.calibrated, ros.calibrated);
+  link(plain.ready, ros.ready);
+  link(plain.moving, ros.moving);
+  link(plain.gripping, ros.gripping);
+  link(plain.missed, ros.missed);
+  link(plain.error, ros.error);
+  link(plain.reverse, ros.reverse);
+  link(plain.position, ros.position);
+  link(plain.force, ros.force);
+  link(plain.state, ros.state);
+  link(plain.command, ros.command);
+  link(plain.command_sender, ros.command_sender);
+  link(plain.command_sequence, ros.command_sequence);
+}
+CONCHRC_FIELDS(HeadPanCommandMsg, baxter_core_msgs::HeadPanCommand) {
+  link(plain.target, ros.target);
+  link(plain.speed_ratio, ros.speed_ratio);
+  link(plain.enable_pan_request, ros.enable_pan_request);
+}
+CONCHRC_FIELDS(TwistMsg, geometry_msgs::Twist) {
+  link(plain.linear, ros.linear);
+  link(plain.angular, ros.angular);
+}
+CONCHRC_FIELDS(PoseMsg, geometry_msgs::Pose) {
+  link(plain.position, ros.position);
+  link(plain.orientation, ros.orientation);
+}
+// the covariances stay zero
+CONCHRC_FIELDS(OdometryMsg, nav_msgs::Odometry) {
+  link(plain.header, ros.header);
+  link(plain.child_frame_id, ros.child_frame_id);
+  link(plain.pose, ros.pose.pose);
+  link(plain.twist, ros.twist.twist);
+}
+CONCHRC_FIELDS(PoseStampedMsg, geometry_msgs::PoseStamped) {
+  link(plain.header, ros.header);
+  link(plain.pose, ros.pose);
+}
+CONCHRC_FIELDS(ImuMsg, sensor_msgs::Imu) {
+  link(plain.header, ros.header);
+  link(plain.orientation, ros.orientation);
+  link(plain.orientation_covariance, ros.orientation_covariance);
+  link(plain.angular_velocity, ros.angular_velocity);
+  link(plain.angular_velocity_covariance, ros.angular_velocity_covariance);
+  link(plain.linear_acceleration, ros.linear_acceleration);
+  link(plain.linear_acceleration_covariance, ros.linear_acceleration_covariance);
+}
+CONCHRC_FIELDS(ImageMsg, sensor_msgs::Image) {
+  link(plain.header, ros.header);
+  link(plain.height, ros.height);
+  link(plain.width, ros.width);
+  link(plain.encoding, ros.encoding);
+  link(plain.is_bigendian, ros.is_bigendian);
+  link(plain.step, ros.step);
+  link(plain.data, ros.data);
+}
+CONCHRC_FIELDS(PoisonMsg, brics_actuator::Poison) {
+  link(plain.originator, ros.originator);
+  link(plain.description, ros.description);
+  link(plain.qos, ros.qos);
+}
+CONCHRC_FIELDS(JointValueMsg, brics_actuator::JointValue) {
+  link(plain.time_stamp, ros.timeStamp);
+  link(plain.joint_uri, ros.joint_uri);
+  link(plain.unit, ros.unit);
+  link(plain.value, ros.value);
+}
+CONCHRC_FIELDS(JointPositionsMsg, brics_actuator::JointPositions) {
+  link(plain.poison_stamp, ros.poisonStamp);
+  link(plain.positions, ros.positions);
+}
+CONCHRC_FIELDS(JointVelocitiesMsg, brics_actuator::JointVelocities) {
+  link(plain.poison_stamp, ros.poisonStamp);
+  link(plain.velocities, ros.velocities);
+}
+#undef CONCHRC_FIELDS
 
-void ToRos(const StringMsg& in, std_msgs::String* out) { out->data = in.data; }
-void FromRos(const std_msgs::String& in, StringMsg* out) { out->data = in.data; }
+template <typename T>
+struct IsSequence : std::false_type {};  // a variable-length list: resized to the source's
+template <typename T, typename A>
+struct IsSequence<std::vector<T, A>> : std::true_type {};
+template <typename T>
+struct IsFixedArray : std::false_type {};  // a fixed-size array of numbers (covariances)
+template <std::size_t N>
+struct IsFixedArray<std::array<double, N>> : std::true_type {};
+template <std::size_t N>
+struct IsFixedArray<boost::array<double, N>> : std::true_type {};
 
-void ToRos(const JointStateMsg& in, sensor_msgs::JointState* out) {
-  ToRos(in.header, &out->header);
-  out->name = in.name;
-  out->position = in.position;
-  out->velocity = in.velocity;
-  out->effort = in.effort;
-}
-void FromRos(const sensor_msgs::JointState& in, JointStateMsg* out) {
-  FromRos(in.header, &out->header);
-  out->name = in.name;
-  out->position = in.position;
-  out->velocity = in.velocity;
-  out->effort = in.effort;
-}
+enum class Direction { kToRos, kFromRos };
 
-void ToRos(const JointCommandMsg& in, baxter_core_msgs::JointCommand* out) {
-  out->mode = in.mode;
-  out->command = in.command;
-  out->names = in.names;
-}
-void FromRos(const baxter_core_msgs::JointCommand& in, JointCommandMsg* out) {
-  out->mode = in.mode;
-  out->command = in.command;
-  out->names = in.names;
-}
-
-void ToRos(const EndEffectorCommandMsg& in, baxter_core_msgs::EndEffectorCommand* out) {
-  out->id = in.id;
-  out->command = in.command;
-  out->args = in.args;
-  out->sender = in.sender;
-  out->sequence = in.sequence;
-}
-void FromRos(const baxter_core_msgs::EndEffectorCommand& in, EndEffectorCommandMsg* out) {
-  out->id = in.id;
-  out->command = in.command;
-  out->args = in.args;
-  out->sender = in.sender;
-  out->sequence = in.sequence;
-}
-
-void ToRos(const EndEffectorStateMsg& in, baxter_core_msgs::EndEffectorState* out) {
-  out->timestamp = ToRosTime(in.timestamp);
-  out->id = in.id;
-  out->enabled = in.enabled;
-  out->calibrated = in.calibrated;
-  out->ready = in.ready;
-  out->moving = in.moving;
-  out->gripping = in.gripping;
-  out->missed = in.missed;
-  out->error = in.error;
-  out->reverse = in.reverse;
-  out->position = in.position;
-  out->force = in.force;
-  out->state = in.state;
-  out->command = in.command;
-  out->command_sender = in.command_sender;
-  out->command_sequence = in.command_sequence;
-}
-void FromRos(const baxter_core_msgs::EndEffectorState& in, EndEffectorStateMsg* out) {
-  out->timestamp = FromRosTime(in.timestamp);
-  out->id = in.id;
-  out->enabled = in.enabled;
-  out->calibrated = in.calibrated;
-  out->ready = in.ready;
-  out->moving = in.moving;
-  out->gripping = in.gripping;
-  out->missed = in.missed;
-  out->error = in.error;
-  out->reverse = in.reverse;
-  out->position = in.position;
-  out->force = in.force;
-  out->state = in.state;
-  out->command = in.command;
-  out->command_sender = in.command_sender;
-  out->command_sequence = in.command_sequence;
-}
-
-void ToRos(const HeadPanCommandMsg& in, baxter_core_msgs::HeadPanCommand* out) {
-  out->target = in.target;
-  out->speed_ratio = in.speed_ratio;
-  out->enable_pan_request = in.enable_pan_request;
-}
-void FromRos(const baxter_core_msgs::HeadPanCommand& in, HeadPanCommandMsg* out) {
-  out->target = in.target;
-  out->speed_ratio = in.speed_ratio;
-  out->enable_pan_request = in.enable_pan_request;
-}
-
-void ToRos(const TwistMsg& in, geometry_msgs::Twist* out) {
-  ToRos(in.linear, &out->linear);
-  ToRos(in.angular, &out->angular);
-}
-void FromRos(const geometry_msgs::Twist& in, TwistMsg* out) {
-  FromRos(in.linear, &out->linear);
-  FromRos(in.angular, &out->angular);
-}
-
-void ToRos(const PoseMsg& in, geometry_msgs::Pose* out) {
-  ToRos(in.position, &out->position);
-  ToRos(in.orientation, &out->orientation);
-}
-void FromRos(const geometry_msgs::Pose& in, PoseMsg* out) {
-  FromRos(in.position, &out->position);
-  FromRos(in.orientation, &out->orientation);
-}
-
-void ToRos(const OdometryMsg& in, nav_msgs::Odometry* out) {
-  ToRos(in.header, &out->header);
-  out->child_frame_id = in.child_frame_id;
-  ToRos(in.pose, &out->pose.pose);
-  ToRos(in.twist, &out->twist.twist);
-}
-void FromRos(const nav_msgs::Odometry& in, OdometryMsg* out) {
-  FromRos(in.header, &out->header);
-  out->child_frame_id = in.child_frame_id;
-  FromRos(in.pose.pose, &out->pose);
-  FromRos(in.twist.twist, &out->twist);
-}
-
-void ToRos(const PoseStampedMsg& in, geometry_msgs::PoseStamped* out) {
-  ToRos(in.header, &out->header);
-  ToRos(in.pose, &out->pose);
-}
-void FromRos(const geometry_msgs::PoseStamped& in, PoseStampedMsg* out) {
-  FromRos(in.header, &out->header);
-  FromRos(in.pose, &out->pose);
-}
-
-void ToRos(const ImuMsg& in, sensor_msgs::Imu* out) {
-  ToRos(in.header, &out->header);
-  ToRos(in.orientation, &out->orientation);
-  ToRos(in.angular_velocity, &out->angular_velocity);
-  ToRos(in.linear_acceleration, &out->linear_acceleration);
-  for (std::size_t i = 0; i < 9; ++i) {
-    out->orientation_covariance[i] = in.orientation_covariance[i];
-    out->angular_velocity_covariance[i] = in.angular_velocity_covariance[i];
-    out->linear_acceleration_covariance[i] = in.linear_acceleration_covariance[i];
+// One field copied in direction D. Leaves: a value of the same type, or a number of another
+// arithmetic type, assigned (as the fields' own assignment converts); times as seconds
+// (ros::Time refuses negative times, so unset, 0 or below, stays zero); lists element by element;
+// anything else is a nested message with a field list of its own.
+template <Direction D>
+struct Link {
+  template <typename Plain, typename Ros>
+  void operator()(Plain& plain, Ros& ros) const {
+    using P = std::remove_const_t<Plain>;
+    using R = std::remove_const_t<Ros>;
+    if constexpr (std::is_same_v<P, R> || (std::is_arithmetic_v<P> && std::is_arithmetic_v<R>)) {
+      if constexpr (D == Direction::kToRos) {
+        ros = plain;
+      } else {
+        plain = ros;
+      }
+    } else if constexpr (std::is_same_v<P, double> && std::is_same_v<R, ros::Time>) {
+      if constexpr (D == Direction::kToRos) {
+        ros = plain > 0.0 ? ros::Time(plain) : ros::Time();
+      } else {
+        plain = ros.toSec();
+      }
+    } else if constexpr (IsSequence<P>::value && IsSequence<R>::value) {
+      if constexpr (D == Direction::kToRos) {
+        ros.resize(plain.size());
+      } else {
+        plain.resize(ros.size());
+      }
+      for (std::size_t i = 0; i < plain.size(); ++i) (*this)(plain[i], ros[i]);
+    } else if constexpr (IsFixedArray<P>::value && IsFixedArray<R>::value) {
+      static_assert(std::tuple_size<P>::value == R::static_size, "arrays of different sizes");
+      for (std::size_t i = 0; i < plain.size(); ++i) (*this)(plain[i], ros[i]);
+    } else {
+      Fields(plain, ros, *this);
+    }
   }
-}
-void FromRos(const sensor_msgs::Imu& in, ImuMsg* out) {
-  FromRos(in.header, &out->header);
-  FromRos(in.orientation, &out->orientation);
-  FromRos(in.angular_velocity, &out->angular_velocity);
-  FromRos(in.linear_acceleration, &out->linear_acceleration);
-  CopyArray(in.orientation_covariance, &out->orientation_covariance);
-  CopyArray(in.angular_velocity_covariance, &out->angular_velocity_covariance);
-  CopyArray(in.linear_acceleration_covariance, &out->linear_acceleration_covariance);
-}
+};
 
-void ToRos(const ImageMsg& in, sensor_msgs::Image* out) {
-  ToRos(in.header, &out->header);
-  out->height = in.height;
-  out->width = in.width;
-  out->encoding = in.encoding;
-  out->is_bigendian = in.is_bigendian;
-  out->step = in.step;
-  out->data = in.data;
+// The two directions of every message's one field list.
+template <typename Message>
+void ToRos(const Message& plain, typename RosType<Message>::type* ros) {
+  Link<Direction::kToRos>()(plain, *ros);
 }
-void FromRos(const sensor_msgs::Image& in, ImageMsg* out) {
-  FromRos(in.header, &out->header);
-  out->height = in.height;
-  out->width = in.width;
-  out->encoding = in.encoding;
-  out->is_bigendian = in.is_bigendian;
-  out->step = in.step;
-  out->data = in.data;
-}
-
-void ToRos(const PoisonMsg& in, brics_actuator::Poison* out) {
-  out->originator = in.originator;
-  out->description = in.description;
-  out->qos = in.qos;
-}
-void FromRos(const brics_actuator::Poison& in, PoisonMsg* out) {
-  out->originator = in.originator;
-  out->description = in.description;
-  out->qos = in.qos;
-}
-void ToRos(const std::vector<JointValueMsg>& in, std::vector<brics_actuator::JointValue>* out) {
-  out->resize(in.size());
-  for (std::size_t i = 0; i < in.size(); ++i) {
-    (*out)[i].timeStamp = ToRosTime(in[i].time_stamp);
-    (*out)[i].joint_uri = in[i].joint_uri;
-    (*out)[i].unit = in[i].unit;
-    (*out)[i].value = in[i].value;
-  }
-}
-void FromRos(const std::vector<brics_actuator::JointValue>& in, std::vector<JointValueMsg>* out) {
-  out->resize(in.size());
-  for (std::size_t i = 0; i < in.size(); ++i) {
-    (*out)[i].time_stamp = FromRosTime(in[i].timeStamp);
-    (*out)[i].joint_uri = in[i].joint_uri;
-    (*out)[i].unit = in[i].unit;
-    (*out)[i].value = in[i].value;
-  }
-}
-void ToRos(const JointPositionsMsg& in, brics_actuator::JointPositions* out) {
-  ToRos(in.poison_stamp, &out->poisonStamp);
-  ToRos(in.positions, &out->positions);
-}
-void FromRos(const brics_actuator::JointPositions& in, JointPositionsMsg* out) {
-  FromRos(in.poisonStamp, &out->poison_stamp);
-  FromRos(in.positions, &out->positions);
-}
-void ToRos(const JointVelocitiesMsg& in, brics_actuator::JointVelocities* out) {
-  ToRos(in.poison_stamp, &out->poisonStamp);
-  ToRos(in.velocities, &out->velocities);
-}
-void FromRos(const brics_actuator::JointVelocities& in, JointVelocitiesMsg* out) {
-  FromRos(in.poisonStamp, &out->poison_stamp);
-  FromRos(in.velocities, &out->velocities);
+template <typename Message>
+void FromRos(const typename RosType<Message>::type& ros, Message* plain) {
+  Link<Direction::kFromRos>()(*plain, ros);
 }
 
 }  // namespace
