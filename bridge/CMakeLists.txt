@@ -101,6 +101,7 @@ add_library(conchrc_bridge
   bridge_config.cc
   commanded_servos.cc
   grasp_holds.cc
+  robot_commands.cc
   ros_hardware.cc
   serve_ros.cc
   twin_messages.cc

@@ -6,14 +6,13 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <thread>
 #include <vector>
 
-#include "bridge/commanded_servos.h"
 #include "bridge/grasp_holds.h"
+#include "bridge/robot_commands.h"
 #include "bridge/ros_node.h"
 #include "bridge/twin_messages.h"
 #include "twin/egl_context.h"
@@ -24,72 +23,16 @@
 namespace conchrc::bridge {
 namespace {
 
-// Speed of a finger servo towards a gripper command [m/s]: Baxter's electric gripper closes its
-// 42 mm stroke in well under a second; the URDF's 5 m/s is no physical speed. An assumption.
-constexpr double kFingerSpeed = 0.05;
-
-// A few twin joints of one robot commanded together (one limb, a gripper, the base), with the
-// robot's names for them.
-struct ServoSet {
-  CommandedServos* servos = nullptr;
-  std::vector<std::string> robot_names;
-  int IndexOf(const std::string& robot_name) const {
-    for (std::size_t i = 0; i < robot_names.size(); ++i) {
-      if (robot_names[i] == robot_name) return static_cast<int>(i);
-    }
-    return -1;
-  }
-};
-
-struct GripperStatus {
-  std::uint8_t calibrated = 1;  // the twin's gripper needs no calibration
-  bool closing = false;
-  EndEffectorStateMsg last;  // command echo fields
-};
-
 class Server {
  public:
   Server(const twin::Cell& cell, const BridgeConfig& config, const ServeRosOptions& options)
-      : cell_(cell), config_(config), options_(options), loop_(cell, 1.0 / config.control_rate) {
-    const BaxterBridgeConfig& baxter = config.baxter;
-    const YoubotBridgeConfig& youbot = config.youbot;
-    CheckMappings("baxter", baxter.joints, "baxter.joints");
-    CheckMappings("youbot", youbot.joints, "youbot.joints");
-    const double arm = config.limits.arm_joint_velocity;
-    for (const char* side : {"left", "right"}) {
-      std::vector<std::string> joints;
-      for (const char* j : {"s0", "s1", "e0", "e1", "w0", "w1", "w2"}) {
-        joints.push_back(std::string(side) + "_" + j);
-      }
-      limbs_.push_back(MakeSet("baxter", std::string("baxter_") + side + "_arm", joints,
-                               baxter.joints, "baxter.joints", arm));
-      const std::string gripper = std::string(side) + "_gripper_";
-      grippers_.push_back(MakeSet("baxter", std::string("baxter_") + side + "_gripper",
-                                  {gripper + "l_finger_joint", gripper + "r_finger_joint"},
-                                  baxter.joints, "baxter.joints", kFingerSpeed));
-    }
-    head_ = MakeSet("baxter", "baxter_head", {"head_pan"}, baxter.joints, "baxter.joints",
-                    config.limits.head_pan_velocity);
-    youbot_arm_ =
-        MakeSet("youbot", "youbot_arm",
-                {"arm_joint_1", "arm_joint_2", "arm_joint_3", "arm_joint_4", "arm_joint_5"},
-                youbot.joints, "youbot.joints", arm);
-    youbot_gripper_ =
-        MakeSet("youbot", "youbot_gripper", {"gripper_finger_joint_l", "gripper_finger_joint_r"},
-                youbot.joints, "youbot.joints", kFingerSpeed);
-    const double linear = config.limits.base_linear_velocity;
-    const std::vector<JointMapping> base = {{youbot.base_x, "base_x", 0},
-                                            {youbot.base_y, "base_y", 0},
-                                            {youbot.base_theta, "base_theta", 0}};
-    base_ = MakeSet("youbot", "youbot_base", {youbot.base_x, youbot.base_y, youbot.base_theta},
-                    base, "youbot.base_x", linear);
-    const mjModel& model = cell.model();
-    const int x = cell.JointId(youbot.base_x), y = cell.JointId(youbot.base_y),
-              theta = cell.JointId(youbot.base_theta);
-    base_joints_ = {model.jnt_qposadr[x], model.jnt_qposadr[y], model.jnt_qposadr[theta],
-                    model.jnt_dofadr[x],  model.jnt_dofadr[y],  model.jnt_dofadr[theta]};
-    for (const JointMapping& m : baxter.joints) baxter_state_.push_back(MakeStateJoint(m));
-    for (const JointMapping& m : youbot.joints) youbot_state_.push_back(MakeStateJoint(m));
+      : cell_(cell),
+        config_(config),
+        options_(options),
+        loop_(cell, 1.0 / config.control_rate),
+        commands_(cell, config, loop_) {
+    for (const JointMapping& m : config.baxter.joints) baxter_state_.push_back(MakeStateJoint(m));
+    for (const JointMapping& m : config.youbot.joints) youbot_state_.push_back(MakeStateJoint(m));
     for (const BodyMapping& body : config.motion_capture.bodies) {
       const int id = cell.BodyId(body.twin);
       if (id < 0) {
@@ -100,8 +43,8 @@ class Server {
       mocap_bodies_.push_back(id);
     }
     const mjData& data = *loop_.data();
-    odom_origin_ = {data.qpos[base_joints_.x_qpos], data.qpos[base_joints_.y_qpos],
-                    data.qpos[base_joints_.theta_qpos]};
+    const PlanarBase& base = commands_.base_joints();
+    odom_origin_ = {data.qpos[base.x_qpos], data.qpos[base.y_qpos], data.qpos[base.theta_qpos]};
   }
 
   ServeRosStats Run(const std::function<bool()>& stop, ServeRosExtension* extension) {
@@ -137,7 +80,7 @@ class Server {
     while (!(stop && stop()) && node.ok()) {
       if (options_.duration > 0.0 && loop_.time() - t0 >= options_.duration - 1e-9) break;
       node.Spin();
-      ApplyTwist();
+      commands_.ApplyTwist();
       if (!loop_.Step()) throw std::runtime_error("MuJoCo warning: " + loop_.warnings());
       ++stats_.steps;
       if (holds) holds->Update(loop_.mutable_model(), *loop_.data());
@@ -157,7 +100,9 @@ class Server {
       Pace(t - t0, wall0);
     }
     // the robots stop first: every command dropped, the servos hold
-    for (ServoSet* set : AllSets()) set->servos->StopAll();
+    commands_.StopAll();
+    stats_.commands_accepted = commands_.accepted();
+    stats_.commands_rejected = commands_.rejected();
     if (holds) {
       stats_.grasp_holds = holds->holds();
       stats_.grasp_releases = holds->releases();
@@ -189,60 +134,6 @@ class Server {
     return {m.robot, cell_.model().jnt_qposadr[id], cell_.model().jnt_dofadr[id]};
   }
 
-  // Every mapped twin joint must be a joint of that robot in the cell.
-  void CheckMappings(const std::string& robot, const std::vector<JointMapping>& mappings,
-                     const std::string& key) const {
-    const twin::CellRobot& compiled = cell_.robot(robot);
-    for (const JointMapping& m : mappings) {
-      const int id = cell_.JointId(m.twin);
-      if (id < 0 ||
-          std::find(compiled.joints.begin(), compiled.joints.end(), id) == compiled.joints.end()) {
-        throw BridgeConfigError(config_.source + ":" + std::to_string(m.line) + ": " + key + "." +
-                                m.twin + ": not a joint of the twin's " + robot);
-      }
-    }
-  }
-
-  // The servos of `joints` (twin names) as one commanded set, their robot names from `mappings`.
-  ServoSet MakeSet(const std::string& robot, const std::string& name,
-                   const std::vector<std::string>& joints,
-                   const std::vector<JointMapping>& mappings, const std::string& key,
-                   double max_velocity) {
-    const twin::CellRobot& compiled = cell_.robot(robot);
-    ServoSet set;
-    std::vector<std::string> actuators;
-    std::vector<double> limits;
-    for (const std::string& joint : joints) {
-      const auto mapping = std::find_if(mappings.begin(), mappings.end(),
-                                        [&](const JointMapping& m) { return m.twin == joint; });
-      if (mapping == mappings.end()) {
-        throw BridgeConfigError(config_.source + ": " + key + ": expected a mapping for the " +
-                                "twin's " + robot + " joint '" + joint + "'");
-      }
-      const int id = cell_.JointId(joint);
-      const auto at = std::find(compiled.joints.begin(), compiled.joints.end(), id);
-      if (id < 0 || at == compiled.joints.end()) {
-        throw BridgeConfigError(config_.source + ": " + key + ": '" + joint +
-                                "' is not a joint of the twin's " + robot);
-      }
-      const int actuator =
-          compiled.actuators[static_cast<std::size_t>(at - compiled.joints.begin())];
-      actuators.push_back(mj_id2name(&cell_.model(), mjOBJ_ACTUATOR, actuator));
-      limits.push_back(joint == config_.youbot.base_theta ? config_.limits.base_angular_velocity
-                                                          : max_velocity);
-      set.robot_names.push_back(mapping->robot);
-    }
-    set.servos = &loop_.controllers().Add(
-        std::make_unique<CommandedServos>(name, actuators, limits, config_.command_timeout),
-        loop_.model(), *loop_.data());
-    return set;
-  }
-
-  std::vector<ServoSet*> AllSets() {
-    return {&limbs_[0], &limbs_[1],   &grippers_[0],    &grippers_[1],
-            &head_,     &youbot_arm_, &youbot_gripper_, &base_};
-  }
-
   void Advertise(RosNode& node) {
     const BaxterBridgeConfig& b = config_.baxter;
     // queues of a second of messages: a loaded machine delays roscpp's sending threads, and a
@@ -269,169 +160,31 @@ class Server {
     const YoubotBridgeConfig& y = config_.youbot;
     std::vector<Subscription> s;
     s.push_back(node.Subscribe<JointCommandMsg>(
-        b.left_joint_command, 10, [this](const JointCommandMsg& m) { OnLimb(limbs_[0], m); }));
+        b.left_joint_command, 10, [this](const JointCommandMsg& m) { commands_.OnLimb(0, m); }));
     s.push_back(node.Subscribe<JointCommandMsg>(
-        b.right_joint_command, 10, [this](const JointCommandMsg& m) { OnLimb(limbs_[1], m); }));
+        b.right_joint_command, 10, [this](const JointCommandMsg& m) { commands_.OnLimb(1, m); }));
     s.push_back(node.Subscribe<EndEffectorCommandMsg>(
-        b.left_gripper_command, 10, [this](const EndEffectorCommandMsg& m) { OnGripper(0, m); }));
+        b.left_gripper_command, 10,
+        [this](const EndEffectorCommandMsg& m) { commands_.OnGripper(0, m); }));
     s.push_back(node.Subscribe<EndEffectorCommandMsg>(
-        b.right_gripper_command, 10, [this](const EndEffectorCommandMsg& m) { OnGripper(1, m); }));
-    s.push_back(node.Subscribe<BoolMsg>(b.enable, 10, [this](const BoolMsg& m) { OnEnable(m); }));
+        b.right_gripper_command, 10,
+        [this](const EndEffectorCommandMsg& m) { commands_.OnGripper(1, m); }));
+    s.push_back(
+        node.Subscribe<BoolMsg>(b.enable, 10, [this](const BoolMsg& m) { commands_.OnEnable(m); }));
     s.push_back(node.Subscribe<HeadPanCommandMsg>(
-        b.head_pan, 10, [this](const HeadPanCommandMsg& m) { OnHeadPan(m); }));
-    s.push_back(node.Subscribe<TwistMsg>(y.cmd_vel, 10, [this](const TwistMsg& m) { OnTwist(m); }));
+        b.head_pan, 10, [this](const HeadPanCommandMsg& m) { commands_.OnHeadPan(m); }));
+    s.push_back(node.Subscribe<TwistMsg>(y.cmd_vel, 10,
+                                         [this](const TwistMsg& m) { commands_.OnTwist(m); }));
     s.push_back(node.Subscribe<JointVelocitiesMsg>(
-        y.arm_velocity_command, 10, [this](const JointVelocitiesMsg& m) {
-          OnJointValues(youbot_arm_, m.velocities, config_.youbot.velocity_unit, true);
-        }));
+        y.arm_velocity_command, 10,
+        [this](const JointVelocitiesMsg& m) { commands_.OnArmVelocities(m); }));
     s.push_back(node.Subscribe<JointPositionsMsg>(
-        y.arm_position_command, 10, [this](const JointPositionsMsg& m) {
-          OnJointValues(youbot_arm_, m.positions, config_.youbot.position_unit, false);
-        }));
+        y.arm_position_command, 10,
+        [this](const JointPositionsMsg& m) { commands_.OnArmPositions(m); }));
     s.push_back(node.Subscribe<JointPositionsMsg>(
-        y.gripper_position_command, 10, [this](const JointPositionsMsg& m) {
-          OnJointValues(youbot_gripper_, m.positions, config_.youbot.gripper_unit, false);
-        }));
+        y.gripper_position_command, 10,
+        [this](const JointPositionsMsg& m) { commands_.OnGripperPositions(m); }));
     return s;
-  }
-
-  void Count(bool accepted) { ++(accepted ? stats_.commands_accepted : stats_.commands_rejected); }
-
-  // Baxter JointCommand for one limb: checked whole before any joint is commanded.
-  void OnLimb(ServoSet& limb, const JointCommandMsg& m) {
-    const bool velocity = m.mode == JointCommandMsg::kVelocityMode;
-    const bool position =
-        m.mode == JointCommandMsg::kPositionMode || m.mode == JointCommandMsg::kRawPositionMode;
-    std::vector<int> index(m.names.size(), -1);
-    bool ok = baxter_enabled_ && (velocity || position) && !m.names.empty() &&
-              m.names.size() == m.command.size();
-    for (std::size_t i = 0; ok && i < m.names.size(); ++i) {
-      index[i] = limb.IndexOf(m.names[i]);
-      ok = index[i] >= 0 && std::isfinite(m.command[i]);
-    }
-    Count(ok);
-    if (!ok) return;
-    const double now = loop_.time();
-    for (std::size_t i = 0; i < index.size(); ++i) {
-      if (velocity) {
-        limb.servos->CommandVelocity(index[i], m.command[i], now);
-      } else {
-        limb.servos->CommandPosition(index[i], m.command[i], config_.limits.arm_joint_velocity,
-                                     now);
-      }
-    }
-  }
-
-  void OnGripper(int side, const EndEffectorCommandMsg& m) {
-    ServoSet& gripper = grippers_[static_cast<std::size_t>(side)];
-    GripperStatus& status = gripper_status_[static_cast<std::size_t>(side)];
-    double open = -1.0;  // fraction of the stroke to go to
-    bool ok = baxter_enabled_ && m.id == config_.baxter.gripper_id;
-    if (ok && m.command == "go") {
-      const nlohmann::json args = nlohmann::json::parse(m.args, nullptr, /*exceptions=*/false);
-      ok = args.is_object() && args.contains("position") && args["position"].is_number();
-      const double p = ok ? args["position"].get<double>() : -1.0;
-      ok = ok && std::isfinite(p) && p >= 0.0 && p <= 100.0;
-      open = p / 100.0;
-    } else if (ok && m.command == "grip") {
-      open = 0.0;
-    } else if (ok && m.command == "release") {
-      open = 1.0;
-    } else if (ok && m.command == "stop") {
-      gripper.servos->StopAll();
-    } else if (ok && m.command == "calibrate") {
-      status.calibrated = 1;
-    } else if (ok) {
-      ok = m.command == "no_op" || m.command == "prepare_to_grip" ||
-           m.command == "clear_calibration";
-    }
-    Count(ok);
-    if (!ok) return;
-    if (open >= 0.0) {
-      for (int i = 0; i < gripper.servos->size(); ++i) {
-        gripper.servos->CommandPosition(i, open * gripper.servos->group().upper(i), kFingerSpeed,
-                                        loop_.time());
-      }
-      status.closing = open < 0.5;
-    }
-    status.last.command = m.command;
-    status.last.command_sender = m.sender;
-    status.last.command_sequence = m.sequence;
-  }
-
-  // Baxter's /robot/set_super_enable: disabled, its joints stop and hold and its commands are
-  // refused (counted) until it is enabled again. Enabled at start, as the twin's robots are.
-  void OnEnable(const BoolMsg& m) {
-    Count(true);
-    baxter_enabled_ = m.data;
-    if (!baxter_enabled_) {
-      for (ServoSet* set : {&limbs_[0], &limbs_[1], &grippers_[0], &grippers_[1], &head_}) {
-        set->servos->StopAll();
-      }
-    }
-  }
-
-  void OnHeadPan(const HeadPanCommandMsg& m) {
-    const bool ok = baxter_enabled_ && std::isfinite(m.target) && std::isfinite(m.speed_ratio);
-    Count(ok);
-    if (!ok) return;
-    const double ratio = std::clamp(static_cast<double>(m.speed_ratio), 0.0, 1.0);
-    head_.servos->CommandPosition(0, m.target, ratio * config_.limits.head_pan_velocity,
-                                  loop_.time());
-  }
-
-  void OnTwist(const TwistMsg& m) {
-    bool ok = true;
-    for (double v : m.linear) ok = ok && std::isfinite(v);
-    for (double v : m.angular) ok = ok && std::isfinite(v);
-    Count(ok);
-    if (!ok) return;
-    twist_ = m;
-    twist_stamp_ = loop_.time();
-  }
-
-  // brics_actuator values: a value whose unit is not the driver's is dropped (counted), as the
-  // youBot driver does; an unknown joint or a non-finite value rejects the whole message.
-  void OnJointValues(ServoSet& set, const std::vector<JointValueMsg>& values,
-                     const std::string& unit, bool velocity) {
-    bool ok = !values.empty();
-    for (const JointValueMsg& v : values) {
-      ok = ok && set.IndexOf(v.joint_uri) >= 0 && std::isfinite(v.value);
-    }
-    if (!ok) return Count(false);
-    const double now = loop_.time();
-    for (const JointValueMsg& v : values) {
-      if (v.unit != unit) {
-        Count(false);
-        continue;
-      }
-      const int i = set.IndexOf(v.joint_uri);
-      if (velocity) {
-        set.servos->CommandVelocity(i, v.value, now);
-      } else {
-        set.servos->CommandPosition(
-            i, v.value,
-            set.servos == youbot_gripper_.servos ? kFingerSpeed : config_.limits.arm_joint_velocity,
-            now);
-      }
-      Count(true);
-    }
-  }
-
-  // cmd_vel is in the base frame; the twin's planar joints are in the frame the robot was
-  // placed in: rotate by the heading, every step, while the command is fresh.
-  void ApplyTwist() {
-    if (!twist_) return;
-    double vx = twist_->linear[0], vy = twist_->linear[1];
-    const double speed = std::hypot(vx, vy), limit = config_.limits.base_linear_velocity;
-    if (speed > limit) {
-      vx *= limit / speed;
-      vy *= limit / speed;
-    }
-    const double theta = loop_.data()->qpos[base_joints_.theta_qpos];
-    base_.servos->CommandVelocity(0, std::cos(theta) * vx - std::sin(theta) * vy, twist_stamp_);
-    base_.servos->CommandVelocity(1, std::sin(theta) * vx + std::cos(theta) * vy, twist_stamp_);
-    base_.servos->CommandVelocity(2, twist_->angular[2], twist_stamp_);
   }
 
   void PublishStates(double t) {
@@ -440,8 +193,8 @@ class Server {
     stats_.joint_states_published += 2;
     const mjData& d = *loop_.data();
     for (int side = 0; side < 2; ++side) {
-      const ServoSet& g = grippers_[static_cast<std::size_t>(side)];
-      const GripperStatus& status = gripper_status_[static_cast<std::size_t>(side)];
+      const ServoSet& g = commands_.gripper(side);
+      const GripperStatus& status = commands_.gripper_status(side);
       EndEffectorStateMsg m = status.last;
       m.timestamp = t;
       m.id = config_.baxter.gripper_id;
@@ -460,7 +213,7 @@ class Server {
       m.state = "{}";
       gripper_states_[static_cast<std::size_t>(side)].Publish(m);
     }
-    odom_.Publish(BaseOdometry(d, base_joints_, odom_origin_, config_.youbot.odom_frame,
+    odom_.Publish(BaseOdometry(d, commands_.base_joints(), odom_origin_, config_.youbot.odom_frame,
                                config_.youbot.base_frame, t));
   }
 
@@ -493,16 +246,10 @@ class Server {
   const BridgeConfig& config_;
   ServeRosOptions options_;
   twin::PhysicsLoop loop_;
-  std::vector<ServoSet> limbs_, grippers_;  // left, right
-  ServoSet head_, youbot_arm_, youbot_gripper_, base_;
-  std::array<GripperStatus, 2> gripper_status_;
+  RobotCommands commands_;  // after loop_: it adds its servos to the loop's controllers
   std::vector<TwinJoint> baxter_state_, youbot_state_;
-  PlanarBase base_joints_;
   std::vector<int> mocap_bodies_;
   std::array<double, 3> odom_origin_{};
-  bool baxter_enabled_ = true;
-  std::optional<TwistMsg> twist_;
-  double twist_stamp_ = 0.0;
   Publisher<ClockMsg> clock_;
   Publisher<JointStateMsg> baxter_states_, youbot_states_;
   std::array<Publisher<EndEffectorStateMsg>, 2> gripper_states_;

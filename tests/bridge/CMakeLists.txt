@@ -5,6 +5,7 @@ conchrc_add_test(bridge_tests
   SOURCES
     bridge_config_test.cc
     commanded_servos_test.cc
+    robot_commands_test.cc
     ros_node_test.cc
     serve_ros_test.cc
     twin_messages_test.cc
