@@ -51,6 +51,7 @@ add_library(conchrc_scenario
   scenario/cell_places.cc
   scenario/execution_adapter.cc
   scenario/predicted_costs.cc
+  scenario/planning_costs.cc
   scenario/action_table.cc
   scenario/object_mask.cc
   scenario/inspection_station.cc

@@ -13,6 +13,7 @@
 #ifndef CONCHRC_APP_REPORT_EVENT_LOG_H_
 #define CONCHRC_APP_REPORT_EVENT_LOG_H_
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -76,6 +77,10 @@ class EventLogWriter {
 // Reads an event log back: one JSON object per non-empty line, each valid by ValidateEvent.
 // Throws ReportFileError naming the file and line otherwise, or when the file cannot be read.
 std::vector<nlohmann::json> ReadEventLog(const std::filesystem::path& path);
+
+// `value` rounded to the event log's 6 decimals, so that what an observer of the events sees
+// (app/scenario/scenario_run.h's RunObserver) is what the file holds.
+inline double Round6(double value) { return std::round(value * 1e6) / 1e6; }
 
 }  // namespace conchrc::report
 

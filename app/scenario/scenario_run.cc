@@ -1,9 +1,10 @@
 // The run loop of the inspection scenario and the planners' glue: each physics step, the
 // operator's and the robots' acknowledgements go into the graphs, and at the control rate the
 // task planner's suggestions go to the agents. The parts it composes have their own files:
-// the typed actions (action_table.h), the robots (robot_agents.h, execution_adapter.h), the
-// simulated operator (simulated_operator.h, behind operator_agent.h), the inspection station
-// (inspection_station.h) and the end-of-run audit (run_audit.h).
+// the typed actions (action_table.h), what the planner allocates by (planning_costs.h), the
+// robots (robot_agents.h, execution_adapter.h), the simulated operator (simulated_operator.h,
+// behind operator_agent.h), the inspection station (inspection_station.h) and the end-of-run
+// audit (run_audit.h).
 #include "app/scenario/scenario_run.h"
 
 #include <algorithm>
@@ -21,7 +22,7 @@
 #include "app/scenario/execution_adapter.h"
 #include "app/scenario/inspection_station.h"
 #include "app/scenario/operator_agent.h"
-#include "app/scenario/predicted_costs.h"
+#include "app/scenario/planning_costs.h"
 #include "app/scenario/robot_agents.h"
 #include "app/scenario/run_audit.h"
 #include "app/scenario/twin_backend.h"
@@ -35,6 +36,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
+using report::Round6;
 
 double Since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -48,11 +50,6 @@ std::uint64_t SubSeed(std::uint64_t seed, std::uint64_t stream) {
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
   return z ^ (z >> 31);
 }
-
-double Round6(double value) { return std::round(value * 1e6) / 1e6; }
-
-// [cost units] added to an operator action needing a free hand while both hold objects
-constexpr double kHandsFullCost = 1000.0;
 
 struct RobotJob {
   planning::Assignment assignment;
@@ -94,15 +91,15 @@ class ScenarioRun {
     table_ = std::make_unique<const ActionTable>(ActionTable::Build(*model_));
     engine_ = std::make_unique<planning::Engine>(model_);
     const planning::TaskPlannerOptions planning_options{.sequential = mode == "sequential"};
-    // the simulator's predictions, once the robots exist (until then: the file's costs)
+    // the planning costs (planning_costs.h), once the robots exist (until then: the file's costs)
     planner_ = std::make_unique<planning::TaskPlanner>(
         engine_.get(), planning_options,
-        [this](const planning::Model& model, planning::ActionId action,
+        [this](const planning::Model&, planning::ActionId action,
                planning::AgentId agent) -> std::optional<double> {
-          if (model.agent(agent).human) return OperatorCost(model, action, agent);
-          return predicted_ ? predicted_->cost(action, agent) : std::nullopt;
+          return costs_ ? costs_->Cost(action, agent) : std::nullopt;
         });
-    planner_->SetBeforeAllocation([this] { return UpdatePredictions(); });
+    planner_->SetBeforeAllocation(
+        [this] { return costs_->BeforeAllocation(operator_->hands_full(), *engine_, *planner_); });
     AddModuleTime(report::Side::kBaxter, report::Module::kTaskRepresentation, Since(start) / 2);
     AddModuleTime(report::Side::kYoubot, report::Module::kTaskRepresentation, Since(start) / 2);
 
@@ -120,8 +117,8 @@ class ScenarioRun {
     station_ =
         std::make_unique<InspectionStation>(cell_, backend.camera, config, fault_rng_, event_fn_);
     robots_->SetViewCallback([this](int view) { return station_->TakeView(view); });
-    predicted_ = std::make_unique<PredictedCosts>(robots_.get(), table_.get(),
-                                                  planning_options.failure_penalty);
+    costs_ = std::make_unique<PlanningCosts>(
+        *model_, *table_, robots_.get(), planning_options.failure_penalty, recorder_, event_fn_);
   }
 
   RunOutcome Run() {
@@ -272,7 +269,7 @@ class ScenarioRun {
         // the reading solves the choice arc it names ("classified non faulty")
         if (table_->classified_as(arc) == *reading && planner_->Resolve(arc).ok()) {
           progress_made_ = true;
-          forecast_due_ = true;
+          costs_->StateChanged();
           Event("graph",
                 {{"graph", graph.name}, {"kind", "arc_solved"}, {"name", model_->arc(arc).name}});
         }
@@ -280,10 +277,10 @@ class ScenarioRun {
       AddModuleTime(report::Side::kBaxter, report::Module::kTaskRepresentation, Since(start));
     }
     const auto start = Clock::now();
-    const double simulator_before = simulator_seconds_;
+    const double simulator_before = costs_->simulator_seconds();
     std::vector<planning::Assignment> assignments = planner_->Assign();
     // the simulator's forecasts ran inside Assign: they count in their own row
-    const double seconds = Since(start) - (simulator_seconds_ - simulator_before);
+    const double seconds = Since(start) - (costs_->simulator_seconds() - simulator_before);
     AddModuleTime(report::Side::kBaxter, report::Module::kTaskPlanner, seconds / 2);
     AddModuleTime(report::Side::kYoubot, report::Module::kTaskPlanner, seconds / 2);
     for (const planning::Assignment& a : assignments) {
@@ -298,56 +295,9 @@ class ScenarioRun {
     }
   }
 
-  // The planner's before-allocation hook: new forecasts when the state changed since the last.
-  // The operator is not forecast (the file's costs stand), but a person with both hands full
-  // takes nothing more: an action that needs a free hand then costs kHandsFullCost more, so the
-  // planner suggests putting something down first (suggested anyway, it is tried and fails).
-  std::optional<double> OperatorCost(const planning::Model& model, planning::ActionId action,
-                                     planning::AgentId agent) const {
-    if (!hands_full_ || !table_->entry(action).needs_free_hand) return std::nullopt;
-    const planning::Action& a = model.action(action);
-    for (std::size_t i = 0; i < a.agents.size(); ++i) {
-      if (a.agents[i] == agent) return a.agent_costs[i] + kHandsFullCost;
-    }
-    return std::nullopt;
-  }
-
-  bool UpdatePredictions() {
-    const bool hands_full = operator_->hands_full();
-    const bool hands_changed = hands_full != hands_full_;
-    hands_full_ = hands_full;
-    if (!forecast_due_) return hands_changed;
-    forecast_due_ = false;
-    std::vector<InstanceForecast> forecasts;
-    const bool changed = predicted_->Update(*engine_, *planner_, &forecasts) || hands_changed;
-    for (const InstanceForecast& f : forecasts) {
-      simulator_seconds_ += f.seconds;
-      // each forecast action's share counts for its robot's side (a sequential instance has
-      // both robots' actions)
-      for (const InstanceForecast::Entry& e : f.entries) {
-        AddModuleTime(SideOf(AgentName(e.agent).starts_with("youbot") ? "youbot" : "baxter"),
-                      report::Module::kSimulator,
-                      f.seconds / static_cast<double>(f.entries.size()));
-      }
-      json entries = json::array();
-      for (const InstanceForecast::Entry& e : f.entries) {
-        entries.push_back(
-            {{"agent", AgentName(e.agent)},
-             {"action", model_->action(e.action).name},
-             {"arc", model_->arc(model_->action(e.action).arc).name},
-             {"duration", Round6(e.forecast.duration)},
-             {"result", e.forecast.done ? std::string("done") : e.forecast.reason_text()},
-             {"success_probability", Round6(e.forecast.success_probability)},
-             {"cost", Round6(e.cost)}});
-      }
-      Event("prediction", {{"graph", model_->graph(f.instance).name}, {"actions", entries}});
-    }
-    return changed;
-  }
-
   void Finish(const planning::Assignment& a, bool done, const std::string& reason,
               double duration) {
-    forecast_due_ = true;
+    costs_->StateChanged();
     json fields = AssignmentFields(a);
     fields["result"] = done ? "done" : "failed";
     fields["reason"] = reason;
@@ -466,10 +416,7 @@ class ScenarioRun {
   std::unique_ptr<const ActionTable> table_;
   std::unique_ptr<planning::Engine> engine_;
   std::unique_ptr<planning::TaskPlanner> planner_;
-  std::unique_ptr<PredictedCosts> predicted_;
-  bool forecast_due_ = true;        // the state changed since the last forecasts
-  bool hands_full_ = false;         // the operator holds an object in each hand
-  double simulator_seconds_ = 0.0;  // wall-clock time of the forecasts so far
+  std::unique_ptr<PlanningCosts> costs_;  // once the robots exist (until then: the file's costs)
   std::unique_ptr<OperatorAgent> operator_;
   std::unique_ptr<SceneFeed> scene_;
   std::unique_ptr<RobotAgents> robots_;

@@ -1,0 +1,68 @@
+#include "app/scenario/planning_costs.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "app/report/event_log.h"
+
+namespace conchrc::app {
+
+using nlohmann::json;
+using report::Round6;
+
+PlanningCosts::PlanningCosts(const planning::Model& model, const ActionTable& table,
+                             RobotAgents* robots, double failure_penalty,
+                             report::RunRecorder& recorder, EventFn events)
+    : model_(model),
+      table_(table),
+      recorder_(recorder),
+      events_(std::move(events)),
+      predicted_(robots, &table, failure_penalty) {}
+
+std::optional<double> PlanningCosts::Cost(planning::ActionId action,
+                                          planning::AgentId agent) const {
+  if (!model_.agent(agent).human) return predicted_.cost(action, agent);
+  if (!hands_full_ || !table_.entry(action).needs_free_hand) return std::nullopt;
+  const planning::Action& a = model_.action(action);
+  for (std::size_t i = 0; i < a.agents.size(); ++i) {
+    if (a.agents[i] == agent) return a.agent_costs[i] + kHandsFullCost;
+  }
+  return std::nullopt;
+}
+
+bool PlanningCosts::BeforeAllocation(bool hands_full, const planning::Engine& engine,
+                                     const planning::TaskPlanner& planner) {
+  const bool hands_changed = hands_full != hands_full_;
+  hands_full_ = hands_full;
+  if (!forecast_due_) return hands_changed;
+  forecast_due_ = false;
+  std::vector<InstanceForecast> forecasts;
+  const bool changed = predicted_.Update(engine, planner, &forecasts) || hands_changed;
+  for (const InstanceForecast& f : forecasts) {
+    simulator_seconds_ += f.seconds;
+    // each forecast action's share counts for its robot's side (a sequential instance has
+    // both robots' actions)
+    for (const InstanceForecast::Entry& e : f.entries) {
+      recorder_.AddModuleTime(
+          model_.agent(e.agent).name.starts_with("youbot") ? report::Side::kYoubot
+                                                           : report::Side::kBaxter,
+          report::Module::kSimulator, f.seconds / static_cast<double>(f.entries.size()));
+    }
+    json entries = json::array();
+    for (const InstanceForecast::Entry& e : f.entries) {
+      entries.push_back(
+          {{"agent", model_.agent(e.agent).name},
+           {"action", model_.action(e.action).name},
+           {"arc", model_.arc(model_.action(e.action).arc).name},
+           {"duration", Round6(e.forecast.duration)},
+           {"result", e.forecast.done ? std::string("done") : e.forecast.reason_text()},
+           {"success_probability", Round6(e.forecast.success_probability)},
+           {"cost", Round6(e.cost)}});
+    }
+    events_("prediction", {{"graph", model_.graph(f.instance).name}, {"actions", entries}});
+  }
+  return changed;
+}
+
+}  // namespace conchrc::app
