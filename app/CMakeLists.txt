@@ -31,6 +31,7 @@ add_library(conchrc_report
   report/run_recorder.cc
   report/table_one.cc
   report/timeline_svg.cc
+  report/string_format.cc
   report/manifest.cc
   report/run_folder.cc
   merge_command.cc
@@ -86,7 +87,8 @@ add_library(conchrc_bench_tools
   bench/bench_report.cc
 )
 add_library(conchrc::bench_tools ALIAS conchrc_bench_tools)
-target_link_libraries(conchrc_bench_tools PUBLIC conchrc::options nlohmann_json::nlohmann_json)
+target_link_libraries(conchrc_bench_tools PUBLIC conchrc::options nlohmann_json::nlohmann_json
+                                          PRIVATE conchrc::report)
 # each benchmark in its own pair (app/bench/*_bench.h), the child runs they compare against
 target_sources(conchrc PRIVATE bench_command.cc bench/planning_bench.cc bench/machine_bench.cc
                                bench/physics_bench.cc bench/render_bench.cc bench/memory_bench.cc

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <utility>
 
+#include "app/report/event_log.h"
 #include "perception/gesture_model.h"
 
 namespace conchrc::app {
@@ -14,7 +15,7 @@ using nlohmann::json;
 // [m/s^2] one g: sensor_msgs/Imu is in m/s^2, the recogniser's samples in g
 constexpr double kStandardGravity = 9.80665;
 
-double Round6(double value) { return std::round(value * 1e6) / 1e6; }
+using report::Round6;
 
 // The gesture an operator action ends with (as the simulated operator's plan has it).
 std::string GestureOf(OperatorAction action) {

@@ -1,32 +1,14 @@
 #include "app/bench/bench_report.h"
 
-#include <cstdarg>
 #include <cstdio>
 #include <string>
 
+#include "app/report/string_format.h"
+
 namespace conchrc::app::bench {
-namespace {
 
 using nlohmann::json;
-
-// printf into the end of `text`.
-__attribute__((format(printf, 2, 3))) void Appendf(std::string* text, const char* format, ...) {
-  va_list arguments;
-  va_start(arguments, format);
-  va_list again;
-  va_copy(again, arguments);
-  const int size = std::vsnprintf(nullptr, 0, format, arguments);
-  va_end(arguments);
-  if (size > 0) {
-    const std::size_t end = text->size();
-    text->resize(end + static_cast<std::size_t>(size) + 1);
-    std::vsnprintf(text->data() + end, static_cast<std::size_t>(size) + 1, format, again);
-    text->resize(end + static_cast<std::size_t>(size));
-  }
-  va_end(again);
-}
-
-}  // namespace
+using report::Appendf;
 
 std::string Number(const json& object, const char* key, const char* format) {
   if (!object.contains(key) || !object[key].is_number()) return "-";

@@ -1,9 +1,10 @@
 #include "app/report/table_one.h"
 
 #include <algorithm>
-#include <cstdarg>
 #include <cstdio>
 #include <string>
+
+#include "app/report/string_format.h"
 
 namespace conchrc::report {
 
@@ -27,34 +28,25 @@ const std::array<PaperRow, kRows + 1> kPaperYoubot = {{
 
 namespace {
 
-__attribute__((format(printf, 2, 3))) void Append(std::string* out, const char* format, ...) {
-  char buffer[512];
-  va_list args;
-  va_start(args, format);
-  const int n = std::vsnprintf(buffer, sizeof buffer, format, args);
-  va_end(args);
-  if (n > 0) out->append(buffer, static_cast<std::size_t>(std::min<int>(n, sizeof buffer - 1)));
-}
-
 void AppendSide(const char* caption, Side side, const SideTable& table,
                 const std::array<PaperRow, kRows + 1>& paper, std::string* out) {
-  Append(out, "  %s\n", caption);
-  Append(out, "  %-20s %13s %13s %13s | %13s %13s %13s\n", "Module", "Avg. time [s]",
-         "Avg. time [%]", "Std. dev. [s]", "paper [s]", "paper [%]", "paper sd [s]");
-  Append(out, "  %s\n", std::string(20 + 3 * 14 + 2 + 3 * 14, '-').c_str());
+  Appendf(out, "  %s\n", caption);
+  Appendf(out, "  %-20s %13s %13s %13s | %13s %13s %13s\n", "Module", "Avg. time [s]",
+          "Avg. time [%]", "Std. dev. [s]", "paper [s]", "paper [%]", "paper sd [s]");
+  Appendf(out, "  %s\n", std::string(20 + 3 * 14 + 2 + 3 * 14, '-').c_str());
   for (int r = 0; r < kRows; ++r) {
     const RowStats& row = table.rows[r];
-    Append(out, "  %-20s %13.3f %13.3f %13.3f | %13s %13s %13s\n",
-           RowLabel(side, static_cast<Row>(r)).c_str(), row.mean, row.share, row.sd,
-           paper[r].seconds, paper[r].percent, paper[r].sd);
+    Appendf(out, "  %-20s %13.3f %13.3f %13.3f | %13s %13s %13s\n",
+            RowLabel(side, static_cast<Row>(r)).c_str(), row.mean, row.share, row.sd,
+            paper[r].seconds, paper[r].percent, paper[r].sd);
   }
-  Append(out, "  %-20s %13.3f %13.3f %13.3f | %13s %13s %13s\n", "Total", table.total.mean,
-         table.total.share, table.total.sd, paper[kRows].seconds, paper[kRows].percent,
-         paper[kRows].sd);
-  Append(out,
-         "  (Total std. dev. is that of the per-run totals; the paper's is the sum of its row "
-         "std. devs; ours summed: %.3f)\n",
-         table.sum_of_row_sd);
+  Appendf(out, "  %-20s %13.3f %13.3f %13.3f | %13s %13s %13s\n", "Total", table.total.mean,
+          table.total.share, table.total.sd, paper[kRows].seconds, paper[kRows].percent,
+          paper[kRows].sd);
+  Appendf(out,
+          "  (Total std. dev. is that of the per-run totals; the paper's is the sum of its row "
+          "std. devs; ours summed: %.3f)\n",
+          table.sum_of_row_sd);
 }
 
 }  // namespace
@@ -62,18 +54,18 @@ void AppendSide(const char* caption, Side side, const SideTable& table,
 std::string FormatTableOne(const Summary& summary) {
   std::string out;
   for (const ModeStats& stats : summary.modes) {
-    Append(&out, "Table I, %s mode: %zu run(s), seeds", stats.mode.c_str(), stats.seeds.size());
+    Appendf(&out, "Table I, %s mode: %zu run(s), seeds", stats.mode.c_str(), stats.seeds.size());
     // Seeds as ranges: "1-4, 9".
     for (std::size_t i = 0; i < stats.seeds.size();) {
       std::size_t j = i;
       while (j + 1 < stats.seeds.size() && stats.seeds[j + 1] == stats.seeds[j] + 1) ++j;
-      Append(&out, "%s %llu", i == 0 ? "" : ",", static_cast<unsigned long long>(stats.seeds[i]));
-      if (j > i) Append(&out, "-%llu", static_cast<unsigned long long>(stats.seeds[j]));
+      Appendf(&out, "%s %llu", i == 0 ? "" : ",", static_cast<unsigned long long>(stats.seeds[i]));
+      if (j > i) Appendf(&out, "-%llu", static_cast<unsigned long long>(stats.seeds[j]));
       i = j + 1;
     }
-    Append(&out, "; %d completed; makespan %.3f s (sd %.3f), simulated\n", stats.completed,
-           stats.makespan.mean, stats.makespan.sd);
-    Append(&out, "  module rows: measured wall-clock CPU s; action rows: simulated s\n");
+    Appendf(&out, "; %d completed; makespan %.3f s (sd %.3f), simulated\n", stats.completed,
+            stats.makespan.mean, stats.makespan.sd);
+    Appendf(&out, "  module rows: measured wall-clock CPU s; action rows: simulated s\n");
     AppendSide("(a) Baxter-related activities", Side::kBaxter, stats.baxter, kPaperBaxter, &out);
     AppendSide("(b) youBot-related activities", Side::kYoubot, stats.youbot, kPaperYoubot, &out);
     out += "\n";
@@ -82,19 +74,20 @@ std::string FormatTableOne(const Summary& summary) {
   const ModeStats* sequential = summary.Find("sequential");
   out += "Concurrent against sequential (mean simulated makespan):\n";
   if (concurrent != nullptr && sequential != nullptr && concurrent->makespan.mean > 0.0) {
-    Append(&out,
-           "  twin:  concurrent %.3f s (%zu runs), sequential %.3f s (%zu runs), ratio %.3f\n",
-           concurrent->makespan.mean, concurrent->seeds.size(), sequential->makespan.mean,
-           sequential->seeds.size(), sequential->makespan.mean / concurrent->makespan.mean);
+    Appendf(&out,
+            "  twin:  concurrent %.3f s (%zu runs), sequential %.3f s (%zu runs), ratio %.3f\n",
+            concurrent->makespan.mean, concurrent->seeds.size(), sequential->makespan.mean,
+            sequential->seeds.size(), sequential->makespan.mean / concurrent->makespan.mean);
   } else {
-    Append(&out, "  twin:  %s\n",
-           concurrent == nullptr && sequential == nullptr ? "no runs"
-           : concurrent == nullptr                        ? "concurrent mode not run"
-                                                          : "sequential mode not run");
+    Appendf(&out, "  twin:  %s\n",
+            concurrent == nullptr && sequential == nullptr ? "no runs"
+            : concurrent == nullptr                        ? "concurrent mode not run"
+                                                           : "sequential mode not run");
   }
-  Append(&out, "  paper: concurrent %.2f s (youBot Total), sequential FlexHRC %.2f s, ratio %.3f\n",
-         kPaperConcurrentSeconds, kPaperSequentialSeconds,
-         kPaperSequentialSeconds / kPaperConcurrentSeconds);
+  Appendf(&out,
+          "  paper: concurrent %.2f s (youBot Total), sequential FlexHRC %.2f s, ratio %.3f\n",
+          kPaperConcurrentSeconds, kPaperSequentialSeconds,
+          kPaperSequentialSeconds / kPaperConcurrentSeconds);
   return out;
 }
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
 #include <cstdint>
 #include <cstdio>
 #include <map>
@@ -10,6 +9,7 @@
 #include <string_view>
 
 #include "app/report/action_intervals.h"
+#include "app/report/string_format.h"
 
 namespace conchrc::report {
 namespace {
@@ -64,15 +64,6 @@ constexpr std::string_view kKnownActions[] = {"approach",
                                               "take object",
                                               "ungrasp"};
 static_assert(sizeof kKnownActions / sizeof kKnownActions[0] <= kPaletteSize);
-
-__attribute__((format(printf, 2, 3))) void Append(std::string* out, const char* format, ...) {
-  char buffer[1024];
-  va_list args;
-  va_start(args, format);
-  const int n = std::vsnprintf(buffer, sizeof buffer, format, args);
-  va_end(args);
-  if (n > 0) out->append(buffer, static_cast<std::size_t>(std::min<int>(n, sizeof buffer - 1)));
-}
 
 std::string Escape(const std::string& text) {
   std::string out;
@@ -161,39 +152,39 @@ std::string RenderTimelineSvg(const std::vector<TimelinePanel>& panels) {
   const double height = legend_top + 24.0 + kLegendRow * legend_rows + 10.0;
 
   std::string out;
-  Append(&out, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-  Append(&out,
-         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
-         "viewBox=\"0 0 %.0f %.0f\" font-family=\"sans-serif\" font-size=\"12\">\n",
-         kWidth, height, kWidth, height);
-  Append(&out,
-         "<rect class=\"background\" x=\"0\" y=\"0\" width=\"%.0f\" height=\"%.0f\" "
-         "fill=\"white\"/>\n",
-         kWidth, height);
+  Appendf(&out, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+  Appendf(&out,
+          "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
+          "viewBox=\"0 0 %.0f %.0f\" font-family=\"sans-serif\" font-size=\"12\">\n",
+          kWidth, height, kWidth, height);
+  Appendf(&out,
+          "<rect class=\"background\" x=\"0\" y=\"0\" width=\"%.0f\" height=\"%.0f\" "
+          "fill=\"white\"/>\n",
+          kWidth, height);
   if (data.empty()) {
-    Append(&out, "<text x=\"%.1f\" y=\"40\">no runs</text>\n", kLeft);
+    Appendf(&out, "<text x=\"%.1f\" y=\"40\">no runs</text>\n", kLeft);
   }
 
   double top = 10.0;
   for (const PanelData& panel : data) {
-    Append(&out, "<g class=\"panel\">\n");
-    Append(&out,
-           "<text class=\"title\" x=\"%.1f\" y=\"%.1f\" font-size=\"15\" font-weight=\"bold\">%s"
-           " (run end %.2f s)</text>\n",
-           kLeft, top + 20.0, Escape(panel.title).c_str(), panel.end);
+    Appendf(&out, "<g class=\"panel\">\n");
+    Appendf(&out,
+            "<text class=\"title\" x=\"%.1f\" y=\"%.1f\" font-size=\"15\" font-weight=\"bold\">%s"
+            " (run end %.2f s)</text>\n",
+            kLeft, top + 20.0, Escape(panel.title).c_str(), panel.end);
     const double rows_top = top + kTitleHeight;
     for (std::size_t row = 0; row < agents.size(); ++row) {
       const std::string& agent = agents[row];
       const double y = rows_top + kRowHeight * static_cast<double>(row);
       const double bar_y = y + (kRowHeight - kBarHeight) / 2.0;
-      Append(&out, "<g class=\"row\" data-agent=\"%s\">\n", Escape(agent).c_str());
-      Append(&out, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">%s</text>\n", kLeft - 8.0,
-             y + kRowHeight / 2.0 + 4.0, Escape(agent).c_str());
+      Appendf(&out, "<g class=\"row\" data-agent=\"%s\">\n", Escape(agent).c_str());
+      Appendf(&out, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">%s</text>\n", kLeft - 8.0,
+              y + kRowHeight / 2.0 + 4.0, Escape(agent).c_str());
       // The lane spans the run: what shows through between actions is idle time.
-      Append(&out,
-             "<rect class=\"lane\" x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" "
-             "fill=\"#eeeeee\"/>\n",
-             kLeft, bar_y, x_of(panel.end) - kLeft, kBarHeight);
+      Appendf(&out,
+              "<rect class=\"lane\" x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" "
+              "fill=\"#eeeeee\"/>\n",
+              kLeft, bar_y, x_of(panel.end) - kLeft, kBarHeight);
       for (const ActionBar& bar : panel.bars) {
         if (bar.agent != agent) continue;
         const double x = x_of(bar.start);
@@ -204,49 +195,49 @@ std::string RenderTimelineSvg(const std::vector<TimelinePanel>& panels) {
         } else if (bar.result == "unfinished") {
           stroke = "stroke=\"#000000\" stroke-width=\"1.5\" stroke-dasharray=\"1 2\"";
         }
-        Append(&out,
-               "<rect class=\"action\" x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" "
-               "fill=\"%s\" %s>",
-               x, bar_y, width, kBarHeight, ActionColour(bar.action).c_str(), stroke.c_str());
-        Append(&out, "<title>%s: %s (object %lld, %.3f-%.3f s, %s)</title></rect>\n",
-               Escape(agent).c_str(), Escape(bar.action).c_str(),
-               static_cast<long long>(bar.object), bar.start, bar.end, Escape(bar.result).c_str());
+        Appendf(&out,
+                "<rect class=\"action\" x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" "
+                "fill=\"%s\" %s>",
+                x, bar_y, width, kBarHeight, ActionColour(bar.action).c_str(), stroke.c_str());
+        Appendf(&out, "<title>%s: %s (object %lld, %.3f-%.3f s, %s)</title></rect>\n",
+                Escape(agent).c_str(), Escape(bar.action).c_str(),
+                static_cast<long long>(bar.object), bar.start, bar.end, Escape(bar.result).c_str());
       }
-      Append(&out, "</g>\n");
+      Appendf(&out, "</g>\n");
     }
     // Time axis.
     const double axis_y = rows_top + kRowHeight * static_cast<double>(agents.size()) + 4.0;
-    Append(&out, "<g class=\"axis\">\n");
-    Append(&out, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"black\"/>\n",
-           kLeft, axis_y, kLeft + kPlotWidth, axis_y);
+    Appendf(&out, "<g class=\"axis\">\n");
+    Appendf(&out, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"black\"/>\n",
+            kLeft, axis_y, kLeft + kPlotWidth, axis_y);
     const int ticks = static_cast<int>(std::lround(axis_end / step));
     for (int i = 0; i <= ticks; ++i) {
       const double t = step * i;
       const double x = x_of(t);
-      Append(&out, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"black\"/>\n", x,
-             axis_y, x, axis_y + 5.0);
-      Append(&out, "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"middle\">%g</text>\n", x,
-             axis_y + 18.0, t);
+      Appendf(&out, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"black\"/>\n", x,
+              axis_y, x, axis_y + 5.0);
+      Appendf(&out, "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"middle\">%g</text>\n", x,
+              axis_y + 18.0, t);
     }
-    Append(&out, "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"end\">simulated time [s]</text>\n",
-           kLeft + kPlotWidth, axis_y + 32.0);
-    Append(&out, "</g>\n</g>\n");
+    Appendf(&out, "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"end\">simulated time [s]</text>\n",
+            kLeft + kPlotWidth, axis_y + 32.0);
+    Appendf(&out, "</g>\n</g>\n");
     top += panel_height + kPanelGap;
   }
 
   // Legend.
-  Append(&out, "<g class=\"legend\">\n");
-  Append(&out, "<text x=\"%.1f\" y=\"%.1f\" font-weight=\"bold\">Actions</text>\n", kLeft,
-         legend_top + 14.0);
+  Appendf(&out, "<g class=\"legend\">\n");
+  Appendf(&out, "<text x=\"%.1f\" y=\"%.1f\" font-weight=\"bold\">Actions</text>\n", kLeft,
+          legend_top + 14.0);
   const double column_width = kPlotWidth / kLegendColumns;
   int entry = 0;
   const auto swatch = [&](const std::string& attributes, const std::string& label) {
     const double x = kLeft + column_width * (entry % kLegendColumns);
     const double y = legend_top + 24.0 + kLegendRow * (entry / kLegendColumns);
-    Append(&out, "<rect class=\"swatch\" x=\"%.2f\" y=\"%.2f\" width=\"14\" height=\"12\" %s/>\n",
-           x, y, attributes.c_str());
-    Append(&out, "<text x=\"%.2f\" y=\"%.2f\">%s</text>\n", x + 20.0, y + 10.0,
-           Escape(label).c_str());
+    Appendf(&out, "<rect class=\"swatch\" x=\"%.2f\" y=\"%.2f\" width=\"14\" height=\"12\" %s/>\n",
+            x, y, attributes.c_str());
+    Appendf(&out, "<text x=\"%.2f\" y=\"%.2f\">%s</text>\n", x + 20.0, y + 10.0,
+            Escape(label).c_str());
     ++entry;
   };
   for (const std::string& action : actions) {
@@ -257,7 +248,7 @@ std::string RenderTimelineSvg(const std::vector<TimelinePanel>& panels) {
          "failed (outline)");
   swatch("fill=\"white\" stroke=\"#000000\" stroke-width=\"1.5\" stroke-dasharray=\"1 2\"",
          "unfinished (outline)");
-  Append(&out, "</g>\n</svg>\n");
+  Appendf(&out, "</g>\n</svg>\n");
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "app/report/event_log.h"
 #include "control/execution_manager.h"
 #include "control/knowledge.h"
 #include "control/predictor.h"
@@ -19,7 +20,7 @@
 namespace conchrc::app {
 namespace {
 
-double Round6(double value) { return std::round(value * 1e6) / 1e6; }
+using report::Round6;
 
 std::string Seconds(double value) {
   char text[32];

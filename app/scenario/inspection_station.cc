@@ -4,15 +4,12 @@
 #include <string>
 #include <utility>
 
+#include "app/report/event_log.h"
 #include "app/scenario/object_mask.h"
 #include "control/knowledge.h"
 
 namespace conchrc::app {
-namespace {
-
-double Round6(double value) { return std::round(value * 1e6) / 1e6; }
-
-}  // namespace
+using report::Round6;
 
 InspectionStation::InspectionStation(const twin::Cell& cell, CameraSource& camera,
                                      const ScenarioConfig& config, std::mt19937_64& faults,

@@ -11,6 +11,7 @@ conchrc_add_test(app_tests
     run_summary_test.cc
     table_one_test.cc
     timeline_svg_test.cc
+    string_format_test.cc
     run_folder_test.cc
     manifest_test.cc
     batch_test.cc
