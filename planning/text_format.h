@@ -22,7 +22,9 @@
 // (RefinedArcCost::kSubstitute, model.h and engine.h); the arc's children count in the upper
 // graph. The older variant has no LOWER column (detected from the first hyper-arc header's token
 // count). Children of a refined arc map to the lower graph's leaves by name, then in declaration
-// order (see ArcSpec). Every mistake throws GraphError with the file and line.
+// order (see ArcSpec). COST values are decimals with at most 6 fractional digits and magnitude at
+// most 1e9 (costs are exact integers of 1e-6, cost_units.h); others are refused with file:line.
+// Every mistake throws GraphError with the file and line.
 #ifndef CONCHRC_PLANNING_TEXT_FORMAT_H_
 #define CONCHRC_PLANNING_TEXT_FORMAT_H_
 

@@ -37,6 +37,9 @@
 //                costs: {youbot_base: 18}, after: []}
 //
 // Unknown keys, wrong types and every structural mistake throw GraphError with file and line.
+// Every cost (node, hyper-arc, action, per-agent) is a decimal with at most 6 fractional digits
+// and magnitude at most 1e9 (exact integers of 1e-6, planning/cost_units.h); others are refused
+// with file:line.
 #ifndef CONCHRC_PLANNING_YAML_FORMAT_H_
 #define CONCHRC_PLANNING_YAML_FORMAT_H_
 
