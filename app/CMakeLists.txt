@@ -25,6 +25,7 @@ target_compile_definitions(conchrc PRIVATE
 # tests/app can test it.
 find_package(mujoco REQUIRED)
 add_library(conchrc_report
+  report/planning_mode.cc
   report/event_log.cc
   report/action_intervals.cc
   report/run_summary.cc

@@ -310,7 +310,7 @@ BatchResult RunBatch(const BatchOptions& options, const BatchSetup& setup,
     std::vector<report::RunRecord> records;
     const std::size_t total = seeds.size() * setup.modes.size();
     for (std::uint64_t seed : seeds) {
-      for (const std::string& mode : setup.modes) {
+      for (const report::PlanningMode mode : setup.modes) {
         // a stop request (app/signals.h) ends the batch after the run it interrupted
         if (StopRequested() && !records.empty()) break;
         const std::string events_file =
@@ -333,9 +333,9 @@ BatchResult RunBatch(const BatchOptions& options, const BatchSetup& setup,
         records.push_back(recorder.Finish());
         if (setup.log != nullptr) {
           const report::RunRecord& run = records.back();
-          *setup.log << "run: seed " << seed << " " << mode << " " << run.status << ", makespan "
-                     << run.makespan << " s (" << records.size() << "/" << total << ")"
-                     << std::endl;
+          *setup.log << "run: seed " << seed << " " << report::ToString(mode) << " " << run.status
+                     << ", makespan " << run.makespan << " s (" << records.size() << "/" << total
+                     << ")" << std::endl;
         }
       }
     }

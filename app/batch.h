@@ -65,8 +65,8 @@ std::vector<std::string> ChildArguments(const std::vector<std::string>& argument
                                         std::uint64_t seed, const std::filesystem::path& out);
 
 struct BatchSetup {
-  // Modes run for every seed, in this order (e.g. {"concurrent", "sequential"}).
-  std::vector<std::string> modes = {"concurrent"};
+  // Modes run for every seed, in this order.
+  std::vector<report::PlanningMode> modes = {report::PlanningMode::kConcurrent};
   // The resolved configuration for manifest.json (without the batch flags).
   nlohmann::json config = nlohmann::json::object();
   // argv[1...] of this process, for child processes (needed only when jobs > 1).
@@ -80,8 +80,8 @@ struct BatchSetup {
 // Runs one seed in one mode, reporting events and module times to `recorder` (it must not call
 // recorder.Finish()). Exceptions propagate out of RunBatch; that run's events then stay in a
 // .partial file and no summary is written.
-using RunOneSeed =
-    std::function<void(std::uint64_t seed, const std::string& mode, report::RunRecorder& recorder)>;
+using RunOneSeed = std::function<void(std::uint64_t seed, report::PlanningMode mode,
+                                      report::RunRecorder& recorder)>;
 
 struct BatchResult {
   std::filesystem::path folder;

@@ -30,7 +30,7 @@ using nlohmann::json;
 struct BridgeOptions {
   CellOptions cell;
   std::string scenario_file;
-  std::string mode = "concurrent";
+  std::string mode;  // empty: the scenario file's
   BatchOptions batch;
   std::vector<std::string> arguments;
   std::string bridge_file;  // empty: models/bridge/paper_cell.yaml
@@ -126,18 +126,18 @@ void RunBridge(const BridgeOptions& options) {
             << ", waiting for the ROS master\n";
   bridge::RosNode node(options.node_name, "", options.wait_for_master);
   BatchSetup setup;
-  setup.modes = {options.mode};
+  setup.modes = ModesFor(options.mode, scenario);
   setup.config = {{"scenario", ToJson(scenario)},
                   {"cell", base_cell.source},
                   {"cell_overrides", cell_options.overrides},
-                  {"mode", options.mode},
+                  {"mode", report::ToString(setup.modes.front())},
                   {"bridge", path},
                   {"dry_run", options.dry_run},
                   {"sim_time", node.SimTime()}};
   setup.arguments = options.arguments;
   const BatchResult result = RunBatch(
       options.batch, setup,
-      [&](std::uint64_t seed, const std::string& mode, report::RunRecorder& recorder) {
+      [&](std::uint64_t seed, report::PlanningMode mode, report::RunRecorder& recorder) {
         const twin::CellConfig cell_config = CellForSeed(base_cell, options.cell, seed);
         const twin::Cell cell = twin::Cell::Build(cell_config);
         const std::vector<std::string> cameras = cell.CameraNames();
@@ -191,7 +191,9 @@ void RegisterBridgeCommand(CLI::App& app, std::vector<std::string> arguments) {
   AddCellOptions(command, &options->cell);
   command->add_option("--scenario", options->scenario_file,
                       "scenario file (YAML); default: the shipped inspection scenario");
-  command->add_option("--mode", options->mode, "concurrent or sequential")
+  command
+      ->add_option("--mode", options->mode,
+                   "concurrent or sequential (default: the scenario file's mode)")
       ->check(CLI::IsMember({"concurrent", "sequential"}));
   AddBatchOptions(command, &options->batch);
   command->add_option("--bridge", options->bridge_file,

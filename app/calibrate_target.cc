@@ -114,7 +114,7 @@ CalibrationTarget TargetFromRecords(const std::vector<report::RunRecord>& record
   target.description = "run folder " + source;
   std::array<std::vector<double>, kTargetRows> values;
   for (const report::RunRecord& run : records) {
-    if (run.mode != "concurrent") continue;
+    if (run.mode != report::PlanningMode::kConcurrent) continue;
     if (run.status != "completed") {
       throw CalibrationTargetError(source + ": run seed " + std::to_string(run.seed) + " is " +
                                    run.status +

@@ -80,7 +80,7 @@ report::Summary MergeRunFolders(const std::vector<fs::path>& sources, const fs::
     report::ComputeSummary(std::move(records));
   }
   std::set<std::uint64_t> seeds;
-  std::set<std::string> modes;
+  std::set<report::PlanningMode> modes;
   for (const Source& run : runs) {
     seeds.insert(run.record.seed);
     modes.insert(run.record.mode);

@@ -29,7 +29,7 @@ namespace {
 struct RunOptions {
   CellOptions cell;
   std::string scenario_file;
-  std::string mode = "concurrent";
+  std::string mode;  // empty: the scenario file's
   BatchOptions batch;
   std::vector<std::string> arguments;
   double duration = 10.0;  // simulated seconds (physics-only run)
@@ -87,22 +87,18 @@ void RunScenarios(const RunOptions& options) {
   const CellOptions cell_options = SplitScenarioOverrides(options.cell, &scenario);
   const twin::CellConfig base_cell = ResolveCellConfig(cell_options);
   BatchSetup setup;
-  if (options.mode == "both") {
-    setup.modes = {"concurrent", "sequential"};
-  } else {
-    setup.modes = {options.mode};
-  }
+  setup.modes = ModesFor(options.mode, scenario);
   setup.config = {{"scenario", ToJson(scenario)},
                   {"cell", base_cell.source},
                   {"cell_overrides", cell_options.overrides},
-                  {"mode", options.mode}};
+                  {"mode", options.mode.empty() ? report::ToString(scenario.mode) : options.mode}};
   setup.arguments = options.arguments;
   // --video is checked once, before any run starts or any file is made
   video::VideoBatch videos(options.video, base_cell, options.batch.runs, setup.modes, scenario);
   const bool terminal = isatty(STDOUT_FILENO) != 0;
   const BatchResult result = RunBatch(
       options.batch, setup,
-      [&](std::uint64_t seed, const std::string& mode, report::RunRecorder& recorder) {
+      [&](std::uint64_t seed, report::PlanningMode mode, report::RunRecorder& recorder) {
         const twin::CellConfig cell_config = CellForSeed(base_cell, options.cell, seed);
         const twin::Cell cell = twin::Cell::Build(cell_config);
         // everything the run needs is checked before its first step (issue 20: an unknown
@@ -117,10 +113,12 @@ void RunScenarios(const RunOptions& options) {
         const ProgressFn progress = [&](int done, int total, double t, double rtf) {
           if (terminal) {
             std::printf("\r%s seed %llu: %d/%d objects, %.0f s simulated, %.1fx real time ",
-                        mode.c_str(), static_cast<unsigned long long>(seed), done, total, t, rtf);
+                        report::ToString(mode).c_str(), static_cast<unsigned long long>(seed), done,
+                        total, t, rtf);
           } else {
             std::printf("%s seed %llu: %d/%d objects, %.0f s simulated, %.1fx real time\n",
-                        mode.c_str(), static_cast<unsigned long long>(seed), done, total, t, rtf);
+                        report::ToString(mode).c_str(), static_cast<unsigned long long>(seed), done,
+                        total, t, rtf);
           }
           std::fflush(stdout);
         };
@@ -131,9 +129,9 @@ void RunScenarios(const RunOptions& options) {
         std::printf(
             "%s%s seed %llu: %s after %.2f s simulated (%.1f s wall, %.1fx real "
             "time)%s%s\n",
-            terminal ? "\r" : "", mode.c_str(), static_cast<unsigned long long>(seed),
-            outcome.status.c_str(), outcome.total, outcome.wall,
-            outcome.wall > 0 ? outcome.total / outcome.wall : 0.0,
+            terminal ? "\r" : "", report::ToString(mode).c_str(),
+            static_cast<unsigned long long>(seed), outcome.status.c_str(), outcome.total,
+            outcome.wall, outcome.wall > 0 ? outcome.total / outcome.wall : 0.0,
             outcome.reason.empty() ? "" : ": ", outcome.reason.c_str());
       });
   videos.AddToManifest(result.folder);
@@ -150,7 +148,9 @@ void RegisterRunCommand(CLI::App& app, std::vector<std::string> arguments) {
   AddCellOptions(command, &options->cell);
   command->add_option("--scenario", options->scenario_file,
                       "scenario file (YAML); default: the shipped inspection scenario");
-  command->add_option("--mode", options->mode, "concurrent, sequential or both")
+  command
+      ->add_option("--mode", options->mode,
+                   "concurrent, sequential or both (default: the scenario file's mode)")
       ->check(CLI::IsMember({"concurrent", "sequential", "both"}));
   AddBatchOptions(command, &options->batch);
   video::AddVideoOptions(command, &options->video);

@@ -21,7 +21,7 @@ namespace {
 struct ViewOptions {
   CellOptions cell;
   std::string scenario_file;
-  std::string mode = "concurrent";
+  std::string mode;  // empty: the scenario file's
   BatchOptions batch;
   std::string size = "1280x720";
   video::ViewerOptions viewer;
@@ -51,26 +51,26 @@ void RunView(ViewOptions options) {
     }
   }
   BatchSetup setup;
-  setup.modes = {options.mode};
+  setup.modes = ModesFor(options.mode, scenario);
   setup.config = {{"scenario", ToJson(scenario)},
                   {"cell", base_cell.source},
                   {"cell_overrides", cell_options.overrides},
-                  {"mode", options.mode},
+                  {"mode", report::ToString(setup.modes.front())},
                   {"viewer", true}};
-  RunBatch(options.batch, setup,
-           [&](std::uint64_t seed, const std::string& mode, report::RunRecorder& recorder) {
-             const twin::CellConfig cell_config = CellForSeed(base_cell, options.cell, seed);
-             const twin::Cell cell = twin::Cell::Build(cell_config);
-             const planning::Model graphs = planning::LoadModel(
-                 mode == "sequential" ? scenario.sequential_graph : scenario.graph,
-                 static_cast<int>(cell.objects().size()));
-             viewer->SetGraphs(graphs);
-             const RunOutcome outcome =
-                 RunScenario(cell, scenario, seed, mode, recorder, {}, viewer.get());
-             std::printf("%s seed %llu: %s after %.2f s simulated%s%s\n", mode.c_str(),
-                         static_cast<unsigned long long>(seed), outcome.status.c_str(),
-                         outcome.total, outcome.reason.empty() ? "" : ": ", outcome.reason.c_str());
-           });
+  RunBatch(
+      options.batch, setup,
+      [&](std::uint64_t seed, report::PlanningMode mode, report::RunRecorder& recorder) {
+        const twin::CellConfig cell_config = CellForSeed(base_cell, options.cell, seed);
+        const twin::Cell cell = twin::Cell::Build(cell_config);
+        const planning::Model graphs =
+            planning::LoadModel(scenario.GraphFor(mode), static_cast<int>(cell.objects().size()));
+        viewer->SetGraphs(graphs);
+        const RunOutcome outcome =
+            RunScenario(cell, scenario, seed, mode, recorder, {}, viewer.get());
+        std::printf("%s seed %llu: %s after %.2f s simulated%s%s\n", report::ToString(mode).c_str(),
+                    static_cast<unsigned long long>(seed), outcome.status.c_str(), outcome.total,
+                    outcome.reason.empty() ? "" : ": ", outcome.reason.c_str());
+      });
 }
 
 }  // namespace
@@ -82,7 +82,9 @@ void RegisterViewCommand(CLI::App& app) {
   AddCellOptions(command, &options->cell);
   command->add_option("--scenario", options->scenario_file,
                       "scenario file (YAML); default: the shipped inspection scenario");
-  command->add_option("--mode", options->mode, "concurrent or sequential")
+  command
+      ->add_option("--mode", options->mode,
+                   "concurrent or sequential (default: the scenario file's mode)")
       ->check(CLI::IsMember({"concurrent", "sequential"}));
   AddBatchOptions(command, &options->batch);
   command->add_option("--window", options->size, "window size WxH")->capture_default_str();

@@ -33,7 +33,7 @@ json MakeManifest(const json& config, const std::vector<RunRecord>& runs, const 
   std::set<std::string> hashes;
   for (const RunRecord& run : runs) {
     run_list.push_back({{"seed", run.seed},
-                        {"mode", run.mode},
+                        {"mode", ToString(run.mode)},
                         {"model_hash", run.model_hash},
                         {"events", run.events_file}});
     hashes.insert(run.model_hash);

@@ -113,11 +113,11 @@ void WriteFileAtomically(const fs::path& path, const std::string& content) {
   }
 }
 
-std::string EventsFileName(const std::string& mode, std::uint64_t seed, bool several_seeds,
+std::string EventsFileName(PlanningMode mode, std::uint64_t seed, bool several_seeds,
                            bool several_modes) {
   // Appended piecewise: GCC 12's -Wrestrict misfires on "literal" + std::string.
   std::string name = "events";
-  if (several_modes) name.append("-").append(mode);
+  if (several_modes) name.append("-").append(ToString(mode));
   if (several_seeds) name.append("-").append(std::to_string(seed));
   name.append(".jsonl");
   return name;
@@ -134,7 +134,7 @@ void WriteFolderReports(const fs::path& folder, const Summary& summary,
     // summary.runs is sorted by mode: "concurrent" comes before "sequential".
     for (const RunRecord& run : summary.runs) {
       if (run.seed != lowest || !fs::exists(folder / run.events_file)) continue;
-      panels.push_back({run.mode + ", seed " + std::to_string(run.seed),
+      panels.push_back({ToString(run.mode) + ", seed " + std::to_string(run.seed),
                         ReadEventLog(folder / run.events_file)});
     }
   }

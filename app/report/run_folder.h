@@ -38,7 +38,7 @@ void WriteFileAtomically(const std::filesystem::path& path, const std::string& c
 // The events file of one run in a folder: `events.jsonl` for a single run, `events-<seed>.jsonl`
 // when the folder holds several seeds, `events-<mode>.jsonl` / `events-<mode>-<seed>.jsonl` when
 // it holds both modes.
-std::string EventsFileName(const std::string& mode, std::uint64_t seed, bool several_seeds,
+std::string EventsFileName(PlanningMode mode, std::uint64_t seed, bool several_seeds,
                            bool several_modes);
 
 // Writes summary.json, manifest.json and timeline.svg into `folder`. The timeline shows the

@@ -8,11 +8,11 @@
 namespace conchrc::report {
 
 RunRecorder::RunRecorder(std::filesystem::path folder, std::string events_file, std::uint64_t seed,
-                         std::string mode)
+                         PlanningMode mode)
     : folder_(std::move(folder)),
       events_file_(std::move(events_file)),
       seed_(seed),
-      mode_(std::move(mode)),
+      mode_(mode),
       log_(folder_ / events_file_) {}
 
 void RunRecorder::Event(const nlohmann::json& event) {

@@ -26,7 +26,7 @@ class RunRecorder {
  public:
   // Opens `folder / events_file` (through its .partial file, see EventLogWriter).
   RunRecorder(std::filesystem::path folder, std::string events_file, std::uint64_t seed,
-              std::string mode);
+              PlanningMode mode);
   RunRecorder(const RunRecorder&) = delete;
   RunRecorder& operator=(const RunRecorder&) = delete;
 
@@ -44,14 +44,14 @@ class RunRecorder {
 
   const std::filesystem::path& folder() const { return folder_; }  // for graphs/*.dot
   std::uint64_t seed() const { return seed_; }
-  const std::string& mode() const { return mode_; }
+  PlanningMode mode() const { return mode_; }
   const std::vector<nlohmann::json>& events() const { return events_; }
 
  private:
   std::filesystem::path folder_;
   std::string events_file_;
   std::uint64_t seed_;
-  std::string mode_;
+  PlanningMode mode_;
   EventLogWriter log_;
   std::vector<nlohmann::json> events_;
   std::array<std::array<double, 3>, 2> module_seconds_{};

@@ -110,7 +110,7 @@ json RunRecord::ToJson() const {
     modules[SideKey(side)] = std::move(entry);
   }
   return {{"seed", seed},
-          {"mode", mode},
+          {"mode", ToString(mode)},
           {"status", status},
           {"reason", reason},
           {"makespan", makespan},
@@ -130,7 +130,12 @@ RunRecord RunRecord::FromJson(const json& value, const std::string& context) {
   RunRecord run;
   run.seed = Get<std::uint64_t>(value, "seed", context);
   const std::string where = context + " (run seed " + std::to_string(run.seed) + ")";
-  run.mode = Get<std::string>(value, "mode", where);
+  const std::string mode = Get<std::string>(value, "mode", where);
+  const std::optional<PlanningMode> parsed = ParsePlanningMode(mode);
+  if (!parsed) {
+    throw ReportFileError(where + ": mode: expected concurrent or sequential, got '" + mode + "'");
+  }
+  run.mode = *parsed;
   run.status = Get<std::string>(value, "status", where);
   run.reason = Get<std::string>(value, "reason", where);
   run.makespan = Get<double>(value, "makespan", where);
@@ -155,8 +160,7 @@ RunRecord RunRecord::FromJson(const json& value, const std::string& context) {
   return run;
 }
 
-RunRecord MakeRunRecord(std::uint64_t seed, const std::string& mode,
-                        const std::vector<json>& events,
+RunRecord MakeRunRecord(std::uint64_t seed, PlanningMode mode, const std::vector<json>& events,
                         const std::array<std::array<double, 3>, 2>& module_seconds) {
   RunRecord run;
   run.seed = seed;
@@ -203,7 +207,7 @@ RowStats MeanAndSd(const std::vector<double>& values) {
   return stats;
 }
 
-const ModeStats* Summary::Find(const std::string& mode) const {
+const ModeStats* Summary::Find(PlanningMode mode) const {
   for (const ModeStats& stats : modes) {
     if (stats.mode == mode) return &stats;
   }
@@ -225,12 +229,12 @@ Summary ComputeSummary(std::vector<RunRecord> records) {
     const RunRecord& a = summary.runs[i - 1];
     const RunRecord& b = summary.runs[i];
     if (a.mode == b.mode && a.seed == b.seed) {
-      throw ReportFileError("two runs with mode " + a.mode + " and seed " + std::to_string(a.seed) +
-                            " (" + a.events_file + ", " + b.events_file +
+      throw ReportFileError("two runs with mode " + ToString(a.mode) + " and seed " +
+                            std::to_string(a.seed) + " (" + a.events_file + ", " + b.events_file +
                             "): a seed may appear in one folder only");
     }
   }
-  std::map<std::string, std::vector<RunRecord>> by_mode;
+  std::map<PlanningMode, std::vector<RunRecord>> by_mode;
   for (const RunRecord& run : summary.runs) by_mode[run.mode].push_back(run);
   for (const auto& [mode, runs] : by_mode) {
     ModeStats stats;
@@ -254,7 +258,7 @@ json SummaryToJson(const Summary& summary) {
   for (const RunRecord& run : summary.runs) runs.push_back(run.ToJson());
   json statistics = json::object();
   for (const ModeStats& stats : summary.modes) {
-    statistics[stats.mode] = {
+    statistics[ToString(stats.mode)] = {
         {"runs", stats.seeds.size()},
         {"seeds", stats.seeds},
         {"completed", stats.completed},
@@ -263,8 +267,8 @@ json SummaryToJson(const Summary& summary) {
         {"youbot", SideJson(Side::kYoubot, stats.youbot)}};
   }
   json result = {{"format", "conchrc-summary/1"}, {"runs", runs}, {"statistics", statistics}};
-  const ModeStats* concurrent = summary.Find("concurrent");
-  const ModeStats* sequential = summary.Find("sequential");
+  const ModeStats* concurrent = summary.Find(PlanningMode::kConcurrent);
+  const ModeStats* sequential = summary.Find(PlanningMode::kSequential);
   if (concurrent != nullptr && sequential != nullptr && concurrent->makespan.mean > 0.0) {
     result["comparison"] = {{"concurrent_makespan", concurrent->makespan.mean},
                             {"sequential_makespan", sequential->makespan.mean},

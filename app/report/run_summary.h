@@ -30,6 +30,8 @@
 #include <string>
 #include <vector>
 
+#include "app/report/planning_mode.h"
+
 namespace conchrc::report {
 
 enum class Side { kBaxter = 0, kYoubot = 1 };
@@ -48,7 +50,7 @@ inline constexpr int kSummaryDecimals = 9;
 // One run (one seed in one mode).
 struct RunRecord {
   std::uint64_t seed = 0;
-  std::string mode;    // "concurrent" or "sequential"
+  PlanningMode mode = PlanningMode::kConcurrent;
   std::string status;  // run_finished's status ("completed", "stalled"), or "unfinished"
   std::string reason;
   double makespan = 0.0;  // run_finished's total (simulated s), else the last event's time
@@ -74,7 +76,7 @@ struct RunRecord {
 };
 
 // Builds a run's record from its events and measured module times.
-RunRecord MakeRunRecord(std::uint64_t seed, const std::string& mode,
+RunRecord MakeRunRecord(std::uint64_t seed, PlanningMode mode,
                         const std::vector<nlohmann::json>& events,
                         const std::array<std::array<double, 3>, 2>& module_seconds);
 
@@ -91,7 +93,7 @@ struct SideTable {
 };
 
 struct ModeStats {
-  std::string mode;
+  PlanningMode mode = PlanningMode::kConcurrent;
   std::vector<std::uint64_t> seeds;
   int completed = 0;  // runs whose status is "completed"
   SideTable baxter;
@@ -101,8 +103,8 @@ struct ModeStats {
 
 struct Summary {
   std::vector<RunRecord> runs;   // sorted by (mode, seed)
-  std::vector<ModeStats> modes;  // sorted by mode name
-  const ModeStats* Find(const std::string& mode) const;
+  std::vector<ModeStats> modes;  // in PlanningMode order
+  const ModeStats* Find(PlanningMode mode) const;
 };
 
 // Sorts the records, normalises them through their JSON text and computes the statistics.

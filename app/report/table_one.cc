@@ -54,7 +54,8 @@ void AppendSide(const char* caption, Side side, const SideTable& table,
 std::string FormatTableOne(const Summary& summary) {
   std::string out;
   for (const ModeStats& stats : summary.modes) {
-    Appendf(&out, "Table I, %s mode: %zu run(s), seeds", stats.mode.c_str(), stats.seeds.size());
+    Appendf(&out, "Table I, %s mode: %zu run(s), seeds", ToString(stats.mode).c_str(),
+            stats.seeds.size());
     // Seeds as ranges: "1-4, 9".
     for (std::size_t i = 0; i < stats.seeds.size();) {
       std::size_t j = i;
@@ -70,8 +71,8 @@ std::string FormatTableOne(const Summary& summary) {
     AppendSide("(b) youBot-related activities", Side::kYoubot, stats.youbot, kPaperYoubot, &out);
     out += "\n";
   }
-  const ModeStats* concurrent = summary.Find("concurrent");
-  const ModeStats* sequential = summary.Find("sequential");
+  const ModeStats* concurrent = summary.Find(PlanningMode::kConcurrent);
+  const ModeStats* sequential = summary.Find(PlanningMode::kSequential);
   out += "Concurrent against sequential (mean simulated makespan):\n";
   if (concurrent != nullptr && sequential != nullptr && concurrent->makespan.mean > 0.0) {
     Appendf(&out,

@@ -20,8 +20,11 @@ std::string Resolve(const std::string& base_dir, const std::string& path) {
 void Parse(const YAML::Node& root, const std::string& source, const std::string& base_dir,
            ScenarioConfig* config) {
   twin::YamlReader reader(root, source, "");
-  reader.Read("mode", &config->mode);
-  if (config->mode != "concurrent" && config->mode != "sequential") {
+  std::string mode = report::ToString(config->mode);
+  reader.Read("mode", &mode);
+  if (const std::optional<report::PlanningMode> parsed = report::ParsePlanningMode(mode)) {
+    config->mode = *parsed;
+  } else {
     reader.Fail(reader.Get("mode"), "mode", "expected concurrent or sequential");
   }
   std::string path;
@@ -105,7 +108,7 @@ ScenarioConfig ParseScenarioConfig(const std::string& yaml, const std::string& s
   const std::string models = twin::DefaultModelsDir();
   config.graph = models + "/graphs/inspection.yaml";
   config.sequential_graph = models + "/graphs/inspection_sequential.yaml";
-  config.har_models = models + "/har";
+  config.har_models = models + "/har/gestures.txt";  // the shipped scenario file's
   Parse(root, source, base_dir, &config);
   return config;
 }
@@ -143,7 +146,7 @@ void ApplyScenarioOverride(ScenarioConfig* config, const std::string& assignment
 
 nlohmann::json ToJson(const ScenarioConfig& c) {
   return {{"source", c.source},
-          {"mode", c.mode},
+          {"mode", report::ToString(c.mode)},
           {"cell", c.cell},
           {"graph", c.graph},
           {"sequential_graph", c.sequential_graph},
@@ -182,6 +185,17 @@ nlohmann::json ToJson(const ScenarioConfig& c) {
             {"rate", c.scene_rate},
             {"max_age", c.max_age},
             {"max_wait", c.max_wait}}}};
+}
+
+std::vector<report::PlanningMode> ModesFor(const std::string& option,
+                                           const ScenarioConfig& scenario) {
+  if (option.empty()) return {scenario.mode};
+  if (option == "both")
+    return {report::PlanningMode::kConcurrent, report::PlanningMode::kSequential};
+  if (const std::optional<report::PlanningMode> mode = report::ParsePlanningMode(option)) {
+    return {*mode};
+  }
+  throw twin::ConfigError("--mode: expected concurrent, sequential or both, got '" + option + "'");
 }
 
 }  // namespace conchrc::app

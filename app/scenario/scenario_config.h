@@ -9,19 +9,23 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
+
+#include "app/report/planning_mode.h"
 
 namespace conchrc::app {
 
 struct ScenarioConfig {
   std::string source = "<defaults>";
-  std::string mode = "concurrent";  // concurrent | sequential
-  std::string cell;                 // cell file; empty: the shipped one
-  std::string graph;                // concurrent c-layer graph (models/graphs/inspection.yaml)
-  std::string sequential_graph;     // the FlexHRC-equivalent single graph
-  std::string har_models;           // trained gesture models (conchrc har train --out)
-  double control_period = 0.01;     // [s], a multiple of the cell's timestep
-  double max_time = 3600.0;         // simulated seconds before the run stops as stalled
-  double stall_time = 300.0;        // simulated seconds without progress: stalled
+  // The mode `conchrc run` plans in when --mode is not given.
+  report::PlanningMode mode = report::PlanningMode::kConcurrent;
+  std::string cell;              // cell file; empty: the shipped one
+  std::string graph;             // concurrent c-layer graph (models/graphs/inspection.yaml)
+  std::string sequential_graph;  // the FlexHRC-equivalent single graph
+  std::string har_models;        // trained gesture models (conchrc har train --out)
+  double control_period = 0.01;  // [s], a multiple of the cell's timestep
+  double max_time = 3600.0;      // simulated seconds before the run stops as stalled
+  double stall_time = 300.0;     // simulated seconds without progress: stalled
   // Faults (probabilities per attempt, 0 .. 1).
   double youbot_grasp_failure = 0.1;
   double youbot_drop = 0.05;
@@ -62,6 +66,11 @@ struct ScenarioConfig {
   double scene_rate = 120.0;        // samples per second of simulated time [Hz]
   double max_age = 0.25;            // oldest observation an action is grounded in [s]
   double max_wait = 2.0;            // how long an action waits for a fresher one, then fails [s]
+
+  // The graph a run in `run_mode` plans with: `graph` or `sequential_graph`.
+  const std::string& GraphFor(report::PlanningMode run_mode) const {
+    return run_mode == report::PlanningMode::kSequential ? sequential_graph : graph;
+  }
 };
 
 // Reads a scenario file (`path` empty: defaults with the shipped files). Throws
@@ -72,6 +81,11 @@ ScenarioConfig ParseScenarioConfig(const std::string& yaml, const std::string& s
 // `key=value`; throws twin::ConfigError naming the key.
 void ApplyScenarioOverride(ScenarioConfig* config, const std::string& assignment);
 nlohmann::json ToJson(const ScenarioConfig& config);
+
+// The modes a command's `--mode NAME` runs, in order: NAME's, both for "both", and the scenario
+// file's `mode` when NAME is empty (not given). Throws twin::ConfigError naming --mode otherwise.
+std::vector<report::PlanningMode> ModesFor(const std::string& option,
+                                           const ScenarioConfig& scenario);
 
 }  // namespace conchrc::app
 

@@ -64,7 +64,7 @@ report::Side SideOf(const std::string& group) {
 class ScenarioRun {
  public:
   ScenarioRun(ScenarioBackend& backend, const ScenarioConfig& config, std::uint64_t seed,
-              const std::string& mode, report::RunRecorder& recorder, const ProgressFn& progress,
+              report::PlanningMode mode, report::RunRecorder& recorder, const ProgressFn& progress,
               RunObserver* observer)
       : cell_(backend.loop.cell()),
         config_(config),
@@ -79,18 +79,16 @@ class ScenarioRun {
         judgement_rng_(SubSeed(seed, 3)),
         event_fn_(
             [this](const std::string& type, json fields) { Event(type, std::move(fields)); }) {
-    if (mode != "concurrent" && mode != "sequential") {
-      throw std::invalid_argument("mode: expected concurrent or sequential, got '" + mode + "'");
-    }
     loop_.AttachEvents(event_fn_);
     const int objects = static_cast<int>(cell_.objects().size());
     const auto start = Clock::now();
-    model_ = std::make_shared<const planning::Model>(planning::LoadModel(
-        mode == "sequential" ? config.sequential_graph : config.graph, objects));
+    model_ = std::make_shared<const planning::Model>(
+        planning::LoadModel(config.GraphFor(mode), objects));
     // every action resolved once: a graph naming one nothing performs is refused here
     table_ = std::make_unique<const ActionTable>(ActionTable::Build(*model_));
     engine_ = std::make_unique<planning::Engine>(model_);
-    const planning::TaskPlannerOptions planning_options{.sequential = mode == "sequential"};
+    const planning::TaskPlannerOptions planning_options{
+        .sequential = mode == report::PlanningMode::kSequential};
     // the planning costs (planning_costs.h), once the robots exist (until then: the file's costs)
     planner_ = std::make_unique<planning::TaskPlanner>(
         engine_.get(), planning_options,
@@ -127,7 +125,8 @@ class ScenarioRun {
     for (const twin::CellObject& object : cell_.objects()) {
       objects.push_back({{"name", object.name}, {"label", perception::Payload(object.label)}});
     }
-    Event("run_started", {{"mode", mode_}, {"seed", seed_}, {"objects", objects}});
+    Event("run_started",
+          {{"mode", report::ToString(mode_)}, {"seed", seed_}, {"objects", objects}});
     double last_progress = 0.0;
     double last_report = -1e9;
     RunOutcome outcome;
@@ -405,7 +404,7 @@ class ScenarioRun {
   const twin::Cell& cell_;
   const ScenarioConfig& config_;
   std::uint64_t seed_;
-  std::string mode_;
+  report::PlanningMode mode_;
   report::RunRecorder& recorder_;
   ProgressFn progress_;
   RunObserver* observer_ = nullptr;
@@ -432,7 +431,7 @@ class ScenarioRun {
 }  // namespace
 
 RunOutcome RunScenario(const twin::Cell& cell, const ScenarioConfig& config, std::uint64_t seed,
-                       const std::string& mode, report::RunRecorder& recorder,
+                       report::PlanningMode mode, report::RunRecorder& recorder,
                        const ProgressFn& progress, RunObserver* observer) {
   TwinBackend twin(cell, config.control_period);
   ScenarioBackend backend = twin.backend();
@@ -440,7 +439,7 @@ RunOutcome RunScenario(const twin::Cell& cell, const ScenarioConfig& config, std
 }
 
 RunOutcome RunScenario(ScenarioBackend& backend, const ScenarioConfig& config, std::uint64_t seed,
-                       const std::string& mode, report::RunRecorder& recorder,
+                       report::PlanningMode mode, report::RunRecorder& recorder,
                        const ProgressFn& progress, RunObserver* observer) {
   recorder.SetModelHash(backend.loop.cell().ModelHash());
   ScenarioRun run(backend, config, seed, mode, recorder, progress, observer);

@@ -44,12 +44,11 @@ class RunObserver {
   virtual void OnEvent(const nlohmann::json& event) = 0;
 };
 
-// Runs the scenario on `cell` (whose objects and labels it inspects) in `mode` ("concurrent" or
-// "sequential"), every random choice drawn from `seed`, in the twin (twin_backend.h). Bad
-// configuration throws std::invalid_argument; a run that cannot finish ends as stalled with a
-// reason, never hangs.
+// Runs the scenario on `cell` (whose objects and labels it inspects) in `mode`, every random choice
+// drawn from `seed`, in the twin (twin_backend.h). Bad configuration throws std::invalid_argument;
+// a run that cannot finish ends as stalled with a reason, never hangs.
 RunOutcome RunScenario(const twin::Cell& cell, const ScenarioConfig& config, std::uint64_t seed,
-                       const std::string& mode, report::RunRecorder& recorder,
+                       report::PlanningMode mode, report::RunRecorder& recorder,
                        const ProgressFn& progress = {}, RunObserver* observer = nullptr);
 
 // The same run over `backend` (the twin's, or the real cell's: app/bridge_backend.h), whose
@@ -58,7 +57,7 @@ RunOutcome RunScenario(const twin::Cell& cell, const ScenarioConfig& config, std
 // stall; its start and end are `paused` and `resumed` events. The observer's OnStep sees every
 // step.
 RunOutcome RunScenario(ScenarioBackend& backend, const ScenarioConfig& config, std::uint64_t seed,
-                       const std::string& mode, report::RunRecorder& recorder,
+                       report::PlanningMode mode, report::RunRecorder& recorder,
                        const ProgressFn& progress = {}, RunObserver* observer = nullptr);
 
 }  // namespace conchrc::app

@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 VideoBatch::VideoBatch(const VideoOptions& options, const twin::CellConfig& cell, int runs,
-                       const std::vector<std::string>& modes, const ScenarioConfig& scenario)
+                       const std::vector<report::PlanningMode>& modes,
+                       const ScenarioConfig& scenario)
     : options_(options), scenario_(scenario) {
   if (!enabled()) return;
   std::error_code error;
@@ -25,23 +26,23 @@ VideoBatch::VideoBatch(const VideoOptions& options, const twin::CellConfig& cell
   CheckVideoOutput(options_, batch_);
 }
 
-std::unique_ptr<RunVideo> VideoBatch::Open(std::uint64_t seed, const std::string& mode,
+std::unique_ptr<RunVideo> VideoBatch::Open(std::uint64_t seed, report::PlanningMode mode,
                                            const twin::Cell& cell) const {
   if (!enabled()) return nullptr;
   // the graphs the scenario loads, for the names of the nodes solved arcs reach
   const planning::Model graphs =
-      planning::LoadModel(mode == "sequential" ? scenario_.sequential_graph : scenario_.graph,
-                          static_cast<int>(cell.objects().size()));
+      planning::LoadModel(scenario_.GraphFor(mode), static_cast<int>(cell.objects().size()));
   return std::make_unique<RunVideo>(
-      resolved_, VideoPathFor(options_, batch_, seed, mode, several_modes_), &graphs);
+      resolved_, VideoPathFor(options_, batch_, seed, report::ToString(mode), several_modes_),
+      &graphs);
 }
 
 void VideoBatch::Finish(std::unique_ptr<RunVideo> video, std::uint64_t seed,
-                        const std::string& mode) {
+                        report::PlanningMode mode) {
   if (!video) return;
   json entry = video->Finish();
   entry["seed"] = seed;
-  entry["mode"] = mode;
+  entry["mode"] = report::ToString(mode);
   entries_.push_back(std::move(entry));
 }
 

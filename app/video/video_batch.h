@@ -31,16 +31,16 @@ class VideoBatch {
   // cameras and offscreen buffer do not depend on it) and the output folder. Throws
   // VideoOptionError.
   VideoBatch(const VideoOptions& options, const twin::CellConfig& cell, int runs,
-             const std::vector<std::string>& modes, const ScenarioConfig& scenario);
+             const std::vector<report::PlanningMode>& modes, const ScenarioConfig& scenario);
 
   bool enabled() const { return !options_.path.empty(); }
 
   // The recorder of one run (null when no --video), its file opened.
-  std::unique_ptr<RunVideo> Open(std::uint64_t seed, const std::string& mode,
+  std::unique_ptr<RunVideo> Open(std::uint64_t seed, report::PlanningMode mode,
                                  const twin::Cell& cell) const;
 
   // Closes `video` and keeps its manifest entry.
-  void Finish(std::unique_ptr<RunVideo> video, std::uint64_t seed, const std::string& mode);
+  void Finish(std::unique_ptr<RunVideo> video, std::uint64_t seed, report::PlanningMode mode);
 
   // Adds "videos" to <folder>/manifest.json (rewritten atomically); no-op without --video.
   void AddToManifest(const std::filesystem::path& folder) const;

@@ -21,14 +21,15 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     conchrc::app::BatchSetup setup;
     if (mode == "both") {
-      setup.modes = {"concurrent", "sequential"};
+      setup.modes = {conchrc::report::PlanningMode::kConcurrent,
+                     conchrc::report::PlanningMode::kSequential};
     } else {
-      setup.modes = {mode};
+      setup.modes = {*conchrc::report::ParsePlanningMode(mode)};
     }
     setup.config = {{"mode", mode}, {"objects", objects}};
     setup.arguments.assign(argv + 1, argv + argc);
     conchrc::app::RunBatch(options, setup,
-                           [objects](std::uint64_t seed, const std::string& run_mode,
+                           [objects](std::uint64_t seed, conchrc::report::PlanningMode run_mode,
                                      conchrc::report::RunRecorder& recorder) {
                              conchrc::testing::SyntheticRun(seed, run_mode, recorder, objects);
                            });

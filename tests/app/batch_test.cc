@@ -17,7 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-void Synthetic(std::uint64_t seed, const std::string& mode, report::RunRecorder& recorder) {
+void Synthetic(std::uint64_t seed, report::PlanningMode mode, report::RunRecorder& recorder) {
   testing::SyntheticRun(seed, mode, recorder);
 }
 
@@ -112,7 +112,7 @@ TEST(RunBatch, InProcessRunsWriteTheRunFolderDeterministically) {
   options.seed = 2;
   options.runs = 3;
   BatchSetup setup;
-  setup.modes = {"concurrent", "sequential"};
+  setup.modes = {report::PlanningMode::kConcurrent, report::PlanningMode::kSequential};
   setup.log = nullptr;
   options.out = (root / "a").string();
   const BatchResult a = RunBatch(options, setup, Synthetic);
@@ -131,12 +131,12 @@ TEST(RunBatch, InProcessRunsWriteTheRunFolderDeterministically) {
   EXPECT_EQ(testing::ReadFile(a.folder / "summary.json"),
             testing::ReadFile(b.folder / "summary.json"));
   // The synthetic sequential run is longer, as the real one must be.
-  EXPECT_GT(a.summary.Find("sequential")->makespan.mean,
-            a.summary.Find("concurrent")->makespan.mean);
+  EXPECT_GT(a.summary.Find(report::PlanningMode::kSequential)->makespan.mean,
+            a.summary.Find(report::PlanningMode::kConcurrent)->makespan.mean);
   // A single run is `events.jsonl`.
   options.runs = 1;
   options.out = (root / "c").string();
-  setup.modes = {"concurrent"};
+  setup.modes = {report::PlanningMode::kConcurrent};
   EXPECT_EQ(RunBatch(options, setup, Synthetic).summary.runs[0].events_file, "events.jsonl");
   // The folder is not reused without --force.
   EXPECT_THROW(RunBatch(options, setup, Synthetic), std::invalid_argument);
@@ -149,7 +149,7 @@ TEST(RunBatch, AFailingRunLeavesNoSummary) {
   BatchSetup setup;
   setup.log = nullptr;
   EXPECT_THROW(RunBatch(options, setup,
-                        [](std::uint64_t, const std::string&, report::RunRecorder& recorder) {
+                        [](std::uint64_t, report::PlanningMode, report::RunRecorder& recorder) {
                           recorder.Event({{"t", 0.0}, {"type", "note"}});
                           throw std::runtime_error("scenario failed");
                         }),
@@ -162,7 +162,7 @@ TEST(RunBatch, AFailingRunLeavesNoSummary) {
 TEST(RunBatch, ParallelChildProcessesGiveTheSameSummaryAsOneProcess) {
   testing::TempFolder root;
   BatchSetup setup;
-  setup.modes = {"concurrent", "sequential"};
+  setup.modes = {report::PlanningMode::kConcurrent, report::PlanningMode::kSequential};
   setup.config = {{"mode", "both"}, {"objects", 3}};
   setup.log = nullptr;
   BatchOptions options;

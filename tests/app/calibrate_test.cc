@@ -156,7 +156,7 @@ TEST(CalibrateCommand, BadTargetsExitTwoNamingTheRowOrFile) {
   // a run folder whose run used another model (the hash of a cell that is not this one)
   report::RunRecord run;
   run.seed = 1;
-  run.mode = "concurrent";
+  run.mode = report::PlanningMode::kConcurrent;
   run.status = "completed";
   run.makespan = 100.0;
   run.baxter_actions = 50.0;

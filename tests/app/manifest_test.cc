@@ -12,7 +12,7 @@ using nlohmann::json;
 RunRecord TestRun(std::uint64_t seed, const std::string& hash) {
   RunRecord run;
   run.seed = seed;
-  run.mode = "concurrent";
+  run.mode = report::PlanningMode::kConcurrent;
   run.model_hash = hash;
   run.events_file = "events-" + std::to_string(seed) + ".jsonl";
   return run;

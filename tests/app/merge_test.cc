@@ -18,12 +18,13 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using ::testing::HasSubstr;
 
-void Synthetic(std::uint64_t seed, const std::string& mode, report::RunRecorder& recorder) {
+void Synthetic(std::uint64_t seed, report::PlanningMode mode, report::RunRecorder& recorder) {
   testing::SyntheticRun(seed, mode, recorder);
 }
 
 BatchResult Batch(const fs::path& out, int runs, const std::string& shard,
-                  const std::vector<std::string>& modes, const json& config = {{"objects", 3}}) {
+                  const std::vector<report::PlanningMode>& modes,
+                  const json& config = {{"objects", 3}}) {
   BatchOptions options;
   options.seed = 1;
   options.runs = runs;
@@ -36,7 +37,7 @@ BatchResult Batch(const fs::path& out, int runs, const std::string& shard,
   return RunBatch(options, setup, Synthetic);
 }
 
-class MergeTest : public ::testing::TestWithParam<std::vector<std::string>> {};
+class MergeTest : public ::testing::TestWithParam<std::vector<report::PlanningMode>> {};
 
 TEST_P(MergeTest, MergedShardsEqualOneFolderWithAllSeeds) {
   testing::TempFolder root;
@@ -65,13 +66,15 @@ TEST_P(MergeTest, MergedShardsEqualOneFolderWithAllSeeds) {
   EXPECT_EQ(manifest["runs"].size(), merged.runs.size());
 }
 
-INSTANTIATE_TEST_SUITE_P(Modes, MergeTest,
-                         ::testing::Values(std::vector<std::string>{"concurrent"},
-                                           std::vector<std::string>{"concurrent", "sequential"}));
+INSTANTIATE_TEST_SUITE_P(
+    Modes, MergeTest,
+    ::testing::Values(std::vector<report::PlanningMode>{report::PlanningMode::kConcurrent},
+                      std::vector<report::PlanningMode>{report::PlanningMode::kConcurrent,
+                                                        report::PlanningMode::kSequential}));
 
 TEST(Merge, ASingleRunFolderMergesToo) {
   testing::TempFolder root;
-  const BatchResult one = Batch(root / "one", 1, "", {"concurrent"});
+  const BatchResult one = Batch(root / "one", 1, "", {report::PlanningMode::kConcurrent});
   fs::create_directories(root / "m");
   EXPECT_EQ(MergeRunFolders({one.folder}, root / "m", {}).runs.at(0).events_file, "events.jsonl");
   EXPECT_EQ(testing::ReadFile(root / "m" / "events.jsonl"),
@@ -80,9 +83,11 @@ TEST(Merge, ASingleRunFolderMergesToo) {
 
 TEST(Merge, RefusesOverlappingOrDifferentOrBrokenFolders) {
   testing::TempFolder root;
-  const fs::path a = Batch(root / "a", 4, "1/2", {"concurrent"}).folder;
-  const fs::path b = Batch(root / "b", 4, "1/2", {"concurrent"}).folder;  // the same seeds
-  const fs::path c = Batch(root / "c", 4, "2/2", {"concurrent"}, {{"objects", 4}}).folder;
+  const fs::path a = Batch(root / "a", 4, "1/2", {report::PlanningMode::kConcurrent}).folder;
+  const fs::path b =
+      Batch(root / "b", 4, "1/2", {report::PlanningMode::kConcurrent}).folder;  // the same seeds
+  const fs::path c =
+      Batch(root / "c", 4, "2/2", {report::PlanningMode::kConcurrent}, {{"objects", 4}}).folder;
   fs::create_directories(root / "out");
   try {
     MergeRunFolders({a, b}, root / "out", {});
@@ -110,8 +115,8 @@ TEST(Merge, RefusesOverlappingOrDifferentOrBrokenFolders) {
 
 TEST(MergeCommand, MergesFromTheCommandLine) {
   testing::TempFolder root;
-  const fs::path a = Batch(root / "a", 4, "1/2", {"concurrent"}).folder;
-  const fs::path b = Batch(root / "b", 4, "2/2", {"concurrent"}).folder;
+  const fs::path a = Batch(root / "a", 4, "1/2", {report::PlanningMode::kConcurrent}).folder;
+  const fs::path b = Batch(root / "b", 4, "2/2", {report::PlanningMode::kConcurrent}).folder;
   CLI::App app;
   RegisterMergeCommand(app);
   const std::string out = (root / "m").string();

@@ -179,7 +179,7 @@ report::Summary SummaryOf(const std::vector<std::string>& statuses) {
   for (std::size_t i = 0; i < statuses.size(); ++i) {
     report::RunRecord run;
     run.seed = i + 1;
-    run.mode = "concurrent";
+    run.mode = report::PlanningMode::kConcurrent;
     run.status = statuses[i];
     runs.push_back(run);
   }

@@ -54,10 +54,10 @@ TEST(PrepareRunFolder, RefusesANonEmptyFolderUnlessForced) {
 }
 
 TEST(EventsFileName, FollowsTheRunFolderLayout) {
-  EXPECT_EQ(EventsFileName("concurrent", 3, false, false), "events.jsonl");
-  EXPECT_EQ(EventsFileName("concurrent", 3, true, false), "events-3.jsonl");
-  EXPECT_EQ(EventsFileName("sequential", 3, false, true), "events-sequential.jsonl");
-  EXPECT_EQ(EventsFileName("sequential", 3, true, true), "events-sequential-3.jsonl");
+  EXPECT_EQ(EventsFileName(PlanningMode::kConcurrent, 3, false, false), "events.jsonl");
+  EXPECT_EQ(EventsFileName(PlanningMode::kConcurrent, 3, true, false), "events-3.jsonl");
+  EXPECT_EQ(EventsFileName(PlanningMode::kSequential, 3, false, true), "events-sequential.jsonl");
+  EXPECT_EQ(EventsFileName(PlanningMode::kSequential, 3, true, true), "events-sequential-3.jsonl");
 }
 
 TEST(WriteFileAtomically, LeavesOnlyTheFinalFile) {

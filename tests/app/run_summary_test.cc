@@ -96,7 +96,7 @@ TEST(ActionIntervals, PairsStartsAndFinishesAndUnitesOverlaps) {
 }
 
 TEST(RunRecord, AccountsActionsFaultsAndObjectsFromTheEvents) {
-  const RunRecord run = MakeRunRecord(1, "concurrent", Events(1.0), Modules(1.0));
+  const RunRecord run = MakeRunRecord(1, PlanningMode::kConcurrent, Events(1.0), Modules(1.0));
   EXPECT_EQ(run.status, "completed");
   EXPECT_DOUBLE_EQ(run.makespan, 40.0);
   EXPECT_DOUBLE_EQ(run.baxter_actions, 12.0);
@@ -112,8 +112,9 @@ TEST(RunRecord, AccountsActionsFaultsAndObjectsFromTheEvents) {
 }
 
 TEST(Summary, MeansSharesAndSampleDeviationsOverRuns) {
-  std::vector<RunRecord> runs = {MakeRunRecord(2, "concurrent", Events(2.0), Modules(2.0)),
-                                 MakeRunRecord(1, "concurrent", Events(1.0), Modules(1.0))};
+  std::vector<RunRecord> runs = {
+      MakeRunRecord(2, PlanningMode::kConcurrent, Events(2.0), Modules(2.0)),
+      MakeRunRecord(1, PlanningMode::kConcurrent, Events(1.0), Modules(1.0))};
   const Summary summary = ComputeSummary(runs);
   ASSERT_EQ(summary.modes.size(), 1u);
   EXPECT_EQ(summary.runs[0].seed, 1u);  // sorted
@@ -145,16 +146,16 @@ TEST(Summary, MeansSharesAndSampleDeviationsOverRuns) {
 }
 
 TEST(Summary, RefusesTwoRecordsOfOneRun) {
-  const RunRecord run = MakeRunRecord(1, "concurrent", Events(1.0), Modules(1.0));
+  const RunRecord run = MakeRunRecord(1, PlanningMode::kConcurrent, Events(1.0), Modules(1.0));
   EXPECT_THROW(ComputeSummary({run, run}), ReportFileError);
   RunRecord sequential = run;
-  sequential.mode = "sequential";
+  sequential.mode = PlanningMode::kSequential;
   EXPECT_EQ(ComputeSummary({run, sequential}).modes.size(), 2u);
 }
 
 TEST(Summary, ComparesConcurrentAndSequentialMakespans) {
-  RunRecord concurrent = MakeRunRecord(1, "concurrent", Events(1.0), Modules(1.0));
-  RunRecord sequential = MakeRunRecord(1, "sequential", Events(2.5), Modules(1.0));
+  RunRecord concurrent = MakeRunRecord(1, PlanningMode::kConcurrent, Events(1.0), Modules(1.0));
+  RunRecord sequential = MakeRunRecord(1, PlanningMode::kSequential, Events(2.5), Modules(1.0));
   const json summary = SummaryToJson(ComputeSummary({sequential, concurrent}));
   EXPECT_NEAR(summary["comparison"]["ratio"].get<double>(), 2.5, 1e-9);
   EXPECT_NEAR(summary["statistics"]["sequential"]["makespan"]["mean"].get<double>(), 100.0, 1e-9);
@@ -162,7 +163,7 @@ TEST(Summary, ComparesConcurrentAndSequentialMakespans) {
 
 TEST(Summary, FileRoundTripGivesTheSameText) {
   testing::TempFolder folder;
-  RunRecord run = MakeRunRecord(1, "concurrent", Events(1.0), Modules(1.0 / 3.0));
+  RunRecord run = MakeRunRecord(1, PlanningMode::kConcurrent, Events(1.0), Modules(1.0 / 3.0));
   run.events_file = "events.jsonl";
   const Summary summary = ComputeSummary({run});
   const std::string text = SummaryText(summary);
@@ -173,7 +174,7 @@ TEST(Summary, FileRoundTripGivesTheSameText) {
 }
 
 TEST(RunRecord, FromJsonNamesTheMissingKey) {
-  json value = MakeRunRecord(1, "concurrent", Events(1.0), Modules(1.0)).ToJson();
+  json value = MakeRunRecord(1, PlanningMode::kConcurrent, Events(1.0), Modules(1.0)).ToJson();
   value.erase("makespan");
   try {
     RunRecord::FromJson(value, "summary.json: runs[0]");
@@ -182,6 +183,30 @@ TEST(RunRecord, FromJsonNamesTheMissingKey) {
     EXPECT_THAT(error.what(), ::testing::HasSubstr("`makespan`"));
     EXPECT_THAT(error.what(), ::testing::HasSubstr("runs[0]"));
   }
+}
+
+TEST(RunRecord, AnUnknownModeIsNamedNotTakenAsAnotherMode) {
+  json value = MakeRunRecord(1, PlanningMode::kSequential, Events(1.0), Modules(1.0)).ToJson();
+  EXPECT_EQ(value["mode"], "sequential");
+  EXPECT_EQ(RunRecord::FromJson(value, "summary.json: runs[0]").mode, PlanningMode::kSequential);
+  value["mode"] = "parallel";
+  try {
+    RunRecord::FromJson(value, "summary.json: runs[0]");
+    FAIL();
+  } catch (const ReportFileError& error) {
+    EXPECT_THAT(error.what(), ::testing::HasSubstr("runs[0]"));
+    EXPECT_THAT(error.what(),
+                ::testing::HasSubstr("mode: expected concurrent or sequential, got 'parallel'"));
+  }
+}
+
+TEST(PlanningMode, NamesReadBackAsTheirModes) {
+  for (const PlanningMode mode : {PlanningMode::kConcurrent, PlanningMode::kSequential}) {
+    EXPECT_EQ(ParsePlanningMode(ToString(mode)), mode);
+  }
+  EXPECT_FALSE(ParsePlanningMode("both").has_value());
+  EXPECT_FALSE(ParsePlanningMode("Concurrent").has_value());
+  EXPECT_FALSE(ParsePlanningMode("").has_value());
 }
 
 }  // namespace

@@ -33,11 +33,12 @@ int main(int argc, char** argv) {
     setup.arguments.assign(argv + 1, argv + argc);
     const conchrc::app::BatchResult result = conchrc::app::RunBatch(
         options, setup,
-        [&](std::uint64_t seed, const std::string& mode, conchrc::report::RunRecorder& recorder) {
+        [&](std::uint64_t seed, conchrc::report::PlanningMode mode,
+            conchrc::report::RunRecorder& recorder) {
           std::ofstream(recorder.folder() / "pid") << ::getpid() << '\n';
           recorder.Event({{"t", 0.0},
                           {"type", "run_started"},
-                          {"mode", mode},
+                          {"mode", conchrc::report::ToString(mode)},
                           {"seed", seed},
                           {"objects", nlohmann::json::array()}});
           double t = 0.0;

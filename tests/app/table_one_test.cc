@@ -11,17 +11,17 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-RunRecord Synthetic(std::uint64_t seed, const std::string& mode) {
-  RunRecord run = MakeRunRecord(seed, mode, testing::SyntheticEvents(seed, mode), {});
+RunRecord Synthetic(std::uint64_t seed, PlanningMode mode) {
+  RunRecord run = MakeRunRecord(seed, mode, testing::SyntheticEvents(seed, ToString(mode)), {});
   run.module_seconds[0] = {0.5, 0.02, 3.5};
   run.module_seconds[1] = {0.4, 0.02, 2.7};
   return run;
 }
 
 TEST(TableOne, PrintsThePaperLayoutWithThePaperFiguresBeside) {
-  const std::string table =
-      FormatTableOne(ComputeSummary({Synthetic(1, "concurrent"), Synthetic(2, "concurrent"),
-                                     Synthetic(3, "concurrent"), Synthetic(5, "concurrent")}));
+  const std::string table = FormatTableOne(ComputeSummary(
+      {Synthetic(1, PlanningMode::kConcurrent), Synthetic(2, PlanningMode::kConcurrent),
+       Synthetic(3, PlanningMode::kConcurrent), Synthetic(5, PlanningMode::kConcurrent)}));
   for (const char* text :
        {"(a) Baxter-related activities", "(b) youBot-related activities", "Task Representation",
         "Task Planner", "Simulator", "Baxter actions", "youBot actions", "Human actions", "Total",
@@ -35,13 +35,14 @@ TEST(TableOne, PrintsThePaperLayoutWithThePaperFiguresBeside) {
 }
 
 TEST(TableOne, PrintsBothModesAndTheirRatio) {
-  const Summary summary = ComputeSummary({Synthetic(1, "concurrent"), Synthetic(1, "sequential")});
+  const Summary summary = ComputeSummary(
+      {Synthetic(1, PlanningMode::kConcurrent), Synthetic(1, PlanningMode::kSequential)});
   const std::string table = FormatTableOne(summary);
   EXPECT_THAT(table, HasSubstr("Table I, concurrent mode"));
   EXPECT_THAT(table, HasSubstr("Table I, sequential mode"));
   EXPECT_THAT(table, Not(HasSubstr("not run")));
-  const double ratio =
-      summary.Find("sequential")->makespan.mean / summary.Find("concurrent")->makespan.mean;
+  const double ratio = summary.Find(PlanningMode::kSequential)->makespan.mean /
+                       summary.Find(PlanningMode::kConcurrent)->makespan.mean;
   EXPECT_GT(ratio, 1.0);  // the synthetic sequential run acts one agent at a time
   char expected[64];
   std::snprintf(expected, sizeof expected, "ratio %.3f", ratio);

@@ -138,9 +138,10 @@ inline std::vector<nlohmann::json> SyntheticEvents(std::uint64_t seed, const std
 }
 
 // Writes a synthetic run into `recorder`, with module times that depend only on the seed.
-inline void SyntheticRun(std::uint64_t seed, const std::string& mode, report::RunRecorder& recorder,
-                         int objects = 3) {
-  for (const nlohmann::json& event : SyntheticEvents(seed, mode, objects)) recorder.Event(event);
+inline void SyntheticRun(std::uint64_t seed, report::PlanningMode mode,
+                         report::RunRecorder& recorder, int objects = 3) {
+  for (const nlohmann::json& event : SyntheticEvents(seed, report::ToString(mode), objects))
+    recorder.Event(event);
   const double scale = 1.0 + static_cast<double>(seed % 5) * 0.1;
   recorder.AddModuleTime(report::Side::kBaxter, report::Module::kTaskRepresentation, 0.5 * scale);
   recorder.AddModuleTime(report::Side::kBaxter, report::Module::kTaskPlanner, 0.02 * scale);

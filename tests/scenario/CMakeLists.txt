@@ -1,5 +1,6 @@
 conchrc_add_test(scenario_tests
   SOURCES
+    scenario_config_test.cc
     scenario_test.cc
     action_table_test.cc
     operator_timing_test.cc

@@ -52,8 +52,9 @@ std::vector<nlohmann::json> OperatorActions(const std::string& labels, std::uint
   std::filesystem::create_directories(folder);
   std::vector<nlohmann::json> actions;
   {
-    report::RunRecorder recorder(folder, "events.jsonl", seed, "concurrent");
-    const RunOutcome outcome = RunScenario(cell, config, seed, "concurrent", recorder);
+    report::RunRecorder recorder(folder, "events.jsonl", seed, report::PlanningMode::kConcurrent);
+    const RunOutcome outcome =
+        RunScenario(cell, config, seed, report::PlanningMode::kConcurrent, recorder);
     EXPECT_TRUE(outcome.completed) << outcome.reason;
     for (const nlohmann::json& e : recorder.events()) {
       if (e["type"] == "action_finished" && e["agent"] == "operator") actions.push_back(e);

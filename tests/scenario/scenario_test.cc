@@ -32,7 +32,7 @@ struct Outcome {
 };
 
 Outcome RunInspection(const std::vector<std::string>& labels, std::uint64_t seed,
-                      const std::string& mode, const std::vector<std::string>& overrides = {},
+                      report::PlanningMode mode, const std::vector<std::string>& overrides = {},
                       const std::vector<std::string>& cell_overrides = {}) {
   twin::CellConfig cell_config = twin::LoadCellConfig(twin::DefaultCellPath());
   std::string list;
@@ -49,9 +49,9 @@ Outcome RunInspection(const std::vector<std::string>& labels, std::uint64_t seed
     ApplyScenarioOverride(&config, fault);
   }
   for (const std::string& assignment : overrides) ApplyScenarioOverride(&config, assignment);
-  const std::filesystem::path folder =
-      std::filesystem::temp_directory_path() /
-      ("conchrc_scenario_test_" + std::to_string(::getpid()) + "_" + std::to_string(seed) + mode);
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() /
+                                       ("conchrc_scenario_test_" + std::to_string(::getpid()) +
+                                        "_" + std::to_string(seed) + report::ToString(mode));
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
   Outcome outcome;
@@ -112,7 +112,8 @@ int ExpectForecastsMatchTheTwin(const Outcome& outcome) {
 }
 
 TEST(ScenarioTest, AFaultyAndANonFaultyObjectEndInTheirBoxes) {
-  const Outcome outcome = RunInspection({"FAULTY", "NON_FAULTY"}, 1, "concurrent");
+  const Outcome outcome =
+      RunInspection({"FAULTY", "NON_FAULTY"}, 1, report::PlanningMode::kConcurrent);
   ASSERT_TRUE(outcome.run.completed) << outcome.run.reason;
   EXPECT_EQ(outcome.where.at("object_0"), "faulty_box");
   EXPECT_EQ(outcome.where.at("object_1"), "non_faulty_box");
@@ -144,7 +145,7 @@ TEST(ScenarioTest, AFaultyAndANonFaultyObjectEndInTheirBoxes) {
 }
 
 TEST(ScenarioTest, AnNaObjectEndsWithTheOperatorsCheck) {
-  const Outcome outcome = RunInspection({"NA"}, 2, "concurrent");
+  const Outcome outcome = RunInspection({"NA"}, 2, report::PlanningMode::kConcurrent);
   ASSERT_TRUE(outcome.run.completed) << outcome.run.reason;
   EXPECT_TRUE(HasEvent(outcome, "perception", "result", "na"));
   EXPECT_TRUE(HasEvent(outcome, "action_finished", "action", "inspect by hand"));
@@ -157,8 +158,8 @@ TEST(ScenarioTest, AnNaObjectEndsWithTheOperatorsCheck) {
 // through the hand-over into the non-faulty box; the operator's final check finds it there and
 // puts it into the faulty box.
 TEST(ScenarioTest, AWrongReadingIsCorrectedAtTheFinalCheck) {
-  const Outcome outcome =
-      RunInspection({"FAULTY"}, 1, "concurrent", {"faults.misclassification=1"});
+  const Outcome outcome = RunInspection({"FAULTY"}, 1, report::PlanningMode::kConcurrent,
+                                        {"faults.misclassification=1"});
   ASSERT_TRUE(outcome.run.completed) << outcome.run.reason;
   EXPECT_TRUE(HasEvent(outcome, "perception", "result", "non_faulty"));
   EXPECT_TRUE(HasEvent(outcome, "fault", "kind", "misclassified"));
@@ -171,7 +172,8 @@ TEST(ScenarioTest, AWrongReadingIsCorrectedAtTheFinalCheck) {
 // operator steps in, takes each from the table, inspects it by hand and sorts it.
 TEST(ScenarioTest, WhenBaxterCannotGraspTheOperatorTakesTheObjectFromTheTable) {
   const Outcome outcome =
-      RunInspection({"FAULTY", "NON_FAULTY"}, 1, "concurrent", {"faults.baxter_grasp_failure=1"});
+      RunInspection({"FAULTY", "NON_FAULTY"}, 1, report::PlanningMode::kConcurrent,
+                    {"faults.baxter_grasp_failure=1"});
   ASSERT_TRUE(outcome.run.completed) << outcome.run.reason;
   int misses = 0, taken = 0;
   for (const nlohmann::json& e : outcome.events) {
@@ -194,8 +196,8 @@ TEST(ScenarioTest, WhenBaxterCannotGraspTheOperatorTakesTheObjectFromTheTable) {
 // classifies its surface from the views (object masked by depth and colour, the fingers out).
 // The classifier's accuracy is measured in docs/benchmarks.md; this run checks the wiring.
 TEST(ScenarioTest, AVisuallyFaultyObjectIsClassifiedFromItsSurface) {
-  const Outcome outcome =
-      RunInspection({"FAULTY"}, 1, "concurrent", {}, {"objects.surface=visual"});
+  const Outcome outcome = RunInspection({"FAULTY"}, 1, report::PlanningMode::kConcurrent, {},
+                                        {"objects.surface=visual"});
   ASSERT_TRUE(outcome.run.completed) << outcome.run.reason;
   const auto inspection =
       std::find_if(outcome.events.begin(), outcome.events.end(),
@@ -207,8 +209,10 @@ TEST(ScenarioTest, AVisuallyFaultyObjectIsClassifiedFromItsSurface) {
 }
 
 TEST(ScenarioTest, SequentialModeTakesLongerThanConcurrentMode) {
-  const Outcome concurrent = RunInspection({"FAULTY", "NON_FAULTY"}, 5, "concurrent");
-  const Outcome sequential = RunInspection({"FAULTY", "NON_FAULTY"}, 5, "sequential");
+  const Outcome concurrent =
+      RunInspection({"FAULTY", "NON_FAULTY"}, 5, report::PlanningMode::kConcurrent);
+  const Outcome sequential =
+      RunInspection({"FAULTY", "NON_FAULTY"}, 5, report::PlanningMode::kSequential);
   ASSERT_TRUE(concurrent.run.completed) << concurrent.run.reason;
   ASSERT_TRUE(sequential.run.completed) << sequential.run.reason;
   EXPECT_GT(sequential.run.total, concurrent.run.total);
@@ -219,8 +223,10 @@ TEST(ScenarioTest, SequentialModeTakesLongerThanConcurrentMode) {
 // The run is deterministic and always ends with every object accounted for, whether the
 // collaboration completes or stalls.
 TEST(ScenarioTest, OneSeedGivesIdenticalEventLogs) {
-  const Outcome first = RunInspection({"FAULTY", "NON_FAULTY"}, 7, "concurrent");
-  const Outcome second = RunInspection({"FAULTY", "NON_FAULTY"}, 7, "concurrent");
+  const Outcome first =
+      RunInspection({"FAULTY", "NON_FAULTY"}, 7, report::PlanningMode::kConcurrent);
+  const Outcome second =
+      RunInspection({"FAULTY", "NON_FAULTY"}, 7, report::PlanningMode::kConcurrent);
   ASSERT_EQ(first.events.size(), second.events.size());
   for (std::size_t i = 0; i < first.events.size(); ++i) {
     EXPECT_EQ(first.events[i].dump(), second.events[i].dump()) << "event " << i;
@@ -233,7 +239,7 @@ TEST(ScenarioTest, OneSeedGivesIdenticalEventLogs) {
 TEST(ScenarioTest, EveryRunEndsWithEveryObjectAccountedFor) {
   for (const std::uint64_t seed : {11u, 12u}) {
     const Outcome outcome = RunInspection(
-        {"FAULTY", "NON_FAULTY", "NA"}, seed, "concurrent",
+        {"FAULTY", "NON_FAULTY", "NA"}, seed, report::PlanningMode::kConcurrent,
         {"faults.youbot_grasp_failure=0.5", "faults.youbot_drop=0.3", "faults.sloppy_gesture=0.3",
          "faults.baxter_grasp_failure=0.3", "max_time=900", "stall_time=200"});
     EXPECT_TRUE(outcome.run.completed) << "seed " << seed << ": " << outcome.run.reason;
@@ -251,7 +257,7 @@ TEST(ScenarioTest, EveryRunEndsWithEveryObjectAccountedFor) {
 }
 
 TEST(ScenarioTest, SequentialModeRunsOneActionAtATime) {
-  const Outcome outcome = RunInspection({"FAULTY"}, 3, "sequential");
+  const Outcome outcome = RunInspection({"FAULTY"}, 3, report::PlanningMode::kSequential);
   int in_flight = 0, most = 0;
   for (const nlohmann::json& event : outcome.events) {
     if (event["type"] == "action_started") most = std::max(most, ++in_flight);
@@ -510,8 +516,8 @@ TEST(SceneFeedTest, AnActionWaitsForTheSceneThenStartsOrFailsNamingThePose) {
 // samples dropped still sorts the objects. (At 1 mm this seed's right-arm grasp fails five times
 // since commit 3081102: docs/scenario.md, Scene perception.)
 TEST(ScenarioTest, NoisyScenePerceptionStillSortsTheObjects) {
-  const Outcome outcome =
-      RunInspection({"FAULTY", "NON_FAULTY"}, 1, "concurrent", {"scene.dropout=0.2"});
+  const Outcome outcome = RunInspection({"FAULTY", "NON_FAULTY"}, 1,
+                                        report::PlanningMode::kConcurrent, {"scene.dropout=0.2"});
   ASSERT_TRUE(outcome.run.completed) << outcome.run.reason;
   EXPECT_EQ(outcome.where.at("object_0"), "faulty_box");
   EXPECT_EQ(outcome.where.at("object_1"), "non_faulty_box");
