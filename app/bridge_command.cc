@@ -140,13 +140,7 @@ void RunBridge(const BridgeOptions& options) {
       [&](std::uint64_t seed, report::PlanningMode mode, report::RunRecorder& recorder) {
         const twin::CellConfig cell_config = CellForSeed(base_cell, options.cell, seed);
         const twin::Cell cell = twin::Cell::Build(cell_config);
-        const std::vector<std::string> cameras = cell.CameraNames();
-        if (std::find(cameras.begin(), cameras.end(), scenario.inspection_camera) ==
-            cameras.end()) {
-          throw bridge::BridgeConfigError(config.source + ": baxter.camera: no camera '" +
-                                          scenario.inspection_camera + "' in the cell " +
-                                          cell.config().source);
-        }
+        RequireCamera(cell, scenario.inspection_camera, config.source + ": baxter.camera");
         BridgeLoop loop(
             cell, config, node,
             {.dry_run = options.dry_run, .confirm_topic = options.topic_prefix + "/confirm"});

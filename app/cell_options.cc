@@ -47,4 +47,12 @@ twin::CellConfig CellForSeed(const twin::CellConfig& base, const CellOptions& op
   return config;
 }
 
+void RequireCamera(const twin::Cell& cell, const std::string& camera, const std::string& key) {
+  const std::vector<std::string> cameras = cell.CameraNames();
+  if (std::find(cameras.begin(), cameras.end(), camera) == cameras.end()) {
+    throw twin::ConfigError(key + ": no camera '" + camera + "' in the cell " +
+                            cell.config().source);
+  }
+}
+
 }  // namespace conchrc::app

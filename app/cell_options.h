@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/scenario/scenario_config.h"
+#include "twin/cell.h"
 #include "twin/cell_config.h"
 
 namespace conchrc::app {
@@ -32,6 +33,10 @@ CellOptions SplitScenarioOverrides(const CellOptions& options, ScenarioConfig* s
 // objects, unless the overrides of `options` fixed the placement (`--set objects.seed=N`).
 twin::CellConfig CellForSeed(const twin::CellConfig& base, const CellOptions& options,
                              std::uint64_t seed);
+
+// Checks, before a run's first step, that `cell` has the camera `camera` that `key` (the file and
+// key that chose it) names; throws twin::ConfigError naming both and the cell file otherwise.
+void RequireCamera(const twin::Cell& cell, const std::string& camera, const std::string& key);
 
 }  // namespace conchrc::app
 

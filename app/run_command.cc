@@ -103,13 +103,7 @@ void RunScenarios(const RunOptions& options) {
         const twin::Cell cell = twin::Cell::Build(cell_config);
         // everything the run needs is checked before its first step (issue 20: an unknown
         // camera was found 5.7 s into the run)
-        const std::vector<std::string> cameras = cell.CameraNames();
-        if (std::find(cameras.begin(), cameras.end(), scenario.inspection_camera) ==
-            cameras.end()) {
-          throw twin::ConfigError(scenario.source + ": inspection.camera: no camera '" +
-                                  scenario.inspection_camera + "' in the cell " +
-                                  cell.config().source);
-        }
+        RequireCamera(cell, scenario.inspection_camera, scenario.source + ": inspection.camera");
         const ProgressFn progress = [&](int done, int total, double t, double rtf) {
           if (terminal) {
             std::printf("\r%s seed %llu: %d/%d objects, %.0f s simulated, %.1fx real time ",
