@@ -183,12 +183,7 @@ void RegisterBridgeCommand(CLI::App& app, std::vector<std::string> arguments) {
       "drive the real cell over ROS 1 (or `conchrc serve-ros`): the planners, the execution "
       "manager and perception as in `run`, the run folder as `run` writes it");
   AddCellOptions(command, &options->cell);
-  command->add_option("--scenario", options->scenario_file,
-                      "scenario file (YAML); default: the shipped inspection scenario");
-  command
-      ->add_option("--mode", options->mode,
-                   "concurrent or sequential (default: the scenario file's mode)")
-      ->check(CLI::IsMember({"concurrent", "sequential"}));
+  AddScenarioOptions(command, &options->scenario_file, &options->mode, /*allow_both=*/false);
   AddBatchOptions(command, &options->batch);
   command->add_option("--bridge", options->bridge_file,
                       "bridge file (topics, joint names, rates, limits, watchdog; default "

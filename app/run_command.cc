@@ -140,12 +140,7 @@ void RegisterRunCommand(CLI::App& app, std::vector<std::string> arguments) {
   options->arguments = std::move(arguments);
   CLI::App* command = app.add_subcommand("run", "run the headless full-cell simulation");
   AddCellOptions(command, &options->cell);
-  command->add_option("--scenario", options->scenario_file,
-                      "scenario file (YAML); default: the shipped inspection scenario");
-  command
-      ->add_option("--mode", options->mode,
-                   "concurrent, sequential or both (default: the scenario file's mode)")
-      ->check(CLI::IsMember({"concurrent", "sequential", "both"}));
+  AddScenarioOptions(command, &options->scenario_file, &options->mode, /*allow_both=*/true);
   AddBatchOptions(command, &options->batch);
   video::AddVideoOptions(command, &options->video);
   command

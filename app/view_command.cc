@@ -80,12 +80,7 @@ void RegisterViewCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "view", "play the scenario in a window (GLFW) as it runs; headless: run --video");
   AddCellOptions(command, &options->cell);
-  command->add_option("--scenario", options->scenario_file,
-                      "scenario file (YAML); default: the shipped inspection scenario");
-  command
-      ->add_option("--mode", options->mode,
-                   "concurrent or sequential (default: the scenario file's mode)")
-      ->check(CLI::IsMember({"concurrent", "sequential"}));
+  AddScenarioOptions(command, &options->scenario_file, &options->mode, /*allow_both=*/false);
   AddBatchOptions(command, &options->batch);
   command->add_option("--window", options->size, "window size WxH")->capture_default_str();
   command
