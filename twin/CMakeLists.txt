@@ -10,6 +10,7 @@ add_library(conchrc_twin
   mujoco_hooks.cc
   egl_context.cc
   offscreen_renderer.cc
+  pixel_readback.cc
   video_writer.cc
   urdf_to_mjcf.cc
   cell_config.cc

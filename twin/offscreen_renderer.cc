@@ -98,7 +98,7 @@ OffscreenRenderer::OffscreenRenderer(const EglContext& context, const mjModel& m
     throw MujocoError("MuJoCo could not bind its offscreen framebuffer (mjFB_OFFSCREEN)");
   }
   const size_t pixels = static_cast<size_t>(gpu_.offWidth) * static_cast<size_t>(gpu_.offHeight);
-  rgb_buffer_ = std::make_unique<unsigned char[]>(3 * pixels);
+  readback_ = std::make_unique<PixelReadback>();
   depth_buffer_ = std::make_unique<float[]>(pixels);
 }
 
@@ -185,8 +185,8 @@ void OffscreenRenderer::RenderInto(mjData* data, int camera_id, cv::Mat* bgr) {
   }
   camera_.type = mjCAMERA_FIXED;
   camera_.fixedcamid = camera_id;
-  DrawAndRead(data, bgr->cols, bgr->rows, false);
-  ConvertColour(bgr);
+  Draw(data, bgr->cols, bgr->rows);
+  readback_->Read(gpu_, bgr, nullptr);
 }
 
 void OffscreenRenderer::RenderInto(mjData* data, const FreeCamera& camera, cv::Mat* bgr,
@@ -195,37 +195,22 @@ void OffscreenRenderer::RenderInto(mjData* data, const FreeCamera& camera, cv::M
     throw std::invalid_argument("OffscreenRenderer::RenderInto: expected a CV_8UC3 image");
   }
   SetFreeCamera(camera);
-  DrawAndRead(data, bgr->cols, bgr->rows, depth != nullptr);
-  ConvertColour(bgr);
+  Draw(data, bgr->cols, bgr->rows);
+  readback_->Read(gpu_, bgr, depth != nullptr ? depth_buffer_.get() : nullptr);
   if (depth != nullptr) {
     depth->create(bgr->rows, bgr->cols, CV_32F);
     ConvertDepth(depth);
   }
 }
 
-void OffscreenRenderer::DrawAndRead(mjData* data, int width, int height, bool with_depth) {
+void OffscreenRenderer::Draw(mjData* data, int width, int height) {
   RequireCurrent(context_, "OffscreenRenderer::Render");
   CheckSize(width, height);
-  // build the abstract scene, draw it into the offscreen buffer, read it back (rows bottom-up)
+  // build the abstract scene, draw it into the offscreen buffer
   mjv_updateScene(&model_, data, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   const mjrRect viewport = {0, 0, width, height};
   mjr_setBuffer(mjFB_OFFSCREEN, &gpu_);
   mjr_render(viewport, &scene_, &gpu_);
-  mjr_readPixels(rgb_buffer_.get(), with_depth ? depth_buffer_.get() : nullptr, viewport, &gpu_);
-}
-
-void OffscreenRenderer::ConvertColour(cv::Mat* bgr) const {
-  // one pass: row y of the image is row height-1-y of the buffer, R and B swapped
-  const int width = bgr->cols, height = bgr->rows;
-  for (int y = 0; y < height; ++y) {
-    const unsigned char* from = rgb_buffer_.get() + 3 * static_cast<size_t>(height - 1 - y) * width;
-    unsigned char* to = bgr->ptr<unsigned char>(y);
-    for (int x = 0; x < 3 * width; x += 3) {
-      to[x] = from[x + 2];
-      to[x + 1] = from[x + 1];
-      to[x + 2] = from[x];
-    }
-  }
 }
 
 void OffscreenRenderer::ConvertDepth(cv::Mat* depth) const {
@@ -244,11 +229,11 @@ void OffscreenRenderer::ConvertDepth(cv::Mat* depth) const {
 }
 
 Frame OffscreenRenderer::RenderCurrentCamera(mjData* data, int width, int height, bool with_depth) {
-  DrawAndRead(data, width, height, with_depth);
+  Draw(data, width, height);
   // fresh images: callers may keep them
   Frame frame;
   frame.bgr.create(height, width, CV_8UC3);
-  ConvertColour(&frame.bgr);
+  readback_->Read(gpu_, &frame.bgr, with_depth ? depth_buffer_.get() : nullptr);
   if (with_depth) {
     frame.depth.create(height, width, CV_32F);
     ConvertDepth(&frame.depth);

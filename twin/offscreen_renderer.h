@@ -2,8 +2,9 @@
 //
 // Owns MuJoCo's visualisation state (mjvScene, mjvOption, mjvCamera) and the GPU-side mjrContext,
 // rendering into MuJoCo's offscreen framebuffer (mjFB_OFFSCREEN). mjr_readPixels returns rows
-// bottom-up and RGB; this class flips and converts once, here, so every image it returns is
-// upright (row 0 is the top of the view) and BGR like the rest of OpenCV.
+// bottom-up and RGB; this class reads through PixelReadback instead (the same pixels, faster),
+// which flips and converts once, so every image it returns is upright (row 0 is the top of the
+// view) and BGR like the rest of OpenCV.
 //
 // Threads: MuJoCo's mjrContext lives in the EglContext's OpenGL context, which is current on one
 // thread at a time. Construct, render and destroy an OffscreenRenderer on the thread where the
@@ -23,6 +24,7 @@
 #include <string_view>
 
 #include "twin/egl_context.h"
+#include "twin/pixel_readback.h"
 
 namespace conchrc::twin {
 
@@ -135,10 +137,9 @@ class OffscreenRenderer {
 
  private:
   Frame RenderCurrentCamera(mjData* data, int width, int height, bool with_depth);
-  // Draws the current camera and reads it back into the buffers below (rows bottom-up, RGB).
-  void DrawAndRead(mjData* data, int width, int height, bool with_depth);
-  // From the buffers to upright BGR (bgr: CV_8UC3 of the drawn size) and metric depth.
-  void ConvertColour(cv::Mat* bgr) const;
+  // Draws the current camera into the offscreen buffer (read back by readback_).
+  void Draw(mjData* data, int width, int height);
+  // From depth_buffer_ (window depth, rows bottom-up) to upright metric depth.
   void ConvertDepth(cv::Mat* depth) const;
   void SetFreeCamera(const FreeCamera& camera);
 
@@ -148,7 +149,7 @@ class OffscreenRenderer {
   mjvOption option_;
   mjvCamera camera_;
   mjrContext gpu_;
-  std::unique_ptr<unsigned char[]> rgb_buffer_;
+  std::unique_ptr<PixelReadback> readback_;  // colour and depth out of the offscreen buffer
   std::unique_ptr<float[]> depth_buffer_;
 };
 

@@ -10,6 +10,7 @@ conchrc_add_test(twin_tests
     surface_texture_test.cc
     egl_context_test.cc
     offscreen_renderer_test.cc
+    pixel_readback_test.cc
     video_writer_test.cc
     operator_model_test.cc
     operator_motion_test.cc
