@@ -6,6 +6,8 @@ option(CONCHRC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI does)" 
 option(CONCHRC_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CONCHRC_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
 option(CONCHRC_ENABLE_ASAN "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CONCHRC_ENABLE_TSAN "Build with ThreadSanitizer (scripts/sanitize.sh tsan)" OFF)
+option(CONCHRC_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang++; scripts/fuzz.sh)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -33,6 +35,17 @@ endif()
 if(CONCHRC_ENABLE_ASAN)
   target_compile_options(conchrc_options INTERFACE -fsanitize=address,undefined
                          -fno-omit-frame-pointer)
+  target_link_options(conchrc_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(CONCHRC_ENABLE_TSAN)
+  target_compile_options(conchrc_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(conchrc_options INTERFACE -fsanitize=thread)
+endif()
+if(CONCHRC_FUZZ)
+  # Coverage for libFuzzer and the sanitizers a finding is reported by, in every project target
+  # (fuzz/CMakeLists.txt links the fuzzer's main into the fuzz_* executables only).
+  target_compile_options(conchrc_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(conchrc_options INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -63,6 +76,10 @@ foreach(module ${conchrc_modules})
     add_subdirectory(${module})
   endif()
 endforeach()
+
+if(CONCHRC_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(CONCHRC_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,92 @@
+# The defect-inspection cell of the ConcHRC paper (Section V), as the twin builds it.
+# Frames: world x from Baxter towards the table, z up, origin on the floor under Baxter's torso.
+# Units: metres, radians, kilograms, seconds. Every key is optional; a missing key takes the
+# default documented in twin/cell_config.h. Unknown keys are errors.
+
+timestep: 0.002          # physics step [s], 0.0001 .. 0.01
+
+robots:
+  - name: baxter
+    urdf: ../baxter/baxter.urdf
+    # The simulator spawns Baxter's base (= torso frame) 0.93 m above the floor (robot-facts.md).
+    position: [0, 0, 0.93]
+    yaw: 0
+    armature: 0.05       # rotor inertia per joint; keeps the stiff servos stable at 2 ms
+    gravity_compensation: true   # Baxter's firmware compensates gravity; so does the twin
+    servo_gains:         # position servos; first matching regex wins
+      - {match: "_(s0|s1|e0|e1)$", kp: 1500, kv: 80}
+      - {match: "_(w0|w1|w2)$", kp: 400, kv: 15}
+      - {match: "finger", kp: 400, kv: 10}
+      - {match: "head_pan", kp: 50, kv: 5}
+    home:                # the neutral pose of robot-facts.md, both arms
+      left_s1: -0.55
+      left_e1: 0.75
+      left_w1: 1.26
+      right_s1: -0.55
+      right_e1: 0.75
+      right_w1: 1.26
+    sites:               # end-effector sites for the resolved-rate controllers
+      left_gripper_site: left_gripper
+      right_gripper_site: right_gripper
+
+  - name: youbot
+    urdf: ../youbot/youbot.urdf
+    position: [2.2, 1.2, 0]
+    yaw: 0
+    armature: 0.01
+    gravity_compensation: true
+    servo_gains:
+      - {match: "^base_(x|y)$", kp: 8000, kv: 1500}
+      - {match: "^base_theta$", kp: 2000, kv: 300}
+      - {match: "arm_joint_(1|2|3)$", kp: 300, kv: 15}
+      - {match: "arm_joint_(4|5)$", kp: 60, kv: 3}
+      - {match: "finger", kp: 200, kv: 5}
+    home:                # the "candle" pose, arm straight up (robot-facts.md)
+      arm_joint_1: 2.96706
+      arm_joint_2: 1.13446
+      arm_joint_3: -2.54818
+      arm_joint_4: 1.78896
+      arm_joint_5: 2.92343
+    sites:
+      youbot_gripper_site: gripper_tip
+
+table:
+  position: [0.85, 0, 0]   # centre of the footprint
+  size: [0.5, 1.2, 0.75]   # depth, width, top height
+
+boxes:
+  # The faulty box is within the right arm's reach only, the non-faulty box within the left
+  # arm's reach only: non-faulty objects need the arm-to-arm hand-over, as in the paper.
+  - {name: faulty_box, position: [0.45, -0.78, 0], size: [0.3, 0.3, 0.6], rgba: [0.8, 0.2, 0.15, 1]}
+  - {name: non_faulty_box, position: [0.45, 0.78, 0], size: [0.3, 0.3, 0.6], rgba: [0.2, 0.65, 0.25, 1]}
+
+warehouse:                 # marked area on the floor where the youBot finds the objects
+  center: [3.6, 2.4]
+  size: [1.4, 1.0]
+
+operator:
+  position: [1.3, -0.12, 0]  # across the table from Baxter, 0.2 m from its edge, right hand at y 0.07
+  yaw: 3.14159265358979    # facing Baxter
+  height: 1.75
+
+cameras:
+  # Baxter's standard head camera is added from the URDF (head_camera link, 80 deg fov).
+  # The paper's inspection camera: on Baxter's head, pointing down at where the right arm
+  # presents the object.
+  - {name: inspection_camera, body: head, position: [0.12, 0, 0.05], look_at: [0.62, -0.05, -0.72], fovy: 20, width: 640, height: 480}
+  - {name: overview, body: world, position: [4.6, -3.2, 3.4], look_at: [1.6, 0.8, 0.4], fovy: 55, width: 1280, height: 720}
+  - {name: table_top, body: world, position: [0.85, 0, 2.4], look_at: [0.85, 0.0001, 0.75], fovy: 50, width: 640, height: 480}
+
+objects:
+  count: 4
+  labels: [FAULTY, NON_FAULTY, NA, NON_FAULTY]   # the paper's four tagged cylinders
+  seed: 1                  # placement in the warehouse area
+  radius: 0.02
+  height: 0.10
+  mass: 0.08
+  min_separation: 0.25
+  surface: tag             # tag: QR tags carry the label; visual: rendered defects (FAULTY) or none
+
+render:
+  offscreen_width: 1280
+  offscreen_height: 960
