@@ -1,6 +1,8 @@
 #include "planning/model.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <set>
 #include <span>
@@ -13,7 +15,8 @@
 namespace conchrc::planning {
 namespace {
 
-constexpr NodeId kAmbiguous = kNone - 1;
+// Set on a name index's value when the name is not unique (the value keeps the first id).
+constexpr std::int32_t kAmbiguous = 1 << 30;
 
 }  // namespace
 
@@ -35,11 +38,14 @@ template <typename Items, typename Range>
 std::int32_t Lookup(const Model& model, const Items& items, const NameIndex& short_names,
                     std::string_view name, bool* ambiguous, Range&& range) {
   if (ambiguous != nullptr) *ambiguous = false;
+  const auto key_of = [&](std::int32_t v) -> const std::string& {
+    return items[static_cast<std::size_t>(v & ~kAmbiguous)].name;
+  };
   const std::size_t slash = name.find('/');
   if (slash == std::string_view::npos) {
-    const std::int32_t* it = short_names.Find(name);
+    const std::int32_t* it = short_names.Find(name, key_of);
     if (it == nullptr) return kNone;
-    if (*it == kAmbiguous) {
+    if ((*it & kAmbiguous) != 0) {
       if (ambiguous != nullptr) *ambiguous = true;
       return kNone;
     }
@@ -49,12 +55,26 @@ std::int32_t Lookup(const Model& model, const Items& items, const NameIndex& sho
   const std::string_view item = name.substr(slash + 1);
   if (g == kNone) return kNone;
   const auto [first, end] = range(model.graph(g));
-  const std::int32_t* it = short_names.Find(item);
+  const std::int32_t* it = short_names.Find(item, key_of);
   if (it == nullptr) return kNone;
-  if (*it != kAmbiguous) return *it >= first && *it < end ? *it : kNone;
+  if ((*it & kAmbiguous) == 0) return *it >= first && *it < end ? *it : kNone;
   for (std::int32_t i = first; i < end; ++i)
     if (items[static_cast<std::size_t>(i)].name == item) return i;
   return kNone;
+}
+
+// Indexes items[i].name -> i, marking names that are not unique.
+template <typename Items>
+void IndexItems(const Items& items, NameIndex* index) {
+  const auto key_of = [&](std::int32_t v) -> const std::string& {
+    return items[static_cast<std::size_t>(v & ~kAmbiguous)].name;
+  };
+  index->Clear();
+  index->Reserve(items.size());
+  for (std::int32_t i = 0; i < static_cast<std::int32_t>(items.size()); ++i) {
+    auto [it, inserted] = index->Emplace(items[static_cast<std::size_t>(i)].name, i, key_of);
+    if (!inserted) *it |= kAmbiguous;
+  }
 }
 
 }  // namespace
@@ -73,9 +93,21 @@ Model::Model(const Model& other)
       warnings_(other.warnings_),
       topo_(other.topo_),
       rank_(other.rank_),
+      arc_children_(other.arc_children_),
+      unmapped_(other.unmapped_),
+      mirror_list_(other.mirror_list_),
+      in_list_(other.in_list_),
+      out_list_(other.out_list_),
+      child_begin_(other.child_begin_),
+      unmapped_begin_(other.unmapped_begin_),
+      in_begin_(other.in_begin_),
+      out_begin_(other.out_begin_),
+      mirror_begin_(other.mirror_begin_),
+      node_by_short_(other.node_by_short_),
+      arc_by_short_(other.arc_by_short_),
       graph_by_name_(other.graph_by_name_),
       agent_by_name_(other.agent_by_name_) {
-  IndexNames();
+  PointLists();
 }
 
 Model& Model::operator=(const Model& other) {
@@ -84,18 +116,13 @@ Model& Model::operator=(const Model& other) {
 }
 
 void Model::IndexNames() {
-  node_by_short_.Clear();
-  arc_by_short_.Clear();
-  node_by_short_.Reserve(nodes_.size());
-  arc_by_short_.Reserve(arcs_.size());
-  for (NodeId v = 0; v < static_cast<NodeId>(nodes_.size()); ++v) {
-    auto [it, inserted] = node_by_short_.Emplace(nodes_[static_cast<std::size_t>(v)].name, v);
-    if (!inserted) *it = kAmbiguous;
+  if (nodes_.size() >= static_cast<std::size_t>(kAmbiguous) ||
+      arcs_.size() >= static_cast<std::size_t>(kAmbiguous)) {
+    std::fprintf(stderr, "planning: more than 2^30 nodes or arcs cannot be indexed\n");
+    std::abort();
   }
-  for (ArcId a = 0; a < static_cast<ArcId>(arcs_.size()); ++a) {
-    auto [it, inserted] = arc_by_short_.Emplace(arcs_[static_cast<std::size_t>(a)].name, a);
-    if (!inserted) *it = kAmbiguous;
-  }
+  IndexItems(nodes_, &node_by_short_);
+  IndexItems(arcs_, &arc_by_short_);
 }
 
 NodeId Model::FindNode(std::string_view name, bool* ambiguous) const {

@@ -26,12 +26,14 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <unordered_map>
 #include <vector>
 
+#include "planning/huge_page_allocator.h"
 #include "planning/name_index.h"
 
 namespace conchrc::planning {
@@ -177,31 +179,36 @@ struct Action {
   std::vector<int> predecessors;    // indices (within the arc) that must be done first
 };
 
+// The id lists of nodes and arcs (in_arcs, out_arcs, mirrors, children, unmapped_children) are
+// views of flat arrays that the Model owns, one array per kind for all nodes or arcs (no
+// allocation per list: at 10^5 nodes the per-node vectors were a third of a load's allocations
+// and scattered a walk's reads). They stay valid as long as the Model, and follow it on a move or
+// a copy.
 struct Node {
   std::string name;
   GraphId graph = kNone;
   double cost = 0.0;
   std::vector<std::string> processes;
-  NodeId mirror_of = kNone;       // entangled source or, for a lower leaf, the mapped upper child
-  bool entangled = false;         // mirror_of is an entanglement (not an M1 mapping)
-  bool leaf = false;              // no arc has it as parent
-  std::vector<ArcId> in_arcs;     // arcs whose parent is this node
-  std::vector<ArcId> out_arcs;    // arcs having this node as a child
-  std::vector<NodeId> mirrors;    // nodes mirroring this one
-  ArcId refined_root_of = kNone;  // this is the root of the lower graph refining that arc
+  NodeId mirror_of = kNone;         // entangled source or, for a lower leaf, the mapped upper child
+  bool entangled = false;           // mirror_of is an entanglement (not an M1 mapping)
+  bool leaf = false;                // no arc has it as parent
+  std::span<const ArcId> in_arcs;   // arcs whose parent is this node
+  std::span<const ArcId> out_arcs;  // arcs having this node as a child
+  std::span<const NodeId> mirrors;  // nodes mirroring this one
+  ArcId refined_root_of = kNone;    // this is the root of the lower graph refining that arc
   SourceLocation where;
 };
 
 struct Arc {
   std::string name;
   GraphId graph = kNone;
-  std::vector<NodeId> children;
+  std::span<const NodeId> children;
   NodeId parent = kNone;
   double cost = 0.0;
   ActionId first_action = 0;
   int action_count = 0;
-  GraphId lower = kNone;                  // refining lower graph instance
-  std::vector<NodeId> unmapped_children;  // children that M1 does not map to a lower leaf
+  GraphId lower = kNone;                      // refining lower graph instance
+  std::span<const NodeId> unmapped_children;  // children that M1 does not map to a lower leaf
   SourceLocation where;
 };
 
@@ -225,16 +232,17 @@ struct Graph {
 class Model {
  public:
   Model() = default;
-  // Copies rebuild the name indices (their keys view the copy's own names); moves keep them.
+  // Copies point their nodes' and arcs' id lists at their own arrays; moves keep them.
   Model(const Model& other);
   Model& operator=(const Model& other);
   Model(Model&&) = default;
   Model& operator=(Model&&) = default;
 
   const std::string& name() const { return name_; }
-  const std::vector<Node>& nodes() const { return nodes_; }
-  const std::vector<Arc>& arcs() const { return arcs_; }
-  const std::vector<Action>& actions() const { return actions_; }
+  // (vectors in huge pages: huge_page_allocator.h)
+  const HugeVector<Node>& nodes() const { return nodes_; }
+  const HugeVector<Arc>& arcs() const { return arcs_; }
+  const HugeVector<Action>& actions() const { return actions_; }
   const std::vector<Graph>& graphs() const { return graphs_; }
   const std::vector<Agent>& agents() const { return agents_; }
   const Node& node(NodeId id) const { return nodes_[static_cast<std::size_t>(id)]; }
@@ -277,10 +285,12 @@ class Model {
   // dependencies' topological order and ranks, and the name indices (model_links.cc). Throws
   // GraphError at `where` on a cycle through entanglements or lower layers.
   void Link(const SourceLocation& where);
+  // Points every node's and arc's id lists at the flat arrays below.
+  void PointLists();
   std::string name_;
-  std::vector<Node> nodes_;
-  std::vector<Arc> arcs_;
-  std::vector<Action> actions_;
+  HugeVector<Node> nodes_;
+  HugeVector<Arc> arcs_;
+  HugeVector<Action> actions_;
   std::vector<Graph> graphs_;
   std::vector<Agent> agents_;
   std::vector<GraphId> concurrent_;
@@ -290,9 +300,15 @@ class Model {
   std::vector<std::string> warnings_;
   std::vector<NodeId> topo_;
   std::vector<int> rank_;
+  // The id lists, CSR: arc a's children are arc_children_[child_begin_[a] .. child_begin_[a + 1]),
+  // and likewise for the others (per arc: unmapped; per node: in, out, mirrors).
+  HugeVector<NodeId> arc_children_, unmapped_, mirror_list_;
+  HugeVector<ArcId> in_list_, out_list_;
+  HugeVector<std::int32_t> child_begin_, unmapped_begin_, in_begin_, out_begin_, mirror_begin_;
   void IndexNames();
-  // Unqualified names (kNone - 1 marks ambiguity); the keys view nodes_[i].name and
-  // arcs_[i].name. A qualified "graph/name" is found through graph_by_name_ and the graph's range.
+  // Unqualified names -> ids of nodes_ and arcs_ (bit 30 set: the name is not unique; the value
+  // keeps the first id). A qualified "graph/name" is found through graph_by_name_ and the graph's
+  // range.
   NameIndex node_by_short_;
   NameIndex arc_by_short_;
   std::unordered_map<std::string, GraphId> graph_by_name_;

@@ -1,5 +1,6 @@
 // BuildModel (planning/model.h): a validated ModelSpec instantiated into a Model.
 #include <algorithm>
+#include <cstdint>
 #include <functional>
 #include <set>
 #include <span>
@@ -47,6 +48,14 @@ class ModelBuilder {
       model_.nodes_.reserve(nodes + spec_.graphs.size() + 1);
       model_.arcs_.reserve(arcs + 1);
       model_.actions_.reserve(actions);
+      std::size_t children = spec_.graphs.size() + 1;
+      for (const GraphSpec& graph : spec_.graphs) {
+        const std::size_t copies =
+            graph.per_object ? static_cast<std::size_t>(model_.objects_) : std::size_t{1};
+        for (const ArcSpec& arc : graph.arcs) children += copies * arc.children.size();
+      }
+      model_.child_begin_.reserve(arcs + 2);
+      model_.arc_children_.reserve(children);
     }
     for (const AgentSpec& agent : spec_.agents) {
       model_.agent_by_name_[agent.name] = static_cast<AgentId>(model_.agents_.size());
@@ -87,6 +96,17 @@ class ModelBuilder {
       model_.top_ = model_.concurrent_.front();
     }
     ResolveEntanglements();
+    {  // the children M1 leaves unmapped, by arc (MapLower meets the arcs depth first)
+      std::stable_sort(unmapped_.begin(), unmapped_.end(),
+                       [](const auto& x, const auto& y) { return x.first < y.first; });
+      model_.unmapped_begin_.assign(model_.arcs_.size() + 1, 0);
+      for (const auto& [arc, child] : unmapped_) {
+        ++model_.unmapped_begin_[static_cast<std::size_t>(arc) + 1];
+        model_.unmapped_.push_back(child);
+      }
+      for (std::size_t a = 1; a < model_.unmapped_begin_.size(); ++a)
+        model_.unmapped_begin_[a] += model_.unmapped_begin_[a - 1];
+    }
     model_.Link(spec_.where);
     return std::move(model_);
   }
@@ -209,11 +229,11 @@ class ModelBuilder {
                                              spec_arc.parent + "' is a per_object node");
       }
       arc.parent = parent_id;
-      arc.children.reserve(spec_arc.children.size());
+      model_.child_begin_.push_back(static_cast<std::int32_t>(model_.arc_children_.size()));
       for (int k = resolved.child_begin[spec_index]; k < resolved.child_begin[spec_index + 1];
            ++k) {
         const auto [first, copies] = ids[static_cast<std::size_t>(resolved.children[k])];
-        for (int copy = 0; copy < copies; ++copy) arc.children.push_back(first + copy);
+        for (int copy = 0; copy < copies; ++copy) model_.arc_children_.push_back(first + copy);
       }
       arc.first_action = static_cast<ActionId>(model_.actions_.size());
       arc.action_count = static_cast<int>(spec_arc.actions.size());
@@ -276,6 +296,7 @@ class ModelBuilder {
     {
       Arc& arc = model_.arcs_[static_cast<std::size_t>(aid)];
       arc.lower = lid;
+      const std::span<const NodeId> children = ChildrenOf(aid);
       const Graph& lg = model_.graphs_[static_cast<std::size_t>(lid)];
       model_.nodes_[static_cast<std::size_t>(lg.root)].refined_root_of = aid;
       std::vector<std::pair<NodeId, NodeId>> mapping;
@@ -285,7 +306,7 @@ class ModelBuilder {
         return kNone;
       };
       auto upper_child = [&](const std::string& n) {
-        for (NodeId c : arc.children)
+        for (NodeId c : children)
           if (model_.nodes_[static_cast<std::size_t>(c)].name == n) return c;
         return kNone;
       };
@@ -302,7 +323,7 @@ class ModelBuilder {
       } else {
         std::vector<NodeId> free_children, free_leaves;
         std::unordered_set<NodeId> taken;
-        for (NodeId c : arc.children) {
+        for (NodeId c : children) {
           const NodeId same = lower_node(model_.nodes_[static_cast<std::size_t>(c)].name);
           if (same != kNone &&
               std::find(lower_leaves.begin(), lower_leaves.end(), same) != lower_leaves.end()) {
@@ -317,16 +338,26 @@ class ModelBuilder {
         for (std::size_t i = 0; i < free_children.size() && i < free_leaves.size(); ++i)
           mapping.emplace_back(free_children[i], free_leaves[i]);
       }
-      for (NodeId c : arc.children) {
+      for (NodeId c : children) {
         if (std::none_of(mapping.begin(), mapping.end(),
                          [&](const auto& m) { return m.first == c; }))
-          arc.unmapped_children.push_back(c);
+          unmapped_.emplace_back(aid, c);
       }
       for (const auto& [child, leaf] : mapping) {
         model_.nodes_[static_cast<std::size_t>(leaf)].mirror_of = child;
         model_.nodes_[static_cast<std::size_t>(leaf)].entangled = false;
       }
     }
+  }
+
+  // Arc aid's children as built so far (a view valid until the next arc is appended).
+  std::span<const NodeId> ChildrenOf(ArcId aid) const {
+    const std::size_t a = static_cast<std::size_t>(aid);
+    const std::size_t end = a + 1 < model_.child_begin_.size()
+                                ? static_cast<std::size_t>(model_.child_begin_[a + 1])
+                                : model_.arc_children_.size();
+    return std::span<const NodeId>(model_.arc_children_.data() + model_.child_begin_[a],
+                                   end - static_cast<std::size_t>(model_.child_begin_[a]));
   }
 
   void SynthesiseTermination() {
@@ -343,13 +374,14 @@ class ModelBuilder {
     Arc arc;
     arc.name = "all done";
     arc.graph = id;
+    model_.child_begin_.push_back(static_cast<std::int32_t>(model_.arc_children_.size()));
     for (GraphId g : model_.concurrent_) {
       Node node;
       node.name = model_.graphs_[static_cast<std::size_t>(g)].name + " done";
       node.graph = id;
       node.mirror_of = model_.graphs_[static_cast<std::size_t>(g)].root;
       node.entangled = true;
-      arc.children.push_back(static_cast<NodeId>(model_.nodes_.size()));
+      model_.arc_children_.push_back(static_cast<NodeId>(model_.nodes_.size()));
       model_.nodes_.push_back(std::move(node));
     }
     Node done;
@@ -424,6 +456,7 @@ class ModelBuilder {
   Model model_;
   std::unordered_map<std::string, int> roots_;
   std::vector<Pending> pending_;
+  std::vector<std::pair<ArcId, NodeId>> unmapped_;  // (arc, child) that M1 leaves unmapped
 };
 
 Model BuildModel(const ModelSpec& spec, int objects) { return ModelBuilder(spec, objects).Build(); }

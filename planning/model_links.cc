@@ -1,41 +1,89 @@
 // Model::Link (model.h): the indices derived from a built model's nodes and arcs.
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include "planning/model.h"
 
 namespace conchrc::planning {
 
+namespace {
+
+// Offsets (size count + 1) from per-item counts: begin[i + 1] - begin[i] == count of item i.
+void CountsToOffsets(HugeVector<std::int32_t>* begin) {
+  for (std::size_t i = 1; i < begin->size(); ++i) (*begin)[i] += (*begin)[i - 1];
+}
+
+template <typename Id>
+std::span<const Id> Slice(const HugeVector<Id>& list, const HugeVector<std::int32_t>& begin,
+                          std::size_t i) {
+  return std::span<const Id>(list.data() + begin[i],
+                             static_cast<std::size_t>(begin[i + 1] - begin[i]));
+}
+
+}  // namespace
+
+void Model::PointLists() {
+  for (std::size_t a = 0; a < arcs_.size(); ++a) {
+    arcs_[a].children = Slice(arc_children_, child_begin_, a);
+    arcs_[a].unmapped_children = Slice(unmapped_, unmapped_begin_, a);
+  }
+  for (std::size_t v = 0; v < nodes_.size(); ++v) {
+    nodes_[v].in_arcs = Slice(in_list_, in_begin_, v);
+    nodes_[v].out_arcs = Slice(out_list_, out_begin_, v);
+    nodes_[v].mirrors = Slice(mirror_list_, mirror_begin_, v);
+  }
+}
+
 void Model::Link(const SourceLocation& where) {
   Model& m = *this;
-  for (Node& node : m.nodes_) {
-    node.in_arcs.clear();
-    node.out_arcs.clear();
-    node.mirrors.clear();
+  const std::size_t node_count = m.nodes_.size(), arc_count = m.arcs_.size();
+  // (the builder filled arc_children_, child_begin_, unmapped_ and unmapped_begin_)
+  m.child_begin_.resize(arc_count + 1, static_cast<std::int32_t>(m.arc_children_.size()));
+  m.unmapped_begin_.resize(arc_count + 1, static_cast<std::int32_t>(m.unmapped_.size()));
+  // in, out and mirror lists: counts, offsets, then the ids in arc (node) order
+  m.in_begin_.assign(node_count + 1, 0);
+  m.out_begin_.assign(node_count + 1, 0);
+  m.mirror_begin_.assign(node_count + 1, 0);
+  for (std::size_t a = 0; a < arc_count; ++a) {
+    ++m.in_begin_[static_cast<std::size_t>(m.arcs_[a].parent) + 1];
+    for (std::int32_t k = m.child_begin_[a]; k < m.child_begin_[a + 1]; ++k)
+      ++m.out_begin_[static_cast<std::size_t>(m.arc_children_[static_cast<std::size_t>(k)]) + 1];
   }
-  {  // exact sizes first: one allocation per list
-    std::vector<std::pair<int, int>> counts(m.nodes_.size(), {0, 0});
-    for (const Arc& arc : m.arcs_) {
-      ++counts[static_cast<std::size_t>(arc.parent)].first;
-      for (NodeId c : arc.children) ++counts[static_cast<std::size_t>(c)].second;
+  for (const Node& node : m.nodes_)
+    if (node.mirror_of != kNone) ++m.mirror_begin_[static_cast<std::size_t>(node.mirror_of) + 1];
+  CountsToOffsets(&m.in_begin_);
+  CountsToOffsets(&m.out_begin_);
+  CountsToOffsets(&m.mirror_begin_);
+  m.in_list_.resize(static_cast<std::size_t>(m.in_begin_.back()));
+  m.out_list_.resize(static_cast<std::size_t>(m.out_begin_.back()));
+  m.mirror_list_.resize(static_cast<std::size_t>(m.mirror_begin_.back()));
+  {
+    std::vector<std::int32_t> in_fill(m.in_begin_.begin(), m.in_begin_.end() - 1);
+    std::vector<std::int32_t> out_fill(m.out_begin_.begin(), m.out_begin_.end() - 1);
+    for (std::size_t a = 0; a < arc_count; ++a) {
+      const ArcId id = static_cast<ArcId>(a);
+      m.in_list_[static_cast<std::size_t>(in_fill[static_cast<std::size_t>(m.arcs_[a].parent)]++)] =
+          id;
+      for (std::int32_t k = m.child_begin_[a]; k < m.child_begin_[a + 1]; ++k) {
+        const std::size_t c =
+            static_cast<std::size_t>(m.arc_children_[static_cast<std::size_t>(k)]);
+        m.out_list_[static_cast<std::size_t>(out_fill[c]++)] = id;
+      }
     }
-    for (std::size_t v = 0; v < m.nodes_.size(); ++v) {
-      m.nodes_[v].in_arcs.reserve(static_cast<std::size_t>(counts[v].first));
-      m.nodes_[v].out_arcs.reserve(static_cast<std::size_t>(counts[v].second));
+    std::vector<std::int32_t>& mirror_fill = in_fill;  // (reused)
+    mirror_fill.assign(m.mirror_begin_.begin(), m.mirror_begin_.end() - 1);
+    for (std::size_t v = 0; v < node_count; ++v) {
+      const NodeId source = m.nodes_[v].mirror_of;
+      if (source == kNone) continue;
+      m.mirror_list_[static_cast<std::size_t>(mirror_fill[static_cast<std::size_t>(source)]++)] =
+          static_cast<NodeId>(v);
     }
   }
-  for (ArcId a = 0; a < static_cast<ArcId>(m.arcs_.size()); ++a) {
-    const Arc& arc = m.arcs_[static_cast<std::size_t>(a)];
-    m.nodes_[static_cast<std::size_t>(arc.parent)].in_arcs.push_back(a);
-    for (NodeId c : arc.children) m.nodes_[static_cast<std::size_t>(c)].out_arcs.push_back(a);
-  }
-  for (NodeId v = 0; v < static_cast<NodeId>(m.nodes_.size()); ++v) {
-    Node& node = m.nodes_[static_cast<std::size_t>(v)];
-    node.leaf = node.in_arcs.empty();
-    if (node.mirror_of != kNone)
-      m.nodes_[static_cast<std::size_t>(node.mirror_of)].mirrors.push_back(v);
-  }
+  m.PointLists();
+  for (Node& node : m.nodes_) node.leaf = node.in_arcs.empty();
   for (Graph& graph : m.graphs_) {
     graph.leaves.clear();
     for (NodeId v = graph.first_node; v < graph.end_node; ++v)

@@ -55,13 +55,16 @@ const GraphSpec* FindSpec(const SpecIndex& index, const std::string& name) {
 int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const GraphSpec& graph,
                       std::vector<std::string>* warnings, ResolvedArcs* resolved) {
   CheckName(graph.name, "graph", graph.where);
+  const auto node_name = [&](std::int32_t i) -> const std::string& {
+    return graph.nodes[static_cast<std::size_t>(i)].name;
+  };
   NameIndex node_index;
   node_index.Reserve(graph.nodes.size());
   for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
     const NodeSpec& node = graph.nodes[i];
     CheckName(node.name, "node", node.where);
     CheckCost(node.cost, "node", node.name, node.where);
-    const auto [first, inserted] = node_index.Emplace(node.name, static_cast<int>(i));
+    const auto [first, inserted] = node_index.Emplace(node.name, static_cast<int>(i), node_name);
     if (!inserted) {
       throw GraphError(node.where, "duplicate node '" + node.name + "' in graph '" + graph.name +
                                        "' (first at " +
@@ -72,6 +75,9 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
   if (graph.nodes.empty()) throw GraphError(graph.where, "graph '" + graph.name + "' has no nodes");
   const int n = static_cast<int>(graph.nodes.size());
   std::vector<int> is_child(static_cast<std::size_t>(n), kNone);
+  const auto arc_name = [&](std::int32_t a) -> const std::string& {
+    return graph.arcs[static_cast<std::size_t>(a)].name;
+  };
   NameIndex arc_names;
   arc_names.Reserve(graph.arcs.size());
   std::vector<int>& arc_parent = resolved->parent;
@@ -89,11 +95,11 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
     const ArcSpec& arc = graph.arcs[a];
     CheckName(arc.name, "hyper-arc", arc.where);
     CheckCost(arc.cost, "hyper-arc", arc.name, arc.where);
-    if (!arc_names.Emplace(arc.name, 0).second) {
+    if (!arc_names.Emplace(arc.name, static_cast<std::int32_t>(a), arc_name).second) {
       throw GraphError(arc.where,
                        "duplicate hyper-arc '" + arc.name + "' in graph '" + graph.name + "'");
     }
-    const int* parent = node_index.Find(arc.parent);
+    const int* parent = node_index.Find(arc.parent, node_name);
     if (parent == nullptr) {
       throw GraphError(arc.where, "hyper-arc '" + arc.name + "': unknown parent node '" +
                                       arc.parent + "' in graph '" + graph.name + "'");
@@ -104,7 +110,7 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
     }
     for (std::size_t c = 0; c < arc.children.size(); ++c) {
       const SourceLocation& where = c < arc.child_where.size() ? arc.child_where[c] : arc.where;
-      const int* child = node_index.Find(arc.children[c]);
+      const int* child = node_index.Find(arc.children[c], node_name);
       if (child == nullptr) {
         throw GraphError(where, "hyper-arc '" + arc.name + "': unknown child node '" +
                                     arc.children[c] + "' in graph '" + graph.name + "'");
@@ -346,7 +352,7 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
     if (is_child[static_cast<std::size_t>(v)] == kNone) roots.push_back(v);
   int root = kNone;
   if (!graph.root.empty()) {
-    const int* declared = node_index.Find(graph.root);
+    const int* declared = node_index.Find(graph.root, node_name);
     if (declared == nullptr) {
       throw GraphError(graph.root_where.line > 0 ? graph.root_where : graph.where,
                        "graph '" + graph.name + "': unknown root node '" + graph.root + "'");

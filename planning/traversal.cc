@@ -2,12 +2,60 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <iterator>
 #include <sstream>
-#include <unordered_set>
 #include <utility>
 
 namespace conchrc::planning {
+namespace {
+
+// A set of ids (>= 0) for the walks below: open addressing in one array that starts small and
+// doubles at half load. The walks visit from a handful of nodes (a table chain's 8 suggestions)
+// to most of the graph (a random graph's cheapest derivation can be a 66,000-node chain above
+// its first feasible node); std::unordered_set's allocation per id made the long walks 2x slower,
+// a bitmap over all nodes would cost the short ones a pass over n.
+class IdSet {
+ public:
+  // True if id was not in the set.
+  bool Insert(std::int32_t id) {
+    if (2 * (size_ + 1) > slots_.size()) Grow();
+    std::size_t i = SlotOf(id);
+    while (slots_[i] >= 0) {
+      if (slots_[i] == id) return false;
+      i = (i + 1) & (slots_.size() - 1);
+    }
+    slots_[i] = id;
+    ++size_;
+    return true;
+  }
+
+ private:
+  std::size_t SlotOf(std::int32_t id) const {
+    // Fibonacci hashing onto the table's power-of-two size
+    return static_cast<std::size_t>(
+        (static_cast<std::uint64_t>(static_cast<std::uint32_t>(id)) * 0x9E3779B97F4A7C15ull) >>
+        shift_);
+  }
+  void Grow() {
+    std::vector<std::int32_t> old = std::move(slots_);
+    const std::size_t capacity = old.empty() ? 64 : 2 * old.size();
+    slots_.assign(capacity, -1);
+    shift_ = 64;
+    for (std::size_t c = capacity; c > 1; c >>= 1) --shift_;
+    for (std::int32_t id : old) {
+      if (id < 0) continue;
+      std::size_t i = SlotOf(id);
+      while (slots_[i] >= 0) i = (i + 1) & (capacity - 1);
+      slots_[i] = id;
+    }
+  }
+  std::vector<std::int32_t> slots_;
+  std::size_t size_ = 0;
+  int shift_ = 64;
+};
+
+}  // namespace
 
 const char* ToString(StepKind kind) {
   switch (kind) {
@@ -26,12 +74,12 @@ const char* ToString(StepKind kind) {
 std::vector<Step> Suggest(const Engine& engine, GraphId g, std::size_t limit) {
   std::vector<Step> steps;
   const Model& m = engine.model();
-  std::unordered_set<NodeId> visited;
+  IdSet visited;
   std::vector<NodeId> stack{m.graph(g).root};
   while (!stack.empty() && steps.size() < limit) {
     const NodeId n = stack.back();
     stack.pop_back();
-    if (engine.met(n) || !visited.insert(n).second) continue;
+    if (engine.met(n) || !visited.Insert(n)) continue;
     const Node& node = m.node(n);
     if (engine.feasible(n)) {
       steps.push_back(Step{StepKind::kMeetNode, node.graph, n, kNone, kNone, kNone, {}});
@@ -101,14 +149,14 @@ std::vector<Step> SuggestUpTo(const Engine& engine, std::size_t limit) {
 PathSummary SelectedPath(const Engine& engine, GraphId g) {
   PathSummary path;
   const Model& m = engine.model();
-  std::unordered_set<NodeId> seen_nodes;
-  std::unordered_set<ArcId> seen_arcs;
+  IdSet seen_nodes;
+  IdSet seen_arcs;
   std::vector<NodeId> stack{m.graph(g).root};
   bool dead = false;
   while (!stack.empty()) {
     const NodeId n = stack.back();
     stack.pop_back();
-    if (engine.met(n) || !seen_nodes.insert(n).second) continue;
+    if (engine.met(n) || !seen_nodes.Insert(n)) continue;
     const Node& node = m.node(n);
     if (node.mirror_of != kNone &&
         (node.entangled || m.refined_arc_cost() == RefinedArcCost::kAdditive)) {
@@ -123,7 +171,7 @@ PathSummary SelectedPath(const Engine& engine, GraphId g) {
       dead = true;
       continue;
     }
-    if (!seen_arcs.insert(a).second) continue;
+    if (!seen_arcs.Insert(a)) continue;
     path.arcs.push_back(a);
     path.cost += engine.RemainingArcCost(a);
     const Arc& arc = m.arc(a);

@@ -21,11 +21,11 @@ void ExpectLinked(const Model& m) {
     EXPECT_EQ(node.leaf, node.in_arcs.empty()) << m.QualifiedName(n);
     for (ArcId a : node.in_arcs) EXPECT_EQ(m.arc(a).parent, n);
     for (ArcId a : node.out_arcs) {
-      const std::vector<NodeId>& children = m.arc(a).children;
+      const std::span<const NodeId> children = m.arc(a).children;
       EXPECT_NE(std::find(children.begin(), children.end(), n), children.end());
     }
     if (node.mirror_of != kNone) {
-      const std::vector<NodeId>& mirrors = m.node(node.mirror_of).mirrors;
+      const std::span<const NodeId> mirrors = m.node(node.mirror_of).mirrors;
       EXPECT_NE(std::find(mirrors.begin(), mirrors.end(), n), mirrors.end());
     }
     // every node whose cost reads n's comes after n

@@ -6,26 +6,41 @@
 #include <map>
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace conchrc::planning {
 namespace {
 
+// The names by value, as the model's and the validation's callers keep them; bit 30 is a flag
+// the caller may set on a stored value (the model marks ambiguous names so).
+constexpr std::int32_t kFlag = 1 << 30;
+
+// The value found for name, or -1 when there is none.
+template <typename KeyOf>
+std::int32_t ValueOf(const NameIndex& index, std::string_view name, const KeyOf& key_of) {
+  const std::int32_t* found = index.Find(name, key_of);
+  return found == nullptr ? -1 : *found;
+}
+
 TEST(NameIndex, FindsWhatWasInsertedAndKeepsTheFirstValue) {
+  const std::vector<std::string> names = {"", "a", "b", "", "", "", "", "", "", "a"};
+  const auto key_of = [&](std::int32_t v) -> const std::string& {
+    return names[static_cast<std::size_t>(v & ~kFlag)];
+  };
   NameIndex index;
-  EXPECT_EQ(index.Find("a"), nullptr);
-  const std::string a = "a", b = "b", empty;
-  EXPECT_TRUE(index.Emplace(a, 1).second);
-  EXPECT_TRUE(index.Emplace(b, 2).second);
-  EXPECT_TRUE(index.Emplace(empty, 3).second);
-  const auto [value, inserted] = index.Emplace(a, 9);
+  EXPECT_EQ(index.Find("a", key_of), nullptr);
+  EXPECT_TRUE(index.Emplace(names[1], 1, key_of).second);
+  EXPECT_TRUE(index.Emplace(names[2], 2, key_of).second);
+  EXPECT_TRUE(index.Emplace(names[3], 3, key_of).second);  // the empty name
+  const auto [value, inserted] = index.Emplace(names[9], 9, key_of);
   EXPECT_FALSE(inserted);
   EXPECT_EQ(*value, 1);
-  *value = -5;  // (the model marks ambiguous names so)
-  EXPECT_EQ(*index.Find("a"), -5);
-  EXPECT_EQ(*index.Find("b"), 2);
-  EXPECT_EQ(*index.Find(""), 3);
-  EXPECT_EQ(index.Find("c"), nullptr);
+  *value |= kFlag;
+  EXPECT_EQ(ValueOf(index, "a", key_of), 1 | kFlag);
+  EXPECT_EQ(ValueOf(index, "b", key_of), 2);
+  EXPECT_EQ(ValueOf(index, "", key_of), 3);
+  EXPECT_EQ(index.Find("c", key_of), nullptr);
   EXPECT_EQ(index.size(), 3u);
 }
 
@@ -37,19 +52,20 @@ TEST(NameIndex, AgreesWithAMapThroughGrowth) {
     if (i % 7 == 0) name.append("_long_suffix_here");
     names.push_back(std::move(name));
   }
+  const auto key_of = [&](std::int32_t v) -> const std::string& {
+    return names[static_cast<std::size_t>(v)];
+  };
   NameIndex index;  // no Reserve: grows from empty
   std::map<std::string, int> expected;
   for (std::size_t i = 0; i < names.size(); ++i) {
-    const bool inserted = index.Emplace(names[i], static_cast<int>(i)).second;
+    const bool inserted = index.Emplace(names[i], static_cast<int>(i), key_of).second;
     EXPECT_EQ(inserted, expected.emplace(names[i], static_cast<int>(i)).second) << names[i];
   }
   EXPECT_EQ(index.size(), expected.size());
   for (const auto& [name, value] : expected) {
-    const std::int32_t* found = index.Find(name);
-    ASSERT_NE(found, nullptr) << name;
-    EXPECT_EQ(*found, value) << name;
+    EXPECT_EQ(ValueOf(index, name, key_of), value) << name;
   }
-  EXPECT_EQ(index.Find("missing"), nullptr);
+  EXPECT_EQ(index.Find("missing", key_of), nullptr);
 }
 
 }  // namespace

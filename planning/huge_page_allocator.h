@@ -1,0 +1,64 @@
+// An allocator for the model's big flat arrays (nodes, arcs, id lists, name indices) that asks
+// the kernel for transparent huge pages.
+//
+// Why: building a model touches fresh memory, and on a virtual machine every first touch of a
+// 4 KiB page is a page fault that costs 5-30 us (perf on the 10^5-node table chain: a third of
+// its load time was the kernel's fault handler; a loop touching 64 MiB took 460-520 ms in 4 KiB
+// pages and 9 ms advised as huge pages, at load 8). Blocks of at least kHugePageMinBytes are mapped
+// on their own, aligned to 2 MiB and advised MADV_HUGEPAGE (Linux; THP "madvise" or "always"),
+// so one fault maps 2 MiB. Where the kernel has no transparent huge pages the advice is refused
+// and the block is ordinary memory: nothing else changes. Smaller blocks use operator new.
+//
+// Stateless (every instance equal), so containers using it copy and move like std::vector.
+#ifndef CONCHRC_PLANNING_HUGE_PAGE_ALLOCATOR_H_
+#define CONCHRC_PLANNING_HUGE_PAGE_ALLOCATOR_H_
+
+#include <cstddef>
+#include <memory>
+#include <type_traits>
+#include <vector>
+
+namespace conchrc::planning {
+
+inline constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
+// (below one huge page, the rounding up would waste more than it saves)
+inline constexpr std::size_t kHugePageMinBytes = kHugePageBytes;
+
+namespace internal {
+// bytes >= kHugePageMinBytes. Throws std::bad_alloc when the mapping fails.
+void* MapHugePages(std::size_t bytes);
+void UnmapHugePages(void* block, std::size_t bytes);
+}  // namespace internal
+
+template <typename T>
+struct HugePageAllocator {
+  using value_type = T;
+  using is_always_equal = std::true_type;
+  HugePageAllocator() = default;
+  template <typename U>
+  HugePageAllocator(const HugePageAllocator<U>&) {}  // NOLINT: rebinding is implicit
+
+  T* allocate(std::size_t n) {
+    if (n * sizeof(T) >= kHugePageMinBytes)
+      return static_cast<T*>(internal::MapHugePages(n * sizeof(T)));
+    return std::allocator<T>().allocate(n);
+  }
+  void deallocate(T* p, std::size_t n) {
+    if (n * sizeof(T) >= kHugePageMinBytes) {
+      internal::UnmapHugePages(p, n * sizeof(T));
+    } else {
+      std::allocator<T>().deallocate(p, n);
+    }
+  }
+  template <typename U>
+  bool operator==(const HugePageAllocator<U>&) const {
+    return true;
+  }
+};
+
+template <typename T>
+using HugeVector = std::vector<T, HugePageAllocator<T>>;
+
+}  // namespace conchrc::planning
+
+#endif  // CONCHRC_PLANNING_HUGE_PAGE_ALLOCATOR_H_
