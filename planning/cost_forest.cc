@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <utility>
 
@@ -108,12 +109,16 @@ CostForest::CostForest(const Model& model) {
   // 3. notification sets, children before parents (decreasing rank). An entry (d, side): d reads
   // a node of the subtree through an edge its tree path does not carry (side), or d is outside
   // the subtree (its entry is dropped by the ancestor whose subtree holds d).
+  // (one flat array of the final sets, in the order they are made, instead of a vector per node:
+  // at 10^5 nodes those were 100,000 allocations of the load)
   overflow_.assign(n, 0);
-  std::vector<std::vector<std::pair<NodeId, bool>>> sets(n);
+  std::vector<std::pair<NodeId, bool>> sets;                // every finished set, in the order made
+  std::vector<std::uint32_t> set_at(n, 0), set_size(n, 0);  // where node v's set is in sets
+  std::vector<std::pair<NodeId, bool>> set;                 // the set being made
   const std::vector<NodeId>& topo = model.topological_order();
   for (auto it = topo.rbegin(); it != topo.rend(); ++it) {
     const NodeId x = *it;
-    std::vector<std::pair<NodeId, bool>>& set = sets[Index(x)];
+    set.clear();
     auto add = [&](NodeId d, bool side) {
       for (auto& entry : set) {
         if (entry.first == d) {
@@ -137,22 +142,25 @@ CostForest::CostForest(const Model& model) {
         overflow_[Index(x)] = 1;
         break;
       }
-      for (const auto& [d, side] : sets[Index(c)])
+      for (std::uint32_t e = set_at[Index(c)]; e < set_at[Index(c)] + set_size[Index(c)]; ++e) {
+        const auto [d, side] = sets[e];
         if (side || !InSubtree(d, x)) add(d, side);
+      }
     }
     if (set.size() > kNotifyCap) overflow_[Index(x)] = 1;
-    if (overflow_[Index(x)]) {
-      set.clear();
-      set.shrink_to_fit();
-    }
+    if (overflow_[Index(x)]) continue;  // (an empty set)
+    // (the union does not depend on the order of the children's entries: sorted once, here)
+    std::sort(set.begin(), set.end());
+    set_at[Index(x)] = static_cast<std::uint32_t>(sets.size());
+    set_size[Index(x)] = static_cast<std::uint32_t>(set.size());
+    sets.insert(sets.end(), set.begin(), set.end());
   }
   notify_begin_.assign(n + 1, 0);
-  for (std::size_t v = 0; v < n; ++v) notify_begin_[v + 1] = notify_begin_[v] + sets[v].size();
+  for (std::size_t v = 0; v < n; ++v) notify_begin_[v + 1] = notify_begin_[v] + set_size[v];
   notify_.resize(notify_begin_[n]);
   for (std::size_t v = 0; v < n; ++v) {
-    std::sort(sets[v].begin(), sets[v].end());
-    for (std::size_t k = 0; k < sets[v].size(); ++k)
-      notify_[notify_begin_[v] + k] = sets[v][k].first;
+    for (std::uint32_t k = 0; k < set_size[v]; ++k)
+      notify_[notify_begin_[v] + k] = sets[set_at[v] + k].first;
   }
 }
 

@@ -2,17 +2,24 @@
 
 #include <sys/mman.h>
 
+#include <atomic>
 #include <cstdint>
 #include <new>
 
-namespace conchrc::planning::internal {
+namespace conchrc::planning {
 namespace {
+
+std::atomic<std::size_t> mapped_bytes{0};
 
 std::size_t RoundUp(std::size_t bytes) {
   return (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
 }
 
 }  // namespace
+
+std::size_t MappedHugePageBytes() { return mapped_bytes.load(std::memory_order_relaxed); }
+
+namespace internal {
 
 void* MapHugePages(std::size_t bytes) {
   const std::size_t size = RoundUp(bytes);
@@ -28,9 +35,14 @@ void* MapHugePages(std::size_t bytes) {
   void* block = reinterpret_cast<void*>(aligned);
   // (refused without transparent huge pages: the block is then ordinary memory)
   madvise(block, size, MADV_HUGEPAGE);
+  mapped_bytes.fetch_add(size, std::memory_order_relaxed);
   return block;
 }
 
-void UnmapHugePages(void* block, std::size_t bytes) { munmap(block, RoundUp(bytes)); }
+void UnmapHugePages(void* block, std::size_t bytes) {
+  munmap(block, RoundUp(bytes));
+  mapped_bytes.fetch_sub(RoundUp(bytes), std::memory_order_relaxed);
+}
 
-}  // namespace conchrc::planning::internal
+}  // namespace internal
+}  // namespace conchrc::planning

@@ -4,10 +4,10 @@
 // Why: building a model touches fresh memory, and on a virtual machine every first touch of a
 // 4 KiB page is a page fault that costs 5-30 us (perf on the 10^5-node table chain: a third of
 // its load time was the kernel's fault handler; a loop touching 64 MiB took 460-520 ms in 4 KiB
-// pages and 9 ms advised as huge pages, at load 8). Blocks of at least kHugePageMinBytes are mapped
-// on their own, aligned to 2 MiB and advised MADV_HUGEPAGE (Linux; THP "madvise" or "always"),
-// so one fault maps 2 MiB. Where the kernel has no transparent huge pages the advice is refused
-// and the block is ordinary memory: nothing else changes. Smaller blocks use operator new.
+// pages and 9-242 ms advised as huge pages, at load 8). Blocks of at least kHugePageMinBytes are
+// mapped on their own, aligned to 2 MiB and advised MADV_HUGEPAGE (Linux; THP "madvise" or
+// "always"), so one fault maps 2 MiB. Where the kernel has no transparent huge pages the advice is
+// refused and the block is ordinary memory: nothing else changes. Smaller blocks use operator new.
 //
 // Stateless (every instance equal), so containers using it copy and move like std::vector.
 #ifndef CONCHRC_PLANNING_HUGE_PAGE_ALLOCATOR_H_
@@ -23,6 +23,10 @@ namespace conchrc::planning {
 inline constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
 // (below one huge page, the rounding up would waste more than it saves)
 inline constexpr std::size_t kHugePageMinBytes = kHugePageBytes;
+
+// Bytes mapped by this allocator now, in whole huge pages (for benchmarks: the heap's own
+// statistics, such as mallinfo2, do not see these blocks).
+std::size_t MappedHugePageBytes();
 
 namespace internal {
 // bytes >= kHugePageMinBytes. Throws std::bad_alloc when the mapping fails.

@@ -15,6 +15,7 @@
 #include "planning/cost_forest.h"
 #include "planning/engine.h"
 #include "planning/generator.h"
+#include "planning/huge_page_allocator.h"
 #include "planning/text_format.h"
 #include "planning/traversal.h"
 
@@ -45,9 +46,13 @@ ModelSpec Generate(int shape, int nodes) {
   }
 }
 
-// Bytes the process's heap holds now (glibc): the difference around a construction is what it
-// keeps allocated.
-double HeapMiB() { return static_cast<double>(mallinfo2().uordblks) / (1024.0 * 1024.0); }
+// Bytes the process's heap holds now (glibc's arena and its mapped chunks, and the model's blocks
+// in huge pages): the difference around a construction is what it keeps allocated.
+double HeapMiB() {
+  const struct mallinfo2 info = mallinfo2();
+  return static_cast<double>(info.uordblks + info.hblkhd + MappedHugePageBytes()) /
+         (1024.0 * 1024.0);
+}
 
 // The first `limit` events of a run that follows the engine's first suggestion each time.
 struct Script {
@@ -163,6 +168,62 @@ void BM_Event(benchmark::State& state) {
                  " nodes=" + std::to_string(model->nodes().size()) +
                  " script=" + std::to_string(script.events.size()));
 }
+
+// The deep hierarchy with the events at its bottom: the run is first driven (untimed: in every
+// layer but the last, c0 met and the arcs a1 .. a<chain/2 - 1> solved, which activates the layer
+// below through the refined arc) until the deepest layer is active, so that every event changes
+// the remaining cost of the refined arc's parent in every layer above. (DeepHierarchy: each such
+// node has an unrefined alternative, so it is a root of the shift forest and is recomputed.)
+// Second argument as BM_Event's third (1 = lazy).
+void DriveToTheBottom(Engine& e, int layers, int chain) {
+  benchmark::DoNotOptimize(e.MeetNode("layer0/c0"));
+  for (int layer = 0; layer + 1 < layers; ++layer) {
+    for (int i = 1; i < chain / 2; ++i) {
+      const EventResult result =
+          e.SolveArc("layer" + std::to_string(layer) + "/a" + std::to_string(i));
+      if (!result.ok()) return;
+    }
+  }
+}
+
+void BM_DeepEvent(benchmark::State& state) {
+  const int nodes = static_cast<int>(state.range(0)), chain = std::min(100, std::max(3, nodes));
+  const int layers = std::max(1, nodes / chain);
+  const auto model = std::make_shared<const Model>(BuildModel(DeepHierarchy(layers, chain)));
+  const bool lazy = state.range(1) != 0;
+  Engine start(model, EngineOptions{true, lazy});
+  DriveToTheBottom(start, layers, chain);
+  const GraphId bottom = model->FindGraph("layer" + std::to_string(layers - 1));
+  // (the script is made with lazy costs: the engines agree, property_test.cc)
+  Engine lazy_start(model, EngineOptions{true, true});
+  DriveToTheBottom(lazy_start, layers, chain);
+  const Script script = MakeScript(lazy_start, 200);
+  if (bottom == kNone || !start.active(bottom) || script.events.empty()) {
+    state.SkipWithError("the bottom layer was not reached");
+    return;
+  }
+  for (auto _ : state) {
+    state.PauseTiming();
+    Engine e = start;
+    state.ResumeTiming();
+    for (const Step& s : script.events) Apply(e, s);
+  }
+  state.counters["per_event"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * script.events.size()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["layers_above"] = static_cast<double>(model->graph(bottom).depth);
+  state.SetLabel(std::string("deep, events in the bottom layer") + (lazy ? " lazy" : " eager") +
+                 " nodes=" + std::to_string(model->nodes().size()) +
+                 " script=" + std::to_string(script.events.size()));
+}
+BENCHMARK(BM_DeepEvent)
+    ->Args({1000, 1})
+    ->Args({10000, 1})
+    ->Args({100000, 1})
+    ->Args({100000, 0})
+    ->Args({1000000, 1})
+    ->Args({1000000, 0})
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_Suggest(benchmark::State& state) {
   const auto model = std::make_shared<const Model>(

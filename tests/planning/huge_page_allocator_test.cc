@@ -13,7 +13,9 @@ namespace {
 
 TEST(HugePageAllocator, BigVectorsBehaveLikeVectors) {
   const std::size_t big = 3 * kHugePageBytes / sizeof(std::int32_t) + 17;  // not a whole page
+  const std::size_t mapped = MappedHugePageBytes();
   HugeVector<std::int32_t> v(big);
+  EXPECT_EQ(MappedHugePageBytes(), mapped + 4 * kHugePageBytes);  // whole pages
   std::iota(v.begin(), v.end(), 0);
   EXPECT_EQ(reinterpret_cast<std::uintptr_t>(v.data()) % kHugePageBytes, 0u);
   HugeVector<std::int32_t> copy = v;
