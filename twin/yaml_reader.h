@@ -42,13 +42,23 @@ class YamlReader {
   }
 
   // A key given twice in one mapping is an error (yaml-cpp keeps both, and a lookup silently
-  // takes the first), naming the second one's line and the first one's.
+  // takes the first), naming the second one's line and the first one's. So is a key that is not
+  // a name (`? [a, b]`, `{[1]: 2}`): reading it as a string threw yaml-cpp's "bad conversion"
+  // past every caller (found by fuzz/cell_fuzz.cc); every mapping of a cell, scenario or bridge
+  // file passes through here before its keys are read.
   static void RejectDuplicateKeys(const YAML::Node& map, const std::string& source,
                                   const std::string& path) {
     if (!map || !map.IsMap()) return;
     std::map<std::string, int> lines;
     for (const auto& entry : map) {
-      if (!entry.first.IsScalar()) continue;
+      if (!entry.first.IsScalar()) {
+        std::ostringstream message;
+        message << source;
+        if (entry.first.Mark().line >= 0) message << ':' << entry.first.Mark().line + 1;
+        message << ": " << (path.empty() ? std::string("top level") : path)
+                << ": expected a name as key (got a list, a mapping or an empty key)";
+        throw ConfigError(message.str());
+      }
       const std::string key = entry.first.Scalar();
       const auto [first, inserted] = lines.emplace(key, entry.first.Mark().line + 1);
       if (!inserted) {
@@ -141,7 +151,7 @@ class YamlReader {
   void Finish() const {
     if (!node_ || node_.IsNull()) return;
     for (const auto& entry : node_) {
-      const std::string key = entry.first.as<std::string>();
+      const std::string key = entry.first.Scalar();  // a name: RejectDuplicateKeys checked
       if (!seen_.count(key)) {
         std::string known;
         for (const std::string& name : seen_) known += (known.empty() ? "" : ", ") + name;

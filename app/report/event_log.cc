@@ -205,7 +205,8 @@ std::vector<json> ReadEventLog(const std::filesystem::path& path) {
     json event;
     try {
       event = json::parse(line);
-    } catch (const json::parse_error& error) {
+    } catch (const json::exception& error) {
+      // parse_error, and out_of_range for a number beyond a double (1e400; found by fuzz/merge)
       throw ReportFileError(where + ": expected one JSON object per line: " + error.what());
     }
     const std::string problem = ValidateEvent(event);

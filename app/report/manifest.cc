@@ -54,7 +54,8 @@ json ReadManifest(const std::filesystem::path& path) {
   json manifest;
   try {
     manifest = json::parse(in);
-  } catch (const json::parse_error& error) {
+  } catch (const json::exception& error) {
+    // parse_error, and out_of_range for a number beyond a double (1e400; found by fuzz/merge)
     throw ReportFileError(path.string() + ": not JSON: " + error.what());
   }
   const auto format = manifest.find("format");

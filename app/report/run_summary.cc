@@ -287,7 +287,8 @@ std::vector<RunRecord> ReadSummaryRecords(const std::filesystem::path& path) {
   json value;
   try {
     value = json::parse(in);
-  } catch (const json::parse_error& error) {
+  } catch (const json::exception& error) {
+    // parse_error, and out_of_range for a number beyond a double (1e400; found by fuzz/merge)
     throw ReportFileError(path.string() + ": not JSON: " + error.what());
   }
   if (!value.is_object() || !value.contains("format") || value["format"] != "conchrc-summary/1") {

@@ -16,6 +16,7 @@ conchrc_add_test(app_tests
     manifest_test.cc
     batch_test.cc
     merge_test.cc
+    report_reader_fuzz_test.cc
   LIBS conchrc::report EXPAT::EXPAT
 )
 add_dependencies(app_tests app_batch_child)

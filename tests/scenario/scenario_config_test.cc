@@ -45,6 +45,19 @@ TEST(ScenarioConfig, EachModeRunsItsOwnGraph) {
   EXPECT_NE(config.graph, config.sequential_graph);
 }
 
+// What fuzz/cell_fuzz.cc found in twin::YamlReader (issue 20), in a scenario file: a key that is
+// a list threw yaml-cpp's "bad conversion" (exit 1); it is now named (twin/yaml_reader.h).
+TEST(ScenarioConfig, AListAsKeyIsNamedWithFileAndLine) {
+  try {
+    ParseScenarioConfig("mode: concurrent\nfaults: {[youbot_drop]: 0.2}\n", "scenario.yaml", "");
+    ADD_FAILURE() << "accepted a list as a key";
+  } catch (const twin::ConfigError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "scenario.yaml:2: faults: expected a name as key (got a list, a mapping or an "
+              "empty key)");
+  }
+}
+
 TEST(ScenarioConfig, AnUnknownModeIsNamed) {
   try {
     ParseScenarioConfig("mode: parallel\n", "scenario.yaml", "");

@@ -3,6 +3,7 @@ conchrc_add_test(twin_tests
     mujoco_handles_test.cc
     urdf_to_mjcf_test.cc
     cell_config_test.cc
+    yaml_reader_test.cc
     cell_assembly_test.cc
     cell_test.cc
     cell_render_test.cc
