@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Builds the whole test suite with sanitizers and runs ctest under them (issue 20, "prove it
+# stays fixed"). Not part of CI: on 2 cores the instrumented build and run take far longer than
+# CI's 20 minutes. Results are recorded in docs/reliability.md.
+#
+#   scripts/sanitize.sh [asan|tsan] [ctest arguments...]
+#     asan (default): AddressSanitizer + UndefinedBehaviorSanitizer (clang 16, every UB check
+#           fatal), in build-fuzz: the libFuzzer build of scripts/fuzz.sh is already an ASan +
+#           UBSan build of every library, so the suite is built beside the fuzz targets and the
+#           libraries compile once for both.
+#     tsan: ThreadSanitizer (g++), build folder build-tsan; by default only the tests that use
+#           threads or child processes (ctest arguments replace that selection).
+#
+# Environment: CONCHRC_SANITIZE_JOBS (build and ctest parallelism, default 2), CONCHRC_NICE (nice
+# level, default 10), CONCHRC_SANITIZE_TARGETS (build only these targets, e.g. "planning_tests").
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+kind="${1:-asan}"
+shift || true
+jobs="${CONCHRC_SANITIZE_JOBS:-2}"
+nice_level="${CONCHRC_NICE:-10}"
+
+case "$kind" in
+  asan)
+    bash "$root/scripts/install-fuzz-deps.sh"
+    build_dir="$root/build-fuzz"
+    # the same configuration as scripts/fuzz.sh (one folder, one set of flags)
+    configure=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-16
+               -DCONCHRC_FUZZ=ON -DCONCHRC_BUILD_BENCHMARKS=OFF -DCONCHRC_WITH_ROS=OFF)
+    # halt_on_error: the first report fails the test. Leaks are detected (LeakSanitizer, on by
+    # default on Linux); suppressions cover third-party code only, each justified in the file.
+    export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+    export LSAN_OPTIONS="suppressions=$root/scripts/sanitize-lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+    export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
+    ;;
+  tsan)
+    bash "$root/scripts/install-deps.sh"
+    build_dir="$root/build-tsan"
+    configure=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=g++
+               -DCONCHRC_ENABLE_TSAN=ON -DCONCHRC_BUILD_BENCHMARKS=OFF -DCONCHRC_WITH_ROS=OFF)
+    export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/scripts/sanitize-tsan.supp${TSAN_OPTIONS:+:$TSAN_OPTIONS}"
+    if (($# == 0)); then
+      # The tests that start threads or child processes: the video encoder thread, batches
+      # (--jobs children), signals.
+      set -- -R 'H264|FrameSink|Batch|Jobs|Signal|Interrupt|Reliability'
+    fi
+    ;;
+  *)
+    echo "sanitize.sh: unknown sanitizer '$kind' (expected asan or tsan)" >&2
+    exit 2
+    ;;
+esac
+
+cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_CXX_COMPILER_LAUNCHER=ccache "${configure[@]}" \
+  >/dev/null
+targets=()
+if [[ -n "${CONCHRC_SANITIZE_TARGETS:-}" ]]; then
+  read -r -a names <<<"$CONCHRC_SANITIZE_TARGETS"
+  targets=(--target "${names[@]}")
+fi
+nice -n "$nice_level" cmake --build "$build_dir" --parallel "$jobs" "${targets[@]}"
+nice -n "$nice_level" ctest --test-dir "$build_dir" --output-on-failure --parallel "$jobs" \
+  --timeout 3600 "$@"
