@@ -31,7 +31,7 @@ BridgeLoop::BridgeLoop(const twin::Cell& cell, const bridge::BridgeConfig& confi
   hardware_ = std::make_unique<bridge::RosHardware>(node_, config_, options_.dry_run,
                                                     options_.confirm_topic);
   mirror_ = std::make_unique<control::MirrorHardware>(
-      *model_, *data_, bridge::MirrorConfigFromBridge(config_, control::ExecutionConfig{}, *model_),
+      *model_, *data_, bridge::MirrorConfigFromBridge(config_, cell.controller_names(), *model_),
       hardware_.get());
   hardware_->Connect(mirror_.get(), *model_, *data_);
   cycle_ = std::make_unique<control::ControlCycle>(*model_, &controllers_, mirror_.get());

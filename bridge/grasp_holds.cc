@@ -13,8 +13,8 @@ constexpr double kSqueeze = 1e-4;
 
 }  // namespace
 
-GraspHolds::GraspHolds(const twin::Cell& cell, const mjModel& model,
-                       const control::ExecutionConfig& names) {
+GraspHolds::GraspHolds(const twin::Cell& cell, const mjModel& model) {
+  const control::ControllerNames& names = cell.controller_names();
   for (const twin::CellObject& object : cell.objects()) object_bodies_.push_back(object.body);
   const std::pair<const char*, const control::ArmNames*> arms[] = {
       {"baxter_left", &names.baxter_left},

@@ -22,11 +22,10 @@ namespace conchrc::bridge {
 
 class GraspHolds {
  public:
-  // The cell's three grippers (the execution manager's names: Baxter's two, the youBot's), their
-  // fingers and welds resolved in `model` (the loop's copy of the cell's). Throws
+  // The cell's three grippers (Baxter's two, the youBot's, as the cell's controllers name them),
+  // their fingers and welds resolved in `model` (the loop's copy of the cell's). Throws
   // std::invalid_argument naming a gripper part the model does not have.
-  GraspHolds(const twin::Cell& cell, const mjModel& model,
-             const control::ExecutionConfig& names = {});
+  GraspHolds(const twin::Cell& cell, const mjModel& model);
 
   // After a physics step (contacts of the step's forward pass): switches welds in `model`.
   void Update(mjModel* model, const mjData& data);

@@ -24,26 +24,23 @@ RobotCommands::RobotCommands(const twin::Cell& cell, const BridgeConfig& config,
   CheckMappings("baxter", baxter.joints, "baxter.joints");
   CheckMappings("youbot", youbot.joints, "youbot.joints");
   const double arm = config_.limits.arm_joint_velocity;
-  for (const char* side : {"left", "right"}) {
-    std::vector<std::string> joints;
-    for (const char* j : {"s0", "s1", "e0", "e1", "w0", "w1", "w2"}) {
-      joints.push_back(std::string(side) + "_" + j);
-    }
-    limbs_.push_back(MakeSet("baxter", std::string("baxter_") + side + "_arm", joints,
+  // the twin's joints of each command set: the cell's controllers (twin/cell_controllers.h)
+  const control::ControllerNames& names = cell_.controller_names();
+  const std::pair<const char*, const control::ArmNames*> sides[] = {{"left", &names.baxter_left},
+                                                                    {"right", &names.baxter_right}};
+  for (const auto& [side, arm_names] : sides) {
+    limbs_.push_back(MakeSet("baxter", std::string("baxter_") + side + "_arm", arm_names->actuators,
                              baxter.joints, "baxter.joints", arm));
-    const std::string gripper = std::string(side) + "_gripper_";
     grippers_.push_back(MakeSet("baxter", std::string("baxter_") + side + "_gripper",
-                                {gripper + "l_finger_joint", gripper + "r_finger_joint"},
-                                baxter.joints, "baxter.joints", kFingerSpeed));
+                                arm_names->finger_actuators, baxter.joints, "baxter.joints",
+                                kFingerSpeed));
   }
   head_ = MakeSet("baxter", "baxter_head", {"head_pan"}, baxter.joints, "baxter.joints",
                   config_.limits.head_pan_velocity);
-  youbot_arm_ = MakeSet("youbot", "youbot_arm",
-                        {"arm_joint_1", "arm_joint_2", "arm_joint_3", "arm_joint_4", "arm_joint_5"},
-                        youbot.joints, "youbot.joints", arm);
-  youbot_gripper_ =
-      MakeSet("youbot", "youbot_gripper", {"gripper_finger_joint_l", "gripper_finger_joint_r"},
-              youbot.joints, "youbot.joints", kFingerSpeed);
+  youbot_arm_ = MakeSet("youbot", "youbot_arm", names.youbot_arm.actuators, youbot.joints,
+                        "youbot.joints", arm);
+  youbot_gripper_ = MakeSet("youbot", "youbot_gripper", names.youbot_arm.finger_actuators,
+                            youbot.joints, "youbot.joints", kFingerSpeed);
   const double linear = config_.limits.base_linear_velocity;
   const std::vector<JointMapping> base = {{youbot.base_x, "base_x", 0},
                                           {youbot.base_y, "base_y", 0},

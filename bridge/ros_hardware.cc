@@ -28,9 +28,9 @@ bool Finite(const std::array<double, 3>& v) {
 }  // namespace
 
 control::MirrorConfig MirrorConfigFromBridge(const BridgeConfig& bridge,
-                                             const control::ExecutionConfig& execution,
+                                             const control::ControllerNames& names,
                                              const mjModel& model) {
-  control::MirrorConfig config = control::MirrorConfigFor(execution);
+  control::MirrorConfig config = control::MirrorConfigFor(names);
   config.limits.arm_joint_speed = bridge.limits.arm_joint_velocity;
   config.limits.base_linear_speed = bridge.limits.base_linear_velocity;
   config.limits.base_angular_speed = bridge.limits.base_angular_velocity;

@@ -38,7 +38,7 @@ namespace conchrc::bridge {
 // tracked bodies that are free bodies of `model` (the objects; the boxes stand fixed in the twin)
 // and Baxter's head pan as an extra measured joint.
 control::MirrorConfig MirrorConfigFromBridge(const BridgeConfig& bridge,
-                                             const control::ExecutionConfig& execution,
+                                             const control::ControllerNames& names,
                                              const mjModel& model);
 
 struct RosHardwareCounts {

@@ -1,6 +1,7 @@
-// The execution manager's configuration: the controller names of the cell's robots, the grasp
-// geometry, the inspection's views, tolerances, the timing `conchrc calibrate` fits and the
-// seeded fault probabilities. The defaults are the inspection cell's (models/cell).
+// The execution manager's configuration: the controller names of the cell's robots (from the
+// cell description), the grasp geometry, the inspection's views, tolerances, the timing
+// `conchrc calibrate` fits and the seeded fault probabilities. The numeric defaults are the
+// inspection cell's (models/cell).
 #ifndef CONCHRC_CONTROL_EXECUTION_CONFIG_H_
 #define CONCHRC_CONTROL_EXECUTION_CONFIG_H_
 
@@ -9,36 +10,37 @@
 
 namespace conchrc::control {
 
+// What one arm agent's controllers drive: the arm's joint servos (actuators named as their
+// joints), its end-effector site, the two finger servos and finger links, and the fingers' open
+// and closed joint positions.
 struct ArmNames {
   std::vector<std::string> actuators;
   std::string site;
   std::vector<std::string> finger_actuators;
   std::vector<std::string> finger_bodies;
-  double finger_open = 0.020833;  // m
-  double finger_closed = 0.0;     // m
+  double finger_open = 0.0;    // m
+  double finger_closed = 0.0;  // m
+};
+
+// What the youBot base's controller drives: its planar joints' servos (x, y, theta) and the body
+// whose world pose they move (its pose at zero joints is the origin).
+struct BaseNames {
+  std::vector<std::string> actuators;
+  std::string body;
+};
+
+// The names of everything the robot agents' controllers drive. Control knows none of them: they
+// come from the cell description (twin::ControllerNamesOf, the cell file's `controllers`), and a
+// name the model lacks is refused when the manager is built.
+struct ControllerNames {
+  ArmNames baxter_left;
+  ArmNames baxter_right;
+  ArmNames youbot_arm;
+  BaseNames youbot_base;
 };
 
 struct ExecutionConfig {
-  // Controller names of the cell (defaults: the inspection cell's).
-  ArmNames baxter_left{
-      {"left_s0", "left_s1", "left_e0", "left_e1", "left_w0", "left_w1", "left_w2"},
-      "left_gripper_site",
-      {"left_gripper_l_finger_joint", "left_gripper_r_finger_joint"},
-      {"left_gripper_l_finger", "left_gripper_r_finger"}};
-  ArmNames baxter_right{
-      {"right_s0", "right_s1", "right_e0", "right_e1", "right_w0", "right_w1", "right_w2"},
-      "right_gripper_site",
-      {"right_gripper_l_finger_joint", "right_gripper_r_finger_joint"},
-      {"right_gripper_l_finger", "right_gripper_r_finger"}};
-  ArmNames youbot_arm{{"arm_joint_1", "arm_joint_2", "arm_joint_3", "arm_joint_4", "arm_joint_5"},
-                      "youbot_gripper_site",
-                      {"gripper_finger_joint_l", "gripper_finger_joint_r"},
-                      {"gripper_finger_link_l", "gripper_finger_link_r"},
-                      0.0115,
-                      0.0};
-  std::vector<std::string> base_actuators = {"base_x", "base_y", "base_theta"};
-  // The body whose world pose the base joints move (its pose at zero joints is the origin).
-  std::string base_body = "base_link";
+  ControllerNames names;
 
   // Controller tuning (the arm/base structs' defaults otherwise; the paper's speed limits).
   double arm_position_tolerance = 0.002;  // m

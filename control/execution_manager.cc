@@ -61,9 +61,15 @@ ExecutionManager::ExecutionManager(ExecutionConfig config, mjModel* model, const
   }
 
   manager_->Add(std::make_unique<Supervisor>(this), *model_, data);
-  const ArmNames* names[3] = {&config_.baxter_left, &config_.baxter_right, &config_.youbot_arm};
+  const ArmNames* names[3] = {&config_.names.baxter_left, &config_.names.baxter_right,
+                              &config_.names.youbot_arm};
   const char* labels[3] = {"baxter_left", "baxter_right", "youbot_arm"};
   for (int i = 0; i < 3; ++i) {
+    if (names[i]->actuators.empty()) {
+      throw ControllerConfigError(
+          std::string("execution manager: no controllers named for agent '") + labels[i] +
+          "' (the cell file's robots[].controllers)");
+    }
     ArmControllerConfig arm;
     arm.name = std::string(labels[i]) + "_arm";
     arm.actuators = names[i]->actuators;
@@ -89,17 +95,22 @@ ExecutionManager::ExecutionManager(ExecutionConfig config, mjModel* model, const
     arms_[i].holder_body = model_->site_bodyid[arms_[i].arm->site()];
     arms_[i].grasp_depth = i == 2 ? config_.youbot_grasp_depth : config_.baxter_grasp_depth;
   }
+  if (config_.names.youbot_base.actuators.empty()) {
+    throw ControllerConfigError(
+        "execution manager: no controllers named for agent 'youbot_base' (the cell file's "
+        "robots[].controllers)");
+  }
   BaseControllerConfig base;
   base.name = "youbot_base";
-  base.actuators = config_.base_actuators;
+  base.actuators = config_.names.youbot_base.actuators;
   base.speed_margin *= config_.youbot_speed_scale;
   base.stall_time /= config_.youbot_speed_scale;
   base_ = &manager_->Add(std::make_unique<BaseController>(base), *model_, data);
   base_index_ = manager_->size() - 1;
-  base_body_ = mj_name2id(model_, mjOBJ_BODY, config_.base_body.c_str());
+  base_body_ = mj_name2id(model_, mjOBJ_BODY, config_.names.youbot_base.body.c_str());
   if (base_body_ < 0) {
-    throw ControllerConfigError("execution manager: no base body named '" + config_.base_body +
-                                "'");
+    throw ControllerConfigError("execution manager: no base body named '" +
+                                config_.names.youbot_base.body + "'");
   }
   // origin: the base body's world pose minus its joint coordinates (slides along world x, y)
   const ServoGroup& group = base_->group();

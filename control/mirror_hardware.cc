@@ -59,23 +59,23 @@ std::vector<std::string> MeasuredJoints(const mjModel& model, const MirrorConfig
 
 }  // namespace
 
-MirrorConfig MirrorConfigFor(const ExecutionConfig& execution) {
+MirrorConfig MirrorConfigFor(const ControllerNames& names) {
   MirrorConfig config;
   struct Arm {
     const char* arm;
     const char* gripper;
     const ArmNames* names;
   };
-  const Arm arms[] = {{"baxter_left_arm", "baxter_left_gripper", &execution.baxter_left},
-                      {"baxter_right_arm", "baxter_right_gripper", &execution.baxter_right},
-                      {"youbot_arm", "youbot_gripper", &execution.youbot_arm}};
+  const Arm arms[] = {{"baxter_left_arm", "baxter_left_gripper", &names.baxter_left},
+                      {"baxter_right_arm", "baxter_right_gripper", &names.baxter_right},
+                      {"youbot_arm", "youbot_gripper", &names.youbot_arm}};
   for (const Arm& arm : arms) {
     config.groups.push_back({arm.arm, CommandKind::kJointVelocity, arm.names->actuators});
     config.groups.push_back(
         {arm.gripper, CommandKind::kGripperPosition, arm.names->finger_actuators});
   }
-  config.groups.push_back({"youbot_base", CommandKind::kBaseVelocity, execution.base_actuators});
-  config.base_body = execution.base_body;
+  config.groups.push_back({"youbot_base", CommandKind::kBaseVelocity, names.youbot_base.actuators});
+  config.base_body = names.youbot_base.body;
   return config;
 }
 

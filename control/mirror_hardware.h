@@ -68,7 +68,7 @@ struct MirrorConfig {
   // Free bodies placed at their motion-capture poses (objects, boxes).
   std::vector<std::string> tracked_bodies;
   // The body the base joints move (its world pose at zero joints is the odometry's origin).
-  std::string base_body = "base_link";
+  std::string base_body;
   double position_gain = 5.0;    // 1/s, >= 0 (< 1 / control period)
   double control_period = 0.01;  // s, > 0: the period of the first tick (then as measured)
   WatchdogConfig watchdog;
@@ -99,11 +99,12 @@ class CommandSink {
   virtual void Send(const CommandFrame& frame) = 0;
 };
 
-// The cell's command groups from the execution manager's names (one place for them): joint
+// The cell's command groups from the controllers' names (the cell's, twin::Cell::controller_names):
+// joint
 // velocities "baxter_left_arm", "baxter_right_arm", "youbot_arm"; finger positions
 // "baxter_left_gripper", "baxter_right_gripper", "youbot_gripper"; base velocities
-// "youbot_base"; the base body as the manager's. The other options keep their defaults.
-MirrorConfig MirrorConfigFor(const ExecutionConfig& execution);
+// "youbot_base"; the base body as the names give it. The other options keep their defaults.
+MirrorConfig MirrorConfigFor(const ControllerNames& names);
 
 class MirrorHardware final : public HardwareInterface {
  public:

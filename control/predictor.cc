@@ -75,7 +75,7 @@ void Predictor::MakeKinematicTier(const mjModel& model, const mjData& data, doub
   ExecutionManager& em = *tier->manager;
   const ExecutionConfig& ec = em.config();
   const Agent arms[3] = {Agent::kBaxterLeft, Agent::kBaxterRight, Agent::kYoubotArm};
-  const ArmNames* names[3] = {&ec.baxter_left, &ec.baxter_right, &ec.youbot_arm};
+  const ArmNames* names[3] = {&ec.names.baxter_left, &ec.names.baxter_right, &ec.names.youbot_arm};
   for (int i = 0; i < 3; ++i) {
     PlantGroup arm;
     arm.group = &em.arm(arms[i]).group();

@@ -14,6 +14,7 @@ add_library(conchrc_twin
   video_writer.cc
   urdf_to_mjcf.cc
   cell_config.cc
+  cell_controllers.cc
   operator_body.cc
   cell_assembly.cc
   cell.cc

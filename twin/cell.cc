@@ -9,6 +9,7 @@
 
 #include "perception/output_file.h"
 #include "twin/cell_assembly.h"
+#include "twin/cell_controllers.h"
 #include "twin/urdf_to_mjcf.h"
 
 namespace conchrc::twin {
@@ -81,6 +82,7 @@ Cell Cell::Build(const CellConfig& config) {
                             "' (expected world or a robot link)");
     }
   }
+  cell.controller_names_ = ResolveControllerNames(config, *m);
   for (const auto& [robot_name, joints] : assembly.robot_joints) {
     CellRobot robot;
     robot.name = robot_name;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "control/execution_config.h"
 #include "twin/cell_config.h"
 #include "twin/mujoco_handles.h"
 
@@ -70,6 +71,9 @@ class Cell {
   const AssembledCell& assembled() const { return assembled_; }
 
   const std::vector<CellRobot>& robots() const { return robots_; }
+  // What each robot agent's controllers drive, from the cell file's robots[i].controllers,
+  // checked against the model at Build (twin/cell_controllers.h).
+  const control::ControllerNames& controller_names() const { return controller_names_; }
   const CellRobot& robot(const std::string& name) const;  // throws std::out_of_range
   const std::vector<CellObject>& objects() const { return objects_; }
   const std::vector<CellWeld>& welds() const { return welds_; }
@@ -106,6 +110,7 @@ class Cell {
   MjModelPtr model_;
   MjModelPtr physics_model_;
   std::vector<CellRobot> robots_;
+  control::ControllerNames controller_names_;
   std::vector<CellObject> objects_;
   std::vector<CellWeld> welds_;
   std::vector<int> gravity_dofs_;

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "twin/cell_controllers.h"
 #include "twin/yaml_reader.h"
 
 namespace conchrc::twin {
@@ -73,6 +74,9 @@ void ParseRobot(const YAML::Node& node, const std::string& source, const std::st
       }
       robot->sites[entry.first.as<std::string>()] = entry.second.as<std::string>();
     }
+  }
+  if (const YAML::Node controllers = reader.Get("controllers")) {
+    ParseControllers(controllers, source, path + ".controllers", &robot->controllers);
   }
   reader.Finish();
 }
@@ -192,6 +196,7 @@ CellConfig ParseCellConfig(const std::string& yaml_text, const std::string& sour
       }
       config.robots.push_back(std::move(robot));
     }
+    CheckControllersUnique(config);
   }
   if (const YAML::Node table = reader.Get("table")) {
     YamlReader table_reader(table, source, "table");

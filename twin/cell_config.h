@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "control/robot_action.h"
 #include "perception/inspection_label.h"
 #include "twin/yaml_reader.h"
 
@@ -28,6 +29,22 @@ struct ServoGain {
   double kv = 0.0;    // velocity gain [N m s/rad or N s/m], >= 0
 };
 
+// What one robot agent's controllers drive (the cell file's robots[i].controllers.<agent>): the
+// resolved-rate arms and the youBot base, whose servos are named as their joints.
+struct ControllerChainConfig {
+  control::Agent agent = control::Agent::kBaxterLeft;
+  std::vector<std::string> joints;  // in chain order; the base: x, y, theta
+  // Arms only: the end-effector site (one of the robot's `sites`), the two finger joints and
+  // finger links, and the finger joints' open and closed positions [m].
+  std::string site;
+  std::vector<std::string> fingers;
+  std::vector<std::string> finger_bodies;
+  double finger_open = 0.0;
+  double finger_closed = 0.0;
+  // The base only: the body its joints move.
+  std::string body;
+};
+
 struct RobotConfig {
   std::string name;  // "baxter" or "youbot" (the twin knows their roles by these names)
   std::string urdf;  // path, relative to the cell file's folder
@@ -39,6 +56,8 @@ struct RobotConfig {
   std::map<std::string, double> home;  // keyframe `home` joint positions (others: 0 or range)
   // Sites to add: site name -> URDF link that carries it (at the link frame).
   std::map<std::string, std::string> sites;
+  // The robot's agents' controller chains (ParseControllers, twin/cell_controllers.h).
+  std::vector<ControllerChainConfig> controllers;
 };
 
 struct BoxConfig {

@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 namespace conchrc::twin {
 
@@ -144,6 +145,22 @@ class YamlReader {
       if (!std::isfinite((*value)(i))) {
         Fail(child, Key(key), "expected a list of " + std::to_string(N) + " finite numbers");
       }
+    }
+  }
+
+  // A list of `count` non-empty names (any number >= 1 when count is 0).
+  void ReadNames(const std::string& key, std::vector<std::string>* names, std::size_t count = 0) {
+    const YAML::Node child = Get(key);
+    if (!child) return;
+    const std::string expected =
+        count == 0 ? "a list of names" : "a list of " + std::to_string(count) + " names";
+    if (!child.IsSequence() || child.size() == 0 || (count != 0 && child.size() != count)) {
+      Fail(child, Key(key), "expected " + expected);
+    }
+    names->clear();
+    for (const YAML::Node& entry : child) {
+      if (!entry.IsScalar() || entry.Scalar().empty()) Fail(entry, Key(key), "expected " + expected);
+      names->push_back(entry.Scalar());
     }
   }
 

@@ -207,6 +207,7 @@ class ExecutionAgents : public RobotAgents {
                   SceneFeed& scene)
       : loop_(loop), scene_(scene) {
     control::ExecutionConfig execution;
+    execution.names = loop.cell().controller_names();
     execution.youbot_grasp_failure = config.youbot_grasp_failure;
     execution.youbot_drop = config.youbot_drop;
     execution.baxter_grasp_failure = config.baxter_grasp_failure;

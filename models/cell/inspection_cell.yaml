@@ -28,6 +28,21 @@ robots:
     sites:               # end-effector sites for the resolved-rate controllers
       left_gripper_site: left_gripper
       right_gripper_site: right_gripper
+    controllers:         # what each agent's controllers drive (servos are named as their joints)
+      baxter_left:
+        joints: [left_s0, left_s1, left_e0, left_e1, left_w0, left_w1, left_w2]
+        site: left_gripper_site
+        fingers: [left_gripper_l_finger_joint, left_gripper_r_finger_joint]
+        finger_bodies: [left_gripper_l_finger, left_gripper_r_finger]
+        finger_open: 0.020833    # m, each finger's travel (robot-facts.md)
+        finger_closed: 0
+      baxter_right:
+        joints: [right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]
+        site: right_gripper_site
+        fingers: [right_gripper_l_finger_joint, right_gripper_r_finger_joint]
+        finger_bodies: [right_gripper_l_finger, right_gripper_r_finger]
+        finger_open: 0.020833
+        finger_closed: 0
 
   - name: youbot
     urdf: ../youbot/youbot.urdf
@@ -49,6 +64,17 @@ robots:
       arm_joint_5: 2.92343
     sites:
       youbot_gripper_site: gripper_tip
+    controllers:
+      youbot_arm:
+        joints: [arm_joint_1, arm_joint_2, arm_joint_3, arm_joint_4, arm_joint_5]
+        site: youbot_gripper_site
+        fingers: [gripper_finger_joint_l, gripper_finger_joint_r]
+        finger_bodies: [gripper_finger_link_l, gripper_finger_link_r]
+        finger_open: 0.0115      # m (robot-facts.md)
+        finger_closed: 0
+      youbot_base:
+        joints: [base_x, base_y, base_theta]   # slides along world x, y; hinge about z
+        body: base_link
 
 table:
   position: [0.85, 0, 0]   # centre of the footprint

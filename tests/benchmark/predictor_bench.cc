@@ -28,6 +28,7 @@ using Clock = std::chrono::steady_clock;
 PredictorConfig ConfigFor(const twin::Cell& cell) {
   PredictorConfig config;
   config.gravity_compensated_dofs = cell.gravity_compensated_dofs();
+  config.execution.names = cell.controller_names();
   return config;
 }
 

@@ -68,12 +68,14 @@ struct Rig {
         controllers(*model, kPeriod),
         random(3) {
     mj_forward(model.get(), data.get());
-    manager = std::make_unique<control::ExecutionManager>(control::ExecutionConfig{}, model.get(),
-                                                          *data, &controllers, &random);
+    control::ExecutionConfig execution;
+    execution.names = cell.controller_names();
+    manager = std::make_unique<control::ExecutionManager>(std::move(execution), model.get(), *data,
+                                                          &controllers, &random);
     manager->knowledge() = control::DefaultKnowledge(*model, *data);
     hardware = std::make_unique<RosHardware>(node, config, dry_run);
     mirror = std::make_unique<control::MirrorHardware>(
-        *model, *data, MirrorConfigFromBridge(config, control::ExecutionConfig{}, *model),
+        *model, *data, MirrorConfigFromBridge(config, cell.controller_names(), *model),
         hardware.get());
     hardware->Connect(mirror.get(), *model, *data);
     cycle = std::make_unique<control::ControlCycle>(*model, &controllers, mirror.get());

@@ -46,6 +46,7 @@ struct SpeedStats {
 struct Twin {
   explicit Twin(const twin::Cell& c, ExecutionConfig config = {}, std::uint64_t seed = 7)
       : cell(c), loop(c), random(seed) {
+    config.names = c.controller_names();  // as the app does: the cell's names, always
     model = loop.mutable_model();
     manager = std::make_unique<ExecutionManager>(std::move(config), model, *loop.data(),
                                                  &loop.controllers(), &random);

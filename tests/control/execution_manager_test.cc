@@ -208,6 +208,22 @@ TEST_F(ExecutionManagerTest, AnUngraspAfterAnotherHandTookTheObjectIsNotADrop) {
   EXPECT_EQ(twin.manager->held_object(Agent::kBaxterRight), -1);
 }
 
+// Control knows no names of the cell: without the cell's controllers it refuses to start,
+// naming the first agent that has none.
+TEST_F(ExecutionManagerTest, RefusesToRunWithoutTheCellsControllerNames) {
+  twin::PhysicsLoop loop(SharedCell(0.02));
+  std::mt19937_64 random(1);
+  try {
+    ExecutionManager manager(ExecutionConfig{}, loop.mutable_model(), *loop.data(),
+                             &loop.controllers(), &random);
+    ADD_FAILURE() << "built without names";
+  } catch (const ControllerConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find("no controllers named for agent 'baxter_left'"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
 TEST_F(ExecutionManagerTest, RejectsBadRequestsAndHalts) {
   Twin twin(SharedCell(0.02));
   ExecutionManager& em = *twin.manager;

@@ -144,13 +144,17 @@ class KinematicRobot final : public CommandSink {
 // The twin's model and a mirror mjData with the unchanged execution manager's controllers,
 // over the mirror, over the kinematic robot.
 struct MirrorRig {
-  explicit MirrorRig(const twin::Cell& cell, MirrorConfig config = MirrorConfigFor({}))
+  explicit MirrorRig(const twin::Cell& cell)
+      : MirrorRig(cell, MirrorConfigFor(cell.controller_names())) {}
+  MirrorRig(const twin::Cell& cell, MirrorConfig config)
       : model(mj_copyModel(nullptr, &cell.model())),
         data(twin::MakeData(*model, cell.home_key())),
         controllers(*model, kPeriod),
         random(7) {
     mj_forward(model.get(), data.get());
-    manager = std::make_unique<ExecutionManager>(ExecutionConfig{}, model.get(), *data,
+    ExecutionConfig execution;
+    execution.names = cell.controller_names();
+    manager = std::make_unique<ExecutionManager>(std::move(execution), model.get(), *data,
                                                  &controllers, &random);
     manager->knowledge() = DefaultKnowledge(*model, *data);
     mirror = std::make_unique<MirrorHardware>(*model, *data, std::move(config), &robot);
@@ -282,23 +286,23 @@ TEST(MirrorHardwareTest, NamesThatDoNotFitTheModelAreRefused) {
   twin::MjDataPtr data = twin::MakeData(cell.model(), cell.home_key());
   mj_forward(&cell.model(), data.get());
   KinematicRobot robot;
-  MirrorConfig config = MirrorConfigFor({});
+  MirrorConfig config = MirrorConfigFor(cell.controller_names());
   config.groups[0].actuators.push_back("no_such_actuator");
   EXPECT_THROW(MirrorHardware(cell.model(), *data, config, &robot), ControllerConfigError);
-  config = MirrorConfigFor({});
+  config = MirrorConfigFor(cell.controller_names());
   config.tracked_bodies = {"table"};  // not a free body
   EXPECT_THROW(MirrorHardware(cell.model(), *data, config, &robot), ControllerConfigError);
-  config = MirrorConfigFor({});
+  config = MirrorConfigFor(cell.controller_names());
   config.groups.push_back(config.groups[0]);  // every joint measured twice
   EXPECT_THROW(MirrorHardware(cell.model(), *data, config, &robot), ControllerConfigError);
-  config = MirrorConfigFor({});
+  config = MirrorConfigFor(cell.controller_names());
   config.position_gain = std::nan("");
   EXPECT_THROW(MirrorHardware(cell.model(), *data, config, &robot), ControllerConfigError);
 }
 
 TEST(MirrorHardwareTest, TrackedBodiesAndMeasuredJointsAreWrittenIntoTheMirror) {
   const twin::Cell& cell = testing::SharedCell(0.02);
-  MirrorConfig config = MirrorConfigFor({});
+  MirrorConfig config = MirrorConfigFor(cell.controller_names());
   config.tracked_bodies = {cell.objects()[0].name};
   MirrorRig rig(cell, config);
   const Eigen::Vector3d where(1.1, -0.3, 0.8);

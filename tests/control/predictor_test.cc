@@ -25,6 +25,7 @@ using PredictorTest = conchrc::testing::MujocoTest;
 PredictorConfig ConfigFor(const twin::Cell& cell) {
   PredictorConfig config;
   config.gravity_compensated_dofs = cell.gravity_compensated_dofs();
+  config.execution.names = cell.controller_names();
   return config;
 }
 

@@ -4,6 +4,7 @@ conchrc_add_test(twin_tests
     urdf_to_mjcf_test.cc
     cell_config_test.cc
     yaml_reader_test.cc
+    cell_controllers_test.cc
     cell_assembly_test.cc
     cell_test.cc
     cell_render_test.cc
