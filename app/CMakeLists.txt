@@ -6,6 +6,7 @@ add_executable(conchrc
   main.cc
   graph_command.cc
   cell_options.cc
+  scenario_command.cc
   cell_commands.cc
   run_command.cc
   har_command.cc

@@ -13,10 +13,10 @@
 #include "app/batch.h"
 #include "app/bridge_backend.h"
 #include "app/bridge_operator.h"
-#include "app/cell_options.h"
 #include "app/cli_checks.h"
 #include "app/scenario/scenario_config.h"
 #include "app/scenario/scenario_run.h"
+#include "app/scenario_command.h"
 #include "app/signals.h"
 #include "bridge/bridge_config.h"
 #include "bridge/ros_node.h"
@@ -28,11 +28,7 @@ namespace {
 using nlohmann::json;
 
 struct BridgeOptions {
-  CellOptions cell;
-  std::string scenario_file;
-  std::string mode;  // empty: the scenario file's
-  BatchOptions batch;
-  std::vector<std::string> arguments;
+  ScenarioCommandOptions scenario;
   std::string bridge_file;  // empty: models/bridge/paper_cell.yaml
   bool dry_run = false;
   std::string node_name = "conchrc_bridge";
@@ -93,12 +89,13 @@ class PlannerStatePublisher final : public RunObserver {
 };
 
 void RunBridge(const BridgeOptions& options) {
-  if (options.batch.runs != 1 || options.batch.jobs != 1 || !options.batch.shard.empty()) {
+  const BatchOptions& batch = options.scenario.batch;
+  if (batch.runs != 1 || batch.jobs != 1 || !batch.shard.empty()) {
     throw BatchOptionError("--runs, --jobs, --shard: the bridge runs one seed on one cell");
   }
-  ScenarioConfig scenario = LoadScenarioConfig(options.scenario_file);
-  const CellOptions cell_options = SplitScenarioOverrides(options.cell, &scenario);
-  const twin::CellConfig base_cell = ResolveCellConfig(cell_options);
+  LoadedScenario loaded = LoadScenario(options.scenario);
+  ScenarioConfig& scenario = loaded.scenario;
+  const twin::CellConfig& base_cell = loaded.base_cell;
   const std::string path = options.bridge_file.empty()
                                ? bridge::DefaultBridgeConfigPath(twin::DefaultModelsDir())
                                : options.bridge_file;
@@ -125,20 +122,14 @@ void RunBridge(const BridgeOptions& options) {
   std::cerr << "bridge: " << path << (options.dry_run ? " (dry run: nothing to the robots)" : "")
             << ", waiting for the ROS master\n";
   bridge::RosNode node(options.node_name, "", options.wait_for_master);
-  BatchSetup setup;
-  setup.modes = ModesFor(options.mode, scenario);
-  setup.config = {{"scenario", ToJson(scenario)},
-                  {"cell", base_cell.source},
-                  {"cell_overrides", cell_options.overrides},
-                  {"mode", report::ToString(setup.modes.front())},
-                  {"bridge", path},
-                  {"dry_run", options.dry_run},
-                  {"sim_time", node.SimTime()}};
-  setup.arguments = options.arguments;
+  BatchSetup setup = ScenarioBatchSetup(options.scenario, loaded);
+  setup.config["bridge"] = path;
+  setup.config["dry_run"] = options.dry_run;
+  setup.config["sim_time"] = node.SimTime();
   const BatchResult result = RunBatch(
-      options.batch, setup,
+      batch, setup,
       [&](std::uint64_t seed, report::PlanningMode mode, report::RunRecorder& recorder) {
-        const twin::CellConfig cell_config = CellForSeed(base_cell, options.cell, seed);
+        const twin::CellConfig cell_config = CellForSeed(base_cell, options.scenario.cell, seed);
         const twin::Cell cell = twin::Cell::Build(cell_config);
         RequireCamera(cell, scenario.inspection_camera, config.source + ": baxter.camera");
         BridgeLoop loop(
@@ -177,14 +168,12 @@ void RunBridge(const BridgeOptions& options) {
 
 void RegisterBridgeCommand(CLI::App& app, std::vector<std::string> arguments) {
   auto options = std::make_shared<BridgeOptions>();
-  options->arguments = std::move(arguments);
+  options->scenario.arguments = std::move(arguments);
   CLI::App* command = app.add_subcommand(
       "bridge",
       "drive the real cell over ROS 1 (or `conchrc serve-ros`): the planners, the execution "
       "manager and perception as in `run`, the run folder as `run` writes it");
-  AddCellOptions(command, &options->cell);
-  AddScenarioOptions(command, &options->scenario_file, &options->mode, /*allow_both=*/false);
-  AddBatchOptions(command, &options->batch);
+  AddScenarioCommandOptions(command, &options->scenario, /*allow_both=*/false);
   command->add_option("--bridge", options->bridge_file,
                       "bridge file (topics, joint names, rates, limits, watchdog; default "
                       "models/bridge/paper_cell.yaml)");

@@ -14,20 +14,6 @@ void AddCellOptions(CLI::App* command, CellOptions* options) {
                       "--set objects.labels=FAULTY,NA");
 }
 
-void AddScenarioOptions(CLI::App* command, std::string* scenario_file, std::string* mode,
-                        bool allow_both) {
-  command->add_option("--scenario", *scenario_file,
-                      "scenario file (YAML); default: the shipped inspection scenario");
-  std::vector<std::string> names = {"concurrent", "sequential"};
-  if (allow_both) names.push_back("both");
-  command
-      ->add_option(
-          "--mode", *mode,
-          std::string(allow_both ? "concurrent, sequential or both" : "concurrent or sequential") +
-              " (default: the scenario file's mode)")
-      ->check(CLI::IsMember(names));
-}
-
 twin::CellConfig ResolveCellConfig(const CellOptions& options) {
   twin::CellConfig config =
       twin::LoadCellConfig(options.cell_file.empty() ? twin::DefaultCellPath() : options.cell_file);

@@ -21,12 +21,6 @@ struct CellOptions {
 // Adds --cell and --set to `command`.
 void AddCellOptions(CLI::App* command, CellOptions* options);
 
-// Adds --scenario and --mode (concurrent or sequential, and "both" if `allow_both`; empty when
-// not given: the scenario file's mode, app::ModesFor) to a scenario command (`run`, `view`,
-// `bridge`).
-void AddScenarioOptions(CLI::App* command, std::string* scenario_file, std::string* mode,
-                        bool allow_both);
-
 // Loads the cell file and applies the overrides (CellConfigError on bad input).
 twin::CellConfig ResolveCellConfig(const CellOptions& options);
 

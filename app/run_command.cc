@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "app/batch.h"
-#include "app/cell_options.h"
 #include "app/cli_checks.h"
 #include "app/scenario/scenario_config.h"
 #include "app/scenario/scenario_run.h"
+#include "app/scenario_command.h"
 #include "app/signals.h"
 #include "app/video/video_batch.h"
 #include "twin/cell.h"
@@ -27,11 +27,7 @@ namespace conchrc::app {
 namespace {
 
 struct RunOptions {
-  CellOptions cell;
-  std::string scenario_file;
-  std::string mode;  // empty: the scenario file's
-  BatchOptions batch;
-  std::vector<std::string> arguments;
+  ScenarioCommandOptions scenario;
   double duration = 10.0;  // simulated seconds (physics-only run)
   bool physics_only = false;
   video::VideoOptions video;  // --video... (app/video/video_options.h)
@@ -44,7 +40,7 @@ constexpr double kMaxDuration = 1e6;
 // scenario run builds on.
 void RunPhysics(const RunOptions& options) {
   const auto build_start = std::chrono::steady_clock::now();
-  const twin::Cell cell = twin::Cell::Build(ResolveCellConfig(options.cell));
+  const twin::Cell cell = twin::Cell::Build(ResolveCellConfig(options.scenario.cell));
   const double build_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count();
   twin::PhysicsLoop loop(cell);
@@ -83,23 +79,18 @@ void RunPhysics(const RunOptions& options) {
 }
 
 void RunScenarios(const RunOptions& options) {
-  ScenarioConfig scenario = LoadScenarioConfig(options.scenario_file);
-  const CellOptions cell_options = SplitScenarioOverrides(options.cell, &scenario);
-  const twin::CellConfig base_cell = ResolveCellConfig(cell_options);
-  BatchSetup setup;
-  setup.modes = ModesFor(options.mode, scenario);
-  setup.config = {{"scenario", ToJson(scenario)},
-                  {"cell", base_cell.source},
-                  {"cell_overrides", cell_options.overrides},
-                  {"mode", options.mode.empty() ? report::ToString(scenario.mode) : options.mode}};
-  setup.arguments = options.arguments;
+  const LoadedScenario loaded = LoadScenario(options.scenario);
+  const ScenarioConfig& scenario = loaded.scenario;
+  const twin::CellConfig& base_cell = loaded.base_cell;
+  const BatchSetup setup = ScenarioBatchSetup(options.scenario, loaded);
   // --video is checked once, before any run starts or any file is made
-  video::VideoBatch videos(options.video, base_cell, options.batch.runs, setup.modes, scenario);
+  video::VideoBatch videos(options.video, base_cell, options.scenario.batch.runs, setup.modes,
+                           scenario);
   const bool terminal = isatty(STDOUT_FILENO) != 0;
   const BatchResult result = RunBatch(
-      options.batch, setup,
+      options.scenario.batch, setup,
       [&](std::uint64_t seed, report::PlanningMode mode, report::RunRecorder& recorder) {
-        const twin::CellConfig cell_config = CellForSeed(base_cell, options.cell, seed);
+        const twin::CellConfig cell_config = CellForSeed(base_cell, options.scenario.cell, seed);
         const twin::Cell cell = twin::Cell::Build(cell_config);
         // everything the run needs is checked before its first step (issue 20: an unknown
         // camera was found 5.7 s into the run)
@@ -137,11 +128,9 @@ void RunScenarios(const RunOptions& options) {
 
 void RegisterRunCommand(CLI::App& app, std::vector<std::string> arguments) {
   auto options = std::make_shared<RunOptions>();
-  options->arguments = std::move(arguments);
+  options->scenario.arguments = std::move(arguments);
   CLI::App* command = app.add_subcommand("run", "run the headless full-cell simulation");
-  AddCellOptions(command, &options->cell);
-  AddScenarioOptions(command, &options->scenario_file, &options->mode, /*allow_both=*/true);
-  AddBatchOptions(command, &options->batch);
+  AddScenarioCommandOptions(command, &options->scenario, /*allow_both=*/true);
   video::AddVideoOptions(command, &options->video);
   command
       ->add_option("--duration", options->duration,

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "app/batch.h"
-#include "app/cell_options.h"
 #include "app/scenario/scenario_config.h"
 #include "app/scenario/scenario_run.h"
+#include "app/scenario_command.h"
 #include "app/video/video_options.h"
 #include "app/video/viewer.h"
 #include "planning/yaml_format.h"
@@ -19,16 +19,14 @@ namespace conchrc::app {
 namespace {
 
 struct ViewOptions {
-  CellOptions cell;
-  std::string scenario_file;
-  std::string mode;  // empty: the scenario file's
-  BatchOptions batch;
+  ScenarioCommandOptions scenario;
   std::string size = "1280x720";
   video::ViewerOptions viewer;
 };
 
 void RunView(ViewOptions options) {
-  if (options.batch.runs != 1 || options.batch.jobs != 1 || !options.batch.shard.empty()) {
+  const BatchOptions& batch = options.scenario.batch;
+  if (batch.runs != 1 || batch.jobs != 1 || !batch.shard.empty()) {
     throw BatchOptionError(
         "conchrc view plays one run: --runs, --jobs and --shard are for "
         "`conchrc run`");
@@ -37,9 +35,9 @@ void RunView(ViewOptions options) {
   // the window first: without a display this fails at once, before anything is built
   auto viewer = std::make_unique<video::Viewer>(options.viewer);
 
-  ScenarioConfig scenario = LoadScenarioConfig(options.scenario_file);
-  const CellOptions cell_options = SplitScenarioOverrides(options.cell, &scenario);
-  const twin::CellConfig base_cell = ResolveCellConfig(cell_options);
+  const LoadedScenario loaded = LoadScenario(options.scenario);
+  const ScenarioConfig& scenario = loaded.scenario;
+  const twin::CellConfig& base_cell = loaded.base_cell;
   if (!options.viewer.camera.empty()) {
     video::VideoOptions camera;  // the --video-camera check, for --camera
     camera.cameras = options.viewer.camera;
@@ -50,17 +48,12 @@ void RunView(ViewOptions options) {
       throw video::VideoOptionError("--camera" + message.substr(message.find(' ')));
     }
   }
-  BatchSetup setup;
-  setup.modes = ModesFor(options.mode, scenario);
-  setup.config = {{"scenario", ToJson(scenario)},
-                  {"cell", base_cell.source},
-                  {"cell_overrides", cell_options.overrides},
-                  {"mode", report::ToString(setup.modes.front())},
-                  {"viewer", true}};
+  BatchSetup setup = ScenarioBatchSetup(options.scenario, loaded);
+  setup.config["viewer"] = true;
   RunBatch(
-      options.batch, setup,
+      batch, setup,
       [&](std::uint64_t seed, report::PlanningMode mode, report::RunRecorder& recorder) {
-        const twin::CellConfig cell_config = CellForSeed(base_cell, options.cell, seed);
+        const twin::CellConfig cell_config = CellForSeed(base_cell, options.scenario.cell, seed);
         const twin::Cell cell = twin::Cell::Build(cell_config);
         const planning::Model graphs =
             planning::LoadModel(scenario.GraphFor(mode), static_cast<int>(cell.objects().size()));
@@ -79,9 +72,7 @@ void RegisterViewCommand(CLI::App& app) {
   auto options = std::make_shared<ViewOptions>();
   CLI::App* command = app.add_subcommand(
       "view", "play the scenario in a window (GLFW) as it runs; headless: run --video");
-  AddCellOptions(command, &options->cell);
-  AddScenarioOptions(command, &options->scenario_file, &options->mode, /*allow_both=*/false);
-  AddBatchOptions(command, &options->batch);
+  AddScenarioCommandOptions(command, &options->scenario, /*allow_both=*/false);
   command->add_option("--window", options->size, "window size WxH")->capture_default_str();
   command
       ->add_option("--real-time-factor", options->viewer.real_time_factor,

@@ -4,17 +4,12 @@
 
 #include <string>
 
+#include "tests/twin/cell_config_error.h"
+
 namespace conchrc::twin {
 namespace {
 
-std::string ErrorOf(const std::string& yaml) {
-  try {
-    ParseCellConfig(yaml, "cell.yaml", "");
-  } catch (const CellConfigError& error) {
-    return error.what();
-  }
-  return "";
-}
+std::string ErrorOf(const std::string& yaml) { return testing::CellConfigErrorOf(yaml); }
 
 TEST(CellConfigTest, DefaultsWithoutAnyKey) {
   const CellConfig config = ParseCellConfig("{}", "cell.yaml", "");

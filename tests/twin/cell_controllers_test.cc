@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "tests/twin/cell_config_error.h"
 #include "twin/cell.h"
 
 namespace conchrc::twin {
@@ -22,14 +23,7 @@ constexpr char kLeftArm[] = R"(      baxter_left:
         finger_open: 0.02
 )";
 
-std::string ErrorOf(const std::string& yaml) {
-  try {
-    ParseCellConfig(yaml, "cell.yaml", "");
-  } catch (const CellConfigError& error) {
-    return error.what();
-  }
-  return "";
-}
+std::string ErrorOf(const std::string& yaml) { return testing::CellConfigErrorOf(yaml); }
 
 const Cell& ShippedCell() {
   static const Cell* cell = new Cell(Cell::Build(LoadCellConfig(DefaultCellPath())));
