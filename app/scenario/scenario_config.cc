@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include "twin/cell.h"
 #include "twin/yaml_reader.h"
@@ -15,6 +16,130 @@ namespace {
 std::string Resolve(const std::string& base_dir, const std::string& path) {
   if (path.empty() || std::filesystem::path(path).is_absolute() || base_dir.empty()) return path;
   return (std::filesystem::path(base_dir) / path).lexically_normal().string();
+}
+
+// Every scalar key of the scenario file (beside `mode` and the file paths), in reading order:
+// the parser and the manifest's copy (ToJson) both walk this one list, so they cannot drift.
+struct Key {
+  const char* section;  // "" for the top level
+  const char* name;
+  double ScenarioConfig::*number = nullptr;
+  int ScenarioConfig::*integer = nullptr;
+  std::string ScenarioConfig::*text = nullptr;
+  double low = 0.0, high = 0.0;  // the accepted range of a number or an integer
+};
+
+using C = ScenarioConfig;
+const Key kKeys[] = {
+    {.section = "",
+     .name = "control_period",
+     .number = &C::control_period,
+     .low = 0.001,
+     .high = 0.1},
+    {.section = "", .name = "max_time", .number = &C::max_time, .low = 1, .high = 1e6},
+    {.section = "", .name = "stall_time", .number = &C::stall_time, .low = 1, .high = 1e6},
+    {.section = "faults",
+     .name = "youbot_grasp_failure",
+     .number = &C::youbot_grasp_failure,
+     .low = 0,
+     .high = 1},
+    {.section = "faults", .name = "youbot_drop", .number = &C::youbot_drop, .low = 0, .high = 1},
+    {.section = "faults",
+     .name = "baxter_grasp_failure",
+     .number = &C::baxter_grasp_failure,
+     .low = 0,
+     .high = 1},
+    {.section = "faults",
+     .name = "sloppy_gesture",
+     .number = &C::sloppy_gesture,
+     .low = 0,
+     .high = 1},
+    {.section = "faults",
+     .name = "misclassification",
+     .number = &C::misclassification,
+     .low = 0,
+     .high = 1},
+    {.section = "gestures",
+     .name = "attempts",
+     .integer = &C::gesture_attempts,
+     .low = 1,
+     .high = 20},
+    {.section = "gestures",
+     .name = "recognition_window",
+     .number = &C::recognition_window,
+     .low = 0.1,
+     .high = 10},
+    {.section = "inspection", .name = "camera", .text = &C::inspection_camera},
+    {.section = "inspection", .name = "width", .integer = &C::view_width, .low = 16, .high = 4096},
+    {.section = "inspection",
+     .name = "height",
+     .integer = &C::view_height,
+     .low = 16,
+     .high = 4096},
+    {.section = "inspection", .name = "views", .integer = &C::views, .low = 1, .high = 36},
+    {.section = "inspection",
+     .name = "min_confidence",
+     .number = &C::min_confidence,
+     .low = 0,
+     .high = 1},
+    {.section = "operator",
+     .name = "reaction_median",
+     .number = &C::reaction_median,
+     .low = 0.05,
+     .high = 5},
+    {.section = "operator", .name = "walk_speed", .number = &C::walk_speed, .low = 0.3, .high = 2},
+    {.section = "operator", .name = "deviation", .number = &C::deviation, .low = 0, .high = 1},
+    {.section = "operator", .name = "pace", .number = &C::operator_pace, .low = 0.7, .high = 1.4},
+    {.section = "timing",
+     .name = "baxter_speed",
+     .number = &C::baxter_speed,
+     .low = 0.5,
+     .high = 1},
+    {.section = "timing",
+     .name = "youbot_speed",
+     .number = &C::youbot_speed,
+     .low = 0.5,
+     .high = 1},
+    {.section = "timing",
+     .name = "gripper_settle",
+     .number = &C::gripper_settle,
+     .low = 0,
+     .high = 2},
+    {.section = "timing", .name = "view_settle", .number = &C::view_settle, .low = 0.05, .high = 2},
+    {.section = "scene",
+     .name = "position_noise",
+     .number = &C::position_noise,
+     .low = 0,
+     .high = 0.1},
+    {.section = "scene",
+     .name = "orientation_noise",
+     .number = &C::orientation_noise,
+     .low = 0,
+     .high = 0.5},
+    {.section = "scene", .name = "dropout", .number = &C::dropout, .low = 0, .high = 1},
+    // at least 1 Hz; the physics rate bounds it from above (twin::SceneObserver checks)
+    {.section = "scene", .name = "rate", .number = &C::scene_rate, .low = 1, .high = 1000},
+    {.section = "scene", .name = "max_age", .number = &C::max_age, .low = 0.001, .high = 60},
+    {.section = "scene", .name = "max_wait", .number = &C::max_wait, .low = 0, .high = 600},
+};
+constexpr const char* kSections[] = {"faults",   "gestures", "inspection",
+                                     "operator", "timing",   "scene"};
+
+void ReadKey(const Key& key, twin::YamlReader& reader, ScenarioConfig* config) {
+  if (key.number) {
+    reader.ReadNumber(key.name, &(config->*key.number), key.low, key.high);
+  } else if (key.integer) {
+    reader.ReadInt(key.name, &(config->*key.integer), static_cast<int>(key.low),
+                   static_cast<int>(key.high));
+  } else {
+    reader.Read(key.name, &(config->*key.text));
+  }
+}
+
+nlohmann::json ValueOf(const Key& key, const ScenarioConfig& config) {
+  if (key.number) return config.*key.number;
+  if (key.integer) return config.*key.integer;
+  return config.*key.text;
 }
 
 void Parse(const YAML::Node& root, const std::string& source, const std::string& base_dir,
@@ -35,59 +160,17 @@ void Parse(const YAML::Node& root, const std::string& source, const std::string&
     reader.Read(key, &path);
     if (!path.empty()) *target = Resolve(base_dir, path);
   }
-  reader.ReadNumber("control_period", &config->control_period, 0.001, 0.1);
-  reader.ReadNumber("max_time", &config->max_time, 1, 1e6);
-  reader.ReadNumber("stall_time", &config->stall_time, 1, 1e6);
-  if (const YAML::Node faults = reader.Get("faults")) {
-    twin::YamlReader f(faults, source, "faults");
-    f.ReadNumber("youbot_grasp_failure", &config->youbot_grasp_failure, 0, 1);
-    f.ReadNumber("youbot_drop", &config->youbot_drop, 0, 1);
-    f.ReadNumber("baxter_grasp_failure", &config->baxter_grasp_failure, 0, 1);
-    f.ReadNumber("sloppy_gesture", &config->sloppy_gesture, 0, 1);
-    f.ReadNumber("misclassification", &config->misclassification, 0, 1);
-    f.Finish();
+  for (const Key& key : kKeys) {
+    if (*key.section == '\0') ReadKey(key, reader, config);
   }
-  if (const YAML::Node gestures = reader.Get("gestures")) {
-    twin::YamlReader g(gestures, source, "gestures");
-    g.ReadInt("attempts", &config->gesture_attempts, 1, 20);
-    g.ReadNumber("recognition_window", &config->recognition_window, 0.1, 10);
-    g.Finish();
-  }
-  if (const YAML::Node inspection = reader.Get("inspection")) {
-    twin::YamlReader i(inspection, source, "inspection");
-    i.Read("camera", &config->inspection_camera);
-    i.ReadInt("width", &config->view_width, 16, 4096);
-    i.ReadInt("height", &config->view_height, 16, 4096);
-    i.ReadInt("views", &config->views, 1, 36);
-    i.ReadNumber("min_confidence", &config->min_confidence, 0, 1);
-    i.Finish();
-  }
-  if (const YAML::Node human = reader.Get("operator")) {
-    twin::YamlReader o(human, source, "operator");
-    o.ReadNumber("reaction_median", &config->reaction_median, 0.05, 5);
-    o.ReadNumber("walk_speed", &config->walk_speed, 0.3, 2);
-    o.ReadNumber("deviation", &config->deviation, 0, 1);
-    o.ReadNumber("pace", &config->operator_pace, 0.7, 1.4);
-    o.Finish();
-  }
-  if (const YAML::Node timing = reader.Get("timing")) {
-    twin::YamlReader t(timing, source, "timing");
-    t.ReadNumber("baxter_speed", &config->baxter_speed, 0.5, 1);
-    t.ReadNumber("youbot_speed", &config->youbot_speed, 0.5, 1);
-    t.ReadNumber("gripper_settle", &config->gripper_settle, 0, 2);
-    t.ReadNumber("view_settle", &config->view_settle, 0.05, 2);
-    t.Finish();
-  }
-  if (const YAML::Node scene = reader.Get("scene")) {
-    twin::YamlReader s(scene, source, "scene");
-    s.ReadNumber("position_noise", &config->position_noise, 0, 0.1);
-    s.ReadNumber("orientation_noise", &config->orientation_noise, 0, 0.5);
-    s.ReadNumber("dropout", &config->dropout, 0, 1);
-    // at least 1 Hz; the physics rate bounds it from above (twin::SceneObserver checks)
-    s.ReadNumber("rate", &config->scene_rate, 1, 1000);
-    s.ReadNumber("max_age", &config->max_age, 0.001, 60);
-    s.ReadNumber("max_wait", &config->max_wait, 0, 600);
-    s.Finish();
+  for (const char* section : kSections) {
+    const YAML::Node node = reader.Get(section);
+    if (!node) continue;
+    twin::YamlReader section_reader(node, source, section);
+    for (const Key& key : kKeys) {
+      if (std::string_view(key.section) == section) ReadKey(key, section_reader, config);
+    }
+    section_reader.Finish();
   }
   reader.Finish();
 }
@@ -145,46 +228,14 @@ void ApplyScenarioOverride(ScenarioConfig* config, const std::string& assignment
 }
 
 nlohmann::json ToJson(const ScenarioConfig& c) {
-  return {{"source", c.source},
-          {"mode", report::ToString(c.mode)},
-          {"cell", c.cell},
-          {"graph", c.graph},
-          {"sequential_graph", c.sequential_graph},
-          {"har_models", c.har_models},
-          {"control_period", c.control_period},
-          {"max_time", c.max_time},
-          {"stall_time", c.stall_time},
-          {"faults",
-           {{"youbot_grasp_failure", c.youbot_grasp_failure},
-            {"youbot_drop", c.youbot_drop},
-            {"baxter_grasp_failure", c.baxter_grasp_failure},
-            {"sloppy_gesture", c.sloppy_gesture},
-            {"misclassification", c.misclassification}}},
-          {"gestures",
-           {{"attempts", c.gesture_attempts}, {"recognition_window", c.recognition_window}}},
-          {"inspection",
-           {{"camera", c.inspection_camera},
-            {"width", c.view_width},
-            {"height", c.view_height},
-            {"views", c.views},
-            {"min_confidence", c.min_confidence}}},
-          {"operator",
-           {{"reaction_median", c.reaction_median},
-            {"walk_speed", c.walk_speed},
-            {"deviation", c.deviation},
-            {"pace", c.operator_pace}}},
-          {"timing",
-           {{"baxter_speed", c.baxter_speed},
-            {"youbot_speed", c.youbot_speed},
-            {"gripper_settle", c.gripper_settle},
-            {"view_settle", c.view_settle}}},
-          {"scene",
-           {{"position_noise", c.position_noise},
-            {"orientation_noise", c.orientation_noise},
-            {"dropout", c.dropout},
-            {"rate", c.scene_rate},
-            {"max_age", c.max_age},
-            {"max_wait", c.max_wait}}}};
+  nlohmann::json json = {
+      {"source", c.source}, {"mode", report::ToString(c.mode)},       {"cell", c.cell},
+      {"graph", c.graph},   {"sequential_graph", c.sequential_graph}, {"har_models", c.har_models}};
+  for (const Key& key : kKeys) {
+    nlohmann::json& where = *key.section == '\0' ? json : json[key.section];
+    where[key.name] = ValueOf(key, c);
+  }
+  return json;
 }
 
 std::vector<report::PlanningMode> ModesFor(const std::string& option,
