@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "perception/gmr.h"
+#include "perception/invariant.h"
 #include "perception/output_file.h"
 
 namespace conchrc::perception {
@@ -24,12 +25,7 @@ constexpr int kMaxWindowSamples = 100000;
 
 constexpr int kFeatureDimension = 4;  // (t, x, y, z)
 
-void Demand(bool condition, const char* what) {
-  if (!condition) {
-    std::fprintf(stderr, "conchrc::perception: invariant failed: %s\n", what);
-    std::abort();
-  }
-}
+using internal::Demand;
 
 ExpectedCurve MakeCurve(const Gmm& gmm, int window, double rate) {
   std::vector<double> times(static_cast<std::size_t>(window));

@@ -3,7 +3,6 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <numbers>
@@ -12,15 +11,12 @@
 #include <stdexcept>
 #include <utility>
 
+#include "perception/invariant.h"
+
 namespace conchrc::perception {
 namespace {
 
-void Demand(bool condition, const char* what) {
-  if (!condition) {
-    std::fprintf(stderr, "conchrc::perception: invariant failed: %s\n", what);
-    std::abort();
-  }
-}
+using internal::Demand;
 
 // A uniform double in [0, 1) from the top 53 bits: the same sequence on every standard library.
 double Uniform(std::mt19937_64& rng) {

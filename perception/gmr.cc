@@ -1,19 +1,16 @@
 #include "perception/gmr.h"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <numbers>
+
+#include "perception/invariant.h"
 
 namespace conchrc::perception {
 
 GmrPoint Regress(const Gmm& gmm, double t) {
   const int d = gmm.dimension();
-  if (d < 2) {
-    std::fprintf(stderr, "conchrc::perception: invariant failed: GMR needs dimension >= 2\n");
-    std::abort();
-  }
+  internal::Demand(d >= 2, "GMR needs dimension >= 2");
   const Eigen::Index m = d - 1;
   const auto& comps = gmm.components();
   const auto k = comps.size();

@@ -5,6 +5,7 @@ conchrc_add_test(perception_tests
     # product defect detection
     qr_decoder_test.cc
     inspection_label_test.cc
+    invariant_test.cc
     defect_inspector_test.cc
     visual_defect_classifier_test.cc
     scene_perception_test.cc
