@@ -126,9 +126,18 @@ void RegisterMergeCommand(CLI::App& app) {
                                       " is one of the merged folders");
       }
     }
+    std::error_code error;
+    const bool existed = !options->out.empty() && fs::exists(options->out, error);
     const fs::path folder = report::PrepareRunFolder(options->out, options->force);
-    const report::Summary summary =
-        MergeRunFolders(sources, folder, json{{"merged_from", options->folders}});
+    report::Summary summary;
+    try {
+      summary = MergeRunFolders(sources, folder, json{{"merged_from", options->folders}});
+    } catch (...) {
+      // nothing half-written: a folder this merge made goes with it (issue 20: a bad source
+      // left an empty --out behind)
+      if (!existed) fs::remove_all(folder, error);
+      throw;
+    }
     std::cout << report::FormatTableOne(summary) << "merged " << summary.runs.size()
               << " run(s) into " << folder.string() << "\n";
   });

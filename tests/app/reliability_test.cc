@@ -288,6 +288,25 @@ TEST(BatchSignals, StalledChildrenAreMergedAndTheBatchExitsThree) {
 }
 
 // Duplicate keys in a scenario file (the first won silently).
+// A merge that fails on a bad source leaves no --out folder of its own making behind, and an
+// --out that was there before is kept.
+TEST(ConchrcMerge, ABadSourceLeavesNoOutFolderBehind) {
+  TempFolder temp;
+  fs::create_directories(temp / "source");
+  std::ofstream(temp / "source" / "manifest.json") << "{\"format\": 1e400}\n";
+  const Outcome outcome = Conchrc(
+      {"merge", (temp / "source").string(), "--out", (temp / "merged").string()}, temp / "log");
+  EXPECT_EQ(outcome.code, kExitBadInput) << outcome.output;
+  EXPECT_NE(outcome.output.find("manifest.json"), std::string::npos) << outcome.output;
+  EXPECT_FALSE(fs::exists(temp / "merged"));
+  fs::create_directories(temp / "kept");
+  EXPECT_EQ(Conchrc({"merge", (temp / "source").string(), "--out", (temp / "kept").string()},
+                    temp / "log2")
+                .code,
+            kExitBadInput);
+  EXPECT_TRUE(fs::is_directory(temp / "kept"));
+}
+
 TEST(ConchrcRun, DuplicateScenarioKeysAreAnError) {
   TempFolder temp;
   std::ofstream(temp / "dup.yaml") << "max_time: 5\nmax_time: 6\n";
