@@ -19,7 +19,10 @@ TEST(Generator, TableAssemblyHasTheOriginalShape) {
     EXPECT_EQ(model.nodes().size(), static_cast<std::size_t>(3 + 3 * legs));
     EXPECT_EQ(model.arcs().size(), static_cast<std::size_t>(2 + 5 * legs));
     EXPECT_EQ(model.node(model.graph(model.top()).root).name, "Table_FinalPose");
-    for (const NodeSpec& node : TableAssembly(legs).graphs[0].nodes) EXPECT_EQ(node.cost, 0.0);
+    // a named spec: a range-for over TableAssembly(legs).graphs[0].nodes read a destroyed
+    // temporary (the temporary's life is not extended through operator[]; found by ASan)
+    const ModelSpec spec = TableAssembly(legs);
+    for (const NodeSpec& node : spec.graphs[0].nodes) EXPECT_EQ(node.cost, 0.0);
     EXPECT_EQ(Engine(std::make_shared<const Model>(model)).remaining_cost(), legs + 2.0);
   }
   const Model nine = BuildModel(TableAssembly(9));
