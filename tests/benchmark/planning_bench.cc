@@ -140,6 +140,19 @@ void BM_LazyEngine(benchmark::State& state) {
                  " nodes=" + std::to_string(model->nodes().size()));
 }
 
+// Times `script` applied to a copy of `start` (the copy untimed), as a per-event counter.
+void TimeScript(benchmark::State& state, const Engine& start, const Script& script) {
+  for (auto _ : state) {
+    state.PauseTiming();
+    Engine e = start;
+    state.ResumeTiming();
+    for (const Step& s : script.events) Apply(e, s);
+  }
+  state.counters["per_event"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * script.events.size()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 // Third argument: 1 = lazy costs (EngineOptions::lazy_costs), 0 = eager propagation. Each
 // iteration applies the whole script to a fresh copy of the start (the copy untimed);
 // `per_event` is the time per event.
@@ -155,15 +168,7 @@ void BM_Event(benchmark::State& state) {
     state.SkipWithError("no events");
     return;
   }
-  for (auto _ : state) {
-    state.PauseTiming();
-    Engine e = start;
-    state.ResumeTiming();
-    for (const Step& s : script.events) Apply(e, s);
-  }
-  state.counters["per_event"] =
-      benchmark::Counter(static_cast<double>(state.iterations() * script.events.size()),
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  TimeScript(state, start, script);
   state.SetLabel(std::string(kShapeNames[shape]) + (lazy ? " lazy" : " eager") +
                  " nodes=" + std::to_string(model->nodes().size()) +
                  " script=" + std::to_string(script.events.size()));
@@ -202,15 +207,7 @@ void BM_DeepEvent(benchmark::State& state) {
     state.SkipWithError("the bottom layer was not reached");
     return;
   }
-  for (auto _ : state) {
-    state.PauseTiming();
-    Engine e = start;
-    state.ResumeTiming();
-    for (const Step& s : script.events) Apply(e, s);
-  }
-  state.counters["per_event"] =
-      benchmark::Counter(static_cast<double>(state.iterations() * script.events.size()),
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  TimeScript(state, start, script);
   state.counters["layers_above"] = static_cast<double>(model->graph(bottom).depth);
   state.SetLabel(std::string("deep, events in the bottom layer") + (lazy ? " lazy" : " eager") +
                  " nodes=" + std::to_string(model->nodes().size()) +
