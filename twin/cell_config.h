@@ -43,6 +43,10 @@ struct ControllerChainConfig {
   double finger_closed = 0.0;
   // The base only: the body its joints move.
   std::string body;
+  // The file's line (1-based) of each name, by its key below the chain ("joints[1]", "site",
+  // "fingers[0]", "body", ...): the names are checked against the model at Cell::Build, after the
+  // YAML is gone, and a name the model lacks is reported at its line.
+  std::map<std::string, int> lines;
 };
 
 struct RobotConfig {

@@ -13,13 +13,40 @@ std::string ChainKey(std::size_t robot, control::Agent agent) {
   return "robots[" + std::to_string(robot) + "].controllers." + std::string(ToString(agent));
 }
 
-// Throws naming `key` when `name` is not an object of `type` in `model`.
-void Require(const CellConfig& config, const mjModel& model, mjtObj type, const std::string& name,
-             const std::string& key, const char* what) {
-  if (mj_name2id(&model, type, name.c_str()) < 0) {
-    throw CellConfigError(config.source + ": " + key + ": no " + what + " '" + name +
-                          "' in the cell's model");
+// "key[i]" (built by appending: GCC 12 warns falsely of overlapping copies in `"[" + ...`)
+std::string Indexed(const std::string& key, std::size_t i) {
+  std::string indexed = key;
+  indexed += '[';
+  indexed += std::to_string(i);
+  indexed += ']';
+  return indexed;
+}
+
+// Remembers the line of each name below `chain_node` (a chain's mapping) in `chain->lines`.
+void RecordLines(const YAML::Node& chain_node, ControllerChainConfig* chain) {
+  for (const auto& entry : chain_node) {
+    const std::string key = entry.first.Scalar();
+    if (entry.second.IsSequence()) {
+      for (std::size_t i = 0; i < entry.second.size(); ++i) {
+        chain->lines[Indexed(key, i)] = entry.second[i].Mark().line + 1;
+      }
+    } else {
+      chain->lines[key] = entry.second.Mark().line + 1;
+    }
   }
+}
+
+// Throws naming the file, line and `key` (below the chain at `chain_key`) when `name` is not an
+// object of `type` in `model`.
+void Require(const CellConfig& config, const ControllerChainConfig& chain, const mjModel& model,
+             mjtObj type, const std::string& name, const std::string& chain_key,
+             const std::string& key, const char* what) {
+  if (mj_name2id(&model, type, name.c_str()) >= 0) return;
+  const auto line = chain.lines.find(key);
+  const std::string at =
+      line == chain.lines.end() ? std::string() : ":" + std::to_string(line->second);
+  throw CellConfigError(config.source + at + ": " + chain_key + "." + key + ": no " + what + " '" +
+                        name + "' in the cell's model");
 }
 
 }  // namespace
@@ -60,6 +87,7 @@ void ParseControllers(const YAML::Node& node, const std::string& source, const s
       }
     }
     reader.Finish();
+    RecordLines(entry.second, &chain);
     chains->push_back(std::move(chain));
   }
 }
@@ -87,20 +115,20 @@ control::ControllerNames ResolveControllerNames(const CellConfig& config, const 
     for (const ControllerChainConfig& chain : config.robots[r].controllers) {
       const std::string key = ChainKey(r, chain.agent);
       for (std::size_t j = 0; j < chain.joints.size(); ++j) {
-        Require(config, model, mjOBJ_ACTUATOR, chain.joints[j],
-                key + ".joints[" + std::to_string(j) + "]", "joint servo");
+        Require(config, chain, model, mjOBJ_ACTUATOR, chain.joints[j], key, Indexed("joints", j),
+                "joint servo");
       }
       if (IsBase(chain.agent)) {
-        Require(config, model, mjOBJ_BODY, chain.body, key + ".body", "body");
+        Require(config, chain, model, mjOBJ_BODY, chain.body, key, "body", "body");
         names.youbot_base = {chain.joints, chain.body};
         continue;
       }
-      Require(config, model, mjOBJ_SITE, chain.site, key + ".site", "site");
+      Require(config, chain, model, mjOBJ_SITE, chain.site, key, "site", "site");
       for (std::size_t f = 0; f < 2; ++f) {
-        Require(config, model, mjOBJ_ACTUATOR, chain.fingers[f],
-                key + ".fingers[" + std::to_string(f) + "]", "finger servo");
-        Require(config, model, mjOBJ_BODY, chain.finger_bodies[f],
-                key + ".finger_bodies[" + std::to_string(f) + "]", "body");
+        Require(config, chain, model, mjOBJ_ACTUATOR, chain.fingers[f], key, Indexed("fingers", f),
+                "finger servo");
+        Require(config, chain, model, mjOBJ_BODY, chain.finger_bodies[f], key,
+                Indexed("finger_bodies", f), "body");
       }
       control::ArmNames arm{chain.joints,        chain.site,        chain.fingers,
                             chain.finger_bodies, chain.finger_open, chain.finger_closed};

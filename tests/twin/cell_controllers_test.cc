@@ -102,7 +102,7 @@ TEST(CellControllersTest, NamesTheModelLacksAreRefused) {
   ASSERT_FALSE(config.robots.at(0).controllers.empty());
   config.robots[0].controllers[0].joints[1] = "left_elbow";
   const std::string joint = ResolveErrorOf(config);
-  EXPECT_NE(joint.find("inspection_cell.yaml: robots[0].controllers.baxter_left.joints[1]: no "
+  EXPECT_NE(joint.find(": robots[0].controllers.baxter_left.joints[1]: no "
                        "joint servo 'left_elbow'"),
             std::string::npos)
       << joint;
@@ -110,6 +110,23 @@ TEST(CellControllersTest, NamesTheModelLacksAreRefused) {
   config.robots[0].controllers[0].site = "left_gripper";  // a body, not a site
   EXPECT_NE(ResolveErrorOf(config).find("baxter_left.site: no site 'left_gripper'"),
             std::string::npos);
+}
+
+// The names are checked at Cell::Build, after the YAML is gone: the chain keeps each name's line.
+TEST(CellControllersTest, ANameTheModelLacksIsReportedAtItsLine) {
+  const CellConfig config = ParseCellConfig(Robot(R"(      baxter_left:
+        joints: [left_s0, left_s1, left_e0, left_e1, left_w0, left_w1, left_w2]
+        site: left_gripper_site
+        fingers: [left_gripper_l_finger_joint, left_gripper_r_finger_joint]
+        finger_bodies:
+          - left_gripper_l_finger
+          - no_such_finger
+        finger_open: 0.02
+)"),
+                                            "cell.yaml", "");
+  EXPECT_EQ(ResolveErrorOf(config),
+            "cell.yaml:11: robots[0].controllers.baxter_left.finger_bodies[1]: no body "
+            "'no_such_finger' in the cell's model");
 }
 
 }  // namespace
