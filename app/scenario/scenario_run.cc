@@ -198,7 +198,7 @@ class ScenarioRun {
     }
     if (json loop = loop_.Summary(); !loop.is_null()) Event("loop", std::move(loop));
     Event("scene_perception", scene_->Summary());
-    AuditObjects(cell_, *loop_.data(), event_fn_);
+    AuditObjects(cell_, loop_.model(), *loop_.data(), event_fn_);
     outcome.status = outcome.completed ? "completed" : interrupted ? "interrupted" : "stalled";
     outcome.total = loop_.time();
     outcome.steps = loop_.steps();

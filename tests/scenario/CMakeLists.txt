@@ -4,4 +4,5 @@ conchrc_add_test(scenario_tests
     scenario_test.cc
     action_table_test.cc
     operator_timing_test.cc
+    run_audit_test.cc
   LIBS conchrc::scenario)
