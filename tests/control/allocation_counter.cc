@@ -2,9 +2,20 @@
 
 #include <atomic>
 #include <cstddef>
+#include <cstdio>
 #include <cstdlib>
 #include <new>
 
+namespace {
+
+// plain atomics: no constructors run before main, no thread_local (malloc may run during TLS
+// set-up)
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_count{0};
+
+}  // namespace
+
+#if !CONCHRC_ALLOCATION_COUNTER_OFF
 extern "C" {
 void* __libc_malloc(size_t size);
 void* __libc_calloc(size_t count, size_t size);
@@ -14,11 +25,6 @@ void __libc_free(void* pointer);
 }
 
 namespace {
-
-// plain atomics: no constructors run before main, no thread_local (malloc may run during TLS
-// set-up)
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_count{0};
 
 inline void Note() {
   if (g_counting.load(std::memory_order_relaxed)) g_count.fetch_add(1, std::memory_order_relaxed);
@@ -95,10 +101,18 @@ void operator delete(void* pointer, std::align_val_t) noexcept { __libc_free(poi
 void operator delete[](void* pointer, std::align_val_t) noexcept { __libc_free(pointer); }
 void operator delete(void* pointer, size_t, std::align_val_t) noexcept { __libc_free(pointer); }
 void operator delete[](void* pointer, size_t, std::align_val_t) noexcept { __libc_free(pointer); }
+#endif  // !CONCHRC_ALLOCATION_COUNTER_OFF
 
 namespace conchrc::control::testing {
 
 ScopedAllocationCounter::ScopedAllocationCounter() {
+  if (!kCountsAllocations) {
+    std::fputs(
+        "ScopedAllocationCounter: allocation counting is compiled out in a sanitizer build "
+        "(the test must start with CONCHRC_SKIP_WITHOUT_ALLOCATION_COUNTER())\n",
+        stderr);
+    std::abort();
+  }
   g_count.store(0);
   g_counting.store(true);
 }

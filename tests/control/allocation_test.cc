@@ -24,6 +24,7 @@ using AllocationTest = conchrc::testing::MujocoTest;
 using testing::ScopedAllocationCounter;
 
 TEST_F(AllocationTest, CounterSeesAllocations) {
+  CONCHRC_SKIP_WITHOUT_ALLOCATION_COUNTER();
   ScopedAllocationCounter counter;
   // volatile pointers: the compiler may not elide an allocation whose address is observed
   int* volatile p = new int(3);
@@ -34,6 +35,7 @@ TEST_F(AllocationTest, CounterSeesAllocations) {
 }
 
 TEST_F(AllocationTest, ArmControlLoopDoesNotAllocate) {
+  CONCHRC_SKIP_WITHOUT_ALLOCATION_COUNTER();
   auto model = twin::LoadModelFromString(control::testing::kBaxterArmMjcf);
   auto data = twin::MakeData(*model, 0);
   ControllerManager manager(*model, 0.004);
@@ -59,6 +61,7 @@ TEST_F(AllocationTest, ArmControlLoopDoesNotAllocate) {
 }
 
 TEST_F(AllocationTest, BaseAndGripperLoopsDoNotAllocate) {
+  CONCHRC_SKIP_WITHOUT_ALLOCATION_COUNTER();
   auto base_model = twin::LoadModelFromString(control::testing::kBaseMjcf);
   auto base_data = twin::MakeData(*base_model);
   ControllerManager base_manager(*base_model, 0.004);
@@ -98,6 +101,7 @@ TEST_F(AllocationTest, BaseAndGripperLoopsDoNotAllocate) {
 // at once: no allocation in 2 s of simulated time, pose goals (with their inverse kinematics),
 // a joint goal and a base goal included.
 TEST_F(AllocationTest, CellArmsAndBaseMovingTogetherDoNotAllocate) {
+  CONCHRC_SKIP_WITHOUT_ALLOCATION_COUNTER();
   const twin::Cell& cell = testing::SharedCell(0.02);
   twin::PhysicsLoop loop(cell);
   const mjModel& model = loop.model();

@@ -362,6 +362,7 @@ TEST_F(PredictorTest, HoldOnAndStopAreImmediateAndRejectedRequestsAreNotAccepted
 
 // The planner may call Predict in its inner loop: after the first call nothing is allocated.
 TEST_F(PredictorTest, PredictDoesNotAllocate) {
+  CONCHRC_SKIP_WITHOUT_ALLOCATION_COUNTER();
   Twin twin(SharedCell(0.02));
   twin.PlaceObject(0, TableSpot(twin.cell));
   Predictor predictor(*twin.model, *twin.loop.data(), ConfigFor(twin.cell));
@@ -396,6 +397,7 @@ TEST_F(PredictorTest, PredictDoesNotAllocate) {
 }
 
 TEST_F(PredictorTest, ExecutionLoopDoesNotAllocate) {
+  CONCHRC_SKIP_WITHOUT_ALLOCATION_COUNTER();
   Twin twin(SharedCell(0.02));
   twin.PlaceObject(0, TableSpot(twin.cell));
   int views = 0;

@@ -480,6 +480,7 @@ TEST_F(OperatorModelTest, OneSeedGivesIdenticalSamples) {
 }
 
 TEST_F(OperatorModelTest, OperatorLoopDoesNotAllocate) {
+  CONCHRC_SKIP_WITHOUT_ALLOCATION_COUNTER();
   ImuSampler imu(cell_->model(), {}, loop_->time());
   OperatorRequest walk;
   walk.behaviour = Behaviour::kWalk;
