@@ -19,6 +19,7 @@ kind="${1:-asan}"
 shift || true
 jobs="${CONCHRC_SANITIZE_JOBS:-2}"
 nice_level="${CONCHRC_NICE:-10}"
+test_env=()
 
 case "$kind" in
   asan)
@@ -32,6 +33,16 @@ case "$kind" in
     export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
     export LSAN_OPTIONS="suppressions=$root/scripts/sanitize-lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
+    export ASAN_SYMBOLIZER_PATH="${ASAN_SYMBOLIZER_PATH:-/usr/bin/llvm-symbolizer}"
+    # Mesa's software driver stays loaded to the end: libEGL unloads it at eglTerminate while
+    # heap blocks are still reachable only from its globals, and LeakSanitizer then reports
+    # them as leaks of an "<unknown module>" that no suppression can name (56-byte blocks
+    # calloc'd by llvmpipe, seen in VideoWriterTest). Resident, the blocks stay reachable.
+    # (For the tests only, not the compiler.)
+    mesa_driver=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
+    if [[ -f "$mesa_driver" ]]; then
+      test_env+=("LD_PRELOAD=$mesa_driver${LD_PRELOAD:+:$LD_PRELOAD}")
+    fi
     ;;
   tsan)
     bash "$root/scripts/install-deps.sh"
@@ -59,5 +70,5 @@ if [[ -n "${CONCHRC_SANITIZE_TARGETS:-}" ]]; then
   targets=(--target "${names[@]}")
 fi
 nice -n "$nice_level" cmake --build "$build_dir" --parallel "$jobs" "${targets[@]}"
-nice -n "$nice_level" ctest --test-dir "$build_dir" --output-on-failure --parallel "$jobs" \
+env "${test_env[@]}" nice -n "$nice_level" ctest --test-dir "$build_dir" --output-on-failure --parallel "$jobs" \
   --timeout 3600 "$@"
