@@ -51,7 +51,6 @@ target_link_libraries(conchrc PRIVATE conchrc::report)
 # twin; a library so that tests/scenario can run it end to end.
 add_library(conchrc_scenario
   scenario/scenario_config.cc
-  scenario/cell_places.cc
   scenario/execution_adapter.cc
   scenario/predicted_costs.cc
   scenario/planning_costs.cc

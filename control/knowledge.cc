@@ -1,6 +1,6 @@
 #include "control/knowledge.h"
 
-#include <numbers>
+#include <cmath>
 #include <stdexcept>
 
 namespace conchrc::control {
@@ -19,7 +19,7 @@ Eigen::Vector3d Vec(const mjtNum* p) { return {p[0], p[1], p[2]}; }
 
 }  // namespace
 
-KnowledgeBase DefaultKnowledge(const mjModel& model, const mjData& data,
+KnowledgeBase DefaultKnowledge(const mjModel& model, const mjData& data, const RobotPlaces& places,
                                const KnowledgeNames& names) {
   KnowledgeBase kb;
   for (int i = 0; i < kMaxObjects; ++i) {
@@ -51,17 +51,12 @@ KnowledgeBase DefaultKnowledge(const mjModel& model, const mjData& data,
   kb.inspection_point = Vec(data.cam_xpos + 3 * camera) + kPresentingDistance * view;
   kb.inspection_view = view.normalized();
   kb.inspection_right = Eigen::Vector3d(cam[0], cam[3], cam[6]).normalized();
-  // Tuned for the inspection cell (Baxter at the origin facing +x, table at x 0.85): in front
-  // of Baxter's chest, reachable by both arms (the right presents from above, the left takes
-  // from its side).
-  kb.handover_point = Eigen::Vector3d(0.72, 0.05, 1.0);
+  kb.handover_point = places.arm_handover;
   kb.operator_hand = Vec(data.site_xpos + 3 * hand);
-  // towards the operator (standing at x 1.45) at the edge of the right arm's reach
-  kb.operator_handback_point = Eigen::Vector3d(0.95, -0.15, 1.0);
-  // the youBot beside the operator, facing them (-y), arm up in the candle pose
-  kb.youbot_handover_spot = {1.45, 0.85, -std::numbers::pi / 2};
-  kb.youbot_carry_joints = {2.96706, 1.13446, -2.54818, 1.78896, 2.92343};
-  kb.youbot_handover_joints = {2.96706, 1.13446, -2.54818, 1.78896, 2.92343};
+  kb.operator_handback_point = places.operator_handback;
+  kb.youbot_handover_spot = places.youbot_handover_spot;
+  kb.youbot_carry_joints = places.youbot_carry_joints;
+  kb.youbot_handover_joints = places.youbot_handover_joints;
   return kb;
 }
 

@@ -79,6 +79,20 @@ struct KnowledgeBase {
   std::array<double, 5> youbot_handover_joints{};
 };
 
+// The places tuned for a cell's layout that the model does not mark (the cell description gives
+// them: twin::Cell::places()). World frame, as in the file comment.
+struct RobotPlaces {
+  // Where Baxter's right arm presents an object to the left arm.
+  Eigen::Vector3d arm_handover = Eigen::Vector3d::Zero();
+  // Where the right arm offers an object back to the operator.
+  Eigen::Vector3d operator_handback = Eigen::Vector3d::Zero();
+  // The youBot's base pose at the hand-over to the operator, and its arm's carry and hand-over
+  // configurations (arm_joint_1..5, rad).
+  PlanarPose youbot_handover_spot;
+  std::array<double, 5> youbot_carry_joints{};
+  std::array<double, 5> youbot_handover_joints{};
+};
+
 // Names the defaults are read from (the cell's sites, cameras and bodies).
 struct KnowledgeNames {
   std::string faulty_box_drop_site = "faulty_box_drop";
@@ -90,10 +104,10 @@ struct KnowledgeNames {
 
 // A knowledge base with the cell's layout: objects at their present positions in `data`, the
 // box drop points from the drop sites, the inspection point kPresentingDistance along the
-// inspection camera's view axis, the hand-over and hand-back points and the youBot's spot and arm
-// configurations (fixed values tuned for the inspection cell, documented in knowledge.cc). Throws
-// std::invalid_argument naming a missing site or camera. Allocates: call between steps.
-KnowledgeBase DefaultKnowledge(const mjModel& model, const mjData& data,
+// inspection camera's view axis, and the hand-over and hand-back points and the youBot's spot and
+// arm configurations from `places`. Throws std::invalid_argument naming a missing site or camera.
+// Allocates: call between steps.
+KnowledgeBase DefaultKnowledge(const mjModel& model, const mjData& data, const RobotPlaces& places,
                                const KnowledgeNames& names = {});
 
 // Refreshes the positions of the known objects from `data` (the twin's scene perception is

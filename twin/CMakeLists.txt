@@ -15,6 +15,7 @@ add_library(conchrc_twin
   urdf_to_mjcf.cc
   cell_config.cc
   cell_controllers.cc
+  cell_places.cc
   operator_body.cc
   cell_assembly.cc
   cell.cc

@@ -15,6 +15,7 @@
 
 #include "control/execution_config.h"
 #include "twin/cell_config.h"
+#include "twin/cell_places.h"
 #include "twin/mujoco_handles.h"
 
 namespace conchrc::twin {
@@ -74,6 +75,9 @@ class Cell {
   // What each robot agent's controllers drive, from the cell file's robots[i].controllers,
   // checked against the model at Build (twin/cell_controllers.h).
   const control::ControllerNames& controller_names() const { return controller_names_; }
+  // Where the robots and the operator meet and objects are put, from the cell file's `places:`
+  // (twin/cell_places.h). Throws CellConfigError naming the file if it has none.
+  CellPlaces places() const { return ResolvePlaces(config_); }
   const CellRobot& robot(const std::string& name) const;  // throws std::out_of_range
   const std::vector<CellObject>& objects() const { return objects_; }
   const std::vector<CellWeld>& welds() const { return welds_; }

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "twin/cell_controllers.h"
+#include "twin/cell_places.h"
 #include "twin/yaml_reader.h"
 
 namespace conchrc::twin {
@@ -242,6 +243,9 @@ CellConfig ParseCellConfig(const std::string& yaml_text, const std::string& sour
   }
   if (const YAML::Node objects = reader.Get("objects")) {
     ParseObjects(objects, source, &config.objects);
+  }
+  if (const YAML::Node places = reader.Get("places")) {
+    ParsePlaces(places, source, &config.places.emplace());
   }
   if (const YAML::Node render = reader.Get("render")) {
     YamlReader render_reader(render, source, "render");

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -109,6 +110,31 @@ struct OperatorConfig {
   double height = 1.75;                      // body height [m], 1.4 .. 2.1
 };
 
+// The cell file's `places:`: where the robots and the operator meet and where objects are put,
+// tuned for the cell's layout (twin/cell_places.h resolves them into world places). Offsets "from
+// the operator" are along world axes from the operator's standing place, so these places follow
+// `operator.position`. Every key is required: no place is written in the code.
+struct PlacesConfig {
+  // Baxter's right arm presents an object to the left arm here (world) [m].
+  Eigen::Vector3d arm_handover = Eigen::Vector3d::Zero();
+  // The youBot arm's joint positions (arm_joint_1..5) while carrying and at the hand-over [rad].
+  Eigen::Matrix<double, 5, 1> youbot_carry_joints = Eigen::Matrix<double, 5, 1>::Zero();
+  Eigen::Matrix<double, 5, 1> youbot_handover_joints = Eigen::Matrix<double, 5, 1>::Zero();
+  // (dx, dy) from the operator [m] and the world yaw [rad] of the youBot's base at the hand-over,
+  // and of the operator when taking from it.
+  Eigen::Vector3d youbot_handover_from_operator = Eigen::Vector3d::Zero();
+  Eigen::Vector3d operator_at_youbot_from_operator = Eigen::Vector3d::Zero();
+  // Objects are put down this far short of the table's centre line (towards Baxter) [m], at
+  // these world y, alternating, and at the spare y when a recovery left both occupied.
+  double table_setback = 0.0;
+  Eigen::Vector2d table_spots_y = Eigen::Vector2d::Zero();
+  double spare_table_spot_y = 0.0;
+  // Baxter's right gripper offers an object back to the operator over the table spots' x, this
+  // far along world y from the operator and this high above the table top [m].
+  double hand_back_from_operator_y = 0.0;
+  double hand_back_above_table = 0.0;
+};
+
 struct CellConfig {
   std::string source;       // the file it came from ("<defaults>" if none)
   std::string base_dir;     // folder against which relative paths resolve
@@ -122,7 +148,8 @@ struct CellConfig {
   OperatorConfig human;
   std::vector<CameraConfig> cameras;
   ObjectsConfig objects;
-  int offscreen_width = 1280;  // MuJoCo offscreen buffer [px], 16 .. 4096
+  std::optional<PlacesConfig> places;  // the file's `places:` (none: Cell::places() refuses)
+  int offscreen_width = 1280;          // MuJoCo offscreen buffer [px], 16 .. 4096
   int offscreen_height = 960;
 };
 

@@ -221,13 +221,8 @@ class ExecutionAgents : public RobotAgents {
     control::KnowledgeBase& knowledge = manager_->knowledge();
     // The cell's layout. Its object and box poses are the exact initial ones, but no action is
     // grounded in them: SceneFeed::Stale holds an action until the scene has observed them.
-    knowledge = control::DefaultKnowledge(loop.model(), *loop.data());
+    knowledge = control::DefaultKnowledge(loop.model(), *loop.data(), loop.cell().places().robots);
     knowledge.object_tags = twin::TagTextureSpec{}.tags;  // as the cell printed them
-    // the places that depend on where the cell file puts the operator
-    const CellPlaces places = MakeCellPlaces(loop.cell());
-    knowledge.youbot_handover_spot = {places.youbot_handover.x(), places.youbot_handover.y(),
-                                      places.youbot_handover.z()};
-    knowledge.operator_handback_point = places.baxter_hand_back;
     hand_site_ = mj_name2id(&loop.model(), mjOBJ_SITE, "operator_right_hand_site");
     // the scenario's answer ("no more views") ends the inspection at that view
     manager_->SetViewCallback([this](const control::InspectionView& view) {

@@ -103,23 +103,6 @@ class SceneFeed {
 std::unique_ptr<RobotAgents> MakeRobotAgents(ScenarioLoop& loop, const ScenarioConfig& config,
                                              std::mt19937_64& faults, SceneFeed& scene);
 
-// Where the operator stands and where objects go, shared by the robots and the operator.
-struct CellPlaces {
-  Eigen::Vector3d operator_base;       // (x, y, yaw): the operator's standing place
-  Eigen::Vector3d operator_at_youbot;  // (x, y, yaw): where the operator takes from the youBot
-  Eigen::Vector3d youbot_handover;     // (x, y, yaw): the youBot's base at the hand-over
-  Eigen::Vector3d table_spot(int object) const;  // object centre on the table, world [m]
-  // a third spot, further to Baxter's right, for when a recovery left both others occupied
-  Eigen::Vector3d spare_table_spot() const;
-  Eigen::Vector3d faulty_box_top;  // top centre of the faulty box [m]
-  Eigen::Vector3d non_faulty_box_top;
-  Eigen::Vector3d baxter_hand_back;  // where Baxter's right gripper presents an na object
-  double table_top = 0.75;
-  double table_spot_x = 0.9;  // where objects are put down on the table, world x [m]
-  double object_height = 0.1;
-};
-CellPlaces MakeCellPlaces(const twin::Cell& cell);
-
 }  // namespace conchrc::app
 
 #endif  // CONCHRC_APP_SCENARIO_EXECUTION_ADAPTER_H_

@@ -25,7 +25,7 @@ SimulatedOperator::SimulatedOperator(ScenarioLoop& loop, const ScenarioConfig& c
     : loop_(loop),
       cell_(loop.cell()),
       config_(config),
-      places_(MakeCellPlaces(loop.cell())),
+      places_(loop.cell().places()),
       body_rng_(body),
       judgement_rng_(judgement),
       event_(std::move(event)),

@@ -22,6 +22,7 @@
 #include "app/scenario/scenario_config.h"
 #include "app/scenario/scenario_loop.h"
 #include "perception/gesture_classifier.h"
+#include "twin/cell_places.h"
 #include "twin/imu_sampler.h"
 #include "twin/operator_model.h"
 
@@ -74,7 +75,7 @@ class SimulatedOperator final : public OperatorAgent {
   ScenarioLoop& loop_;
   const twin::Cell& cell_;
   const ScenarioConfig& config_;
-  CellPlaces places_;
+  twin::CellPlaces places_;
   std::mt19937_64& body_rng_;
   std::mt19937_64& judgement_rng_;
   EventFn event_;

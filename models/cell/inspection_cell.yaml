@@ -113,6 +113,33 @@ objects:
   min_separation: 0.25
   surface: tag             # tag: QR tags carry the label; visual: rendered defects (FAULTY) or none
 
+# Where the robots and the operator meet and where objects are put, tuned for this layout (world
+# frame, m, rad). Offsets "from the operator" are along world axes from operator.position, so
+# these places follow the operator. Every key is required.
+places:
+  # Baxter's right arm presents an object to the left arm in front of its chest, where both arms
+  # reach (the right presents from above, the left takes from its side).
+  arm_handover: [0.72, 0.05, 1.0]
+  # The youBot arm (arm_joint_1..5) up in the candle pose, carrying and handing over.
+  youbot_carry_joints: [2.96706, 1.13446, -2.54818, 1.78896, 2.92343]
+  youbot_handover_joints: [2.96706, 1.13446, -2.54818, 1.78896, 2.92343]
+  # [dx, dy, yaw]. The youBot stops beside the table on the operator's left (seen from Baxter:
+  # +y), facing -y, its arm towards the operator: its gripper (about 0.2 m ahead of the base's
+  # centre in the candle pose) ends up in line with the operator's right shoulder (0.19 m to the
+  # right of the body's centre) and 0.3 m in front of them. The operator turns left to take it.
+  youbot_handover_from_operator: [0.19, 0.9, -1.5707963267948966]
+  operator_at_youbot_from_operator: [0.0, 0.40, 1.5707963267948966]
+  # Objects go down 5 cm short of the table's centre line: Baxter's right arm grasps top-down up
+  # to about x 0.8 (measured: x 0.85 at y -0.06 is out of reach), the operator leans over from
+  # the other side. Two spots, alternating, and a spare further to Baxter's right.
+  table_setback: 0.05
+  table_spots_y: [0.0, -0.12]
+  spare_table_spot_y: -0.24
+  # Baxter's right gripper holds an object it cannot assess up over the table, towards the
+  # operator's right hand (0.19 m to the right of their centre: +y when facing Baxter).
+  hand_back_from_operator_y: 0.05
+  hand_back_above_table: 0.25
+
 render:
   offscreen_width: 1280
   offscreen_height: 960

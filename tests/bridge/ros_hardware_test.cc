@@ -72,7 +72,7 @@ struct Rig {
     execution.names = cell.controller_names();
     manager = std::make_unique<control::ExecutionManager>(std::move(execution), model.get(), *data,
                                                           &controllers, &random);
-    manager->knowledge() = control::DefaultKnowledge(*model, *data);
+    manager->knowledge() = control::DefaultKnowledge(*model, *data, cell.places().robots);
     hardware = std::make_unique<RosHardware>(node, config, dry_run);
     mirror = std::make_unique<control::MirrorHardware>(
         *model, *data, MirrorConfigFromBridge(config, cell.controller_names(), *model),

@@ -50,7 +50,7 @@ struct Twin {
     model = loop.mutable_model();
     manager = std::make_unique<ExecutionManager>(std::move(config), model, *loop.data(),
                                                  &loop.controllers(), &random);
-    manager->knowledge() = DefaultKnowledge(*model, *loop.data());
+    manager->knowledge() = DefaultKnowledge(*model, *loop.data(), c.places().robots);
     for (const twin::CellRobot& robot : cell.robots()) {
       for (size_t j = 0; j < robot.joints.size(); ++j) {
         const char* name = mj_id2name(model, mjOBJ_JOINT, robot.joints[j]);

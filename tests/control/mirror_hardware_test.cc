@@ -156,7 +156,7 @@ struct MirrorRig {
     execution.names = cell.controller_names();
     manager = std::make_unique<ExecutionManager>(std::move(execution), model.get(), *data,
                                                  &controllers, &random);
-    manager->knowledge() = DefaultKnowledge(*model, *data);
+    manager->knowledge() = DefaultKnowledge(*model, *data, cell.places().robots);
     mirror = std::make_unique<MirrorHardware>(*model, *data, std::move(config), &robot);
     robot.Attach(*model, *data, mirror.get());
     cycle = std::make_unique<ControlCycle>(*model, &controllers, mirror.get());

@@ -298,7 +298,8 @@ TEST(SceneFeedTest, TheKnowledgeBaseDiffersFromTheTruthByTheConfiguredNoise) {
   const ScenarioConfig config =
       SceneConfig({"scene.position_noise=0.003", "scene.orientation_noise=0", "scene.dropout=0"});
   SceneFeed feed(loop.model(), config, 42);
-  control::KnowledgeBase knowledge = control::DefaultKnowledge(loop.model(), *loop.data());
+  control::KnowledgeBase knowledge =
+      control::DefaultKnowledge(loop.model(), *loop.data(), cell.places().robots);
   const int body = cell.objects()[0].body;
   constexpr int kSamples = 400;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero(), squares = Eigen::Vector3d::Zero();
@@ -360,7 +361,8 @@ TEST(SceneFeedTest, ADroppedSampleKeepsTheLastObservation) {
   twin::PhysicsLoop loop(cell);
   const ScenarioConfig config = SceneConfig({"scene.position_noise=0.003", "scene.dropout=0.5"});
   SceneFeed feed(loop.model(), config, 7);
-  control::KnowledgeBase knowledge = control::DefaultKnowledge(loop.model(), *loop.data());
+  control::KnowledgeBase knowledge =
+      control::DefaultKnowledge(loop.model(), *loop.data(), cell.places().robots);
   Eigen::Vector3d last = Eigen::Vector3d::Constant(std::nan(""));
   int samples = 0, dropped = 0;
   while (samples < 200) {

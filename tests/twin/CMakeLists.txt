@@ -5,6 +5,7 @@ conchrc_add_test(twin_tests
     cell_config_test.cc
     yaml_reader_test.cc
     cell_controllers_test.cc
+    cell_places_test.cc
     cell_assembly_test.cc
     cell_test.cc
     cell_render_test.cc

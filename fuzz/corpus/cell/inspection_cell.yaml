@@ -28,6 +28,21 @@ robots:
     sites:               # end-effector sites for the resolved-rate controllers
       left_gripper_site: left_gripper
       right_gripper_site: right_gripper
+    controllers:         # what each agent's controllers drive (servos are named as their joints)
+      baxter_left:
+        joints: [left_s0, left_s1, left_e0, left_e1, left_w0, left_w1, left_w2]
+        site: left_gripper_site
+        fingers: [left_gripper_l_finger_joint, left_gripper_r_finger_joint]
+        finger_bodies: [left_gripper_l_finger, left_gripper_r_finger]
+        finger_open: 0.020833    # m, each finger's travel (robot-facts.md)
+        finger_closed: 0
+      baxter_right:
+        joints: [right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]
+        site: right_gripper_site
+        fingers: [right_gripper_l_finger_joint, right_gripper_r_finger_joint]
+        finger_bodies: [right_gripper_l_finger, right_gripper_r_finger]
+        finger_open: 0.020833
+        finger_closed: 0
 
   - name: youbot
     urdf: ../youbot/youbot.urdf
@@ -49,6 +64,17 @@ robots:
       arm_joint_5: 2.92343
     sites:
       youbot_gripper_site: gripper_tip
+    controllers:
+      youbot_arm:
+        joints: [arm_joint_1, arm_joint_2, arm_joint_3, arm_joint_4, arm_joint_5]
+        site: youbot_gripper_site
+        fingers: [gripper_finger_joint_l, gripper_finger_joint_r]
+        finger_bodies: [gripper_finger_link_l, gripper_finger_link_r]
+        finger_open: 0.0115      # m (robot-facts.md)
+        finger_closed: 0
+      youbot_base:
+        joints: [base_x, base_y, base_theta]   # slides along world x, y; hinge about z
+        body: base_link
 
 table:
   position: [0.85, 0, 0]   # centre of the footprint
@@ -86,6 +112,33 @@ objects:
   mass: 0.08
   min_separation: 0.25
   surface: tag             # tag: QR tags carry the label; visual: rendered defects (FAULTY) or none
+
+# Where the robots and the operator meet and where objects are put, tuned for this layout (world
+# frame, m, rad). Offsets "from the operator" are along world axes from operator.position, so
+# these places follow the operator. Every key is required.
+places:
+  # Baxter's right arm presents an object to the left arm in front of its chest, where both arms
+  # reach (the right presents from above, the left takes from its side).
+  arm_handover: [0.72, 0.05, 1.0]
+  # The youBot arm (arm_joint_1..5) up in the candle pose, carrying and handing over.
+  youbot_carry_joints: [2.96706, 1.13446, -2.54818, 1.78896, 2.92343]
+  youbot_handover_joints: [2.96706, 1.13446, -2.54818, 1.78896, 2.92343]
+  # [dx, dy, yaw]. The youBot stops beside the table on the operator's left (seen from Baxter:
+  # +y), facing -y, its arm towards the operator: its gripper (about 0.2 m ahead of the base's
+  # centre in the candle pose) ends up in line with the operator's right shoulder (0.19 m to the
+  # right of the body's centre) and 0.3 m in front of them. The operator turns left to take it.
+  youbot_handover_from_operator: [0.19, 0.9, -1.5707963267948966]
+  operator_at_youbot_from_operator: [0.0, 0.40, 1.5707963267948966]
+  # Objects go down 5 cm short of the table's centre line: Baxter's right arm grasps top-down up
+  # to about x 0.8 (measured: x 0.85 at y -0.06 is out of reach), the operator leans over from
+  # the other side. Two spots, alternating, and a spare further to Baxter's right.
+  table_setback: 0.05
+  table_spots_y: [0.0, -0.12]
+  spare_table_spot_y: -0.24
+  # Baxter's right gripper holds an object it cannot assess up over the table, towards the
+  # operator's right hand (0.19 m to the right of their centre: +y when facing Baxter).
+  hand_back_from_operator_y: 0.05
+  hand_back_above_table: 0.25
 
 render:
   offscreen_width: 1280
