@@ -92,15 +92,8 @@ class BridgeStopTest : public ::testing::Test {
     std::ofstream(bridge_file_) << "real_time_factor: 1.0\nmotion_capture:\n  bodies:\n"
                                    "    object_0: object_0\n    faulty_box: faulty_box\n"
                                    "    non_faulty_box: non_faulty_box\n";
-    robots_.Start({CONCHRC_EXECUTABLE, "serve-ros", "--bridge", bridge_file_, "--no-camera",
-                   "--set", "objects.count=1"},
-                  (folder_.path() / "serve-ros.log").string());
     // the bridge starts once serve-ros is up (its /use_sim_time is read when a node starts)
-    int states = 0;
-    Subscription joint_states = node_->Subscribe<JointStateMsg>(
-        "/robot/joint_states", 10, [&](const JointStateMsg&) { ++states; });
-    for (int i = 0; i < 6000 && states == 0 && robots_.running(); ++i) node_->SpinFor(0.01);
-    ASSERT_GT(states, 0) << "no joint states from serve-ros; see " << folder_.path();
+    StartRobots(robots_, "serve-ros.log");
     twists_ = node_->Subscribe<TwistMsg>("cmd_vel", 1000, [this](const TwistMsg& m) {
       last_ = m;
       ++count_;
@@ -113,6 +106,18 @@ class BridgeStopTest : public ::testing::Test {
                   (folder_.path() / "bridge.log").string());
     for (int i = 0; i < 60000 && moving_ < 20 && bridge_.running(); ++i) node_->SpinFor(0.01);
     ASSERT_GE(moving_, 20) << "the base never moved; see " << folder_.path() / "bridge.log";
+  }
+  // Starts serve-ros (no operator, no camera, one object) in `robots` and waits for its joint
+  // states.
+  void StartRobots(ChildProcess& robots, const std::string& log) {
+    robots.Start({CONCHRC_EXECUTABLE, "serve-ros", "--bridge", bridge_file_, "--no-camera", "--set",
+                  "objects.count=1"},
+                 (folder_.path() / log).string());
+    int states = 0;
+    Subscription joint_states = node_->Subscribe<JointStateMsg>(
+        "/robot/joint_states", 10, [&](const JointStateMsg&) { ++states; });
+    for (int i = 0; i < 6000 && states == 0 && robots.running(); ++i) node_->SpinFor(0.01);
+    ASSERT_GT(states, 0) << "no joint states from serve-ros; see " << folder_.path() / log;
   }
   // The bridge's end: exit status, and the last cmd_vel it sent.
   void ExpectStoppedAndWritten(int status, int code, const std::string& run_status) {
@@ -233,6 +238,55 @@ TEST_F(BridgeStopTest, SigtermStopsTheRobotsThenWritesTheRunFolder) {
   StartUntilTheBaseMoves();
   const int status = bridge_.Stop(std::chrono::milliseconds(20000));  // SIGTERM
   ExpectStoppedAndWritten(status, 128 + SIGTERM, "interrupted");
+}
+
+// The robots' side dies mid-motion and comes back: the bridge stops the robots (stop frames) and
+// pauses the run, follows the restarted /clock from 0, and moves on only after the operator
+// confirms; the run folder counts the trip, the clock restart and the confirmation.
+TEST_F(BridgeStopTest, TheWatchdogStopsALostRobotAndResumesOnlyAfterAConfirmation) {
+  StartUntilTheBaseMoves();
+  long long zeros = 0;
+  Subscription stops = node_->Subscribe<TwistMsg>("cmd_vel", 1000, [&](const TwistMsg& m) {
+    if (m.linear[0] == 0.0 && m.linear[1] == 0.0 && m.angular[2] == 0.0) ++zeros;
+  });
+  robots_.Stop();  // SIGTERM: serve-ros's /clock and joint states end
+  for (int i = 0; i < 3000 && zeros < 20 && bridge_.running(); ++i) node_->SpinFor(0.01);
+  ASSERT_GE(zeros, 20) << "no stop frames after the robots went; see " << folder_.path();
+  EXPECT_EQ(last_.linear[0], 0.0);
+  EXPECT_EQ(last_.linear[1], 0.0);
+  EXPECT_EQ(last_.angular[2], 0.0);
+
+  ChildProcess restarted;
+  StartRobots(restarted, "serve-ros-restarted.log");
+  // fresh states again, but no motion before the confirmation
+  const long long moving_before = moving_;
+  node_->SpinFor(3.0);
+  EXPECT_EQ(moving_, moving_before) << "the bridge moved the robots without a confirmation";
+  Publisher<BoolMsg> confirm = node_->Advertise<BoolMsg>("/conchrc/confirm", 10);
+  BoolMsg yes;
+  yes.data = true;
+  for (int i = 0; i < 6000 && moving_ < moving_before + 20 && bridge_.running(); ++i) {
+    if (i % 50 == 0) confirm.Publish(yes);
+    node_->SpinFor(0.01);
+  }
+  EXPECT_GE(moving_, moving_before + 20) << "the base did not move on; see " << folder_.path();
+
+  const int status = bridge_.Stop(std::chrono::milliseconds(20000));  // SIGTERM
+  ExpectStoppedAndWritten(status, 128 + SIGTERM, "interrupted");
+  const std::vector<json> events = ReadEvents(folder_.path() / "run" / "events.jsonl");
+  std::size_t paused = events.size(), resumed = events.size();
+  json loop;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    if (events[i]["type"] == "paused" && paused == events.size()) paused = i;
+    if (events[i]["type"] == "resumed" && i > paused) resumed = std::min(resumed, i);
+    if (events[i]["type"] == "loop") loop = events[i];
+  }
+  EXPECT_LT(paused, events.size()) << "no paused event";
+  EXPECT_LT(resumed, events.size()) << "no resumed event after the pause";
+  ASSERT_TRUE(loop.is_object());
+  EXPECT_GE(loop["watchdog_trips"].get<int>(), 1);
+  EXPECT_GE(loop["clock_restarts"].get<int>(), 1);
+  EXPECT_GE(loop["confirmations"].get<int>(), 1);
 }
 
 #else
