@@ -34,6 +34,7 @@ struct BridgeOptions {
   std::string node_name = "conchrc_bridge";
   double wait_for_master = 10.0;  // s wall
   std::string topic_prefix = "/conchrc";
+  std::string record_bag;  // empty: no bag
 };
 
 // The planners' state for people watching with ROS tools (std_msgs/String JSON): every event
@@ -122,9 +123,13 @@ void RunBridge(const BridgeOptions& options) {
   std::cerr << "bridge: " << path << (options.dry_run ? " (dry run: nothing to the robots)" : "")
             << ", waiting for the ROS master\n";
   bridge::RosNode node(options.node_name, "", options.wait_for_master);
+  // opened before the run (a bad path is refused before the robots move); every topic the
+  // bridge reads and writes from then on
+  if (!options.record_bag.empty()) node.RecordBag(options.record_bag);
   BatchSetup setup = ScenarioBatchSetup(options.scenario, loaded);
   setup.config["bridge"] = path;
   setup.config["dry_run"] = options.dry_run;
+  setup.config["record_bag"] = options.record_bag;
   setup.config["sim_time"] = node.SimTime();
   const BatchResult result = RunBatch(
       batch, setup,
@@ -161,6 +166,11 @@ void RunBridge(const BridgeOptions& options) {
                     static_cast<unsigned long long>(seed), outcome.status.c_str(), outcome.total,
                     outcome.wall, outcome.reason.empty() ? "" : ": ", outcome.reason.c_str());
       });
+  if (!options.record_bag.empty()) {
+    const std::uint64_t messages = node.FinishBag();
+    std::printf("bridge: %s (%llu messages)\n", options.record_bag.c_str(),
+                static_cast<unsigned long long>(messages));
+  }
   ThrowUnlessEveryRunCompleted(result.summary);
 }
 
@@ -187,6 +197,9 @@ void RegisterBridgeCommand(CLI::App& app, std::vector<std::string> arguments) {
   command->add_option("--topic-prefix", options->topic_prefix,
                       "namespace of the bridge's own topics: <prefix>/events, /state, /confirm, "
                       "/operator/instruction, /operator/done (default /conchrc)");
+  command->add_option("--record-bag", options->record_bag,
+                      "also write every message the bridge reads and writes to this ROS bag "
+                      "(format 2.0, stamped with wall time; FILE.partial until the run ends)");
   command->footer(
       "Exit codes: 0 the run completed; 1 internal error or no ROS master; 2 bad input (a file, "
       "a key, a flag); 3 the run stalled or lost the master (summary.json says why); 130 / 143 "

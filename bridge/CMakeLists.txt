@@ -89,7 +89,7 @@ endif()
 target_include_directories(conchrc_ros_options INTERFACE ${PROJECT_SOURCE_DIR})
 
 # The ROS wall (bridge/ros_node.h): roscpp behind plain C++ messages (bridge/ros_messages.h).
-add_library(conchrc_ros_io ros_node.cc)
+add_library(conchrc_ros_io ros_node.cc bag_writer.cc)
 add_library(conchrc::ros_io ALIAS conchrc_ros_io)
 set_target_properties(conchrc_ros_io PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_link_libraries(conchrc_ros_io

@@ -26,6 +26,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <mutex>
 #include <type_traits>
 #include <vector>
 
@@ -258,12 +259,61 @@ void FromRos(const typename RosType<Message>::type& ros, Message* plain) {
   Link<Direction::kFromRos>()(*plain, ros);
 }
 
+// The node's bag, shared by its publishers and subscriptions (publishing is thread-safe).
+class BagRecorder {
+ public:
+  void Open(const std::string& path) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    bag_ = std::make_unique<BagWriter>(path);
+    failure_.clear();
+  }
+  template <typename Ros>
+  void Record(const std::string& topic, const Ros& message) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!bag_) return;
+    const std::uint32_t connection = bag_->Connect(
+        {topic, ros::message_traits::DataType<Ros>::value(),
+         ros::message_traits::MD5Sum<Ros>::value(), ros::message_traits::Definition<Ros>::value()});
+    const std::uint32_t length = ros::serialization::serializationLength(message);
+    buffer_.resize(length);
+    ros::serialization::OStream stream(buffer_.data(), length);
+    ros::serialization::serialize(stream, message);
+    const ros::WallTime now = ros::WallTime::now();
+    try {
+      bag_->Write(connection, {now.sec, now.nsec}, buffer_.data(), length);
+    } catch (const BagError& error) {
+      // a full disk must not stop the robots: the recording ends, FinishBag says why
+      failure_ = error.what();
+      bag_.reset();  // removes the partial file
+    }
+  }
+  std::uint64_t Finish() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!failure_.empty()) {
+      const std::string failure = failure_;
+      failure_.clear();
+      throw BagError(failure);
+    }
+    if (!bag_) return 0;
+    const std::unique_ptr<BagWriter> bag = std::move(bag_);
+    bag->Close();
+    return bag->messages();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::unique_ptr<BagWriter> bag_;
+  std::string failure_;
+  std::vector<std::uint8_t> buffer_;
+};
+
 }  // namespace
 
 template <typename Message>
 struct Publisher<Message>::Impl {
   ros::Publisher publisher;
   std::string topic;
+  std::shared_ptr<BagRecorder> recorder;
 };
 
 template <typename Message>
@@ -272,6 +322,7 @@ void Publisher<Message>::Publish(const Message& message) const {
   typename RosType<Message>::type out;
   ToRos(message, &out);
   impl_->publisher.publish(out);
+  impl_->recorder->Record(impl_->topic, out);
 }
 
 template <typename Message>
@@ -296,6 +347,8 @@ int Subscription::publishers() const {
 struct RosNode::Impl {
   ros::CallbackQueue queue;
   std::unique_ptr<ros::NodeHandle> handle;
+  std::shared_ptr<BagRecorder> recorder = std::make_shared<BagRecorder>();
+  Subscription clock_recording;  // roscpp reads /clock itself: the bag's own subscription
 };
 
 RosNode::RosNode(const std::string& name, const std::string& master_uri, double wait_for_master)
@@ -339,6 +392,7 @@ Publisher<Message> RosNode::Advertise(const std::string& topic, int queue_size, 
   publisher.impl_->publisher = impl_->handle->advertise<typename RosType<Message>::type>(
       topic, static_cast<uint32_t>(queue_size), latch);
   publisher.impl_->topic = impl_->handle->resolveName(topic);
+  publisher.impl_->recorder = impl_->recorder;
   return publisher;
 }
 
@@ -347,12 +401,15 @@ Subscription RosNode::Subscribe(const std::string& topic, int queue_size,
                                 std::function<void(const Message&)> callback) {
   using Ros = typename RosType<Message>::type;
   ros::SubscribeOptions options;
-  options.template init<Ros>(topic, static_cast<uint32_t>(queue_size),
-                             [callback](const boost::shared_ptr<const Ros>& in) {
-                               Message message;
-                               FromRos(*in, &message);
-                               callback(message);
-                             });
+  options.template init<Ros>(
+      topic, static_cast<uint32_t>(queue_size),
+      [callback, recorder = impl_->recorder,
+       resolved = impl_->handle->resolveName(topic)](const boost::shared_ptr<const Ros>& in) {
+        recorder->Record(resolved, *in);
+        Message message;
+        FromRos(*in, &message);
+        callback(message);
+      });
   options.callback_queue = &impl_->queue;
   options.transport_hints = ros::TransportHints().tcpNoDelay();
   Subscription subscription;
@@ -384,6 +441,19 @@ bool RosNode::GetParam(const std::string& key, bool* value) const {
 
 std::string RosNode::Resolve(const std::string& topic) const {
   return impl_->handle->resolveName(topic);
+}
+
+void RosNode::RecordBag(const std::string& path) {
+  impl_->recorder->Open(path);
+  // the simulated clock is read by roscpp, not through a subscription of ours
+  if (SimTime()) {
+    impl_->clock_recording = Subscribe<ClockMsg>("/clock", 100, [](const ClockMsg&) {});
+  }
+}
+
+std::uint64_t RosNode::FinishBag() {
+  impl_->clock_recording.Reset();
+  return impl_->recorder->Finish();
 }
 
 // The message types of ros_messages.h, instantiated here (the only place that knows ROS).

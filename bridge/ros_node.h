@@ -23,6 +23,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "bridge/bag_writer.h"
 #include "bridge/ros_messages.h"
 
 namespace conchrc::bridge {
@@ -107,6 +108,15 @@ class RosNode {
 
   // The name the node resolves `topic` to (relative names go into the node's namespace).
   std::string Resolve(const std::string& topic) const;
+
+  // Records every message the node publishes or receives from now on into a ROS bag at `path`
+  // (bridge/bag_writer.h), stamped with the wall time of publishing or receipt (as `rosbag
+  // record` stamps them; the messages keep their own stamps). Throws BagError naming the file.
+  void RecordBag(const std::string& path);
+  // Finishes the bag (its index; the file appears under its name only now) and returns the
+  // number of messages in it. Throws BagError if a write failed; the partial file is removed
+  // then. Without a bag: 0.
+  std::uint64_t FinishBag();
 
  private:
   struct Impl;

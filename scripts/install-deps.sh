@@ -22,6 +22,7 @@ packages=(
   libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libnav-msgs-dev
   libros-rosgraph-msgs-dev librosbag-dev python3-rosmaster python3-gencpp python3-genmsg
   python3-empy libcv-bridge-dev
+  python3-rosbag  # tests/bridge read the bags --record-bag writes with ROS's own reader
 )
 
 missing=()

@@ -1,15 +1,17 @@
 # The ROS 1 bridge (only with CONCHRC_WITH_ROS): the bridge configuration, the ROS wall
 # (bridge/ros_node.h) and `conchrc serve-ros` against a real rosmaster and a real roscpp
 # subscriber.
+find_package(nlohmann_json REQUIRED)
 conchrc_add_test(bridge_tests
   SOURCES
+    bag_writer_test.cc
     bridge_config_test.cc
     commanded_servos_test.cc
     robot_commands_test.cc
     ros_node_test.cc
     serve_ros_test.cc
     twin_messages_test.cc
-  LIBS conchrc::bridge
+  LIBS conchrc::bridge nlohmann_json::nlohmann_json
 )
 add_dependencies(bridge_tests conchrc)
 
@@ -18,7 +20,8 @@ conchrc_add_test(bridge_hardware_tests
   SOURCES ros_hardware_test.cc
   LIBS conchrc::bridge
 )
-target_compile_definitions(bridge_tests PRIVATE CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>")
+target_compile_definitions(bridge_tests PRIVATE CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>"
+                                               CONCHRC_BAG_READER="${CMAKE_CURRENT_SOURCE_DIR}/bag_reader.py")
 
 # The generated message headers are ROS code: C++17 (see bridge/CMakeLists.txt), so their test is
 # an executable of its own rather than a conchrc_add_test (C++20) one.
@@ -31,13 +34,13 @@ target_compile_definitions(bridge_msgs_tests PRIVATE
 gtest_discover_tests(bridge_msgs_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 # `conchrc bridge` against serve-ros (child processes, a real rosmaster): its own binary.
-find_package(nlohmann_json REQUIRED)
 conchrc_add_test(bridge_run_tests
   SOURCES bridge_run_test.cc
   LIBS conchrc::bridge nlohmann_json::nlohmann_json
 )
 add_dependencies(bridge_run_tests conchrc)
-target_compile_definitions(bridge_run_tests PRIVATE CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>")
+target_compile_definitions(bridge_run_tests PRIVATE CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>"
+                                                   CONCHRC_BAG_READER="${CMAKE_CURRENT_SOURCE_DIR}/bag_reader.py")
 # the lost-master test stops its master: a process of its own (roscpp allows one node per process)
 conchrc_add_test(bridge_master_tests
   SOURCES bridge_run_test.cc
@@ -45,4 +48,5 @@ conchrc_add_test(bridge_master_tests
 )
 add_dependencies(bridge_master_tests conchrc)
 target_compile_definitions(bridge_master_tests PRIVATE CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>"
-                                                       CONCHRC_BRIDGE_OWN_MASTER=1)
+                                                       CONCHRC_BRIDGE_OWN_MASTER=1
+                                                       CONCHRC_BAG_READER="${CMAKE_CURRENT_SOURCE_DIR}/bag_reader.py")

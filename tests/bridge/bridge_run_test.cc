@@ -78,7 +78,7 @@ std::vector<json> ReadEvents(const std::filesystem::path& file) {
 // commanded to move (the run's first action).
 class BridgeStopTest : public ::testing::Test {
  protected:
-  void StartUntilTheBaseMoves() {
+  void StartUntilTheBaseMoves(const std::vector<std::string>& bridge_options = {}) {
 #ifdef CONCHRC_BRIDGE_OWN_MASTER
     // this binary's own master (the test stops it) and its one node
     master_ = std::make_unique<conchrc::testing::RosMaster>(folder_.path() / "ros");
@@ -101,9 +101,16 @@ class BridgeStopTest : public ::testing::Test {
         ++moving_;
       }
     });
-    bridge_.Start({CONCHRC_EXECUTABLE, "bridge", "--bridge", bridge_file_, "--set",
-                   "objects.count=1", "--out", (folder_.path() / "run").string()},
-                  (folder_.path() / "bridge.log").string());
+    std::vector<std::string> bridge = {CONCHRC_EXECUTABLE,
+                                       "bridge",
+                                       "--bridge",
+                                       bridge_file_,
+                                       "--set",
+                                       "objects.count=1",
+                                       "--out",
+                                       (folder_.path() / "run").string()};
+    bridge.insert(bridge.end(), bridge_options.begin(), bridge_options.end());
+    bridge_.Start(bridge, (folder_.path() / "bridge.log").string());
     for (int i = 0; i < 60000 && moving_ < 20 && bridge_.running(); ++i) node_->SpinFor(0.01);
     ASSERT_GE(moving_, 20) << "the base never moved; see " << folder_.path() / "bridge.log";
   }
@@ -234,10 +241,32 @@ TEST(BridgeRunTest, TheBridgeDrivesServeRosThroughAOneObjectInspection) {
   EXPECT_LE(commands.yaw, control::kBaseAngularSpeedLimit);
 }
 
-TEST_F(BridgeStopTest, SigtermStopsTheRobotsThenWritesTheRunFolder) {
-  StartUntilTheBaseMoves();
+TEST_F(BridgeStopTest, SigtermStopsTheRobotsThenWritesTheRunFolderAndTheBag) {
+  const std::filesystem::path bag = folder_.path() / "run.bag";
+  StartUntilTheBaseMoves({"--record-bag", bag.string()});
   const int status = bridge_.Stop(std::chrono::milliseconds(20000));  // SIGTERM
   ExpectStoppedAndWritten(status, 128 + SIGTERM, "interrupted");
+  // the bag, read by ROS's own reader: what the bridge read and what it sent, the stop included
+  std::FILE* pipe =
+      ::popen(("/usr/bin/python3 " CONCHRC_BAG_READER " '" + bag.string() + "'").c_str(), "r");
+  std::string out;
+  char buffer[4096];
+  while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+  ASSERT_EQ(::pclose(pipe), 0) << out;
+  const json read = json::parse(out);
+  const json& topics = read["topics"];
+  for (const auto& [topic, type] : std::vector<std::pair<std::string, std::string>>{
+           {"/cmd_vel", "geometry_msgs/Twist"},
+           {"/robot/joint_states", "sensor_msgs/JointState"},
+           {"/robot/limb/right/joint_command", "baxter_core_msgs/JointCommand"},
+           {"/clock", "rosgraph_msgs/Clock"}}) {
+    ASSERT_TRUE(topics.contains(topic)) << topic << " not in " << topics.dump();
+    EXPECT_EQ(topics[topic]["type"], type);
+    EXPECT_GT(topics[topic]["count"].get<int>(), 10) << topic;
+  }
+  // at least as many base commands as the test saw (its subscription started later)
+  EXPECT_GE(topics["/cmd_vel"]["count"].get<long long>(), count_);
+  EXPECT_TRUE(read["ordered"].get<bool>());
 }
 
 // The robots' side dies mid-motion and comes back: the bridge stops the robots (stop frames) and
