@@ -21,6 +21,7 @@ add_library(conchrc_perception
   defect_inspector.cc
   # scene perception (motion-capture-like poses for the knowledge base)
   scene_perception.cc
+  static_pose_filter.cc
   # every output file written all or nothing (also used by twin and app)
   output_file.cc
 )

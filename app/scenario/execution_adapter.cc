@@ -71,6 +71,20 @@ double SceneRate(const mjModel& model, const ScenarioConfig& config) {
   return config.scene_rate;
 }
 
+// The precision (sd per axis, m) the averaged poses aim at: the noise the execution layer was
+// measured to tolerate (docs/scenario.md: the default run completes at 0.5 mm, stalled at 2 mm).
+constexpr double kTargetPrecision = 0.0005;
+
+// Samples averaged: as many as bring position_noise down to kTargetPrecision ((sd / target)^2:
+// 1, no averaging, at the default 0.5 mm; 16 at 2 mm; 100 at 5 mm), at most scene.average
+// seconds of samples (30 at the default 0.25 s and 120 Hz), at least 1.
+int AverageWindow(const ScenarioConfig& config) {
+  const double ratio = config.position_noise / kTargetPrecision;
+  const double wanted = std::ceil(ratio * ratio - 1e-9);
+  const double most = std::floor(config.scene_average * config.scene_rate + 1e-9);
+  return static_cast<int>(std::clamp(std::min(wanted, most), 1.0, 1000.0));
+}
+
 }  // namespace
 
 std::vector<std::string> SceneFeed::Bodies(const mjModel& model, int* objects,
@@ -107,6 +121,9 @@ std::vector<std::string> SceneFeed::Bodies(const mjModel& model, int* objects,
 SceneFeed::SceneFeed(const mjModel& model, const ScenarioConfig& config, std::uint64_t seed)
     : observer_(model, Bodies(model, &objects_, &boxes_), PerceptionConfig(config), seed,
                 SceneRate(model, config)),
+      filter_(static_cast<int>(observer_.bodies().size()),
+              {.window = AverageWindow(config),
+               .gate_m = perception::NoiseGate(config.position_noise)}),
       max_age_(config.max_age),
       max_wait_(config.max_wait) {
   // between two samples every observation ages by up to one period: a shorter max_age would
@@ -118,7 +135,11 @@ SceneFeed::SceneFeed(const mjModel& model, const ScenarioConfig& config, std::ui
   }
 }
 
-bool SceneFeed::Poll(const mjData& data) { return observer_.Poll(data); }
+bool SceneFeed::Poll(const mjData& data) {
+  if (!observer_.Poll(data)) return false;
+  filter_.Update(observer_.observations());
+  return true;
+}
 
 std::string SceneFeed::StaleAt(int index, double now) const {
   const perception::PoseObservation& seen =
@@ -153,12 +174,13 @@ void SceneFeed::WriteObservations(control::KnowledgeBase* knowledge) const {
     const perception::PoseObservation& o = seen[static_cast<std::size_t>(i)];
     if (!o.valid) continue;
     control::ObjectKnowledge& object = knowledge->objects[static_cast<std::size_t>(i)];
-    object.position = o.pose.position;
-    object.yaw = Yaw(o.pose.orientation);
+    const perception::Pose& pose = filter_.pose(i);
+    object.position = pose.position;
+    object.yaw = Yaw(pose.orientation);
   }
   for (const Box& box : boxes_) {
     const perception::PoseObservation& o = seen[static_cast<std::size_t>(box.index)];
-    if (o.valid) knowledge->*box.slot = DropPoint(o.pose, box.drop);
+    if (o.valid) knowledge->*box.slot = DropPoint(filter_.pose(box.index), box.drop);
   }
 }
 
@@ -172,11 +194,12 @@ void SceneFeed::Ground(const control::ActionRequest& request, const mjData& trut
   double error = -1.0;
   if (UsesObjectPose(request) && request.object >= 0 && request.object < objects_) {
     const auto i = static_cast<std::size_t>(request.object);
-    if (seen[i].valid) error = (seen[i].pose.position - exact[i].position).norm();
+    if (seen[i].valid) error = (filter_.pose(request.object).position - exact[i].position).norm();
   } else if (const Box* box = BoxFor(request.target)) {
     const auto i = static_cast<std::size_t>(box->index);
     if (seen[i].valid) {
-      error = (DropPoint(seen[i].pose, box->drop) - DropPoint(exact[i], box->drop)).norm();
+      error =
+          (DropPoint(filter_.pose(box->index), box->drop) - DropPoint(exact[i], box->drop)).norm();
     }
   }
   if (error < 0.0) return;

@@ -18,6 +18,7 @@
 #include "app/scenario/scenario_loop.h"
 #include "control/execution_manager.h"
 #include "control/knowledge.h"
+#include "perception/static_pose_filter.h"
 #include "twin/cell.h"
 #include "twin/scene_observer.h"
 
@@ -30,7 +31,11 @@ namespace conchrc::app {
 // scene.rate on simulated time. The robots' actions are grounded in the latest observations,
 // never in the simulation's exact state: an object's centre and heading (yaw of its observed x
 // axis) and each box's drop point (the drop site's offset from the observed box position,
-// turned by the box's observed heading: a box stands on the floor).
+// turned by the box's observed heading: a box stands on the floor). Each pose is the average of
+// its last n fresh samples while it stands still (perception::StaticPoseFilter, gated at
+// perception::NoiseGate of scene.position_noise: a larger jump is a move and restarts the
+// average), n = (position_noise / 0.5 mm)^2 (the precision the execution layer tolerates; 1 at
+// the default 0.5 mm: no averaging), at most scene.average seconds of samples.
 //
 // Staleness. An observation is usable while it is at most scene.max_age old. A dropped sample
 // keeps the last observation (the knowledge base then holds a pose up to max_age old, as a real
@@ -91,6 +96,8 @@ class SceneFeed {
   int objects_ = 0;
   std::vector<Box> boxes_;  // faulty, non-faulty
   twin::SceneObserver observer_;
+  // the observations averaged while a pose stands still: what the knowledge base is given
+  perception::StaticPoseFilter filter_;
   double max_age_, max_wait_;
   long long groundings_ = 0, waits_ = 0, wait_failures_ = 0;
   double squared_error_ = 0.0, max_error_ = 0.0;

@@ -121,6 +121,7 @@ const Key kKeys[] = {
     {.section = "scene", .name = "rate", .number = &C::scene_rate, .low = 1, .high = 1000},
     {.section = "scene", .name = "max_age", .number = &C::max_age, .low = 0.001, .high = 60},
     {.section = "scene", .name = "max_wait", .number = &C::max_wait, .low = 0, .high = 600},
+    {.section = "scene", .name = "average", .number = &C::scene_average, .low = 0, .high = 1},
 };
 constexpr const char* kSections[] = {"faults",   "gestures", "inspection",
                                      "operator", "timing",   "scene"};

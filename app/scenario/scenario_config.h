@@ -66,6 +66,9 @@ struct ScenarioConfig {
   double scene_rate = 120.0;        // samples per second of simulated time [Hz]
   double max_age = 0.25;            // oldest observation an action is grounded in [s]
   double max_wait = 2.0;            // how long an action waits for a fresher one, then fails [s]
+  // The window over which a pose's observations are averaged while it stands still
+  // (perception::StaticPoseFilter; 0: the latest sample as it is) [s]
+  double scene_average = 0.25;
 
   // The graph a run in `run_mode` plans with: `graph` or `sequential_graph`.
   const std::string& GraphFor(report::PlanningMode run_mode) const {

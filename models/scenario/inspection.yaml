@@ -51,3 +51,4 @@ scene:                           # the motion-capture stand-in (paper: 8 OptiTra
   rate: 120                      # [Hz] samples on simulated time, 1 .. 1000 and at most the physics rate
   max_age: 0.25                  # [s] oldest observation an action is grounded in, at least 1 / rate
   max_wait: 2.0                  # [s] an action whose poses are older waits this long for a sample, then fails
+  average: 0.25                  # [s] longest window of the average of a pose at rest, 0 .. 1 (0: the latest sample)

@@ -9,6 +9,7 @@ conchrc_add_test(perception_tests
     defect_inspector_test.cc
     visual_defect_classifier_test.cc
     scene_perception_test.cc
+    static_pose_filter_test.cc
     cylinder_unwrap_test.cc
     tag_view_data_test.cc
     # human activity recognition
