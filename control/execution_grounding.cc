@@ -70,6 +70,14 @@ void ExecutionManager::AddApproachSteps(Agent agent, Target target, int object, 
     step.distance = config_.retreat_distance;
     AddStep(run, step);
   }
+  if (repose_[a]) {
+    // stalled last time: back to the starting joints first (see the header)
+    step = Step{};
+    step.kind = StepKind::kJoints;
+    step.joints = start_joints_[static_cast<size_t>(ArmIndex(agent))];
+    AddStep(run, step);
+    repose_[a] = false;
+  }
   if (agent == Agent::kYoubotArm && (target == Target::kCarry || target == Target::kOperator)) {
     step = Step{};
     step.kind = StepKind::kJoints;

@@ -94,6 +94,11 @@ ExecutionManager::ExecutionManager(ExecutionConfig config, mjModel* model, const
     arms_[i].gripper_index = manager_->size() - 1;
     arms_[i].holder_body = model_->site_bodyid[arms_[i].arm->site()];
     arms_[i].grasp_depth = i == 2 ? config_.youbot_grasp_depth : config_.baxter_grasp_depth;
+    const ServoGroup& joints = arms_[i].arm->group();
+    for (int j = 0; j < joints.size() && j < kMaxGroupJoints; ++j) {
+      start_joints_[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] =
+          data.qpos[joints.qpos_address(j)];
+    }
   }
   if (config_.names.youbot_base.actuators.empty()) {
     throw ControllerConfigError(
@@ -173,6 +178,7 @@ void ExecutionManager::CopyHoldingFrom(const ExecutionManager& other) {
   retreat_first_ = other.retreat_first_;
   regrasp_ = other.regrasp_;
   side_grasp_ = other.side_grasp_;
+  repose_ = other.repose_;
 }
 
 void ExecutionManager::Reset(const mjData& data) {
@@ -275,6 +281,7 @@ void ExecutionManager::Finish(Agent agent, ActionResult result, FailReason reaso
   ack.start_time = run.start_time;
   ack.duration = t - run.start_time;
   run.active = false;
+  if (IsArm(agent) && reason == FailReason::kUnreachable) repose_[static_cast<int>(agent)] = true;
   Push(ack);
 }
 

@@ -21,6 +21,10 @@
 // (farther than drop_distance from the gripper site) fails the running action with
 // kObjectDropped.
 //
+// Recovery from a stalled arm: an arm action that failed unreachable leaves the arm where its
+// local (resolved-rate) controller got stuck; the arm's next approach first moves it in joint
+// space to the configuration it started the run in, then approaches as usual.
+//
 // Faults (seeded, deterministic): with probability youbot_grasp_failure the youBot's grasp (and
 // with baxter_grasp_failure Baxter's right-arm grasp of an object) first shifts the open gripper
 // sideways so the fingers miss (detected by the contact check); with
@@ -216,7 +220,12 @@ class ExecutionManager {
   std::array<bool, kAgentCount> retreat_first_{};
   std::array<bool, kAgentCount> regrasp_{};  // the arm's last grasp failed
   std::array<bool, kAgentCount> side_grasp_{};
-  PlanarPose base_now_;  // at the last tick
+  // per agent: the arm's last action failed unreachable (its resolved-rate controller stalled,
+  // e.g. against a joint limit with a held object's offset): its next approach first turns the
+  // arm back to its starting joints (holding what it holds), where every cell point was reached
+  std::array<bool, kAgentCount> repose_{};
+  std::array<std::array<double, kMaxGroupJoints>, 3> start_joints_{};  // per arm slot, rad
+  PlanarPose base_now_;                                                // at the last tick
   ViewCallback view_callback_;
   static constexpr int kQueueCapacity = 64;
   AckRing<Acknowledgement, kQueueCapacity> queue_;

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "control/attachment.h"
 #include "tests/control/cell_fixture.h"
@@ -206,6 +209,53 @@ TEST_F(ExecutionManagerTest, AnUngraspAfterAnotherHandTookTheObjectIsNotADrop) {
   ExpectDone(ack, "right ungrasp of a taken object");
   EXPECT_FALSE(ack->injected_fault);
   EXPECT_EQ(twin.manager->held_object(Agent::kBaxterRight), -1);
+}
+
+// Issue 20: an arm whose approach stalled (unreachable) stayed where its resolved-rate
+// controller got stuck, and every next approach from there stalled too. The next approach
+// after an unreachable one first turns the arm back to its starting joints.
+TEST_F(ExecutionManagerTest, AnApproachAfterAnUnreachableOneStartsFromTheStartingJoints) {
+  Twin twin(SharedCell(0.02));
+  const ServoGroup& group = twin.manager->arm(Agent::kBaxterRight).group();
+  std::vector<double> start;
+  for (int j = 0; j < group.size(); ++j)
+    start.push_back(twin.loop.data()->qpos[group.qpos_address(j)]);
+  auto from_start = [&] {
+    double sum = 0.0;
+    for (int j = 0; j < group.size(); ++j) {
+      const double d =
+          twin.loop.data()->qpos[group.qpos_address(j)] - start[static_cast<size_t>(j)];
+      sum += d * d;
+    }
+    return std::sqrt(sum);
+  };
+  const Eigen::Vector3d camera = twin.manager->knowledge().inspection_point;
+  // a point 3 m away: the arm stretches towards it and stalls there
+  twin.manager->knowledge().inspection_point = camera + Eigen::Vector3d(0.0, -3.0, 0.0);
+  auto ack = twin.Run(Agent::kBaxterRight, {ActionKind::kApproach, Target::kInspection, -1});
+  ASSERT_TRUE(ack.has_value());
+  ASSERT_EQ(ack->reason, FailReason::kUnreachable);
+  const double stuck = from_start();
+  EXPECT_GT(stuck, 0.3) << "the stalled arm should have left its starting joints";
+  // the next approach (of an object on the table) passes through the starting joints
+  twin.manager->knowledge().inspection_point = camera;
+  twin.PlaceObject(0, TableSpot(twin.cell));
+  ASSERT_TRUE(twin.manager->Start(Agent::kBaxterRight, {ActionKind::kApproach, Target::kObject, 0},
+                                  twin.loop.time()));
+  double nearest = stuck;
+  std::optional<Acknowledgement> done;
+  for (int step = 0; step < 40000 && !done; ++step) {
+    ASSERT_TRUE(twin.loop.Step());
+    nearest = std::min(nearest, from_start());
+    Acknowledgement next;
+    while (twin.manager->PollAcknowledgement(&next)) {
+      if (next.agent == Agent::kBaxterRight) done = next;
+    }
+  }
+  ExpectDone(done, "right approach object after a stall");
+  std::printf("  joints from the start: %.3f rad stalled, %.4f rad nearest after\n", stuck,
+              nearest);
+  EXPECT_LT(nearest, 0.05);
 }
 
 // Control knows no names of the cell: without the cell's controllers it refuses to start,
