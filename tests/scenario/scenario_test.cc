@@ -296,7 +296,8 @@ TEST(SceneFeedTest, TheKnowledgeBaseDiffersFromTheTruthByTheConfiguredNoise) {
   const twin::Cell cell = BuildCell({"FAULTY"}, 1);
   twin::PhysicsLoop loop(cell);
   const ScenarioConfig config =
-      SceneConfig({"scene.position_noise=0.003", "scene.orientation_noise=0", "scene.dropout=0"});
+      SceneConfig({"scene.position_noise=0.003", "scene.orientation_noise=0", "scene.dropout=0",
+                   "scene.average=0"});  // the samples as they are (averaging: scene_average_test)
   SceneFeed feed(loop.model(), config, 42);
   control::KnowledgeBase knowledge =
       control::DefaultKnowledge(loop.model(), *loop.data(), cell.places().robots);
