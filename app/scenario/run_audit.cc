@@ -63,8 +63,14 @@ void AuditObjects(const twin::Cell& cell, const mjModel& model, const mjData& da
         where = holder;
         why = "held by " + holder + "'s gripper, not in a box at the end of the run " + at;
       } else {
-        where = p.z() < kFloorHeight ? "floor" : "table";
-        why = "on the " + where + ", in no box and held by nobody at the end of the run " + at;
+        const twin::CellConfig& c = cell.config();
+        const bool over_table = std::abs(p.x() - c.table_position.x()) < c.table_size.x() / 2 &&
+                                std::abs(p.y() - c.table_position.y()) < c.table_size.y() / 2 &&
+                                p.z() > c.table_size.z();
+        where = p.z() < kFloorHeight ? "floor" : over_table ? "table" : "elsewhere";
+        why = (where == "elsewhere" ? std::string("off the floor, on something not the table")
+                                    : "on the " + where) +
+              ", in no box and held by nobody at the end of the run " + at;
       }
     } else if ((where == "faulty_box") != (object.label == perception::InspectionLabel::kFaulty) &&
                object.label != perception::InspectionLabel::kNa) {

@@ -1,7 +1,7 @@
 // The end-of-run audit: where every object ended (a box, a robot's gripper, the operator's hand,
-// or loose on the table or the floor) and why that is wrong when it is, one `object_final` event
-// per object. Also the question the operator's final check asks of the cell: which box an object
-// lies in.
+// or loose on the table, the floor or elsewhere) and why that is wrong when it is, one
+// `object_final` event per object. Also the question the operator's final check asks of the cell:
+// which box an object lies in.
 #ifndef CONCHRC_APP_SCENARIO_RUN_AUDIT_H_
 #define CONCHRC_APP_SCENARIO_RUN_AUDIT_H_
 
@@ -27,8 +27,9 @@ std::string Holder(const twin::Cell& cell, const mjModel& model, int index);
 // One `object_final` event per object of `cell`, from `model` (welds) and `data` (kinematics
 // current): its label, `where` it is and `why` that is wrong ("" when it is not: in the right
 // box, or an na object in either). `where`: "faulty_box" or "non_faulty_box" (lying in it); the
-// holder's name (Holder: a robot agent or "operator") when held and in no box; else "table"
-// (at rest above the floor) or "floor" (its centre below 0.1 m).
+// holder's name (Holder: a robot agent or "operator") when held and in no box; else "floor"
+// (its centre below 0.1 m), "table" (above the table's footprint and top) or "elsewhere" (off
+// the floor on something else: a youBot dropped it onto its own base).
 void AuditObjects(const twin::Cell& cell, const mjModel& model, const mjData& data,
                   const EventFn& event);
 

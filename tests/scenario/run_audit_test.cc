@@ -32,16 +32,17 @@ void Place(const twin::Cell& cell, mjData* data, int index, double x, double y, 
 
 TEST(RunAuditTest, SaysWhereEachObjectReallyIs) {
   twin::CellConfig config = twin::LoadCellConfig(twin::DefaultCellPath());
-  twin::ApplyOverride(&config, "objects.labels=FAULTY,NON_FAULTY,NA,NA,FAULTY");
+  twin::ApplyOverride(&config, "objects.labels=FAULTY,NON_FAULTY,NA,NA,FAULTY,NA");
   const twin::Cell cell = twin::Cell::Build(config);
   // the welds live in the model (MuJoCo 2.2.2): a copy the test may switch
   twin::MjModelPtr owned(mj_copyModel(nullptr, &cell.physics_model()));
   ASSERT_NE(owned, nullptr);
   mjModel* model = owned.get();
   twin::MjDataPtr data = cell.MakeHomeData();
-  Place(cell, data.get(), 0, 0.45, 0.78, 0.05);  // in the non-faulty box: wrong for a faulty one
-  Place(cell, data.get(), 2, 3.0, 2.5, 0.02);    // lying on the floor
-  Place(cell, data.get(), 3, 0.8, 0.0, 0.80);    // standing on the table
+  Place(cell, data.get(), 0, 0.45, 0.78, 0.05);   // in the non-faulty box: wrong for a faulty one
+  Place(cell, data.get(), 2, 3.0, 2.5, 0.02);     // lying on the floor
+  Place(cell, data.get(), 3, 0.8, 0.0, 0.80);     // standing on the table
+  Place(cell, data.get(), 5, 2.24, 1.48, 0.144);  // dropped onto the youBot's base (seed 1022)
   mj_forward(model, data.get());
   // object 1 in Baxter's right gripper, object 4 in the operator's right hand, wherever they are
   ASSERT_TRUE(control::Attach(model, *data, cell.WeldId("right_gripper_site", 1)));
@@ -56,7 +57,7 @@ TEST(RunAuditTest, SaysWhereEachObjectReallyIs) {
     ASSERT_EQ(type, "object_final");
     finals.push_back({fields["where"], fields["why"]});
   });
-  ASSERT_EQ(finals.size(), 5u);
+  ASSERT_EQ(finals.size(), 6u);
   EXPECT_EQ(finals[0].where, "non_faulty_box");
   EXPECT_EQ(finals[0].why, "in the wrong box");
   EXPECT_EQ(finals[1].where, "baxter_right");
@@ -67,6 +68,7 @@ TEST(RunAuditTest, SaysWhereEachObjectReallyIs) {
   EXPECT_EQ(finals[3].where, "table");
   EXPECT_EQ(finals[4].where, "operator");
   EXPECT_NE(finals[4].why.find("operator's hand"), std::string::npos) << finals[4].why;
+  EXPECT_EQ(finals[5].where, "elsewhere");
 
   // released, object 1 is nobody's
   ASSERT_TRUE(control::DetachObject(model, cell.objects()[1].body) == 1);
