@@ -1,5 +1,6 @@
 #include "control/resolved_rate.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -80,6 +81,13 @@ void ArmController::SetPoseGoal(const Eigen::Vector3d& position, const Eigen::Ma
 
 void ArmController::SetPoseGoal(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation,
                                 PoseMotion motion) {
+  SetPoseGoal(position, rotation, motion, Eigen::Vector3d::Zero());
+}
+
+void ArmController::SetPoseGoal(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation,
+                                PoseMotion motion, const Eigen::Vector3d& free_axis) {
+  const double length = free_axis.norm();
+  free_axis_ = length > 0.0 ? Eigen::Vector3d(free_axis / length) : Eigen::Vector3d::Zero();
   mode_ = Mode::kPose;
   motion_ = motion;
   ik_pending_ = motion == PoseMotion::kJointInterpolated;
@@ -87,7 +95,7 @@ void ArmController::SetPoseGoal(const Eigen::Vector3d& position, const Eigen::Ma
   goal_position_ = position;
   goal_rotation_ = rotation;
   // a rotation matrix: finite and orthonormal with determinant +1
-  goal_valid_ = position.allFinite() && rotation.allFinite() &&
+  goal_valid_ = position.allFinite() && rotation.allFinite() && free_axis.allFinite() &&
                 (rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).norm() < 1e-6 &&
                 rotation.determinant() > 0.0;
   failed_ = false;
@@ -125,6 +133,22 @@ void ArmController::Hold() {
   failed_ = false;
   failure_ = FailureReason::kNone;
   speed_fraction_ = 0.0;
+}
+
+Eigen::Matrix3d ArmController::GoalRotationFor(const Eigen::Matrix3d& rotation) const {
+  if (free_axis_.isZero()) return goal_rotation_;
+  const Eigen::Quaterniond swing =
+      Eigen::Quaterniond::FromTwoVectors(rotation * free_axis_, goal_rotation_ * free_axis_);
+  return swing.toRotationMatrix() * rotation;
+}
+
+void ArmController::FreeAxialRotation(const Eigen::Matrix3d& rotation) {
+  if (free_axis_.isZero()) return;
+  const Eigen::Vector3d axis = rotation * free_axis_;
+  for (int i = 0; i < jacobian_.cols(); ++i) {
+    const Eigen::Vector3d w = jacobian_.block<3, 1>(3, i);
+    jacobian_.block<3, 1>(3, i) = w - axis.dot(w) * axis;
+  }
 }
 
 void ArmController::SolveJointVelocities(const Eigen::Matrix<double, 6, 1>& twist,
@@ -259,8 +283,10 @@ bool ArmController::SolveInverseKinematics(const mjModel& model, const mjData& d
     mj_comPos(&model, scratch);
     GetSiteJacobian(model, *scratch, site_, group_, jacp_, jacr_, &jacobian_);
     const SitePose pose = GetSitePose(*scratch, site_);
+    FreeAxialRotation(pose.rotation);
     Eigen::Matrix<double, 6, 1> error;
-    error << goal_position_ - pose.position, RotationError(goal_rotation_, pose.rotation);
+    error << goal_position_ - pose.position,
+        RotationError(GoalRotationFor(pose.rotation), pose.rotation);
     // 0.1 mm / 0.1 mrad is close enough: the Cartesian law finishes on the measured pose (near
     // a singularity the damped iteration creeps, and a 1e-5 test failed far targets after 200
     // iterations at 4e-5, sending them on the slower straight line)
@@ -357,13 +383,15 @@ UpdateResult ArmController::Update(double t, double dt, const mjModel& model, mj
   if (mode_ == Mode::kPose) {
     GetSiteJacobian(model, *data, site_, group_, jacp_, jacr_, &jacobian_);
     const SitePose pose = GetSitePose(*data, site_);
+    FreeAxialRotation(pose.rotation);
     const Eigen::Matrix<double, 6, 1> moved = jacobian_ * delta;
     const Eigen::Vector3d predicted_position = pose.position + moved.head<3>();
     const Eigen::Matrix3d predicted_rotation = RotationFromVector(moved.tail<3>()) * pose.rotation;
     const Eigen::Vector3d position_error = goal_position_ - predicted_position;
-    const Eigen::Vector3d orientation_error = RotationError(goal_rotation_, predicted_rotation);
+    const Eigen::Vector3d orientation_error =
+        RotationError(GoalRotationFor(predicted_rotation), predicted_rotation);
     position_error_ = (goal_position_ - pose.position).norm();
-    orientation_error_ = RotationError(goal_rotation_, pose.rotation).norm();
+    orientation_error_ = RotationError(GoalRotationFor(pose.rotation), pose.rotation).norm();
 
     // one rate for the whole twist: straight line, translation and rotation arrive together
     double rate = config_.gain;

@@ -151,6 +151,14 @@ class ArmController final : public Controller {
   void SetPoseGoal(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation);
   void SetPoseGoal(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation,
                    PoseMotion motion);
+  // A pose goal that accepts any rotation about `free_axis` (a unit vector in the site frame,
+  // through the site; e.g. a held cylinder's axis): only where that axis points is controlled,
+  // as goal `rotation` has it, and the rotation about it is left to the arm (the task has five
+  // dimensions; a redundant arm's null space keeps its joints off their limits). Errors and
+  // completion are measured against the goal rotation of that family nearest the site's.
+  // A zero `free_axis` is a full pose goal.
+  void SetPoseGoal(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation,
+                   PoseMotion motion, const Eigen::Vector3d& free_axis);
   // Joint positions, one per actuator (rad or m), inside the joint ranges.
   void SetJointGoal(const Eigen::Ref<const Eigen::VectorXd>& q);
   // Stops and reports done: the command brakes to zero at joint_acceleration_limit (from full
@@ -194,6 +202,13 @@ class ArmController final : public Controller {
   // LimitAndIntegrate towards a zero command (holding, failed).
   void Brake(double dt);
   UpdateResult Progress(double t, double error);
+  // The goal rotation for a site at `rotation`: goal_rotation_, or with a free axis the one of
+  // goal_rotation_ * Rot(free_axis_, any angle) nearest `rotation` (the smallest turn of the
+  // site's axis onto the goal's).
+  Eigen::Matrix3d GoalRotationFor(const Eigen::Matrix3d& rotation) const;
+  // With a free axis: removes the angular velocity about that axis (world: rotation *
+  // free_axis_) from jacobian_'s rotation rows, so the task does not constrain it.
+  void FreeAxialRotation(const Eigen::Matrix3d& rotation);
 
   ArmControllerConfig config_;
   ServoGroup group_;
@@ -202,6 +217,7 @@ class ArmController final : public Controller {
   bool goal_valid_ = true;
   Eigen::Vector3d goal_position_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d goal_rotation_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d free_axis_ = Eigen::Vector3d::Zero();  // site frame, unit; zero: none
   GroupVector goal_q_;
 
   struct DataDeleter {

@@ -183,6 +183,49 @@ TEST_F(ResolvedRateTest, KeepsTheJointLimitWhenPushedAlongTheMotion) {
   std::printf("  pushed arm: max joint speed %.4f rad/s\n", stats.max_joint_speed);
 }
 
+// A goal that accepts any rotation about the site's z axis (a held cylinder's axis): a goal at
+// the present pose but turned 2 rad about that axis is reached where the arm is, without turning
+// (the wrist staying after an inspection's view); a far goal turned so is reached in position and
+// in where the axis points, whatever the turn about it; the same goal as a full pose turns.
+TEST_F(ResolvedRateTest, AGoalWithAFreeAxisAcceptsAnyRotationAboutIt) {
+  Load(control::testing::kBaxterArmMjcf, control::testing::kBaxterActuators);
+  const ServoGroup& group = arm_->group();
+  const Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  const Eigen::Matrix3d turn = RotationFromVector(2.0 * axis);
+  const SitePose here = GetSitePose(*data_, arm_->site());
+  Eigen::VectorXd before(group.size());
+  for (int i = 0; i < group.size(); ++i) before[i] = data_->qpos[group.qpos_address(i)];
+  arm_->SetPoseGoal(here.position, here.rotation * turn, PoseMotion::kJointInterpolated, axis);
+  RunStats stats = RunUntilFinished(manager_.get(), 0, *model_, data_.get(), group, 5.0);
+  EXPECT_EQ(stats.result.status, Status::kDone) << ToString(stats.result.reason);
+  EXPECT_LT(arm_->orientation_error(), 1.0 * kDegree);
+  for (int i = 0; i < group.size(); ++i) {
+    EXPECT_NEAR(data_->qpos[group.qpos_address(i)], before[i], 0.01) << "joint " << i;
+  }
+
+  std::mt19937_64 rng(26);
+  const SitePose far = PoseAt(RandomConfiguration(&rng, 0.6));
+  arm_->SetPoseGoal(far.position, far.rotation * turn, PoseMotion::kJointInterpolated, axis);
+  stats = RunUntilFinished(manager_.get(), 0, *model_, data_.get(), group, 15.0);
+  EXPECT_EQ(stats.result.status, Status::kDone) << ToString(stats.result.reason);
+  EXPECT_LE(stats.max_joint_speed, kArmJointSpeedLimit);
+  EXPECT_LE(stats.max_range_excess, 0.0);
+  SitePose reached = GetSitePose(*data_, arm_->site());
+  EXPECT_LT((reached.position - far.position).norm(), 0.005);
+  const double pointing =
+      std::acos(std::clamp((reached.rotation * axis).dot(far.rotation * turn * axis), -1.0, 1.0));
+  EXPECT_LT(pointing, 1.0 * kDegree);
+  // the turn about the axis was left alone: not the goal's
+  EXPECT_GT(RotationError(far.rotation * turn, reached.rotation).norm(), 10.0 * kDegree);
+
+  // a full pose goal (no free axis) turns the site to the goal's rotation
+  arm_->SetPoseGoal(far.position, far.rotation * turn, PoseMotion::kJointInterpolated);
+  stats = RunUntilFinished(manager_.get(), 0, *model_, data_.get(), group, 15.0);
+  EXPECT_EQ(stats.result.status, Status::kDone) << ToString(stats.result.reason);
+  reached = GetSitePose(*data_, arm_->site());
+  EXPECT_LT(RotationError(far.rotation * turn, reached.rotation).norm(), 1.0 * kDegree);
+}
+
 TEST_F(ResolvedRateTest, UnreachableTargetStallsAndKeepsTheLimits) {
   Load(control::testing::kBaxterArmMjcf, control::testing::kBaxterActuators);
   const SitePose here = GetSitePose(*data_, arm_->site());
