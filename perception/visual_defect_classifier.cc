@@ -102,6 +102,7 @@ ViewDefectEvidence VisualDefectClassifier::Analyse(const cv::Mat& image,
   // separable background: column medians, then row medians of the remaining ratio (medians
   // ignore the defects, which cover a minority of any column or row)
   std::vector<float> column(lum.cols, 0.0f), row(lum.rows, 1.0f), values;
+  std::vector<bool> row_seen(static_cast<size_t>(lum.rows), false);
   for (int c = 0; c < lum.cols; ++c) {
     values.clear();
     for (int r = 0; r < lum.rows; ++r) {
@@ -121,7 +122,26 @@ ViewDefectEvidence VisualDefectClassifier::Analyse(const cv::Mat& image,
     if (values.empty()) continue;
     std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
     row[r] = values[values.size() / 2];
+    row_seen[static_cast<size_t>(r)] = true;
   }
+
+  // The along-axis factor is the light's slow fall-off: each row's median taken over the
+  // rows around it (a fifth of the length either side). A defect as wide as most of the
+  // analysed arc (a stain facing the camera) is the majority of its own rows and set their
+  // medians: the raw row factors absorbed it and a severity 0.91 stain read sound (seed 9001,
+  // object 65); it covers a minority of the window's rows.
+  std::vector<float> smooth(row.size(), 1.0f);
+  const int half = std::max(3, lum.rows / 5);
+  for (int r = 0; r < lum.rows; ++r) {
+    values.clear();
+    for (int k = std::max(0, r - half); k <= std::min(lum.rows - 1, r + half); ++k) {
+      if (row_seen[static_cast<size_t>(k)]) values.push_back(row[static_cast<size_t>(k)]);
+    }
+    if (values.empty()) continue;
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    smooth[static_cast<size_t>(r)] = values[values.size() / 2];
+  }
+  row.swap(smooth);
 
   cv::Mat anomalous = cv::Mat::zeros(lum.size(), CV_8U);
   for (int r = 0; r < lum.rows; ++r) {

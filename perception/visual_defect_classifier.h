@@ -21,8 +21,9 @@ struct VisualDefectConfig {
   double trim_fraction = 0.1;
   // Shading is separable on the unwrapped patch (across the axis it follows the light, along
   // it it is constant): the background luminance is the median of each column times the median
-  // of each row of the ratio. A pixel is anomalous when it is darker than that by this
-  // fraction ...
+  // of each row of the ratio, taken over the rows within a fifth of the length (a running
+  // median: a defect wider than half the arc is the majority of its own rows). A pixel is anomalous
+  // when it is darker than that by this fraction ...
   double dark_threshold = 0.24;
   // ... or darker by half that and desaturated: HSV saturation below (1 - this) times the
   // object's median saturation (greyish stains; multiplicative shading and grain keep the

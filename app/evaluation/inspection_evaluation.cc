@@ -335,9 +335,11 @@ InspectionEvaluation EvaluateInspection(
           plan.record.views.push_back(std::move(record));
         }
         if (!config.save_views_dir.empty()) {
-          cv::imwrite(config.save_views_dir + "/object_" + std::to_string(plan.record.index) +
-                          "_view_" + std::to_string(k) + ".png",
-                      frame.bgr);
+          const std::string name = config.save_views_dir + "/object_" +
+                                   std::to_string(plan.record.index) + "_view_" + std::to_string(k);
+          cv::imwrite(name + ".png", frame.bgr);
+          // the mask the inspector was given, so a saved view can be judged again as it was
+          if (!mask.empty()) cv::imwrite(name + "_mask.png", mask);
         }
       }
       // back out of sight for the next object

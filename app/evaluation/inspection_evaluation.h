@@ -85,7 +85,8 @@ struct InspectionEvaluationConfig {
   bool known_aspect = true;
   // The inspector (mode and max_views are overwritten from the fields above).
   perception::DefectInspectorConfig inspector;
-  // When non-empty, every view is written there as PNG (object_<n>_view_<k>.png).
+  // When non-empty, every view is written there as PNG (object_<n>_view_<k>.png), with the
+  // object mask the inspector got (object_<n>_view_<k>_mask.png) when there is one.
   std::string save_views_dir;
 };
 
