@@ -58,8 +58,9 @@ struct ScenarioConfig {
   double view_settle = 0.2;      // [s] the arm still before each inspection view, 0.05 .. 2
   // Scene perception: the motion-capture stand-in that grounds the robots' knowledge base
   // (app/scenario/execution_adapter.h, SceneFeed; docs/scenario.md). The noise defaults are of
-  // the order of an eight-camera OptiTrack system's sub-millimetre precision; at 2 mm the
-  // default run stalls (docs/scenario.md, measured).
+  // the order of an eight-camera OptiTrack system's sub-millimetre precision. A depth camera's
+  // 2-5 mm completes too: poses at rest are averaged first (`average`, perception/
+  // static_pose_filter.h; docs/scenario.md, measured).
   double position_noise = 0.0005;   // sd per axis of the observed positions [m]
   double orientation_noise = 0.01;  // sd per axis of the observed rotation vector [rad]
   double dropout = 0.0;             // probability that one pose's sample is dropped
