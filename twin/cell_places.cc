@@ -2,14 +2,13 @@
 
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <utility>
 
 #include "twin/yaml_reader.h"
 
 namespace conchrc::twin {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // `key` of `reader`'s mapping must be given.
 void Require(YamlReader& reader, const YAML::Node& node, const std::string& key,
@@ -55,7 +54,7 @@ void ParsePlaces(const YAML::Node& node, const std::string& source, PlacesConfig
   reader.ReadNumber("hand_back_above_table", &places->hand_back_above_table, 0, 2);
   // positions, not turns: a joint beyond a full turn is a typo (degrees for radians)
   const auto within_a_turn = [&](const char* key, double largest) {
-    if (largest > 2 * kPi)
+    if (largest > 2 * std::numbers::pi)
       reader.Fail(reader.Get(key), reader.Key(key), "expected at most 2 pi rad");
   };
   within_a_turn("youbot_carry_joints", places->youbot_carry_joints.cwiseAbs().maxCoeff());

@@ -2,16 +2,17 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "bag_reader.h"
 #include "temp_folder.h"
 
 namespace conchrc::bridge {
 namespace {
 
+using conchrc::testing::ReadWithRosbag;
 using nlohmann::json;
 
 // std_msgs/String and std_msgs/Bool, as genmsg defines them.
@@ -30,19 +31,6 @@ std::string SerializedString(const std::string& text) {  // uint32 length, then 
 
 void Write(BagWriter& bag, std::uint32_t connection, BagTime time, const std::string& bytes) {
   bag.Write(connection, time, reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
-}
-
-// What ROS's own reader (python3-rosbag) makes of the bag at `path`.
-json ReadWithRosbag(const std::filesystem::path& path) {
-  const std::string command =
-      std::string("/usr/bin/python3 ") + CONCHRC_BAG_READER + " '" + path.string() + "' 2>&1";
-  std::FILE* pipe = ::popen(command.c_str(), "r");
-  std::string out;
-  char buffer[4096];
-  while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  EXPECT_EQ(status, 0) << out;
-  return json::parse(out, nullptr, /*allow_exceptions=*/false);
 }
 
 TEST(BagWriterTest, RosbagReadsWhatWasWrittenInOrderAcrossChunks) {

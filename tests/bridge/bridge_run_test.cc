@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "bag_reader.h"
 #include "bridge/ros_messages.h"
 #include "bridge/ros_node.h"
 #include "control/velocity_limits.h"
@@ -247,13 +248,8 @@ TEST_F(BridgeStopTest, SigtermStopsTheRobotsThenWritesTheRunFolderAndTheBag) {
   const int status = bridge_.Stop(std::chrono::milliseconds(20000));  // SIGTERM
   ExpectStoppedAndWritten(status, 128 + SIGTERM, "interrupted");
   // the bag, read by ROS's own reader: what the bridge read and what it sent, the stop included
-  std::FILE* pipe =
-      ::popen(("/usr/bin/python3 " CONCHRC_BAG_READER " '" + bag.string() + "'").c_str(), "r");
-  std::string out;
-  char buffer[4096];
-  while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-  ASSERT_EQ(::pclose(pipe), 0) << out;
-  const json read = json::parse(out);
+  const json read = conchrc::testing::ReadWithRosbag(bag);
+  ASSERT_FALSE(read.is_discarded());
   const json& topics = read["topics"];
   for (const auto& [topic, type] : std::vector<std::pair<std::string, std::string>>{
            {"/cmd_vel", "geometry_msgs/Twist"},
