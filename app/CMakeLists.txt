@@ -98,14 +98,24 @@ target_link_libraries(conchrc PRIVATE conchrc::bench_tools)
 
 # Seeing a run (`conchrc run --video`, `conchrc view`): recording, overlay, tiling; a library so
 # that tests/app can test it.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
-# H.264 with x264's preset chosen (video/h264_encoder.h: why not OpenCV's writer)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+# The encoders (MP4 video, `conchrc render`'s stills) in a module opened with dlopen when first
+# used: OpenCV's videoio and imgcodecs and FFmpeg's libraries cost about 58 MB of resident memory
+# at load (video/codec_module.h, issue 19). H.264 with x264's preset chosen (video/h264_encoder.h:
+# why not OpenCV's writer) in a library of its own for its test.
 pkg_check_modules(CONCHRC_AV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
+add_library(conchrc_h264 STATIC video/h264_encoder.cc)
+set_target_properties(conchrc_h264 PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(conchrc_h264 PUBLIC conchrc::options opencv_core opencv_imgproc
+                                   PRIVATE PkgConfig::CONCHRC_AV)
+add_library(conchrc_codecs MODULE video/codecs.cc)
+target_link_libraries(conchrc_codecs PRIVATE conchrc::options conchrc_h264 opencv_imgcodecs
+                                             opencv_videoio)
 add_library(conchrc_video
   video/video_options.cc
   video/overlay.cc
   video/frame_composer.cc
-  video/h264_encoder.cc
+  video/codec_module.cc
   video/frame_sink.cc
   video/run_video.cc
   video/video_batch.cc
@@ -113,8 +123,11 @@ add_library(conchrc_video
 add_library(conchrc::video ALIAS conchrc_video)
 target_link_libraries(conchrc_video
   PUBLIC conchrc::options conchrc::scenario conchrc::report conchrc::twin CLI11::CLI11
-         ${OpenCV_LIBS}
-  PRIVATE PkgConfig::CONCHRC_AV)
+         opencv_core opencv_imgproc
+  PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(conchrc_video PRIVATE
+  CONCHRC_CODEC_MODULE="$<TARGET_FILE:conchrc_codecs>")
+add_dependencies(conchrc_video conchrc_codecs)
 target_link_libraries(conchrc PRIVATE conchrc::video)
 
 # `conchrc calibrate` (issue 16): the target, the fit and the report in a library so that

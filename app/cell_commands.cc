@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -12,6 +11,7 @@
 
 #include "app/cell_options.h"
 #include "app/cli_checks.h"
+#include "app/video/codec_module.h"
 #include "perception/output_file.h"
 #include "twin/cell.h"
 #include "twin/egl_context.h"
@@ -85,10 +85,9 @@ void RunRender(const RenderOptions& options) {
   twin::OffscreenRenderer renderer(context, loop.cell().model());  // textured (physics_loop.h)
   const twin::Frame frame = renderer.Render(loop.data(), options.camera, width, height);
   // encoded in memory, then written all or nothing with every write checked (a full disk)
-  std::vector<unsigned char> encoded;
-  if (!cv::imencode(extension, frame.bgr, encoded)) {
-    throw std::runtime_error("cannot encode the image as " + extension);
-  }
+  // OpenCV's imgcodecs, in the codec module (app/video/codec_module.h: why)
+  const std::vector<unsigned char> encoded =
+      app::video::LoadCodecs().encode_image(extension, frame.bgr);
   perception::WriteFileAtomically(
       options.out, std::string_view(reinterpret_cast<const char*>(encoded.data()), encoded.size()),
       /*create_folders=*/true);

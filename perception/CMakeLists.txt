@@ -1,5 +1,6 @@
-# imgcodecs, objdetect: PNG I/O and QR encoding for the inspection tests and benchmark
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs objdetect)
+# objdetect: QR encoding for the inspection tests and benchmark (PNG I/O, imgcodecs, is linked by
+# the tests that read PNG files: it costs 44 MB of resident memory at load, issue 19)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc objdetect)
 pkg_check_modules(zbar REQUIRED IMPORTED_TARGET zbar)
 
 # Perception layer: takes images and IMU samples, never the twin (the same code runs on a real

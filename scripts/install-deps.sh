@@ -17,6 +17,7 @@ packages=(
   x11-apps  # xwd: the viewer test's screenshot of its window under Xvfb
   xdotool  # the viewer test's real X key and mouse events
   libavformat-dev libavcodec-dev libavutil-dev  # --video's H.264 at an x264 preset
+  libpng-dev  # the twin's PNG textures without OpenCV's imgcodecs (issue 19: memory)
   # ROS 1 bridge (issue 14, CONCHRC_WITH_ROS): roscpp, the standard messages, the master, rosbag,
   # cv_bridge, and gencpp/genmsg to generate baxter_core_msgs and brics_actuator (not packaged)
   libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libnav-msgs-dev

@@ -1,5 +1,6 @@
 find_package(mujoco REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs objdetect videoio)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc objdetect)
+find_package(PNG REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
@@ -11,7 +12,6 @@ add_library(conchrc_twin
   egl_context.cc
   offscreen_renderer.cc
   pixel_readback.cc
-  video_writer.cc
   urdf_to_mjcf.cc
   cell_config.cc
   cell_controllers.cc
@@ -38,6 +38,15 @@ add_library(conchrc::twin ALIAS conchrc_twin)
 target_link_libraries(conchrc_twin
   PUBLIC conchrc::options conchrc::control mujoco::mujoco Eigen3::Eigen ${OpenCV_LIBS}
   PUBLIC yaml-cpp
-  PRIVATE conchrc::perception ${urdfdom_LIBRARIES} PkgConfig::EGL)
+  PRIVATE conchrc::perception ${urdfdom_LIBRARIES} PkgConfig::EGL PNG::PNG)
 target_include_directories(conchrc_twin SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(conchrc_twin PRIVATE CONCHRC_DEFAULT_MODELS_DIR="${CONCHRC_MODELS_DIR}")
+
+# twin/video_writer (MJPG, mp4v, PNG frames through OpenCV's videoio and imgcodecs): its own
+# library, so that nothing linking conchrc::twin loads those two and their codec libraries (about
+# 60 MB of resident memory at start, issue 19); `conchrc run --video` records through app/video.
+find_package(OpenCV REQUIRED COMPONENTS imgcodecs videoio)
+add_library(conchrc_twin_video video_writer.cc)
+add_library(conchrc::twin_video ALIAS conchrc_twin_video)
+target_link_libraries(conchrc_twin_video
+  PUBLIC conchrc::twin opencv_imgcodecs opencv_videoio)

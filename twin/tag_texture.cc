@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 #include <stdexcept>
 
 #include "twin/surface_texture.h"
+
+// libpng directly, not cv::imencode: OpenCV's imgcodecs costs 44 MB of resident memory at load
+// (docs/benchmarks.md, issue 19)
+#include <png.h>
 
 namespace conchrc::twin {
 namespace {
@@ -223,10 +226,27 @@ std::array<cv::Mat, 6> MakeTagCubeFaces(const TagTextureSpec& spec, int face_siz
 
 std::vector<unsigned char> EncodePng(const cv::Mat& image) {
   Require(!image.empty() && image.depth() == CV_8U, "EncodePng needs a non-empty 8-bit image");
-  std::vector<unsigned char> bytes;
-  if (!cv::imencode(".png", image, bytes)) {
-    throw std::runtime_error("EncodePng: cv::imencode failed");
+  const int channels = image.channels();
+  Require(channels == 1 || channels == 3 || channels == 4,
+          "EncodePng needs a grey, BGR or BGRA image");
+  const cv::Mat pixels = image.isContinuous() ? image : image.clone();
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(pixels.cols);
+  png.height = static_cast<png_uint_32>(pixels.rows);
+  png.format = channels == 1 ? PNG_FORMAT_GRAY : channels == 3 ? PNG_FORMAT_BGR : PNG_FORMAT_BGRA;
+  png.flags = PNG_IMAGE_FLAG_FAST;  // no filters, zlib level 3: these bytes are decoded at once
+  const auto stride = static_cast<png_int_32>(pixels.cols * channels);
+  // one pass into a buffer of libpng's bound (the pixels plus the format's overhead)
+  std::vector<unsigned char> bytes(PNG_IMAGE_PNG_SIZE_MAX(png));
+  png_alloc_size_t size = bytes.size();
+  if (png_image_write_to_memory(&png, bytes.data(), &size, 0, pixels.data, stride, nullptr) == 0) {
+    const std::string message = png.message;
+    png_image_free(&png);
+    throw std::runtime_error("EncodePng: libpng: " + message);
   }
+  bytes.resize(size);
+  png_image_free(&png);
   return bytes;
 }
 

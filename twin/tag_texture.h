@@ -119,7 +119,8 @@ std::array<cv::Mat, 6> CylinderCubeFaces(const cv::Mat& unwrapped, int face_size
 // MakeTagTexture followed by CylinderCubeFaces.
 std::array<cv::Mat, 6> MakeTagCubeFaces(const TagTextureSpec& spec, int face_size = 512);
 
-// PNG bytes of an 8-bit image (cv::imencode), e.g. for MuJoCo's virtual file system.
+// PNG bytes of an 8-bit grey, BGR or BGRA image (libpng; lossless, the colour order of OpenCV's
+// imwrite), e.g. for MuJoCo's virtual file system.
 std::vector<unsigned char> EncodePng(const cv::Mat& image);
 
 }  // namespace conchrc::twin

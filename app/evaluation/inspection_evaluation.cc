@@ -8,13 +8,14 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
 #include <span>
 #include <stdexcept>
+#include <string_view>
 
 #include "app/scenario/object_mask.h"
+#include "perception/output_file.h"
 #include "twin/egl_context.h"
 #include "twin/offscreen_renderer.h"
 #include "twin/tag_texture.h"
@@ -43,6 +44,14 @@ using twin::TagTextureSpec;
 using twin::Vfs;
 
 namespace {
+
+// A saved view (libpng, twin/tag_texture.h), written all or nothing.
+void WritePng(const std::string& path, const cv::Mat& image) {
+  const std::vector<unsigned char> png = EncodePng(image);
+  perception::WriteFileAtomically(
+      path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()),
+      /*create_folders=*/false);
+}
 
 constexpr int kBatch = 32;  // the cell's object limit (cell_config.cc)
 constexpr const char* kFaceNames[] = {"px", "nx", "py", "ny", "pz", "nz"};  // as cell.cc names
@@ -337,9 +346,9 @@ InspectionEvaluation EvaluateInspection(
         if (!config.save_views_dir.empty()) {
           const std::string name = config.save_views_dir + "/object_" +
                                    std::to_string(plan.record.index) + "_view_" + std::to_string(k);
-          cv::imwrite(name + ".png", frame.bgr);
+          WritePng(name + ".png", frame.bgr);
           // the mask the inspector was given, so a saved view can be judged again as it was
-          if (!mask.empty()) cv::imwrite(name + "_mask.png", mask);
+          if (!mask.empty()) WritePng(name + "_mask.png", mask);
         }
       }
       // back out of sight for the next object

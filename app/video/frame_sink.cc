@@ -1,7 +1,6 @@
 #include "app/video/frame_sink.h"
 
 #include <fstream>
-#include <iostream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -40,37 +39,13 @@ void FrameSink::Open() {
     }
     return;
   }
-  codec_ = "avc1";
-  if (H264Encoder::Available()) {
-    try {
-      h264_ = std::make_unique<H264Encoder>(partial_, width_, height_, fps_, preset_, crf_);
-    } catch (const std::runtime_error& e) {
-      throw VideoOptionError("--video " + path_.string() + ": " + e.what());
-    }
-    return;
+  const std::string label = "--video " + path_.string();
+  try {
+    mp4_ = LoadCodecs().open_mp4(partial_, {width_, height_, fps_, preset_, crf_, label});
+  } catch (const std::runtime_error& e) {
+    throw VideoOptionError(label + ": " + e.what());
   }
-  std::cerr << "conchrc: warning: --video " << path_.string()
-            << ": FFmpeg's libavcodec has no libx264; trying OpenCV's FFmpeg back end (x264's "
-               "default preset, --video-preset ignored)"
-            << std::endl;
-  const cv::Size size(width_, height_);
-  writer_.open(partial_.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps_,
-               size);
-  if (!writer_.isOpened()) {
-    codec_ = "mp4v";
-    writer_.open(partial_.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
-                 fps_, size);
-    if (writer_.isOpened()) {
-      std::cerr << "conchrc: warning: --video " << path_.string()
-                << ": OpenCV's FFmpeg has no H.264 encoder (avc1); writing MPEG-4 part 2 (mp4v)"
-                << std::endl;
-    }
-  }
-  if (!writer_.isOpened()) {
-    fs::remove(partial_, error);
-    throw VideoOptionError("--video " + path_.string() + ": OpenCV's FFmpeg back end cannot open " +
-                           partial_.string() + " with H.264 (avc1) or MPEG-4 (mp4v)");
-  }
+  codec_ = mp4_->codec();
 }
 
 FrameSink::~FrameSink() {
@@ -155,10 +130,8 @@ void FrameSink::Encode(const cv::Mat& bgr) {
       throw std::runtime_error("--video " + path_.string() + ": cannot write " + partial_.string() +
                                " (disk full?)");
     }
-  } else if (h264_) {
-    h264_->Write(bgr);
   } else {
-    writer_.write(bgr);
+    mp4_->Write(bgr);
   }
 }
 
@@ -174,15 +147,13 @@ void FrameSink::Close() {
   if (raw_) {
     ok = std::fclose(file_) == 0;
     file_ = nullptr;
-  } else if (h264_) {
+  } else {
     try {
-      h264_->Finish();
+      mp4_->Finish();
     } catch (const std::runtime_error&) {
       ok = false;
     }
-    h264_.reset();
-  } else {
-    writer_.release();
+    mp4_.reset();
   }
   std::error_code error;
   if (ok) fs::rename(partial_, path_, error);
@@ -222,8 +193,7 @@ void FrameSink::Discard() noexcept {
   closed_ = true;
   if (file_ != nullptr) std::fclose(file_);
   file_ = nullptr;
-  h264_.reset();
-  writer_.release();
+  mp4_.reset();
   std::error_code error;
   fs::remove(partial_, error);
 }

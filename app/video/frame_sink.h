@@ -1,8 +1,9 @@
-// Where video frames go: an MP4 file through OpenCV's FFmpeg back end, or raw rgb24 frames.
+// Where video frames go: an MP4 file, or raw rgb24 frames.
 //
-// MP4: H.264 through FFmpeg's libx264 at the given x264 preset (H264Encoder) when libavcodec has
-// it; else OpenCV's FFmpeg back end: H.264 (fourcc avc1, x264's default preset) when it can open
-// it, else MPEG-4 part 2 (fourcc mp4v), with a warning on stderr naming the codec used.
+// MP4: through the codec module (app/video/codec_module.h, loaded when the first MP4 sink opens):
+// H.264 through FFmpeg's libx264 at the given x264 preset (H264Encoder) when libavcodec has it;
+// else OpenCV's FFmpeg back end: H.264 (fourcc avc1, x264's default preset) when it can open it,
+// else MPEG-4 part 2 (fourcc mp4v), with a warning on stderr naming the codec used.
 // Raw: the frames back to back, rows top-down, 3 bytes per pixel R, G, B (ffmpeg's rawvideo
 // rgb24), and beside it "<path>.json": {"format": "rgb24", "width", "height", "fps", "frames",
 // "frame_bytes", "ffmpeg": a command line that encodes the file}.
@@ -26,11 +27,11 @@
 #include <memory>
 #include <mutex>
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "app/video/codec_module.h"
 #include "app/video/h264_encoder.h"
 
 namespace conchrc::app::video {
@@ -80,8 +81,7 @@ class FrameSink {
   std::string preset_;
   int crf_ = kDefaultH264Crf;
   std::string codec_;
-  std::unique_ptr<H264Encoder> h264_;  // H.264 at preset_, or else writer_
-  cv::VideoWriter writer_;
+  std::unique_ptr<Mp4Encoder> mp4_;  // the codec module's encoder (not raw)
   std::FILE* file_ = nullptr;
   cv::Mat rgb_;
   long long frames_ = 0;

@@ -55,9 +55,11 @@ conchrc_add_test(evaluation_tests
 
 # `conchrc run --video` and `conchrc view` (app/video): options, overlay, recordings and the viewer
 # through the executable.
+find_package(OpenCV REQUIRED COMPONENTS imgcodecs videoio)  # the tests read what was written
 conchrc_add_test(video_tests
   SOURCES video_test.cc viewer_test.cc frame_sink_test.cc h264_encoder_test.cc
-  LIBS conchrc::video conchrc::bench_tools
+          codec_module_test.cc
+  LIBS conchrc::video conchrc::bench_tools conchrc_h264 opencv_imgcodecs opencv_videoio
 )
 add_dependencies(video_tests conchrc)
 target_compile_definitions(video_tests PRIVATE CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>")

@@ -23,6 +23,8 @@ conchrc_add_test(perception_tests
   # conchrc::twin for the texture generators that render the inspection tests' inputs.
   LIBS conchrc::perception conchrc::twin
 )
+find_package(OpenCV REQUIRED COMPONENTS imgcodecs)
+target_link_libraries(perception_tests PRIVATE opencv_imgcodecs)  # tag_view_data_test's PNGs
 
 # Not a test: prints the visual defect mode's confusion matrix on a generated set
 # (inspection_eval [objects] [first_seed] [views]); see docs/benchmarks.md.

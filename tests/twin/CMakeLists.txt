@@ -21,4 +21,4 @@ conchrc_add_test(twin_tests
     scene_observer_test.cc
     imu_sampler_test.cc
     ../control/allocation_counter.cc
-  LIBS conchrc::twin conchrc::perception)
+  LIBS conchrc::twin conchrc::twin_video conchrc::perception)

@@ -129,6 +129,23 @@ TEST(TagTextureTest, PngBytesRoundTrip) {
   EXPECT_EQ(cv::norm(back, texture, cv::NORM_INF), 0.0);
 }
 
+// Grey, BGRA and a view into a larger image (rows not contiguous) come back pixel for pixel.
+TEST(TagTextureTest, PngKeepsGreyBgraAndViewsIntoLargerImages) {
+  cv::Mat bgra(30, 40, CV_8UC4);
+  cv::randu(bgra, cv::Scalar::all(0), cv::Scalar::all(256));
+  cv::Mat grey;
+  cv::cvtColor(bgra, grey, cv::COLOR_BGRA2GRAY);
+  const cv::Mat view = bgra(cv::Rect(3, 5, 17, 11));
+  ASSERT_FALSE(view.isContinuous());
+  for (const cv::Mat& image : {bgra, grey, view}) {
+    const cv::Mat back = cv::imdecode(EncodePng(image), cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(back.size(), image.size());
+    ASSERT_EQ(back.type(), image.type());
+    EXPECT_EQ(cv::norm(back, image, cv::NORM_INF), 0.0);
+  }
+  EXPECT_THROW(EncodePng(cv::Mat(4, 4, CV_16UC1, cv::Scalar(0))), std::invalid_argument);
+}
+
 // The cube faces sample the same surface as the unwrapped texture: a view of a primitive
 // cylinder with the cube texture (MuJoCo 2.2.2's texgen + OpenGL face selection) matches the
 // view of the unwrapped texture on a mesh cylinder.
