@@ -14,6 +14,7 @@ add_library(conchrc_planning
   huge_page_allocator.cc
   traversal.cc
   cost_forest.cc
+  slack_tree.cc
   graph_source.cc
   text_format.cc
   yaml_format.cc

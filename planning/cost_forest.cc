@@ -27,17 +27,77 @@ void ForEachTerm(const Model& model, ArcId a, Fn&& fn) {
 // How far up a term's tree path the parent choice looks for a candidate (bounded: the choice
 // stays O(1) per term; a candidate further up is simply not taken).
 constexpr int kWalk = 4;
+// A partial parent (AttachPartially): how many candidates are tried (the nearest first), and how
+// far a term counted as not carried is searched for the candidate among its tree ancestors
+// (beyond that the candidate is refused: the load stays O(1) per alternative).
+constexpr std::size_t kPartialCandidates = 8;
+constexpr int kAncestorWalk = 32;
 
 }  // namespace
+
+bool CostForest::Reaches(NodeId t, NodeId u) const {
+  for (int step = 0; step <= kWalk && t != kNone; ++step, t = parent_[Index(t)])
+    if (t == u) return true;
+  return false;
+}
+
+bool CostForest::Independent(const Model& model, NodeId t, NodeId u) const {
+  for (int step = 0; step <= kAncestorWalk; ++step, t = parent_[Index(t)]) {
+    if (t == kNone || model.rank(t) < model.rank(u)) return true;  // (ancestors rank lower)
+    if (t == u) return false;
+  }
+  return false;
+}
+
+void CostForest::AttachPartially(const Model& model, NodeId d) {
+  const Node& node = model.node(d);
+  std::vector<NodeId> candidates;
+  for (ArcId a : node.in_arcs) {
+    ForEachTerm(model, a, [&](NodeId t) {
+      for (int step = 0; step <= kWalk && t != kNone; ++step, t = parent_[Index(t)])
+        candidates.push_back(t);
+    });
+  }
+  std::sort(candidates.begin(), candidates.end(),
+            [&](NodeId a, NodeId b) { return model.rank(a) > model.rank(b); });
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  if (candidates.size() > kPartialCandidates) candidates.resize(kPartialCandidates);
+  for (NodeId u : candidates) {
+    bool valid = true;
+    int with = 0, without = 0;
+    for (ArcId a : node.in_arcs) {
+      int carried = 0;
+      ForEachTerm(model, a, [&](NodeId t) {
+        if (Reaches(t, u)) {
+          ++carried;
+        } else if (!Independent(model, t, u)) {
+          valid = false;  // it may move with u without being counted
+        }
+      });
+      if (carried > 1) valid = false;
+      if (!valid) break;
+      ++(carried == 1 ? with : without);
+    }
+    if (!valid || with == 0 || without == 0) continue;
+    parent_[Index(d)] = u;
+    slack_[Index(d)] = 1;
+    ++attached_;
+    ++partial_;
+    for (ArcId a : node.in_arcs) {
+      int carried = 0;
+      ForEachTerm(model, a, [&](NodeId t) { carried += Reaches(t, u) ? 1 : 0; });
+      carries_[Index(a)] = carried == 1 ? 1 : 0;
+    }
+    return;
+  }
+}
 
 CostForest::CostForest(const Model& model) {
   const std::size_t n = model.nodes().size();
   parent_.assign(n, kNone);
-  auto reaches = [&](NodeId t, NodeId u) {
-    for (int step = 0; step <= kWalk && t != kNone; ++step, t = parent_[Index(t)])
-      if (t == u) return true;
-    return false;
-  };
+  slack_.assign(n, 0);
+  carries_.assign(model.arcs().size(), 0);
+  const auto reaches = [this](NodeId t, NodeId u) { return Reaches(t, u); };
   // 1. shift parents, in topological order (a term's own parent is known before it is used)
   std::vector<NodeId> candidates;
   for (NodeId d : model.topological_order()) {
@@ -71,6 +131,7 @@ CostForest::CostForest(const Model& model) {
         break;
       }
     }
+    if (parent_[Index(d)] == kNone && node.in_arcs.size() > 1) AttachPartially(model, d);
   }
   // 2. Euler intervals (iterative: trees can be a million nodes deep)
   std::vector<std::size_t> child_begin(n + 1, 0);
@@ -104,6 +165,17 @@ CostForest::CostForest(const Model& model) {
       begin_[Index(c)] = static_cast<int>(order_.size());
       order_.push_back(c);
       stack.emplace_back(c, child_begin[Index(c)]);
+    }
+  }
+  // partially attached nodes in Euler order (slack slots; none: no prefix array either)
+  slack_prefix_.clear();
+  slack_nodes_.clear();
+  if (partial_ > 0) {
+    slack_prefix_.assign(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool slack = slack_[Index(order_[i])] != 0;
+      slack_prefix_[i + 1] = slack_prefix_[i] + (slack ? 1 : 0);
+      if (slack) slack_nodes_.push_back(order_[i]);
     }
   }
   // 3. notification sets, children before parents (decreasing rank). An entry (d, side): d reads
@@ -167,7 +239,9 @@ CostForest::CostForest(const Model& model) {
 std::size_t CostForest::MemoryBytes() const {
   return parent_.capacity() * sizeof(NodeId) + (begin_.capacity() + end_.capacity()) * sizeof(int) +
          order_.capacity() * sizeof(NodeId) + overflow_.capacity() +
-         notify_begin_.capacity() * sizeof(std::size_t) + notify_.capacity() * sizeof(NodeId);
+         notify_begin_.capacity() * sizeof(std::size_t) + notify_.capacity() * sizeof(NodeId) +
+         slack_.capacity() + carries_.capacity() + slack_prefix_.capacity() * sizeof(int) +
+         slack_nodes_.capacity() * sizeof(NodeId);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -261,7 +335,7 @@ void LazyCosts::Set(const CostForest& forest, NodeId x, CostUnits value) {
 
 std::size_t LazyCosts::MemoryBytes() const {
   return (own_.capacity() + sum_.capacity()) * sizeof(std::uint64_t) +
-         (own_count_.capacity() + inf_.capacity()) * sizeof(std::int32_t);
+         (own_count_.capacity() + inf_.capacity()) * sizeof(std::int32_t) + slack_.MemoryBytes();
 }
 
 }  // namespace conchrc::planning

@@ -25,9 +25,24 @@
 // (y is not in the subtree of p(d), or d is outside x's subtree). These sets are precomputed,
 // bounded by kNotifyCap; beyond it (overflow(x)) the engine scans x's subtree instead.
 //
+// Slack (partial attachment): a node d without such an input but with several alternatives is
+// attached to an input u that the alternatives A (some, not all) each contain exactly once, when
+// every other term, of A and of the rest B, is provably not below u in the forest (so it does not
+// move with u): the nearest such u of at most kPartialCandidates. While A's cheapest stays the
+// cheapest of all (first in in_arcs order on a tie), R(d) = R(u) + F(d) exactly, and a rise of R(u)
+// eats d's slack, (c(d) + min over B of V) - R(d). When B's is the cheapest (or R(d) is constant:
+// d met, or fed by a solved arc), d is "held": R(d) does not move with u, so any shift of u must be
+// undone at d. Both cases are two keys per partially attached node in a SlackTree (slack_tree.h)
+// over the Euler order, shifted with every subtree: a shift is exact until a key is negative, and
+// then only the topmost such nodes of the shifted subtree are recomputed (a held node absorbs the
+// shift, so what is above it does not move). This is what keeps an event deep in a hierarchy from
+// recomputing every layer above it: each layer's refined-arc parent is attached to its lower
+// root while the lower graph is its cheapest alternative, and the flat alternative is its slack.
+//
 // Cost of an event: O((k + 1) log n) where k is the number of nodes whose F changes (the nodes the
-// event touches, the alternatives whose minimum may switch, and the boundary of each subtree), NOT
-// the number of ancestors whose R shifts. Values equal the from-scratch DP exactly: costs are
+// event touches, the alternatives whose minimum may switch, the partially attached nodes whose
+// slack runs out or that hold, and the boundary of each subtree), NOT the number of ancestors whose
+// R shifts. Values equal the from-scratch DP exactly: costs are
 // integers of 1e-6 (cost_units.h), and the Fenwick sums are taken modulo 2^64 (unsigned), which
 // is exact whenever the true value fits in 64 bits, as the engine's range check guarantees.
 #ifndef CONCHRC_PLANNING_COST_FOREST_H_
@@ -40,6 +55,7 @@
 
 #include "planning/cost_units.h"
 #include "planning/model.h"
+#include "planning/slack_tree.h"
 
 namespace conchrc::planning {
 
@@ -94,8 +110,22 @@ class CostForest {
     const std::size_t from = notify_begin_[Index(x)], to = notify_begin_[Index(x) + 1];
     return std::span<const NodeId>(notify_.data() + from, to - from);
   }
-  // Nodes with a shift parent (statistics for benchmarks and tests).
+  // Partially attached nodes (see "Slack"): slack(n); arc a into such a node contains its parent
+  // (carries(a)); slots [slack_begin(n), slack_end(n)) are the partially attached nodes of n's
+  // subtree in Euler order (slot slack_begin(n) is n's own when slack(n)), slack_node(k) slot k's.
+  bool slack(NodeId n) const { return slack_[Index(n)] != 0; }
+  bool carries(ArcId a) const { return carries_[Index(a)] != 0; }
+  std::size_t slack_begin(NodeId n) const {
+    return slack_prefix_.empty() ? 0 : static_cast<std::size_t>(slack_prefix_[Index(begin(n))]);
+  }
+  std::size_t slack_end(NodeId n) const {
+    return slack_prefix_.empty() ? 0 : static_cast<std::size_t>(slack_prefix_[Index(end(n))]);
+  }
+  NodeId slack_node(std::size_t k) const { return slack_nodes_[k]; }
+  std::size_t slack_slots() const { return slack_nodes_.size(); }
+  // Nodes with a shift parent, and of them the partially attached (statistics).
   std::size_t attached() const { return attached_; }
+  std::size_t partial() const { return partial_; }
   std::size_t MemoryBytes() const;
 
  private:
@@ -103,7 +133,15 @@ class CostForest {
   static std::size_t Index(Id id) {
     return static_cast<std::size_t>(id);
   }
+  bool Reaches(NodeId t, NodeId u) const;  // u is t or one of its first kWalk tree ancestors
+  bool Independent(const Model& model, NodeId t, NodeId u) const;  // u is surely not above t
+  void AttachPartially(const Model& model, NodeId d);
   std::vector<NodeId> parent_;
+  std::vector<std::uint8_t> slack_;    // per node
+  std::vector<std::uint8_t> carries_;  // per arc
+  std::vector<int> slack_prefix_;      // per Euler position (n + 1): slack nodes before it
+  std::vector<NodeId> slack_nodes_;
+  std::size_t partial_ = 0;
   std::vector<int> begin_, end_;
   std::vector<NodeId> order_;
   std::vector<std::uint8_t> overflow_;
@@ -121,6 +159,13 @@ class LazyCosts {
   CostUnits Get(const CostForest& forest, NodeId n) const;
   // Sets F(x) so that R(x) becomes `value` (R of x's tree parent unchanged); the subtree shifts.
   void Set(const CostForest& forest, NodeId x, CostUnits value);
+  // x's F cancels the +infinity of its tree parent's path (set finite while that was infinite):
+  // when the parent has come back since, Get(x) may be stale (the engine recomputes x).
+  bool Cancels(NodeId x) const { return own_count_[static_cast<std::size_t>(x)] < 0; }
+  // The partially attached nodes' keys, slot k for forest.slack_node(k) (kept by the engine: it
+  // knows the alternatives; Set does not shift them).
+  SlackTree& slack() { return slack_; }
+  const SlackTree& slack() const { return slack_; }
   std::size_t MemoryBytes() const;
 
  private:
@@ -131,6 +176,7 @@ class LazyCosts {
   std::vector<std::int32_t> own_count_;  // F per node: infinite count (see cost_forest.cc)
   std::vector<std::uint64_t> sum_;       // Fenwick tree (1-based) of the finite parts
   std::vector<std::int32_t> inf_;        // Fenwick tree (1-based) of the infinite counts
+  SlackTree slack_;
 };
 
 }  // namespace conchrc::planning

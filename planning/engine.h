@@ -59,11 +59,13 @@
 //  the load is refused, file:line), a cost hook's answers are rounded to 1e-6, and sums are exact
 //  in any order. R is kept by default in a shift forest (cost_forest.h, EngineOptions::lazy_costs):
 //  an event that shifts a whole chain of ancestors costs O(log n), not one recomputation per
-//  ancestor. With lazy_costs off, only nodes whose inputs changed are recomputed, in topological
-//  order, and propagation stops where R does not change. Either way the values are exactly
-//  CostsFromScratch(), and the best arcs are the same (the first cheapest in in_arcs order).
-//  Every recomputation of all costs (construction, SetActionCostFn, RefreshCosts) first checks a
-//  bound on |R| over all states; beyond cost_units.h's range it throws CostRangeError.
+//  ancestor, also where the ancestors have alternatives without the changed input (a refined
+//  arc's parent with a flat alternative: the alternative is slack, "Slack" in cost_forest.h). With
+//  lazy_costs off, only nodes whose inputs changed are recomputed, in topological order, and
+//  propagation stops where R does not change. Either way the values are exactly CostsFromScratch(),
+//  and the best arcs are the same (the first cheapest in in_arcs order). Every recomputation of all
+//  costs (construction, SetActionCostFn, RefreshCosts) first checks a bound on |R| over all states;
+//  beyond cost_units.h's range it throws CostRangeError.
 #ifndef CONCHRC_PLANNING_ENGINE_H_
 #define CONCHRC_PLANNING_ENGINE_H_
 
@@ -227,6 +229,15 @@ class Engine {
   CostUnits ArcValue(ArcId a, const Cost& cost) const;
   template <typename Cost>
   CostUnits ComputeCost(NodeId n, const Cost& cost, ArcId* best) const;
+  // ComputeCost for a partially attached node (cost_forest.h, "Slack"), with its slack keys.
+  struct SlackKeys {
+    std::int64_t below = SlackTree::kNoSlack, above = SlackTree::kNoSlack;
+  };
+  template <typename Cost>
+  CostUnits ComputeSlackCost(NodeId n, const Cost& cost, ArcId* best, SlackKeys* keys) const;
+  // Marks the topmost partially attached nodes strictly inside x's subtree whose keys are
+  // negative (every topmost one with `all`).
+  void MarkSlackBelow(NodeId x, bool all);
   void CheckCostRange() const;
   void MarkCostDirty(NodeId n);
   void PropagateCosts();

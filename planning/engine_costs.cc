@@ -81,6 +81,45 @@ CostUnits Engine::ComputeCost(NodeId n, const Cost& cost, ArcId* best) const {
   return AddUnits(UnitsOf(node.cost), value);
 }
 
+template <typename Cost>
+CostUnits Engine::ComputeSlackCost(NodeId n, const Cost& cost, ArcId* best, SlackKeys* keys) const {
+  *keys = SlackKeys{0, 0};  // held: R(n) does not move with its tree parent (constant, or B's)
+  *best = kNone;
+  if (state_.met[Index(n)]) return 0;
+  const Node& node = model_->node(n);
+  if (state_.has_solved_in[Index(n)]) return UnitsOf(node.cost);
+  // the same minimum as ComputeCost (the first cheapest), and apart: A's (arcs that contain the
+  // tree parent) and B's (the others), each the first cheapest of its side
+  const CostForest& forest = *forest_;
+  CostUnits value = kInfiniteUnits, with = kInfiniteUnits, without = kInfiniteUnits;
+  std::size_t with_at = 0, without_at = 0;
+  for (std::size_t i = 0; i < node.in_arcs.size(); ++i) {
+    const ArcId a = node.in_arcs[i];
+    if (state_.disabled[Index(a)]) continue;
+    const CostUnits v = ArcValue(a, cost);
+    if (v < value) {
+      value = v;
+      *best = a;
+    }
+    if (forest.carries(a)) {
+      if (v < with) with = v, with_at = i;
+    } else if (v < without) {
+      without = v, without_at = i;
+    }
+  }
+  if (value == kInfiniteUnits) {
+    *keys = SlackKeys{};  // (reassigned when it becomes finite: the engine recomputes the subtree)
+    return kInfiniteUnits;
+  }
+  const CostUnits own = UnitsOf(node.cost);
+  if (with != value || (without == value && without_at < with_at)) return AddUnits(own, value);
+  // attached: exact while R rises less than the slack (B's first on a tie: strictly less)
+  keys->above = SlackTree::kNoSlack;
+  keys->below = without == kInfiniteUnits ? SlackTree::kNoSlack
+                                          : (without - with) - (without_at < with_at ? 1 : 0);
+  return AddUnits(own, value);
+}
+
 CostUnits Engine::remaining_units() const {
   const Model& m = *model_;
   CostUnits total = 0;
@@ -180,12 +219,21 @@ void Engine::RefreshCosts() {
   std::vector<CostUnits> cost(model_->nodes().size(), kInfiniteUnits);
   best_.assign(model_->nodes().size(), kNone);
   const auto get = [&cost](NodeId v) { return cost[Index(v)]; };
+  std::vector<std::pair<std::int64_t, std::int64_t>> keys;
+  if (forest_) keys.resize(forest_->slack_slots());
   for (NodeId n : model_->topological_order()) {
     ArcId best = kNone;
-    cost[Index(n)] = ComputeCost(n, get, &best);
+    if (forest_ && forest_->slack(n)) {
+      SlackKeys k;
+      cost[Index(n)] = ComputeSlackCost(n, get, &best, &k);
+      keys[forest_->slack_begin(n)] = {k.below, k.above};
+    } else {
+      cost[Index(n)] = ComputeCost(n, get, &best);
+    }
     best_[Index(n)] = best;
   }
   if (forest_) {
+    lazy_.slack().Build(keys);
     lazy_.Reset(*forest_, cost);  // the lazy costs are the only ones from now on
     cost_.clear();
     cost_.shrink_to_fit();
@@ -235,6 +283,19 @@ void Engine::PropagateCosts() {
   }
 }
 
+void Engine::MarkSlackBelow(NodeId x, bool all) {
+  const CostForest& forest = *forest_;
+  std::size_t k = forest.slack_begin(x) + (forest.slack(x) ? 1 : 0);
+  const std::size_t end = forest.slack_end(x);
+  while (k < end) {
+    if (!all) k = lazy_.slack().FirstNegative(k, end);
+    if (k == end) break;
+    const NodeId d = forest.slack_node(k);
+    MarkCostDirty(d);
+    k = forest.slack_end(d);  // (what is below d is looked at again when d is recomputed)
+  }
+}
+
 void Engine::PropagateLazyCosts() {
   const std::vector<NodeId>& order = model_->topological_order();
   const CostForest& forest = *forest_;
@@ -245,17 +306,36 @@ void Engine::PropagateLazyCosts() {
     heap_.pop_back();
     queued_[Index(x)] = 0;
     ArcId best = kNone;
-    const CostUnits value = ComputeCost(x, get, &best);
+    const bool slack = forest.slack(x);
+    SlackKeys keys;
+    const CostUnits value =
+        slack ? ComputeSlackCost(x, get, &best, &keys) : ComputeCost(x, get, &best);
     best_[Index(x)] = best;
     const CostUnits before = get(x);
-    if (value == before) continue;
+    if (value == before && !lazy_.Cancels(x)) {
+      if (slack) {
+        lazy_.slack().Assign(forest.slack_begin(x), keys.below, keys.above);
+        // x may have been found with its subtree skipped; at +infinity, all of it (what is
+        // below may have a finite alternative)
+        MarkSlackBelow(x, value == kInfiniteUnits);
+      }
+      continue;
+    }
     // x's subtree shifts with it; what its tree paths do not carry is recomputed
     lazy_.Set(forest, x, value);
+    if (before != kInfiniteUnits && value != kInfiniteUnits) {
+      lazy_.slack().Shift(forest.slack_begin(x), forest.slack_end(x), value - before);
+    }
+    if (slack) lazy_.slack().Assign(forest.slack_begin(x), keys.below, keys.above);
     if (before == kInfiniteUnits) {
       // back from +infinity (a lower root met by reporting its refined arc solved): the best
       // arcs of the subtree were left when it became infinite, so recompute all of it (rare)
       const std::vector<NodeId>& euler = forest.order();
       for (int i = forest.begin(x) + 1; i < forest.end(x); ++i) MarkCostDirty(euler[Index(i)]);
+    } else {
+      // the shift is exact up to the partially attached nodes whose keys ran out; to +infinity,
+      // up to every partially attached node (its other alternatives may be finite)
+      MarkSlackBelow(x, value == kInfiniteUnits);
     }
     if (!forest.overflow(x)) {
       for (NodeId d : forest.notify(x)) MarkCostDirty(d);

@@ -213,12 +213,14 @@ void BM_DeepEvent(benchmark::State& state) {
                  " nodes=" + std::to_string(model->nodes().size()) +
                  " script=" + std::to_string(script.events.size()));
 }
-// (not at 10^6: driving 10,000 layers to the bottom is 490,000 events, each recomputing every
-// layer above it: about 2.5e9 recomputations before the first timed event)
+// (eager not at 10^6: driving 10,000 layers to the bottom is 490,000 events, each recomputing
+// every layer above it, about 2.5e9 recomputations before the first timed event; lazily each is
+// one shift, cost_forest.h "Slack")
 BENCHMARK(BM_DeepEvent)
     ->Args({1000, 1})
     ->Args({10000, 1})
     ->Args({100000, 1})
+    ->Args({1000000, 1})
     ->Args({100000, 0})
     ->Unit(benchmark::kMicrosecond);
 

@@ -13,6 +13,7 @@ conchrc_add_test(planning_tests
     traversal_test.cc
     inspection_test.cc
     property_test.cc
+    slack_tree_test.cc
     generator_test.cc
     events_test.cc
     task_planner_test.cc

@@ -11,6 +11,7 @@
 #include <random>
 #include <set>
 #include <string>
+#include <tuple>
 
 #include "planning/cost_forest.h"
 #include "planning/engine.h"
@@ -247,14 +248,19 @@ TEST(Property, LargerRandomGraphsIncrementalEqualsScratch) {
 // scratch exactly (integer units of 1e-6, cost_units.h, whatever the costs' decimals), and both
 // agree on every best arc and suggestion. A cost hook, when given, answers with arbitrary doubles
 // (rounded to units on entry, as a simulator's predictions are).
+// `start`, when given, is applied to both engines first (events taken as they come).
 void PlayLazy(const ModelSpec& spec, std::uint64_t seed, bool meet_parent, int steps = 400,
-              ActionCostFn hook = nullptr) {
+              ActionCostFn hook = nullptr, std::function<void(Engine&)> start = nullptr) {
   const auto model = std::make_shared<const Model>(BuildModel(spec));
   Engine eager(model, EngineOptions{meet_parent, false});
   Engine lazy(model, EngineOptions{meet_parent, true});
   if (hook) {
     eager.SetActionCostFn(hook);
     lazy.SetActionCostFn(hook);
+  }
+  if (start) {
+    start(eager);
+    start(lazy);
   }
   std::mt19937_64 rng(seed);
   auto check = [&]() {
@@ -375,6 +381,109 @@ TEST(Property, LazyCostsOnGeneratedShapes) {
   ModelSpec additive = DeepHierarchy(6, 4);
   additive.refined_arc_cost = RefinedArcCost::kAdditive;
   PlayLazy(additive, 6, true);
+}
+
+// Deep chains with a flat alternative at every layer: layer l is a chain c0 .. c{n-1} (random node
+// and arc costs, some arcs with an action, some nodes with a second alternative from two back,
+// alone or with the node between); one arc of each layer but the last is refined by the next
+// layer beside a flat alternative whose cost is drawn across the lower layers' cost, so that
+// events make the cheapest switch from the lower graph to the flat arc and back.
+ModelSpec DeepChainsWithFlatAlternatives(std::uint64_t seed, int layers, int chain) {
+  std::mt19937_64 rng(seed);
+  auto uniform = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  auto arc = [](std::string name, std::vector<std::string> children, std::string to, int cost) {
+    ArcSpec a;
+    std::tie(a.name, a.children, a.parent) = std::tie(name, children, to);
+    a.cost = cost;
+    return a;
+  };
+  ModelSpec spec;
+  spec.name = "deep_flat" + std::to_string(seed);
+  for (int layer = 0; layer < layers; ++layer) {
+    GraphSpec graph;
+    graph.name = "layer" + std::to_string(layer);
+    for (int i = 0; i < chain; ++i) {
+      NodeSpec node;
+      node.name = "c" + std::to_string(i);
+      node.cost = uniform(0, 2);
+      graph.nodes.push_back(std::move(node));
+    }
+    graph.root = graph.nodes.back().name;
+    const int refined = uniform(1, chain - 1);
+    for (int i = 1; i < chain; ++i) {
+      const std::string from = "c" + std::to_string(i - 1), to = "c" + std::to_string(i);
+      ArcSpec a = arc("a" + std::to_string(i), {from}, to, uniform(0, 4));
+      const bool lower = i == refined && layer + 1 < layers;
+      if (lower) {
+        a.lower = "layer" + std::to_string(layer + 1);
+      } else if (uniform(0, 2) == 0) {
+        ActionSpec action;
+        action.name = "act";
+        action.cost = uniform(0, 3);
+        a.actions.push_back(std::move(action));
+      }
+      graph.arcs.push_back(std::move(a));
+      if (lower) {
+        graph.arcs.push_back(
+            arc("flat" + std::to_string(i), {from}, to, uniform(0, 4 * chain * (layers - layer))));
+      }
+      if (i >= 2 && uniform(0, 3) == 0) {
+        std::vector<std::string> children{"c" + std::to_string(i - 2)};
+        if (uniform(0, 1) == 0) children.push_back(from);
+        graph.arcs.push_back(arc("b" + std::to_string(i), std::move(children), to, uniform(0, 8)));
+      }
+    }
+    spec.graphs.push_back(std::move(graph));
+  }
+  return spec;
+}
+
+TEST(Property, LazyCostsOnDeepChainsWithFlatAlternativesAtEveryLayer) {
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    const int layers = 3 + static_cast<int>(seed % 12), chain = 3 + static_cast<int>(seed % 7);
+    ModelSpec spec = DeepChainsWithFlatAlternatives(seed, layers, chain);
+    if (seed % 5 == 4) spec.refined_arc_cost = RefinedArcCost::kAdditive;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    PlayLazy(spec, seed, seed % 2 == 0, 600);
+    if (HasFatalFailure()) return;
+  }
+}
+
+// The benchmark's deep run (BM_DeepEvent): every layer but the last advanced to its refined arc,
+// then random events, mostly in the bottom layer, with every layer above attached to it.
+TEST(Property, LazyCostsWithEventsAtTheBottomOfADeepHierarchy) {
+  for (int layers : {6, 20}) {
+    const int chain = 6;
+    auto drive = [&](Engine& e) {
+      ASSERT_TRUE(e.MeetNode("layer0/c0").ok());
+      for (int layer = 0; layer + 1 < layers; ++layer) {
+        const std::string graph = "layer" + std::to_string(layer) + "/";
+        for (int i = 1; i < chain / 2; ++i) {
+          ASSERT_TRUE(e.SolveArc(graph + "a" + std::to_string(i)).ok());
+          const NodeId reached = e.model().FindNode(graph + "c" + std::to_string(i));
+          if (!e.met(reached)) {
+            ASSERT_TRUE(e.MeetNode(reached).ok());
+          }
+        }
+      }
+    };
+    for (std::uint64_t seed = 0; seed < 6; ++seed) {
+      SCOPED_TRACE("layers " + std::to_string(layers) + " seed " + std::to_string(seed));
+      PlayLazy(DeepHierarchy(layers, chain), seed, seed % 2 == 0, 200, nullptr, drive);
+      if (HasFatalFailure()) return;
+    }
+  }
+  // the refined arc's parent of every layer but the last hangs on the lower root, with slack
+  const auto model = std::make_shared<const Model>(BuildModel(DeepHierarchy(30, 10)));
+  const CostForest forest(*model);
+  for (int layer = 0; layer + 1 < 30; ++layer) {
+    const NodeId parent = model->FindNode("layer" + std::to_string(layer) + "/c5");
+    const NodeId lower = model->FindNode("layer" + std::to_string(layer + 1) + "/c9");
+    EXPECT_EQ(forest.parent(parent), lower) << layer;
+    EXPECT_TRUE(forest.slack(parent)) << layer;
+    EXPECT_FALSE(forest.overflow(lower)) << layer;
+  }
+  EXPECT_EQ(forest.partial(), 29u);
 }
 
 TEST(Property, LazyCostsShiftLongChainsWithoutRecomputingThem) {
