@@ -9,6 +9,7 @@
 #include <malloc.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -140,14 +141,18 @@ void BM_LazyEngine(benchmark::State& state) {
                  " nodes=" + std::to_string(model->nodes().size()));
 }
 
-// Times `script` applied to a copy of `start` (the copy untimed), as a per-event counter.
+// Times `script` applied to a copy of `start` (the copy, and freeing the last one, untimed), as a
+// per-event counter. (Until session 11 the copy was freed at the end of each timed iteration: at
+// 10^6 nodes that put about 1-2 ms of munmap into every 200 events.)
 void TimeScript(benchmark::State& state, const Engine& start, const Script& script) {
+  std::optional<Engine> e;
   for (auto _ : state) {
     state.PauseTiming();
-    Engine e = start;
+    e.reset();
+    e.emplace(start);
     state.ResumeTiming();
-    for (const Step& s : script.events) Apply(e, s);
-  }
+    for (const Step& s : script.events) Apply(*e, s);
+  }  // (the last copy is freed after the timed loop)
   state.counters["per_event"] =
       benchmark::Counter(static_cast<double>(state.iterations() * script.events.size()),
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
