@@ -94,7 +94,7 @@ void ThrowUnlessEveryRunCompleted(const report::Summary& summary) {
   if (stalled > 0) {
     throw ExitStatus(kExitStalled, std::to_string(stalled) + " of " +
                                        std::to_string(summary.runs.size()) +
-                                       " run(s) did not complete (status stalled)");
+                                       " run(s) did not complete (status stalled or unsorted)");
   }
 }
 

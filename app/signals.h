@@ -30,8 +30,9 @@ namespace conchrc::app {
 inline constexpr int kExitCompleted = 0;
 inline constexpr int kExitInternal = 1;
 inline constexpr int kExitBadInput = 2;
-// every run ended, and at least one stalled (status "stalled": no cooperation path left, no
-// progress, or out of simulated time)
+// every run ended, and at least one did not complete: it stalled (status "stalled": no
+// cooperation path left, no progress, or out of simulated time) or its graph was solved with an
+// object not in its box (status "unsorted")
 inline constexpr int kExitStalled = 3;
 // 128 + N: stopped by signal N (130 SIGINT, 143 SIGTERM), the run folder written as interrupted
 inline constexpr int kExitSignalBase = 128;

@@ -40,8 +40,9 @@ std::string Holder(const twin::Cell& cell, const mjModel& model, int index) {
   return "";
 }
 
-void AuditObjects(const twin::Cell& cell, const mjModel& model, const mjData& data,
-                  const EventFn& event) {
+std::vector<std::string> AuditObjects(const twin::Cell& cell, const mjModel& model,
+                                      const mjData& data, const EventFn& event) {
+  std::vector<std::string> problems;
   for (std::size_t i = 0; i < cell.objects().size(); ++i) {
     const twin::CellObject& object = cell.objects()[i];
     const Eigen::Vector3d p(data.xpos[3 * object.body], data.xpos[3 * object.body + 1],
@@ -80,7 +81,9 @@ void AuditObjects(const twin::Cell& cell, const mjModel& model, const mjData& da
                            {"label", perception::Payload(object.label)},
                            {"where", where},
                            {"why", why}});
+    if (!why.empty()) problems.push_back("object " + std::to_string(i) + " " + why);
   }
+  return problems;
 }
 
 }  // namespace conchrc::app

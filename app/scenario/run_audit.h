@@ -8,6 +8,7 @@
 #include <mujoco/mujoco.h>
 
 #include <string>
+#include <vector>
 
 #include "app/scenario/operator_agent.h"
 #include "twin/cell.h"
@@ -29,9 +30,10 @@ std::string Holder(const twin::Cell& cell, const mjModel& model, int index);
 // box, or an na object in either). `where`: "faulty_box" or "non_faulty_box" (lying in it); the
 // holder's name (Holder: a robot agent or "operator") when held and in no box; else "floor"
 // (its centre below 0.1 m), "table" (above the table's footprint and top) or "elsewhere" (off
-// the floor on something else: a youBot dropped it onto its own base).
-void AuditObjects(const twin::Cell& cell, const mjModel& model, const mjData& data,
-                  const EventFn& event);
+// the floor on something else: a youBot dropped it onto its own base). Returns each wrong
+// object's "object <index> <why>", in index order (empty when every object is where it belongs).
+std::vector<std::string> AuditObjects(const twin::Cell& cell, const mjModel& model,
+                                      const mjData& data, const EventFn& event);
 
 }  // namespace conchrc::app
 

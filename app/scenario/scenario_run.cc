@@ -198,8 +198,21 @@ class ScenarioRun {
     }
     if (json loop = loop_.Summary(); !loop.is_null()) Event("loop", std::move(loop));
     Event("scene_perception", scene_->Summary());
-    AuditObjects(cell_, loop_.model(), *loop_.data(), event_fn_);
-    outcome.status = outcome.completed ? "completed" : interrupted ? "interrupted" : "stalled";
+    const std::vector<std::string> wrong =
+        AuditObjects(cell_, loop_.model(), *loop_.data(), event_fn_);
+    // A solved graph is not a completion while the cell says otherwise: an object that fell
+    // beside its box after the operator's last look is lost, and the run must not read as done.
+    const bool unsorted = outcome.completed && !wrong.empty();
+    if (unsorted) {
+      outcome.completed = false;
+      outcome.reason = "the graph is solved but not every object is in its box:";
+      for (const std::string& w : wrong) outcome.reason += " " + w + ";";
+      outcome.reason.pop_back();
+    }
+    outcome.status = outcome.completed ? "completed"
+                     : unsorted        ? "unsorted"
+                     : interrupted     ? "interrupted"
+                                       : "stalled";
     outcome.total = loop_.time();
     outcome.steps = loop_.steps();
     outcome.wall = Since(wall_start);

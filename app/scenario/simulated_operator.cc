@@ -136,33 +136,35 @@ std::vector<SimulatedOperator::Step> SimulatedOperator::OperatorPlan(const Opera
       steps.push_back(step(B::kInspect));
       break;
     case OperatorAction::kPutIntoBox: {
-      // The operator's own assessment: a tag's label when there is one, a judgement otherwise.
-      const perception::InspectionLabel truth =
-          cell_.objects()[static_cast<std::size_t>(object)].label;
-      const bool faulty = truth == perception::InspectionLabel::kFaulty ||
-                          (truth == perception::InspectionLabel::kNa &&
-                           std::bernoulli_distribution(0.5)(judgement_rng_));
       Step s = step(B::kPutIntoBox);
-      s.request.point = faulty ? places_.faulty_box_top : places_.non_faulty_box_top;
+      s.request.point = JudgesFaulty(object) ? places_.faulty_box_top : places_.non_faulty_box_top;
       s.request.return_to = places_.operator_base;  // from the box straight back to the station
       steps.push_back(s);
       break;
     }
     case OperatorAction::kFinalCheck: {
-      // The final check looks into the boxes. An object in the wrong one (a wrong reading: the
-      // operator reads the tag, or judges the surface, by eye) is taken out and put into the
-      // right one.
+      // The final check looks into the boxes and around them. An object in the wrong one (a
+      // wrong reading: the operator reads the tag, or judges the surface, by eye) is taken out
+      // and put into the right one; an object in neither that nobody holds (it bounced off a
+      // box's rim onto the floor, or was left on the table) is picked up and put into its box.
       bool moved = false;
       for (int i = 0; i < static_cast<int>(cell_.objects().size()); ++i) {
         const perception::InspectionLabel truth =
             cell_.objects()[static_cast<std::size_t>(i)].label;
         const std::string in = BoxHolding(cell_, *loop_.data(), i);
-        const std::string right = truth == perception::InspectionLabel::kFaulty ? "faulty_box"
-                                  : truth == perception::InspectionLabel::kNonFaulty
-                                      ? "non_faulty_box"
-                                      : in;  // na: the operator's own call
-        if (in.empty() || in == right) continue;
-        event_("fault", {{"kind", "misplaced"}, {"agent", "operator"}, {"object", i}, {"in", in}});
+        const bool loose = in.empty() && Holder(cell_, loop_.model(), i).empty();
+        if (in.empty() && !loose) continue;  // in a hand: not the check's to take
+        std::string right = truth == perception::InspectionLabel::kFaulty      ? "faulty_box"
+                            : truth == perception::InspectionLabel::kNonFaulty ? "non_faulty_box"
+                                                                               : in;
+        if (loose && right.empty()) right = JudgesFaulty(i) ? "faulty_box" : "non_faulty_box";
+        if (in == right) continue;
+        if (loose) {
+          event_("fault", {{"kind", "not_in_box"}, {"agent", "operator"}, {"object", i}});
+        } else {
+          event_("fault",
+                 {{"kind", "misplaced"}, {"agent", "operator"}, {"object", i}, {"in", in}});
+        }
         Step fetch = step(B::kFetch);
         fetch.request.object = i;
         fetch.request.base = places_.operator_base;
@@ -192,6 +194,15 @@ void SimulatedOperator::Start(const OperatorTask& task) {
   job.steps = OperatorPlan(task);
   job.started = loop_.time();
   jobs_.push_back(std::move(job));
+}
+
+// The operator's own assessment of `object`: a tag's label when there is one (the truth), a
+// judgement otherwise (na: a coin drawn from the judgement stream, only for na objects).
+bool SimulatedOperator::JudgesFaulty(int object) {
+  const perception::InspectionLabel truth = cell_.objects()[static_cast<std::size_t>(object)].label;
+  return truth == perception::InspectionLabel::kFaulty ||
+         (truth == perception::InspectionLabel::kNa &&
+          std::bernoulli_distribution(0.5)(judgement_rng_));
 }
 
 // Where the operator puts `object` down for Baxter: its own spot (the two spots alternate by

@@ -68,6 +68,7 @@ class SimulatedOperator final : public OperatorAgent {
   static const char* GestureName(Gesture gesture);
 
   std::vector<Step> OperatorPlan(const OperatorTask& task);
+  bool JudgesFaulty(int object);
   Eigen::Vector3d FreeTableSpot(int object) const;
   double ObjectSpeed(int index) const;
   void FinishFront(bool done, const std::string& reason);

@@ -5,5 +5,6 @@ conchrc_add_test(scenario_tests
     action_table_test.cc
     operator_timing_test.cc
     run_audit_test.cc
+    simulated_operator_test.cc
     scene_average_test.cc
   LIBS conchrc::scenario)

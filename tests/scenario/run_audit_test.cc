@@ -53,11 +53,18 @@ TEST(RunAuditTest, SaysWhereEachObjectReallyIs) {
   EXPECT_EQ(Holder(cell, *model, 0), "");
 
   std::vector<Final> finals;
-  AuditObjects(cell, *model, *data, [&](const std::string& type, nlohmann::json fields) {
-    ASSERT_EQ(type, "object_final");
-    finals.push_back({fields["where"], fields["why"]});
-  });
+  const std::vector<std::string> wrong =
+      AuditObjects(cell, *model, *data, [&](const std::string& type, nlohmann::json fields) {
+        ASSERT_EQ(type, "object_final");
+        finals.push_back({fields["where"], fields["why"]});
+      });
   ASSERT_EQ(finals.size(), 6u);
+  // every one is wrong somehow (na objects too: on the floor, the table or the youBot is no box),
+  // and the run's reason names each by index with its why
+  ASSERT_EQ(wrong.size(), 6u);
+  for (std::size_t i = 0; i < wrong.size(); ++i) {
+    EXPECT_EQ(wrong[i], "object " + std::to_string(i) + " " + finals[i].why);
+  }
   EXPECT_EQ(finals[0].where, "non_faulty_box");
   EXPECT_EQ(finals[0].why, "in the wrong box");
   EXPECT_EQ(finals[1].where, "baxter_right");
