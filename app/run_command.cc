@@ -120,7 +120,8 @@ void RunScenarios(const RunOptions& options) {
             outcome.reason.empty() ? "" : ": ", outcome.reason.c_str());
       });
   videos.AddToManifest(result.folder);
-  // exit 3 when a run stalled, 128 + N when signal N stopped the batch (app/signals.h)
+  // exit 3 when a run stalled or ended unsorted, 128 + N when signal N stopped the batch
+  // (app/signals.h)
   ThrowUnlessEveryRunCompleted(result.summary);
 }
 
@@ -141,7 +142,8 @@ void RegisterRunCommand(CLI::App& app, std::vector<std::string> arguments) {
   command->footer(
       "Exit codes: 0 every run completed; 2 bad input (a file, a key, a flag); 3 every run "
       "ended but at least one stalled (no cooperation path left, no progress or out of "
-      "simulated time; summary.json says why); 130 / 143 stopped by SIGINT / SIGTERM: the run "
+      "simulated time) or ended unsorted (its graph solved with an object not in its box); "
+      "summary.json says why; 130 / 143 stopped by SIGINT / SIGTERM: the run "
       "ended at the next step with status interrupted and its folder written (a second signal "
       "exits at once); 1 internal error.");
   command->callback([options] {
