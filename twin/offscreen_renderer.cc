@@ -76,7 +76,15 @@ OffscreenRenderer::OffscreenRenderer(const EglContext& context, const mjModel& m
   sized.vis.global.offwidth = buffer_width;
   sized.vis.global.offheight = buffer_height;
   if (quality.samples >= 0) sized.vis.quality.offsamples = quality.samples;
-  if (quality.shadow_size >= 0) sized.vis.quality.shadowsize = quality.shadow_size;
+  if (quality.shadow_size >= 0) {
+    sized.vis.quality.shadowsize = quality.shadow_size;
+  } else if (std::none_of(model.light_castshadow, model.light_castshadow + model.nlight,
+                          [](mjtByte casts) { return casts != 0; })) {
+    // mjr_render draws into and reads the shadow map only for lights that cast shadows (the
+    // headlight never does): with none, the map (shadowsize^2 depth texels, 16 MB at the cell's
+    // 2048) would never be used, so none is made; the pixels are the same (tested).
+    sized.vis.quality.shadowsize = 0;
+  }
   InstallMujocoHooks();  // mjr_makeContext reports unusable OpenGL through mju_error
   mjv_defaultScene(&scene_);
   mjv_defaultOption(&option_);

@@ -68,7 +68,8 @@ struct Frame {
 // MuJoCo's visual quality settings of a renderer's buffer (<visual><quality/>), for renderers
 // that may trade picture for speed (video): -1 keeps the model's value. `samples`: the offscreen
 // buffer's multisampling (offsamples, 0 = none); `shadow_size`: the shadow map's side in pixels
-// (shadowsize; only lights with castshadow draw into it).
+// (shadowsize; only lights with castshadow draw into it). With -1 and no light that casts
+// shadows, no shadow map is made (it would never be used: the same pixels, 16 MB less at 2048).
 struct RenderQuality {
   int samples = -1;
   int shadow_size = -1;

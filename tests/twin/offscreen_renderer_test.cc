@@ -119,6 +119,27 @@ TEST_F(OffscreenRendererTest, ASmallerBufferRendersTheSamePixels) {
   EXPECT_THROW(small.Render(data_.get(), "top", 161, 100), RenderSizeError);
 }
 
+// Without a light that casts shadows the renderer makes no shadow map (16 MB at the cell's
+// 2048): the pixels and depth are those of a renderer with the model's map. With one, the
+// model's map is kept (a 16-texel map draws other shadows).
+TEST_F(OffscreenRendererTest, NoShadowMapWithoutShadowCastingLightsSamePixels) {
+  std::string unlit = kMarkers;
+  const std::string light = R"(directional="true")";
+  unlit.replace(unlit.find(light), light.size(), light + R"( castshadow="false")");
+  const MjModelPtr model = LoadModelFromString(unlit);
+  const MjDataPtr data = MakeData(*model);
+  mj_forward(model.get(), data.get());
+  const auto render = [&](const mjModel& m, mjData* d, int shadow_size) {
+    OffscreenRenderer renderer(context_, m, 400, 300, RenderQuality{-1, shadow_size});
+    return renderer.Render(d, "side", 400, 300, /*with_depth=*/true);
+  };
+  const Frame none = render(*model, data.get(), -1), mapped = render(*model, data.get(), 512);
+  EXPECT_EQ(cv::norm(none.bgr, mapped.bgr, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(none.depth, mapped.depth, cv::NORM_INF), 0.0);
+  const Frame kept = render(*model_, data_.get(), -1), coarse = render(*model_, data_.get(), 16);
+  EXPECT_GT(cv::norm(kept.bgr, coarse.bgr, cv::NORM_INF), 0.0);
+}
+
 TEST_F(OffscreenRendererTest, ABufferBeyondTheModelsIsRefused) {
   EXPECT_THROW(OffscreenRenderer(context_, *model_, 401, 300), RenderSizeError);
   EXPECT_THROW(OffscreenRenderer(context_, *model_, 400, 0), RenderSizeError);
