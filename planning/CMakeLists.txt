@@ -11,6 +11,7 @@ add_library(conchrc_planning
   engine_costs.cc
   cost_units.cc
   name_index.cc
+  name_arena.cc
   huge_page_allocator.cc
   traversal.cc
   cost_forest.cc

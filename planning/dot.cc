@@ -6,7 +6,7 @@ namespace conchrc::planning {
 
 namespace {
 
-std::string Escape(const std::string& text) {
+std::string Escape(std::string_view text) {
   std::string out;
   for (char c : text) {
     if (c == '"' || c == '\\') out += '\\';

@@ -310,7 +310,7 @@ EventResult Engine::DoAction(ActionId id, AgentId agent) {
   const Action& action = model_->action(id);
   const ArcId a = action.arc;
   const Arc& arc = model_->arc(a);
-  const std::string name = model_->QualifiedArcName(a) + ":" + action.name;
+  const std::string name = model_->QualifiedArcName(a) + ":" + std::string(action.name);
   if (agent != kNone && (agent < 0 || Index(agent) >= model_->agents().size())) {
     return Reject(EventStatus::kUnknownAgent, "no agent with id " + std::to_string(agent));
   }
@@ -322,8 +322,9 @@ EventResult Engine::DoAction(ActionId id, AgentId agent) {
   }
   for (int p : action.predecessors) {
     if (!state_.done[Index(arc.first_action + p)]) {
-      return Reject(EventStatus::kOutOfOrder, "action '" + name + "' must wait for '" +
-                                                  model_->action(arc.first_action + p).name + "'");
+      return Reject(EventStatus::kOutOfOrder,
+                    "action '" + name + "' must wait for '" +
+                        std::string(model_->action(arc.first_action + p).name) + "'");
     }
   }
   if (agent != kNone &&

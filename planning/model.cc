@@ -38,7 +38,7 @@ template <typename Items, typename Range>
 std::int32_t Lookup(const Model& model, const Items& items, const NameIndex& short_names,
                     std::string_view name, bool* ambiguous, Range&& range) {
   if (ambiguous != nullptr) *ambiguous = false;
-  const auto key_of = [&](std::int32_t v) -> const std::string& {
+  const auto key_of = [&](std::int32_t v) -> std::string_view {
     return items[static_cast<std::size_t>(v & ~kAmbiguous)].name;
   };
   const std::size_t slash = name.find('/');
@@ -63,15 +63,21 @@ std::int32_t Lookup(const Model& model, const Items& items, const NameIndex& sho
   return kNone;
 }
 
-// Indexes items[i].name -> i, marking names that are not unique.
+// Indexes items[i].name -> i, marking names that are not unique. The items of the seed's range
+// are in its index already (their names are unique among them): only the others are inserted.
 template <typename Items>
-void IndexItems(const Items& items, NameIndex* index) {
-  const auto key_of = [&](std::int32_t v) -> const std::string& {
+void IndexItems(const Items& items, NameIndex seed, std::int32_t seed_first, NameIndex* index) {
+  const auto key_of = [&](std::int32_t v) -> std::string_view {
     return items[static_cast<std::size_t>(v & ~kAmbiguous)].name;
   };
-  index->Clear();
+  const std::int32_t seeded_begin = seed_first;
+  const std::int32_t seeded_end = seed_first + static_cast<std::int32_t>(seed.size());
+  *index = std::move(seed);
+  index->Shift(seeded_begin);
   index->Reserve(items.size());
   for (std::int32_t i = 0; i < static_cast<std::int32_t>(items.size()); ++i) {
+    if (i == seeded_begin) i = seeded_end;
+    if (i == static_cast<std::int32_t>(items.size())) break;
     auto [it, inserted] = index->Emplace(items[static_cast<std::size_t>(i)].name, i, key_of);
     if (!inserted) *it |= kAmbiguous;
   }
@@ -108,6 +114,7 @@ Model::Model(const Model& other)
       graph_by_name_(other.graph_by_name_),
       agent_by_name_(other.agent_by_name_) {
   PointLists();
+  CopyNames();
 }
 
 Model& Model::operator=(const Model& other) {
@@ -115,14 +122,41 @@ Model& Model::operator=(const Model& other) {
   return *this;
 }
 
-void Model::IndexNames() {
+void Model::CopyNames() {
+  names_.Reserve([&] {
+    std::size_t bytes = 0;
+    for (const Node& node : nodes_) bytes += node.name.size();
+    for (const Arc& arc : arcs_) bytes += arc.name.size();
+    for (const Action& action : actions_) bytes += action.name.size();
+    return bytes;
+  }() + 1024);
+  // (the names of the files: one copy of each, found by the address of the original's copy)
+  std::unordered_map<const char*, std::string_view> files;
+  const auto copy_file = [&](SourceView* where) {
+    if (where->file.empty()) return;
+    const auto [it, inserted] = files.try_emplace(where->file.data());
+    if (inserted) it->second = names_.Add(where->file);
+    where->file = it->second;
+  };
+  for (Node& node : nodes_) {
+    node.name = names_.Add(node.name);
+    copy_file(&node.where);
+  }
+  for (Arc& arc : arcs_) {
+    arc.name = names_.Add(arc.name);
+    copy_file(&arc.where);
+  }
+  for (Action& action : actions_) action.name = names_.Add(action.name);
+}
+
+void Model::IndexNames(IndexSeed node_seed, IndexSeed arc_seed) {
   if (nodes_.size() >= static_cast<std::size_t>(kAmbiguous) ||
       arcs_.size() >= static_cast<std::size_t>(kAmbiguous)) {
     std::fprintf(stderr, "planning: more than 2^30 nodes or arcs cannot be indexed\n");
     std::abort();
   }
-  IndexItems(nodes_, &node_by_short_);
-  IndexItems(arcs_, &arc_by_short_);
+  IndexItems(nodes_, std::move(node_seed.index), node_seed.first, &node_by_short_);
+  IndexItems(arcs_, std::move(arc_seed.index), arc_seed.first, &arc_by_short_);
 }
 
 NodeId Model::FindNode(std::string_view name, bool* ambiguous) const {
@@ -155,11 +189,13 @@ ActionId Model::FindAction(ArcId arc_id, std::string_view name) const {
 }
 
 std::string Model::QualifiedName(NodeId id) const {
-  return graph(node(id).graph).name + "/" + node(id).name;
+  std::string name = graph(node(id).graph).name + "/";
+  return name.append(node(id).name);
 }
 
 std::string Model::QualifiedArcName(ArcId id) const {
-  return graph(arc(id).graph).name + "/" + arc(id).name;
+  std::string name = graph(arc(id).graph).name + "/";
+  return name.append(arc(id).name);
 }
 
 }  // namespace conchrc::planning

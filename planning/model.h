@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "planning/huge_page_allocator.h"
+#include "planning/name_arena.h"
 #include "planning/name_index.h"
 
 namespace conchrc::planning {
@@ -51,11 +52,21 @@ struct SourceLocation {
   int line = 0;
 };
 
+// Where a built node or hyper-arc came from: a view of the file name (the Model keeps one copy of
+// each file's name in its names arena) and the 1-based line (0 when unknown).
+struct SourceView {
+  std::string_view file;
+  int line = 0;
+  SourceLocation location() const { return SourceLocation{std::string(file), line}; }
+};
+
 // Every mistake in a graph file or spec. Derives from std::invalid_argument (project convention);
 // what() reads "FILE:LINE: message".
 class GraphError : public std::invalid_argument {
  public:
   GraphError(const SourceLocation& where, const std::string& message);
+  GraphError(const SourceView& where, const std::string& message)
+      : GraphError(where.location(), message) {}
   const std::string& file() const { return file_; }
   int line() const { return line_; }
   const std::string& message() const { return message_; }
@@ -170,8 +181,11 @@ struct Agent {
   std::vector<std::string> capabilities;
 };
 
+// Names of nodes, hyper-arcs and actions, and the file names of their SourceView, are views of the
+// Model's names arena (planning/name_arena.h): valid as long as the Model, they follow it on a
+// move; a copy of the Model has its own.
 struct Action {
-  std::string name;
+  std::string_view name;
   ArcId arc = kNone;
   int index = 0;                    // position within its arc
   std::vector<AgentId> agents;      // allowed agents
@@ -185,7 +199,7 @@ struct Action {
 // and scattered a walk's reads). They stay valid as long as the Model, and follow it on a move or
 // a copy.
 struct Node {
-  std::string name;
+  std::string_view name;
   GraphId graph = kNone;
   double cost = 0.0;
   std::vector<std::string> processes;
@@ -196,11 +210,11 @@ struct Node {
   std::span<const ArcId> out_arcs;  // arcs having this node as a child
   std::span<const NodeId> mirrors;  // nodes mirroring this one
   ArcId refined_root_of = kNone;    // this is the root of the lower graph refining that arc
-  SourceLocation where;
+  SourceView where;
 };
 
 struct Arc {
-  std::string name;
+  std::string_view name;
   GraphId graph = kNone;
   std::span<const NodeId> children;
   NodeId parent = kNone;
@@ -209,7 +223,7 @@ struct Arc {
   int action_count = 0;
   GraphId lower = kNone;                      // refining lower graph instance
   std::span<const NodeId> unmapped_children;  // children that M1 does not map to a lower leaf
-  SourceLocation where;
+  SourceView where;
 };
 
 enum class GraphRole { kConcurrent, kLower, kTermination };
@@ -232,7 +246,8 @@ struct Graph {
 class Model {
  public:
   Model() = default;
-  // Copies point their nodes' and arcs' id lists at their own arrays; moves keep them.
+  // Copies point their nodes' and arcs' id lists and names at their own arrays and arena; moves
+  // keep them.
   Model(const Model& other);
   Model& operator=(const Model& other);
   Model(Model&&) = default;
@@ -281,13 +296,25 @@ class Model {
 
  private:
   friend class ModelBuilder;
+  // A name index of one graph instance's nodes (or arcs) by their position in it, whose names are
+  // the model's names of ids [first, first + index.size()): the validation's index of that
+  // graph's spec (spec_validation.h), taken over by the model's index instead of hashing and
+  // probing those names a second time.
+  struct IndexSeed {
+    NameIndex index;
+    std::int32_t first = 0;
+  };
   // Fills each node's in_arcs, out_arcs, mirrors and leaf flag, each graph's leaves, the cost
-  // dependencies' topological order and ranks, and the name indices (model_links.cc). Throws
-  // GraphError at `where` on a cycle through entanglements or lower layers.
-  void Link(const SourceLocation& where);
+  // dependencies' topological order and ranks, and the name indices, from the seeds when given
+  // (model_links.cc). Throws GraphError at `where` on a cycle through entanglements or lower
+  // layers.
+  void Link(const SourceLocation& where, IndexSeed node_seed, IndexSeed arc_seed);
   // Points every node's and arc's id lists at the flat arrays below.
   void PointLists();
+  // Re-adds every node's, arc's and action's name and file name to names_ (a copy's own arena).
+  void CopyNames();
   std::string name_;
+  NameArena names_;
   HugeVector<Node> nodes_;
   HugeVector<Arc> arcs_;
   HugeVector<Action> actions_;
@@ -305,7 +332,7 @@ class Model {
   HugeVector<NodeId> arc_children_, unmapped_, mirror_list_;
   HugeVector<ArcId> in_list_, out_list_;
   HugeVector<std::int32_t> child_begin_, unmapped_begin_, in_begin_, out_begin_, mirror_begin_;
-  void IndexNames();
+  void IndexNames(IndexSeed node_seed, IndexSeed arc_seed);
   // Unqualified names -> ids of nodes_ and arcs_ (bit 30 set: the name is not unique; the value
   // keeps the first id). A qualified "graph/name" is found through graph_by_name_ and the graph's
   // range.

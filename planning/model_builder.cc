@@ -107,7 +107,7 @@ class ModelBuilder {
       for (std::size_t a = 1; a < model_.unmapped_begin_.size(); ++a)
         model_.unmapped_begin_[a] += model_.unmapped_begin_[a - 1];
     }
-    model_.Link(spec_.where);
+    model_.Link(spec_.where, std::move(node_seed_), std::move(arc_seed_));
     return std::move(model_);
   }
 
@@ -190,12 +190,13 @@ class ModelBuilder {
       ids[i] = {static_cast<NodeId>(model_.nodes_.size()), copies};
       for (int k = 1; k <= copies; ++k) {
         Node built;
-        built.name = copies > 1 || (expand && node.per_object) ? node.name + "#" + std::to_string(k)
-                                                               : node.name;
+        built.name = copies > 1 || (expand && node.per_object)
+                         ? model_.names_.Add(node.name, "#" + std::to_string(k))
+                         : model_.names_.Add(node.name);
         built.graph = id;
         built.cost = node.cost;
         built.processes = node.processes;
-        built.where = node.where;
+        built.where = View(node.where);
         const NodeId nid = static_cast<NodeId>(model_.nodes_.size());
         model_.nodes_.push_back(std::move(built));
         if (!node.entangled_graph.empty()) {
@@ -211,17 +212,31 @@ class ModelBuilder {
     }
     graph.end_node = static_cast<NodeId>(model_.nodes_.size());
     graph.root = ids[static_cast<std::size_t>(roots_[spec.name])].first;
+    // The validation's name indices (kept for one spec) serve the first instance that has the
+    // spec's names: its nodes in spec order, none renamed.
+    ResolvedArcs& resolved = resolved_.at(&spec);
+    if (resolved.nodes.size() > 0 &&
+        graph.end_node - graph.first_node == static_cast<NodeId>(spec.nodes.size()) &&
+        !(expand && std::any_of(spec.nodes.begin(), spec.nodes.end(),
+                                [](const NodeSpec& node) { return node.per_object; }))) {
+      node_seed_ = Model::IndexSeed{std::move(resolved.nodes), graph.first_node};
+      resolved.nodes = NameIndex();
+    }
+    if (resolved.arcs.size() > 0) {
+      arc_seed_ =
+          Model::IndexSeed{std::move(resolved.arcs), static_cast<ArcId>(model_.arcs_.size())};
+      resolved.arcs = NameIndex();
+    }
     // Arcs and actions.
     graph.first_arc = static_cast<ArcId>(model_.arcs_.size());
     std::vector<std::pair<ArcId, const ArcSpec*>> refined;
-    const ResolvedArcs& resolved = resolved_.at(&spec);
     for (std::size_t spec_index = 0; spec_index < spec.arcs.size(); ++spec_index) {
       const ArcSpec& spec_arc = spec.arcs[spec_index];
       Arc arc;
-      arc.name = spec_arc.name;
+      arc.name = model_.names_.Add(spec_arc.name);
       arc.graph = id;
       arc.cost = spec_arc.cost;
-      arc.where = spec_arc.where;
+      arc.where = View(spec_arc.where);
       const auto [parent_id, parent_copies] =
           ids[static_cast<std::size_t>(resolved.parent[spec_index])];
       if (parent_copies != 1) {
@@ -247,7 +262,7 @@ class ModelBuilder {
       for (std::size_t i = 0; i < spec_arc.actions.size(); ++i) {
         const ActionSpec& s = spec_arc.actions[i];
         Action action;
-        action.name = s.name;
+        action.name = model_.names_.Add(s.name);
         action.arc = aid;
         action.index = static_cast<int>(i);
         std::vector<AgentId> allowed;
@@ -300,12 +315,12 @@ class ModelBuilder {
       const Graph& lg = model_.graphs_[static_cast<std::size_t>(lid)];
       model_.nodes_[static_cast<std::size_t>(lg.root)].refined_root_of = aid;
       std::vector<std::pair<NodeId, NodeId>> mapping;
-      auto lower_node = [&](const std::string& n) {
+      auto lower_node = [&](std::string_view n) {
         for (NodeId v = lg.first_node; v < lg.end_node; ++v)
           if (model_.nodes_[static_cast<std::size_t>(v)].name == n) return v;
         return kNone;
       };
-      auto upper_child = [&](const std::string& n) {
+      auto upper_child = [&](std::string_view n) {
         for (NodeId c : children)
           if (model_.nodes_[static_cast<std::size_t>(c)].name == n) return c;
         return kNone;
@@ -372,12 +387,12 @@ class ModelBuilder {
     graph.synthesised = true;
     graph.first_node = static_cast<NodeId>(model_.nodes_.size());
     Arc arc;
-    arc.name = "all done";
+    arc.name = model_.names_.Add("all done");
     arc.graph = id;
     model_.child_begin_.push_back(static_cast<std::int32_t>(model_.arc_children_.size()));
     for (GraphId g : model_.concurrent_) {
       Node node;
-      node.name = model_.graphs_[static_cast<std::size_t>(g)].name + " done";
+      node.name = model_.names_.Add(model_.graphs_[static_cast<std::size_t>(g)].name, " done");
       node.graph = id;
       node.mirror_of = model_.graphs_[static_cast<std::size_t>(g)].root;
       node.entangled = true;
@@ -385,7 +400,7 @@ class ModelBuilder {
       model_.nodes_.push_back(std::move(node));
     }
     Node done;
-    done.name = "terminated";
+    done.name = model_.names_.Add("terminated");
     done.graph = id;
     graph.root = static_cast<NodeId>(model_.nodes_.size());
     arc.parent = graph.root;
@@ -444,6 +459,17 @@ class ModelBuilder {
     }
   }
 
+  // A built element's source: the file's name kept once in the model's names arena.
+  SourceView View(const SourceLocation& where) {
+    if (where.file.empty()) return SourceView{{}, where.line};
+    if (where.file != last_file_) {
+      const auto [it, inserted] = files_.try_emplace(where.file);
+      if (inserted) it->second = model_.names_.Add(where.file);
+      last_file_ = it->second;
+    }
+    return SourceView{last_file_, where.line};
+  }
+
   struct Pending {
     NodeId node;
     const NodeSpec* spec;
@@ -456,7 +482,10 @@ class ModelBuilder {
   Model model_;
   std::unordered_map<std::string, int> roots_;
   std::vector<Pending> pending_;
-  std::vector<std::pair<ArcId, NodeId>> unmapped_;  // (arc, child) that M1 leaves unmapped
+  std::vector<std::pair<ArcId, NodeId>> unmapped_;           // (arc, child) that M1 leaves unmapped
+  std::unordered_map<std::string, std::string_view> files_;  // file name -> its copy in the model
+  std::string_view last_file_;                               // (the last one looked up)
+  Model::IndexSeed node_seed_, arc_seed_;  // for the model's name indices (Model::Link)
 };
 
 Model BuildModel(const ModelSpec& spec, int objects) { return ModelBuilder(spec, objects).Build(); }

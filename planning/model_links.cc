@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "planning/model.h"
@@ -37,7 +38,7 @@ void Model::PointLists() {
   }
 }
 
-void Model::Link(const SourceLocation& where) {
+void Model::Link(const SourceLocation& where, IndexSeed node_seed, IndexSeed arc_seed) {
   Model& m = *this;
   const std::size_t node_count = m.nodes_.size(), arc_count = m.arcs_.size();
   // (the builder filled arc_children_, child_begin_, unmapped_ and unmapped_begin_)
@@ -132,7 +133,7 @@ void Model::Link(const SourceLocation& where) {
   m.rank_.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i)
     m.rank_[static_cast<std::size_t>(m.topo_[i])] = static_cast<int>(i);
-  m.IndexNames();
+  m.IndexNames(std::move(node_seed), std::move(arc_seed));
 }
 
 }  // namespace conchrc::planning

@@ -39,9 +39,25 @@ ValidatedSpecs ValidateModelSpec(const ModelSpec& spec, const SpecIndex& specs,
   if (!spec.termination.empty() && FindSpec(specs, spec.termination) == nullptr) {
     throw GraphError(spec.where, "unknown termination graph '" + spec.termination + "'");
   }
-  for (const GraphSpec& graph : spec.graphs)
-    result.roots[graph.name] =
-        ValidateGraphSpec(spec, specs, graph, warnings, &result.resolved[&graph]);
+  // (the name indices are kept for the graph with the most nodes and the one with the most arcs)
+  ResolvedArcs* most_nodes = nullptr;
+  ResolvedArcs* most_arcs = nullptr;
+  for (const GraphSpec& graph : spec.graphs) {
+    ResolvedArcs& resolved = result.resolved[&graph];
+    result.roots[graph.name] = ValidateGraphSpec(spec, specs, graph, warnings, &resolved);
+    if (most_nodes == nullptr || resolved.nodes.size() > most_nodes->nodes.size()) {
+      if (most_nodes != nullptr) most_nodes->nodes = NameIndex();
+      most_nodes = &resolved;
+    } else {
+      resolved.nodes = NameIndex();
+    }
+    if (most_arcs == nullptr || resolved.arcs.size() > most_arcs->arcs.size()) {
+      if (most_arcs != nullptr) most_arcs->arcs = NameIndex();
+      most_arcs = &resolved;
+    } else {
+      resolved.arcs = NameIndex();
+    }
+  }
   // Refinement cycles: a graph refining itself through lower layers.
   // (iterative depth-first search: lower graphs may nest thousands of layers deep)
   std::unordered_map<std::string_view, int> colour;

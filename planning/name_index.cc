@@ -20,6 +20,12 @@ void NameIndex::Clear() {
   size_ = 0;
 }
 
+void NameIndex::Shift(std::int32_t offset) {
+  if (offset == 0) return;
+  for (Slot& slot : slots_)
+    if (slot.value >= 0) slot.value += offset;
+}
+
 // (the hashes are kept, so growing needs no key)
 void NameIndex::Grow(std::size_t capacity) {
   HugeVector<Slot> old = std::move(slots_);

@@ -27,6 +27,10 @@ class NameIndex {
   void Reserve(std::size_t count);
   void Clear();
   std::size_t size() const { return size_; }
+  // Adds `offset` to every stored value (an index of positions becomes one of ids that start at
+  // `offset`). The caller's key_of must map the new values to the same names. Precondition: the
+  // values stay >= 0.
+  void Shift(std::int32_t offset);
   // Inserts (name, value) unless name is present; returns the stored value's address (the new or
   // the existing one) and whether it was inserted. The address is valid until the next insert.
   // Precondition: value >= 0.

@@ -58,7 +58,8 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
   const auto node_name = [&](std::int32_t i) -> const std::string& {
     return graph.nodes[static_cast<std::size_t>(i)].name;
   };
-  NameIndex node_index;
+  NameIndex& node_index = resolved->nodes;
+  node_index.Clear();
   node_index.Reserve(graph.nodes.size());
   for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
     const NodeSpec& node = graph.nodes[i];
@@ -78,7 +79,8 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
   const auto arc_name = [&](std::int32_t a) -> const std::string& {
     return graph.arcs[static_cast<std::size_t>(a)].name;
   };
-  NameIndex arc_names;
+  NameIndex& arc_names = resolved->arcs;
+  arc_names.Clear();
   arc_names.Reserve(graph.arcs.size());
   std::vector<int>& arc_parent = resolved->parent;
   std::vector<int>& child_begin = resolved->child_begin;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "planning/model.h"
+#include "planning/name_index.h"
 
 namespace conchrc::planning::internal {
 
@@ -32,14 +33,21 @@ const GraphSpec* FindSpec(const SpecIndex& index, const std::string& name);
 
 // A graph spec's hyper-arcs by node index (so instantiating a spec, possibly many times, needs no
 // name lookups): arc a's parent and its children children[child_begin[a] .. child_begin[a + 1]).
+// `nodes` and `arcs` are the validation's name indices (name -> position in graph.nodes,
+// graph.arcs; their key is that element's name): the model takes them over for an instance whose
+// names are the spec's (Model::IndexNames), so the names are hashed and probed once per load, not
+// twice. ValidateModelSpec keeps them for the graph with the most nodes (and the one with the most
+// arcs) only, and empties the others.
 struct ResolvedArcs {
   std::vector<int> parent;
   std::vector<int> child_begin;
   std::vector<int> children;
+  NameIndex nodes;
+  NameIndex arcs;
 };
 
 // Per-graph validation on names; returns the index of the root node. Warnings go to *warnings;
-// the arcs by node index to *resolved. Throws GraphError.
+// the arcs by node index and the name indices to *resolved. Throws GraphError.
 int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const GraphSpec& graph,
                       std::vector<std::string>* warnings, ResolvedArcs* resolved);
 

@@ -150,9 +150,10 @@ ActionTable ActionTable::Build(const planning::Model& model) {
         why = "'" + who.name + "' is neither the operator nor one of the cell's robots";
       }
       if (!why.empty()) {
-        throw planning::GraphError(
-            arc.where, "action '" + action.name + "' of arc '" + arc.name + "' for agent '" +
-                           who.name + "': nothing in the cell performs it (" + why + ")");
+        throw planning::GraphError(arc.where,
+                                   "action '" + std::string(action.name) + "' of arc '" +
+                                       std::string(arc.name) + "' for agent '" + who.name +
+                                       "': nothing in the cell performs it (" + why + ")");
       }
       entry.performances.push_back(way);
     }
@@ -167,8 +168,8 @@ ActionTable ActionTable::Build(const planning::Model& model) {
     const planning::Arc& arc = model.arcs()[id];
     table.choices_[id] = LabelOfChoice(arc.name);
     if (!table.choices_[id] && arc.name.starts_with("classified ")) {
-      throw planning::GraphError(
-          arc.where, "choice arc '" + arc.name + "': the inspector reads faulty, non faulty or na");
+      throw planning::GraphError(arc.where, "choice arc '" + std::string(arc.name) +
+                                                "': the inspector reads faulty, non faulty or na");
     }
   }
   return table;

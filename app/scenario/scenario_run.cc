@@ -235,7 +235,7 @@ class ScenarioRun {
   }
 
   const std::string& AgentName(planning::AgentId agent) const { return model_->agent(agent).name; }
-  const std::string& ActionName(const planning::Assignment& a) const {
+  std::string_view ActionName(const planning::Assignment& a) const {
     return model_->action(a.action).name;
   }
 
@@ -258,7 +258,7 @@ class ScenarioRun {
   std::string DescribeState() const {
     std::string text = "in flight:";
     for (const planning::Assignment& a : planner_->assignments_in_flight()) {
-      text += " [" + AgentName(a.agent) + ": " + ActionName(a) + " of " +
+      text += " [" + AgentName(a.agent) + ": " + std::string(ActionName(a)) + " of " +
               model_->graph(a.graph).name + "]";
     }
     if (planner_->assignments_in_flight().empty()) text += " nothing";

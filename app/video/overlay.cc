@@ -45,10 +45,10 @@ void OverlayState::SetGraphs(const planning::Model& model) {
   arc_parent_.clear();
   for (const planning::Arc& arc : model.arcs()) {
     const planning::Graph& graph = model.graph(arc.graph);
-    Reached reached{model.node(arc.parent).name, false};
+    Reached reached{std::string(model.node(arc.parent).name), false};
     reached.object_root = arc.parent == graph.root && graph.object >= 1 &&
                           graph.role == planning::GraphRole::kConcurrent && !InG1(graph.name);
-    arc_parent_[graph.name + "\n" + arc.name] = reached;
+    arc_parent_[graph.name + "\n" + std::string(arc.name)] = reached;
   }
 }
 

@@ -3,12 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
+#include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "planning/cost_forest.h"
 #include "planning/generator.h"
 #include "planning/model.h"
+#include "planning/text_format.h"
+#include "planning/yaml_format.h"
 
 namespace conchrc::planning {
 namespace {
@@ -46,6 +51,94 @@ TEST(ModelLinks, ArcListsLeavesMirrorsAndOrderAgree) {
   options.nodes = 40;
   options.lower_probability = 0.4;
   ExpectLinked(BuildModel(RandomModel(options, 3)));
+}
+
+// Every node and arc is found by its qualified name, and by its short name exactly when that name
+// is unique in the model (else the lookup says it is ambiguous): the name indices agree with a
+// count of the names, whichever graph's index the validation handed over (model.h, IndexSeed).
+void ExpectNamesFound(const Model& m) {
+  std::map<std::string_view, int> node_names, arc_names;
+  for (const Node& node : m.nodes()) ++node_names[node.name];
+  for (const Arc& arc : m.arcs()) ++arc_names[arc.name];
+  for (NodeId n = 0; n < static_cast<NodeId>(m.nodes().size()); ++n) {
+    EXPECT_EQ(m.FindNode(m.QualifiedName(n)), n) << m.QualifiedName(n);
+    bool ambiguous = true;
+    const NodeId found = m.FindNode(m.node(n).name, &ambiguous);
+    if (node_names[m.node(n).name] == 1) {
+      EXPECT_EQ(found, n) << m.QualifiedName(n);
+      EXPECT_FALSE(ambiguous);
+    } else {
+      EXPECT_EQ(found, kNone) << m.QualifiedName(n);
+      EXPECT_TRUE(ambiguous);
+    }
+  }
+  for (ArcId a = 0; a < static_cast<ArcId>(m.arcs().size()); ++a) {
+    EXPECT_EQ(m.FindArc(m.QualifiedArcName(a)), a) << m.QualifiedArcName(a);
+    bool ambiguous = true;
+    const ArcId found = m.FindArc(m.arc(a).name, &ambiguous);
+    EXPECT_EQ(found, arc_names[m.arc(a).name] == 1 ? a : kNone) << m.QualifiedArcName(a);
+    EXPECT_EQ(ambiguous, arc_names[m.arc(a).name] > 1);
+  }
+  EXPECT_EQ(m.FindNode("no such node"), kNone);
+  EXPECT_EQ(m.FindArc("no such arc"), kNone);
+}
+
+TEST(ModelLinks, NameIndicesFindEveryNameOfEveryShape) {
+  ExpectNamesFound(BuildModel(TableAssembly(6)));
+  ExpectNamesFound(BuildModel(WideHierarchy(8)));
+  ExpectNamesFound(BuildModel(DeepHierarchy(5, 4)));
+  RandomGraphOptions options;
+  options.nodes = 60;
+  options.lower_probability = 0.4;
+  ExpectNamesFound(BuildModel(RandomModel(options, 3)));
+  // per-object graphs, per-object nodes (renamed "name#k"), entanglements, a termination graph
+  ExpectNamesFound(LoadModel(std::string(CONCHRC_MODELS_DIR) + "/graphs/inspection.yaml", 3));
+  // the biggest graph is a lower graph used twice: only its first instance has the spec's ids
+  ExpectNamesFound(BuildModel(ParseYamlSpec(R"(
+conchrc_graph: 1
+name: m
+graphs:
+  - name: top
+    nodes: [a, b, c, done]
+    arcs:
+      - {name: h1, children: [a], parent: c, lower: low}
+      - {name: h2, children: [b], parent: done, lower: low}
+      - {name: h3, children: [c], parent: done}
+  - name: low
+    nodes: [x, y, z, w, v, u]
+    arcs:
+      - {name: k1, children: [x], parent: y}
+      - {name: k2, children: [y, z], parent: w}
+      - {name: k3, children: [w, v], parent: u}
+)",
+                                            "m.yaml")));
+}
+
+TEST(ModelLinks, ACopyHasItsOwnNamesAndFileNames) {
+  auto original = std::make_unique<Model>(
+      LoadModel(std::string(CONCHRC_MODELS_DIR) + "/graphs/inspection.yaml", 2));
+  std::vector<std::string> names, files;
+  for (const Node& node : original->nodes()) {
+    names.emplace_back(node.name);
+    files.emplace_back(node.where.file);
+  }
+  for (const Arc& arc : original->arcs()) names.emplace_back(arc.name);
+  for (const Action& action : original->actions()) names.emplace_back(action.name);
+  const Model copy = *original;
+  Model assigned;
+  assigned = *original;
+  original.reset();  // the copies must not read the original's arena
+  for (const Model* m : std::vector<const Model*>{&copy, &assigned}) {
+    std::size_t i = 0;
+    for (const Node& node : m->nodes()) {
+      EXPECT_EQ(node.where.file, files[i]);
+      EXPECT_EQ(node.name, names[i++]);
+    }
+    for (const Arc& arc : m->arcs()) EXPECT_EQ(arc.name, names[i++]);
+    for (const Action& action : m->actions()) EXPECT_EQ(action.name, names[i++]);
+    ExpectNamesFound(*m);
+  }
+  EXPECT_NE(files.front().find("inspection.yaml"), std::string::npos);
 }
 
 }  // namespace

@@ -68,5 +68,24 @@ TEST(NameIndex, AgreesWithAMapThroughGrowth) {
   EXPECT_EQ(index.Find("missing", key_of), nullptr);
 }
 
+TEST(NameIndex, ShiftMovesEveryValueAndKeepsTheNames) {
+  // positions 0..n-1 of a graph's names become ids from 100 in a model holding them there
+  std::vector<std::string> model_names(100, "other");
+  for (int i = 0; i < 50; ++i) model_names.push_back(std::to_string(i).append("n"));
+  const auto position_key = [&](std::int32_t v) -> const std::string& {
+    return model_names[static_cast<std::size_t>(v) + 100];
+  };
+  const auto id_key = [&](std::int32_t v) -> const std::string& {
+    return model_names[static_cast<std::size_t>(v)];
+  };
+  NameIndex index;
+  for (std::int32_t i = 0; i < 50; ++i) index.Emplace(model_names[100 + i], i, position_key);
+  index.Shift(100);
+  for (std::int32_t i = 0; i < 50; ++i)
+    EXPECT_EQ(ValueOf(index, model_names[100 + i], id_key), 100 + i);
+  EXPECT_EQ(index.Find("other", id_key), nullptr);
+  EXPECT_EQ(index.size(), 50u);
+}
+
 }  // namespace
 }  // namespace conchrc::planning

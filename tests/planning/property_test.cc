@@ -492,8 +492,8 @@ TEST(Property, LazyCostsShiftLongChainsWithoutRecomputingThem) {
   const CostForest forest(*model);
   std::size_t stages = 0;
   for (NodeId n = 0; n < static_cast<NodeId>(model->nodes().size()); ++n) {
-    const std::string& name = model->node(n).name;
-    if (name.find("_Plate_connected") == std::string::npos) continue;
+    const std::string_view name = model->node(n).name;
+    if (name.find("_Plate_connected") == std::string_view::npos) continue;
     ++stages;
     EXPECT_NE(forest.parent(n), kNone) << name;
     EXPECT_FALSE(forest.overflow(n)) << name;

@@ -33,7 +33,7 @@ int PlayToTheEnd(Engine* engine, TaskPlanner* planner, const std::vector<std::st
       const Model& model = engine->model();
       const int object = model.graph(model.arc(choice).graph).object;
       const std::string& label = labels[static_cast<std::size_t>(object - 1)];
-      const std::string& name = model.arc(choice).name;
+      const std::string_view name = model.arc(choice).name;
       if ((label == "faulty" && name == "classified faulty") ||
           (label == "non_faulty" && name == "classified non faulty") ||
           (label == "na" && name == "classified na")) {
@@ -92,7 +92,7 @@ TEST(TaskPlannerTest, RepeatedGraspFailuresHandTheObjectToTheOperator) {
   bool operator_fetched = false;
   for (int tick = 0; tick < 200 && !operator_fetched; ++tick) {
     for (const Assignment& a : planner.Assign()) {
-      const std::string& name = model.action(a.action).name;
+      const std::string_view name = model.action(a.action).name;
       if (name == "grasp" && model.agent(a.agent).name == "youbot_arm") {
         planner.Failed(a);  // the youBot never manages to grasp
       } else if (name == "fetch object") {
