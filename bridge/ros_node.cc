@@ -265,15 +265,24 @@ class BagRecorder {
   void Open(const std::string& path) {
     std::lock_guard<std::mutex> lock(mutex_);
     bag_ = std::make_unique<BagWriter>(path);
+    connections_.clear();
     failure_.clear();
   }
   template <typename Ros>
   void Record(const std::string& topic, const Ros& message) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!bag_) return;
-    const std::uint32_t connection = bag_->Connect(
-        {topic, ros::message_traits::DataType<Ros>::value(),
-         ros::message_traits::MD5Sum<Ros>::value(), ros::message_traits::Definition<Ros>::value()});
+    // the connection (with its message definition, a few KB for an Image) is made once per
+    // topic: a node publishes or subscribes to a topic with one type
+    auto found = connections_.find(topic);
+    if (found == connections_.end()) {
+      found = connections_
+                  .emplace(topic, bag_->Connect({topic, ros::message_traits::DataType<Ros>::value(),
+                                                 ros::message_traits::MD5Sum<Ros>::value(),
+                                                 ros::message_traits::Definition<Ros>::value()}))
+                  .first;
+    }
+    const std::uint32_t connection = found->second;
     const std::uint32_t length = ros::serialization::serializationLength(message);
     buffer_.resize(length);
     ros::serialization::OStream stream(buffer_.data(), length);
@@ -303,6 +312,7 @@ class BagRecorder {
  private:
   std::mutex mutex_;
   std::unique_ptr<BagWriter> bag_;
+  std::map<std::string, std::uint32_t> connections_;  // topic -> the bag's connection id
   std::string failure_;
   std::vector<std::uint8_t> buffer_;
 };
