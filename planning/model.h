@@ -198,32 +198,34 @@ struct Action {
 // allocation per list: at 10^5 nodes the per-node vectors were a third of a load's allocations
 // and scattered a walk's reads). They stay valid as long as the Model, and follow it on a move or
 // a copy.
+// (Members are ordered so that no padding lies between them: at 10^5 nodes and arcs every byte
+// of Node and Arc is about 0.1 ms of a cold load, the kernel clearing fresh pages.)
 struct Node {
   std::string_view name;
-  GraphId graph = kNone;
   double cost = 0.0;
   std::vector<std::string> processes;
-  NodeId mirror_of = kNone;         // entangled source or, for a lower leaf, the mapped upper child
-  bool entangled = false;           // mirror_of is an entanglement (not an M1 mapping)
-  bool leaf = false;                // no arc has it as parent
   std::span<const ArcId> in_arcs;   // arcs whose parent is this node
   std::span<const ArcId> out_arcs;  // arcs having this node as a child
   std::span<const NodeId> mirrors;  // nodes mirroring this one
-  ArcId refined_root_of = kNone;    // this is the root of the lower graph refining that arc
   SourceView where;
+  GraphId graph = kNone;
+  NodeId mirror_of = kNone;       // entangled source or, for a lower leaf, the mapped upper child
+  ArcId refined_root_of = kNone;  // this is the root of the lower graph refining that arc
+  bool entangled = false;         // mirror_of is an entanglement (not an M1 mapping)
+  bool leaf = false;              // no arc has it as parent
 };
 
 struct Arc {
   std::string_view name;
-  GraphId graph = kNone;
   std::span<const NodeId> children;
-  NodeId parent = kNone;
+  std::span<const NodeId> unmapped_children;  // children that M1 does not map to a lower leaf
   double cost = 0.0;
+  SourceView where;
+  GraphId graph = kNone;
+  NodeId parent = kNone;
   ActionId first_action = 0;
   int action_count = 0;
-  GraphId lower = kNone;                      // refining lower graph instance
-  std::span<const NodeId> unmapped_children;  // children that M1 does not map to a lower leaf
-  SourceView where;
+  GraphId lower = kNone;  // refining lower graph instance
 };
 
 enum class GraphRole { kConcurrent, kLower, kTermination };

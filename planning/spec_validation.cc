@@ -22,7 +22,9 @@ std::string Where(const SourceLocation& where) {
 
 void CheckName(const std::string& name, const char* what, const SourceLocation& where) {
   if (name.empty()) throw GraphError(where, std::string("empty ") + what + " name");
-  if (name.find_first_of("/\"\n") != std::string::npos) {
+  // (a plain loop: find_first_of searches the set once per character of the name)
+  if (std::any_of(name.begin(), name.end(),
+                  [](char c) { return c == '/' || c == '"' || c == '\n'; })) {
     throw GraphError(where, std::string(what) + " name '" + name +
                                 "' must not contain '/', '\"' or a line break");
   }
@@ -88,6 +90,11 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
   arc_parent.assign(graph.arcs.size(), kNone);
   child_begin.assign(graph.arcs.size() + 1, 0);
   all_children.clear();
+  {  // (exactly: growing by doubling touched twice the memory)
+    std::size_t children = 0;
+    for (const ArcSpec& arc : graph.arcs) children += arc.children.size();
+    all_children.reserve(children);
+  }
   // arc a's children (valid once arc a is read)
   const auto arc_children = [&](std::size_t a) {
     return std::span<const int>(all_children.data() + child_begin[a],
