@@ -53,10 +53,16 @@ std::string OpenBox(const BoxConfig& box) {
   std::ostringstream out;
   const std::string geom = "contype=\"" + std::to_string(kEnvContype) + "\" conaffinity=\"" +
                            std::to_string(kEnvConaffinity) + "\" rgba=\"" + rgba + "\"";
+  // The bottom slab reaches kBottomDepth below the bottom face (under the floor, where a box
+  // stands on it), so an object dropped from above the rim, at up to 4 m/s, cannot pass through
+  // it in a 2 ms step: through a 1 cm slab it did (campaign seed 1197), and the solver then
+  // pushed it out through a wall.
+  constexpr double kBottomDepth = 0.05;
+  const double bottom_half = (kWall + kBottomDepth) / 2;
   out << "    <body name=\"" << box.name << "\" pos=\"" << V3(box.position) << "\">\n"
       << "      <geom name=\"" << box.name << "_bottom\" type=\"box\" pos=\"0 0 "
-      << FormatNumbers({kWall / 2}) << "\" size=\"" << FormatNumbers({hx, hy, kWall / 2}) << "\" "
-      << geom << "/>\n";
+      << FormatNumbers({kWall - bottom_half}) << "\" size=\""
+      << FormatNumbers({hx, hy, bottom_half}) << "\" " << geom << "/>\n";
   const struct {
     double x, y, sx, sy;
   } walls[] = {{hx - kWall / 2, 0, kWall / 2, hy},

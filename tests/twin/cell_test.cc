@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <mujoco/mjxmacro.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -267,6 +268,40 @@ TEST_F(CellTest, MissingUrdfNamesTheFile) {
     FAIL();
   } catch (const std::invalid_argument& error) {
     EXPECT_NE(std::string(error.what()).find("no_such_robot.urdf"), std::string::npos);
+  }
+}
+
+// The operator lets an object go 15 cm above a box's rim (twin/operator_behaviours.cc): it falls
+// 0.7 m to the bottom at about 3.7 m/s, 7 mm per 2 ms step. It must stay in the box at any
+// tilt: through a 1 cm bottom it could pass, and the solver pushed it out through a wall
+// (campaign seed 1197).
+TEST_F(CellTest, AnObjectDroppedIntoABoxFromAboveTheRimStaysInIt) {
+  const Cell& cell = DefaultCell();
+  const mjModel& m = cell.physics_model();
+  const BoxConfig& box = cell.config().boxes.front();
+  const CellObject& object = cell.objects().front();
+  for (const double tilt_deg : {0.0, 30.0, 60.0, 90.0, 120.0, 150.0, 180.0}) {
+    for (const double offset : {-0.05, 0.0, 0.05}) {
+      MjDataPtr data = cell.MakeHomeData();
+      double* q = data->qpos + m.jnt_qposadr[object.joint];
+      const double half = tilt_deg * M_PI / 360.0;
+      const double pose[7] = {box.position.x() + offset,
+                              box.position.y() - offset,
+                              box.size.z() + 0.15,
+                              std::cos(half),
+                              std::sin(half),
+                              0,
+                              0};
+      std::copy(pose, pose + 7, q);
+      for (int step = 0; step < 750; ++step) mj_step(&m, data.get());  // 1.5 s
+      const Eigen::Vector3d p = BodyPosition(*data, object.body);
+      EXPECT_LT(std::abs(p.x() - box.position.x()), box.size.x() / 2)
+          << "tilt " << tilt_deg << " deg, offset " << offset << ": at " << p.transpose();
+      EXPECT_LT(std::abs(p.y() - box.position.y()), box.size.y() / 2)
+          << "tilt " << tilt_deg << " deg, offset " << offset << ": at " << p.transpose();
+      EXPECT_GT(p.z(), box.position.z())
+          << "tilt " << tilt_deg << " deg, offset " << offset << ": at " << p.transpose();
+    }
   }
 }
 
