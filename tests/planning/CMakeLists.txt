@@ -14,6 +14,8 @@ conchrc_add_test(planning_tests
     traversal_test.cc
     inspection_test.cc
     property_test.cc
+    lazy_cost_property_test.cc
+    random_events.cc
     slack_tree_test.cc
     generator_test.cc
     events_test.cc
