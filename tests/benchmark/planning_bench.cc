@@ -7,7 +7,10 @@
 // (only the 10^5 and 10^6 rows: --benchmark_filter='/(100000|1000000)(/|$)')
 #include <benchmark/benchmark.h>
 #include <malloc.h>
+#include <sched.h>
+#include <sys/resource.h>
 
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
@@ -53,6 +56,32 @@ double HeapMiB() {
   const struct mallinfo2 info = mallinfo2();
   return static_cast<double>(info.uordblks + info.hblkhd + MappedHugePageBytes()) /
          (1024.0 * 1024.0);
+}
+
+// This thread's CPU time in the kernel (ms) and minor page faults so far (Linux).
+struct KernelShare {
+  double system_ms = 0;
+  double faults = 0;
+};
+KernelShare KernelShareNow() {
+  struct rusage usage {};
+  getrusage(RUSAGE_THREAD, &usage);
+  return {usage.ru_stime.tv_sec * 1e3 + usage.ru_stime.tv_usec * 1e-3,
+          static_cast<double>(usage.ru_minflt)};
+}
+
+// AnonHugePages of the process now, MiB (/proc/self/smaps_rollup; 0 where it is unreadable).
+double AnonHugeMiB() {
+  std::ifstream in("/proc/self/smaps_rollup");
+  std::string key;
+  double kib = 0;
+  while (in >> key) {
+    if (key == "AnonHugePages:") {
+      in >> kib;
+      break;
+    }
+  }
+  return kib / 1024.0;
 }
 
 // The first `limit` events of a run that follows the engine's first suggestion each time.
@@ -102,8 +131,9 @@ void BM_Load(benchmark::State& state) {
   const ModelSpec spec =
       Generate(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   std::size_t nodes = 0;
-  double model_mib = 0, engine_mib = 0, lazy_mib = 0;
+  double model_mib = 0, engine_mib = 0, lazy_mib = 0, system_ms = 0, faults = 0, huge_mib = 0;
   for (auto _ : state) {
+    const KernelShare kernel_start = KernelShareNow();
     const double before = HeapMiB();
     auto model = std::make_shared<const Model>(BuildModel(spec));
     const double built = HeapMiB();
@@ -113,6 +143,10 @@ void BM_Load(benchmark::State& state) {
     model_mib = built - before;
     engine_mib = HeapMiB() - built;
     state.PauseTiming();
+    const KernelShare end = KernelShareNow();
+    system_ms += end.system_ms - kernel_start.system_ms;
+    faults += end.faults - kernel_start.faults;
+    huge_mib = AnonHugeMiB();
     {
       const double start = HeapMiB();
       const Engine lazy(model, EngineOptions{false, true});
@@ -123,6 +157,11 @@ void BM_Load(benchmark::State& state) {
   state.counters["model_MiB"] = model_mib;
   state.counters["engine_MiB"] = engine_mib;
   state.counters["lazy_engine_MiB"] = lazy_mib;
+  // per load: the kernel's share (page faults, their clearing) and the huge pages held after it
+  state.counters["sys_ms"] = benchmark::Counter(system_ms, benchmark::Counter::kAvgIterations);
+  state.counters["faults"] = benchmark::Counter(faults, benchmark::Counter::kAvgIterations);
+  state.counters["huge_MiB"] = huge_mib;
+  state.counters["cpu"] = sched_getcpu();
   state.SetLabel(std::string(kShapeNames[state.range(0)]) + " nodes=" + std::to_string(nodes));
 }
 
