@@ -41,6 +41,24 @@ class NameIndex {
   template <typename KeyOf>
   const std::int32_t* Find(std::string_view name, const KeyOf& key_of) const;
 
+  // The same with name's hash computed beforehand (hash == Hash(name)), for callers that look
+  // many names up in sequence and Prefetch their slots a few lookups ahead: at 10^5 names the
+  // index is megabytes and each lookup's first slot is a cache miss, which then overlap.
+  static std::uint32_t Hash(std::string_view name) { return HashOf(name); }
+  void Prefetch(std::uint32_t hash) const {
+    if (!slots_.empty()) __builtin_prefetch(&slots_[hash & (slots_.size() - 1)]);
+  }
+  // The value in hash's first slot (whatever name it holds), or -1: for prefetching the storage
+  // of the name a lookup will compare with.
+  std::int32_t FirstValue(std::uint32_t hash) const {
+    return slots_.empty() ? -1 : slots_[hash & (slots_.size() - 1)].value;
+  }
+  template <typename KeyOf>
+  std::pair<std::int32_t*, bool> Emplace(std::string_view name, std::uint32_t hash,
+                                         std::int32_t value, const KeyOf& key_of);
+  template <typename KeyOf>
+  const std::int32_t* Find(std::string_view name, std::uint32_t hash, const KeyOf& key_of) const;
+
  private:
   struct Slot {
     std::uint32_t hash = 0;
@@ -68,8 +86,13 @@ std::size_t NameIndex::SlotOf(std::string_view name, std::uint32_t hash,
 template <typename KeyOf>
 std::pair<std::int32_t*, bool> NameIndex::Emplace(std::string_view name, std::int32_t value,
                                                   const KeyOf& key_of) {
+  return Emplace(name, HashOf(name), value, key_of);
+}
+
+template <typename KeyOf>
+std::pair<std::int32_t*, bool> NameIndex::Emplace(std::string_view name, std::uint32_t hash,
+                                                  std::int32_t value, const KeyOf& key_of) {
   if (2 * (size_ + 1) > slots_.size()) Grow(slots_.empty() ? 16 : 2 * slots_.size());
-  const std::uint32_t hash = HashOf(name);
   Slot& slot = slots_[SlotOf(name, hash, key_of)];
   if (slot.value >= 0) return {&slot.value, false};
   slot.hash = hash;
@@ -80,8 +103,14 @@ std::pair<std::int32_t*, bool> NameIndex::Emplace(std::string_view name, std::in
 
 template <typename KeyOf>
 const std::int32_t* NameIndex::Find(std::string_view name, const KeyOf& key_of) const {
+  return Find(name, HashOf(name), key_of);
+}
+
+template <typename KeyOf>
+const std::int32_t* NameIndex::Find(std::string_view name, std::uint32_t hash,
+                                    const KeyOf& key_of) const {
   if (slots_.empty()) return nullptr;
-  const Slot& slot = slots_[SlotOf(name, HashOf(name), key_of)];
+  const Slot& slot = slots_[SlotOf(name, hash, key_of)];
   return slot.value < 0 ? nullptr : &slot.value;
 }
 

@@ -87,5 +87,34 @@ TEST(NameIndex, ShiftMovesEveryValueAndKeepsTheNames) {
   EXPECT_EQ(index.size(), 50u);
 }
 
+TEST(NameIndex, LookupsWithTheirHashComputedBeforehandAgreeWithThePlainOnes) {
+  std::vector<std::string> names;
+  for (int i = 0; i < 5000; ++i) names.push_back(std::to_string(i * 7919 % 5000).append("n"));
+  const auto key_of = [&](std::int32_t v) -> const std::string& {
+    return names[static_cast<std::size_t>(v)];
+  };
+  NameIndex plain, hashed;
+  hashed.Reserve(names.size());
+  EXPECT_EQ(hashed.FirstValue(NameIndex::Hash("n1")), -1);  // empty slots
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::uint32_t hash = NameIndex::Hash(names[i]);
+    hashed.Prefetch(hash);  // (a hint only: no effect on the contents)
+    EXPECT_EQ(hashed.Emplace(names[i], hash, static_cast<int>(i), key_of).second,
+              plain.Emplace(names[i], static_cast<int>(i), key_of).second);
+  }
+  for (const std::string& name : {std::string("0n"), std::string("4999n"), std::string("x")}) {
+    const std::int32_t* found = hashed.Find(name, NameIndex::Hash(name), key_of);
+    EXPECT_EQ(found == nullptr ? -1 : *found, ValueOf(plain, name, key_of)) << name;
+  }
+  // the first slot of a stored name's hash holds some stored value
+  const std::int32_t first = hashed.FirstValue(NameIndex::Hash("17n"));
+  EXPECT_GE(first, 0);
+  EXPECT_LT(first, static_cast<std::int32_t>(names.size()));
+  NameIndex empty;
+  empty.Prefetch(NameIndex::Hash("n1"));
+  EXPECT_EQ(empty.FirstValue(NameIndex::Hash("n1")), -1);
+  EXPECT_EQ(empty.Find("n1", NameIndex::Hash("n1"), key_of), nullptr);
+}
+
 }  // namespace
 }  // namespace conchrc::planning
