@@ -132,18 +132,25 @@ void BM_Load(benchmark::State& state) {
       Generate(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   std::size_t nodes = 0;
   double model_mib = 0, engine_mib = 0, lazy_mib = 0, system_ms = 0, faults = 0, huge_mib = 0;
+  // (the heap statistics are read with the timing paused: mallinfo2 walks glibc's free lists,
+  // and after the random shape's generation its three calls were about 20 ms of the timed load,
+  // until 2026-12-17, session 12; the table's warm load did not change)
   for (auto _ : state) {
-    const KernelShare kernel_start = KernelShareNow();
+    state.PauseTiming();
     const double before = HeapMiB();
+    const KernelShare kernel_start = KernelShareNow();
+    state.ResumeTiming();
     auto model = std::make_shared<const Model>(BuildModel(spec));
+    state.PauseTiming();
     const double built = HeapMiB();
+    state.ResumeTiming();
     Engine engine(model);  // initial feasibility and costs from scratch
     nodes = model->nodes().size();
     benchmark::DoNotOptimize(engine.remaining_cost());
-    model_mib = built - before;
-    engine_mib = HeapMiB() - built;
     state.PauseTiming();
     const KernelShare end = KernelShareNow();
+    model_mib = built - before;
+    engine_mib = HeapMiB() - built;
     system_ms += end.system_ms - kernel_start.system_ms;
     faults += end.faults - kernel_start.faults;
     huge_mib = AnonHugeMiB();
