@@ -15,6 +15,7 @@ add_library(conchrc_control
   finger_contact.cc
   gripper_controller.cc
   hardware_interface.cc
+  kinematics_scratch.cc
   knowledge.cc
   mirror_hardware.cc
   predictor.cc

@@ -29,8 +29,13 @@ class Supervisor final : public Controller {
 }  // namespace
 
 ExecutionManager::ExecutionManager(ExecutionConfig config, mjModel* model, const mjData& data,
-                                   ControllerManager* manager, std::mt19937_64* random)
-    : config_(std::move(config)), model_(model), manager_(manager), random_(random) {
+                                   ControllerManager* manager, std::mt19937_64* random,
+                                   std::shared_ptr<KinematicsScratch> scratch)
+    : config_(std::move(config)),
+      model_(model),
+      manager_(manager),
+      random_(random),
+      scratch_(std::move(scratch)) {
   if (model_ == nullptr || manager_ == nullptr || random_ == nullptr) {
     throw ControllerConfigError(
         "execution manager: model, controller manager and random "
@@ -61,6 +66,8 @@ ExecutionManager::ExecutionManager(ExecutionConfig config, mjModel* model, const
   }
 
   manager_->Add(std::make_unique<Supervisor>(this), *model_, data);
+  if (!scratch_ || !scratch_->Fits(*model_))
+    scratch_ = std::make_shared<KinematicsScratch>(*model_);
   const ArmNames* names[3] = {&config_.names.baxter_left, &config_.names.baxter_right,
                               &config_.names.youbot_arm};
   const char* labels[3] = {"baxter_left", "baxter_right", "youbot_arm"};
@@ -81,7 +88,9 @@ ExecutionManager::ExecutionManager(ExecutionConfig config, mjModel* model, const
     // a slower arm takes longer through the parts of a joint-space move where its Cartesian
     // error does not shrink: the no-progress window grows with it
     arm.stall_time /= scale;
-    arms_[i].arm = &manager_->Add(std::make_unique<ArmController>(arm), *model_, data);
+    auto controller = std::make_unique<ArmController>(arm);
+    controller->ShareScratch(scratch_);
+    arms_[i].arm = &manager_->Add(std::move(controller), *model_, data);
     arms_[i].arm_index = manager_->size() - 1;
     GripperControllerConfig gripper;
     gripper.name = std::string(labels[i]) + "_gripper";

@@ -38,6 +38,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <random>
 #include <string>
@@ -49,6 +50,7 @@
 #include "control/controller_manager.h"
 #include "control/execution_config.h"
 #include "control/gripper_controller.h"
+#include "control/kinematics_scratch.h"
 #include "control/knowledge.h"
 #include "control/resolved_rate.h"
 #include "control/robot_action.h"
@@ -62,10 +64,17 @@ class ExecutionManager {
   // pointers to `model`, `manager` and `random`, which must outlive it. Throws
   // ControllerConfigError (std::invalid_argument) for names that do not fit the model or
   // invalid options.
+  // The three arm controllers run their inverse kinematics on one KinematicsScratch, `scratch`
+  // if given (shared with other controllers of the same thread, e.g. a Predictor's), else one
+  // the manager makes.
   ExecutionManager(ExecutionConfig config, mjModel* model, const mjData& data,
-                   ControllerManager* manager, std::mt19937_64* random);
+                   ControllerManager* manager, std::mt19937_64* random,
+                   std::shared_ptr<KinematicsScratch> scratch = nullptr);
   ExecutionManager(const ExecutionManager&) = delete;
   ExecutionManager& operator=(const ExecutionManager&) = delete;
+
+  // The arm controllers' inverse-kinematics scratch, to share with others on this thread.
+  const std::shared_ptr<KinematicsScratch>& kinematics_scratch() const { return scratch_; }
 
   // The knowledge the actions are grounded in; the app updates it between steps.
   KnowledgeBase& knowledge() { return knowledge_; }
@@ -208,6 +217,7 @@ class ExecutionManager {
   mjModel* model_;
   ControllerManager* manager_;
   std::mt19937_64* random_;
+  std::shared_ptr<KinematicsScratch> scratch_;
   KnowledgeBase knowledge_;
   std::array<ArmSlot, 3> arms_;
   BaseController* base_ = nullptr;

@@ -29,8 +29,9 @@ void CopyPhysicsState(const mjModel& m, const mjData& from, mjData* to, bool war
 
 }  // namespace
 
-Predictor::Predictor(const mjModel& model, const mjData& data, PredictorConfig config)
-    : config_(std::move(config)) {
+Predictor::Predictor(const mjModel& model, const mjData& data, PredictorConfig config,
+                     std::shared_ptr<KinematicsScratch> scratch)
+    : config_(std::move(config)), scratch_(std::move(scratch)) {
   if (!(config_.horizon > 0.0)) {
     throw ControllerConfigError("predictor: horizon must be > 0");
   }
@@ -42,6 +43,8 @@ Predictor::Predictor(const mjModel& model, const mjData& data, PredictorConfig c
     }
   }
   servo_step_ = model.opt.timestep;
+  // one inverse-kinematics scratch for every tier's arm controllers (and the twin's, if given)
+  if (!scratch_ || !scratch_->Fits(model)) scratch_ = std::make_shared<KinematicsScratch>(model);
   // (the exact tier is made at the first Simulate: a model copy and an mjData of the cell are
   // tens of MB, and the planner's forecasts use the kinematic tiers only)
 
@@ -119,7 +122,7 @@ void Predictor::MakeTier(const mjModel& model, const mjData& data, double timest
   execution.baxter_grasp_failure = 0.0;
   tier->controllers = std::make_unique<ControllerManager>(*m, control_period);
   tier->manager = std::make_unique<ExecutionManager>(std::move(execution), m, *d,
-                                                     tier->controllers.get(), &random_);
+                                                     tier->controllers.get(), &random_, scratch_);
 }
 
 void Predictor::CopyWelds(const mjModel& twin_model, mjModel* m) {

@@ -87,7 +87,11 @@ class Predictor {
  public:
   // Copies `model` (the twin's: same layout) twice and makes each tier's data and controllers.
   // Throws ControllerConfigError (std::invalid_argument) for bad options or names.
-  Predictor(const mjModel& model, const mjData& data, PredictorConfig config);
+  // The tiers' arm controllers run their inverse kinematics on `scratch` if given (e.g. the
+  // twin's ExecutionManager's: the predictor runs between its ticks, on its thread), else on
+  // one the predictor makes for its tiers.
+  Predictor(const mjModel& model, const mjData& data, PredictorConfig config,
+            std::shared_ptr<KinematicsScratch> scratch = nullptr);
   Predictor(const Predictor&) = delete;
   Predictor& operator=(const Predictor&) = delete;
 
@@ -169,6 +173,7 @@ class Predictor {
 
   PredictorConfig config_;
   std::mt19937_64 random_{0};
+  std::shared_ptr<KinematicsScratch> scratch_;  // the tiers' inverse kinematics
   Tier exact_;
   Tier motion_;                 // kinematic, kinematic_period
   Tier gripper_;                // kinematic, gripper_period

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 #include <utility>
 
 namespace conchrc::control {
@@ -63,8 +62,7 @@ void ArmController::Start(const mjModel& model, const mjData& data) {
   jacr_.assign(static_cast<size_t>(3 * model.nv), 0.0);
   jacobian_.setZero(6, n);
   masked_.setZero(6, n);
-  scratch_.reset(mj_makeData(&model));
-  if (!scratch_) throw std::runtime_error("arm controller: mj_makeData failed");
+  if (!scratch_ || !scratch_->Fits(model)) scratch_ = std::make_shared<KinematicsScratch>(model);
   for (GroupVector* v : {&q_, &qvel_, &offset_, &qdot_, &null_, &gradient_, &goal_q_, &ik_q_}) {
     v->setZero(n);
   }
@@ -263,7 +261,7 @@ void ArmController::LimitAndIntegrate(double dt) {
 }
 
 bool ArmController::SolveInverseKinematics(const mjModel& model, const mjData& data) {
-  mjData* scratch = scratch_.get();
+  mjData* scratch = scratch_->data();
   // the rest of the model as it is now; the arm where it comes to rest
   std::copy(data.qpos, data.qpos + model.nq, scratch->qpos);
   ik_q_ = group_.reference() - offset_;

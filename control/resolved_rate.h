@@ -30,7 +30,7 @@
 // line in Cartesian space can need far more joint travel than the joints' net displacement (2x
 // on average, up to 3.7x for Baxter in the benchmark), so at the first Update after the goal
 // the controller solves the inverse kinematics with the same damped least-squares step
-// (iterated on a private mjData, bounded by ik_iterations, no allocation), moves on a straight
+// (iterated on a KinematicsScratch, bounded by ik_iterations, no allocation), moves on a straight
 // line in joint space to that solution, and hands over to the Cartesian law above when every
 // joint is within handover_distance of it, which then converges on the measured pose. If the
 // inverse kinematics does not converge the motion falls back to kStraightLine.
@@ -50,6 +50,7 @@
 #include <vector>
 
 #include "control/controller.h"
+#include "control/kinematics_scratch.h"
 #include "control/servo_group.h"
 #include "control/site_kinematics.h"
 #include "control/stall_detector.h"
@@ -136,6 +137,11 @@ class ArmController final : public Controller {
   // Throws ControllerConfigError on an invalid option (names are checked at Start).
   explicit ArmController(ArmControllerConfig config);
 
+  // The data the inverse kinematics iterates on, shared with other controllers that never run
+  // theirs at the same time (kinematics_scratch.h); before Start. Without one, or with one that
+  // does not fit Start's model, Start makes one of its own.
+  void ShareScratch(std::shared_ptr<KinematicsScratch> scratch) { scratch_ = std::move(scratch); }
+
   std::string_view name() const override { return config_.name; }
   std::span<const std::string> claimed_actuators() const override { return config_.actuators; }
   void Start(const mjModel& model, const mjData& data) override;
@@ -190,7 +196,8 @@ class ArmController final : public Controller {
   // null_scale multiplies the null-space gain.
   void SolveJointVelocities(const Eigen::Matrix<double, 6, 1>& twist, const GroupVector& q,
                             double null_scale);
-  // Inverse kinematics of the pose goal from the predicted rest configuration, on scratch_.
+  // Inverse kinematics of the pose goal from the predicted rest configuration, on scratch_
+  // (its whole qpos written first).
   // On success stores the solution in goal_q_ and returns true.
   bool SolveInverseKinematics(const mjModel& model, const mjData& data);
   // Joint-space line towards goal_q_: fills qdot_ (not yet limited); returns the largest
@@ -220,15 +227,12 @@ class ArmController final : public Controller {
   Eigen::Vector3d free_axis_ = Eigen::Vector3d::Zero();  // site frame, unit; zero: none
   GroupVector goal_q_;
 
-  struct DataDeleter {
-    void operator()(mjData* data) const { mj_deleteData(data); }
-  };
   PoseMotion motion_ = PoseMotion::kJointInterpolated;
   bool ik_pending_ = false;   // solve the inverse kinematics at the next Update
   bool joint_phase_ = false;  // kJointInterpolated: still on the joint-space line
 
   // buffers sized at Start
-  std::unique_ptr<mjData, DataDeleter> scratch_;
+  std::shared_ptr<KinematicsScratch> scratch_;
   GroupVector ik_q_;
   std::vector<mjtNum> jacp_;
   std::vector<mjtNum> jacr_;

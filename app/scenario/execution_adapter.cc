@@ -256,8 +256,9 @@ class ExecutionAgents : public RobotAgents {
     prediction.gravity_compensated_dofs = loop.cell().gravity_compensated_dofs();
     prediction.execution = execution;
     // the tiers never render: their copies take the cell's model without its textures
-    predictor_ =
-        std::make_unique<control::Predictor>(loop.cell().physics_model(), *loop.data(), prediction);
+    // (and run their inverse kinematics on the twin's arms' scratch: between the twin's ticks)
+    predictor_ = std::make_unique<control::Predictor>(loop.cell().physics_model(), *loop.data(),
+                                                      prediction, manager_->kinematics_scratch());
   }
 
   std::vector<RobotForecast> Forecast(const std::vector<RobotTask>& plan) override {
