@@ -10,6 +10,8 @@
 // on the thread that owns the twin, so one scratch serves all of them (the default run made
 // nine, one per arm controller in each of three execution managers: about 3-4 MB resident each,
 // the njmax-sized constraint arrays zeroed by mj_makeData; docs/benchmarks.md).
+// The data has no constraint rows and no contacts (njmax = nconmax = 0): for the kinematic
+// functions only (mj_kinematics, mj_comPos, mj_jac*), never mj_forward, mj_collision or a step.
 // Not thread-safe: one scratch per thread.
 #ifndef CONCHRC_CONTROL_KINEMATICS_SCRATCH_H_
 #define CONCHRC_CONTROL_KINEMATICS_SCRATCH_H_
@@ -22,7 +24,8 @@ namespace conchrc::control {
 
 class KinematicsScratch {
  public:
-  // Makes the data for `model` (and every model of its layout: the same sizes). Throws
+  // Makes the data for `model` (and every model of its layout: the same sizes) without
+  // constraint rows or contacts. Throws
   // std::runtime_error when MuJoCo cannot allocate it.
   explicit KinematicsScratch(const mjModel& model);
 

@@ -70,6 +70,35 @@ TEST_F(KinematicsScratchTest, FitsModelsOfItsLayoutOnly) {
   EXPECT_FALSE(scratch.Fits(*youbot));
 }
 
+TEST_F(KinematicsScratchTest, HoldsNoConstraintRowsAndComputesKinematicsAsFullData) {
+  const twin::MjModelPtr model = twin::LoadModelFromString(kBaxterArmMjcf);
+  KinematicsScratch scratch(*model);
+  const twin::MjDataPtr full = twin::MakeData(*model);
+  EXPECT_LT(scratch.data()->nbuffer, full->nbuffer);
+  std::mt19937_64 rng(5);
+  for (int i = 0; i < model->nq; ++i) {
+    full->qpos[i] = scratch.data()->qpos[i] =
+        std::uniform_real_distribution<double>(-0.5, 0.5)(rng);
+  }
+  for (mjData* d : {scratch.data(), full.get()}) {
+    mj_kinematics(model.get(), d);
+    mj_comPos(model.get(), d);
+  }
+  const int site = mj_name2id(model.get(), mjOBJ_SITE, "ee");
+  ASSERT_GE(site, 0);
+  std::vector<mjtNum> jacp(3 * model->nv), jacr(3 * model->nv), full_jacp = jacp, full_jacr = jacr;
+  mj_jacSite(model.get(), scratch.data(), jacp.data(), jacr.data(), site);
+  mj_jacSite(model.get(), full.get(), full_jacp.data(), full_jacr.data(), site);
+  EXPECT_EQ(jacp, full_jacp);
+  EXPECT_EQ(jacr, full_jacr);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(scratch.data()->site_xpos[3 * site + i], full->site_xpos[3 * site + i]);
+  }
+  for (int i = 0; i < 9; ++i) {
+    EXPECT_EQ(scratch.data()->site_xmat[9 * site + i], full->site_xmat[9 * site + i]);
+  }
+}
+
 TEST_F(KinematicsScratchTest, ArmsSharingOneScratchMoveExactlyAsWithTheirOwn) {
   const twin::MjModelPtr model = twin::LoadModelFromString(kBaxterArmMjcf);
   // alone, with a scratch of its own
