@@ -1,7 +1,6 @@
 #include "planning/spec_validation.h"
 
 #include <algorithm>
-#include <array>
 #include <functional>
 #include <set>
 #include <span>
@@ -11,6 +10,7 @@
 
 #include "planning/cost_units.h"
 #include "planning/name_index.h"
+#include "planning/name_lookups.h"
 
 namespace conchrc::planning::internal {
 
@@ -53,82 +53,6 @@ const GraphSpec* FindSpec(const SpecIndex& index, const std::string& name) {
   return it == index.end() ? nullptr : it->second;
 }
 
-namespace {
-
-// The names ValidateGraphSpec looks up, hashed kAhead lookups before they are needed, with their
-// first slot prefetched then and, kAhead / 2 lookups later, the spec entry of the name in that
-// slot (what the lookup compares with). Why: at 10^5 nodes the indices are megabytes and every
-// lookup was one or two cache misses in a row (perf, the cold 10^5 table load: 70 % of the
-// validation's own time on the first slot's load); issued ahead, the misses overlap. The order
-// is the validation's: every node's name (node index), then per arc its name (arc index), its
-// parent and its children (node index). Only where the names are read: no check, no error.
-class Lookups {
- public:
-  Lookups(const GraphSpec& graph, const NameIndex& nodes, const NameIndex& arcs, bool arc_pass)
-      : graph_(graph), nodes_(nodes), arcs_(arcs), arc_pass_(arc_pass) {
-    for (std::size_t k = 0; k < kAhead; ++k) Produce();
-  }
-  // The hash of the next name in the order above.
-  std::uint32_t Next() {
-    const std::uint32_t hash = ring_[taken_ % kAhead].hash;
-    ++taken_;
-    const Pending& half = ring_[(taken_ + kAhead / 2 - 1) % kAhead];
-    if (half.node && taken_ + kAhead / 2 - 1 < made_) {
-      const std::int32_t v = nodes_.FirstValue(half.hash);
-      if (v >= 0) __builtin_prefetch(&graph_.nodes[static_cast<std::size_t>(v)]);
-    }
-    Produce();
-    return hash;
-  }
-
- private:
-  static constexpr std::size_t kAhead = 16;
-  struct Pending {
-    std::uint32_t hash = 0;
-    bool node = false;
-  };
-  // Hashes the lookup at the cursor (if any is left) into the ring and prefetches its slot.
-  void Produce() {
-    const std::string* name = nullptr;
-    bool node = true;
-    if (!arc_pass_) {
-      if (cursor_ < graph_.nodes.size()) name = &graph_.nodes[cursor_++].name;
-    } else {
-      while (cursor_ < graph_.arcs.size() && name == nullptr) {
-        const ArcSpec& arc = graph_.arcs[cursor_];
-        if (part_ == 0) {
-          name = &arc.name;
-          node = false;
-        } else if (part_ == 1) {
-          name = &arc.parent;
-        } else if (part_ - 2 < arc.children.size()) {
-          name = &arc.children[part_ - 2];
-        } else {
-          ++cursor_;
-          part_ = 0;
-          continue;
-        }
-        ++part_;
-      }
-    }
-    if (name == nullptr) return;
-    const std::uint32_t hash = NameIndex::Hash(*name);
-    (node ? nodes_ : arcs_).Prefetch(hash);
-    ring_[made_ % kAhead] = Pending{hash, node && arc_pass_};
-    ++made_;
-  }
-
-  const GraphSpec& graph_;
-  const NameIndex& nodes_;
-  const NameIndex& arcs_;
-  const bool arc_pass_;
-  std::size_t cursor_ = 0, part_ = 0;  // the next lookup to hash
-  std::size_t made_ = 0, taken_ = 0;   // lookups hashed, and handed out
-  std::array<Pending, kAhead> ring_;
-};
-
-}  // namespace
-
 // Per-graph validation on names; returns the index of the root node. Warnings go to *warnings;
 // the arcs by node index to *resolved.
 int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const GraphSpec& graph,
@@ -140,7 +64,7 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
   NameIndex& node_index = resolved->nodes;
   node_index.Clear();
   node_index.Reserve(graph.nodes.size());
-  Lookups node_lookups(graph, node_index, node_index, false);
+  NameLookups node_lookups(graph, node_index, node_index, false);
   for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
     const NodeSpec& node = graph.nodes[i];
     CheckName(node.name, "node", node.where);
@@ -179,7 +103,7 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
     return std::span<const int>(all_children.data() + child_begin[a],
                                 static_cast<std::size_t>(child_begin[a + 1] - child_begin[a]));
   };
-  Lookups arc_lookups(graph, node_index, arc_names, true);
+  NameLookups arc_lookups(graph, node_index, arc_names, true);
   for (std::size_t a = 0; a < graph.arcs.size(); ++a) {
     const ArcSpec& arc = graph.arcs[a];
     CheckName(arc.name, "hyper-arc", arc.where);

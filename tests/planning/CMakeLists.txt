@@ -9,6 +9,7 @@ conchrc_add_test(planning_tests
     engine_test.cc
     cost_units_test.cc
     name_index_test.cc
+    name_lookups_test.cc
     name_arena_test.cc
     huge_page_allocator_test.cc
     traversal_test.cc
