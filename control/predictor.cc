@@ -63,7 +63,7 @@ Predictor::Predictor(const mjModel& model, const mjData& data, PredictorConfig c
 
 void Predictor::MakeKinematicTier(const mjModel& model, const mjData& data, double period,
                                   Tier* tier) {
-  MakeTier(model, data, period, period, tier);
+  MakeTier(model, data, period, period, /*kinematic=*/true, tier);
   mjModel* m = tier->model.get();
   mjData* d = tier->data.get();
   // ideal servos: no load, so every static offset is zero (qpos = reference at rest); qM from
@@ -105,17 +105,25 @@ void Predictor::MakeKinematicTier(const mjModel& model, const mjData& data, doub
 }
 
 void Predictor::MakeTier(const mjModel& model, const mjData& data, double timestep,
-                         double control_period, Tier* tier) {
+                         double control_period, bool kinematic, Tier* tier) {
   tier->model.reset(mj_copyModel(nullptr, &model));
   if (!tier->model) throw std::runtime_error("predictor: out of memory copying the model");
   mjModel* m = tier->model.get();
   m->opt.timestep = timestep;
+  // the constraint arrays (njmax rows: 3.6 of the cell's 3.75 MB of data, zeroed by
+  // mj_makeData) are never used by a kinematic tier
+  if (kinematic) m->njmax = 0;
   tier->data.reset(mj_makeData(m));
   if (!tier->data) throw std::runtime_error("predictor: out of memory making data");
   mjData* d = tier->data.get();
   CopyWelds(model, m);
-  // a tier of its own timestep: the twin's warm start (accelerations of another step) is no guess
+  // a tier of its own timestep: the twin's warm start (accelerations of another step) is no guess.
+  // A kinematic tier's forward pass solves no constraints (it has no rows for them; what it
+  // keeps of the pass, qM, does not depend on them, and the forces are zeroed after it)
+  const int disabled = m->opt.disableflags;
+  if (kinematic) m->opt.disableflags |= mjDSBL_CONSTRAINT;
   CopyPhysicsState(*m, data, d, /*warm_start=*/false);
+  m->opt.disableflags = disabled;
   ExecutionConfig execution = config_.execution;
   execution.youbot_grasp_failure = 0.0;  // the deterministic outcome; faults as probabilities
   execution.youbot_drop = 0.0;
@@ -391,7 +399,8 @@ Prediction Predictor::Simulate(const mjModel& twin_model, const mjData& twin_dat
                                const ActionRequest& request) {
   Prediction prediction;
   if (!exact_.model) {
-    MakeTier(twin_model, twin_data, twin_model.opt.timestep, config_.control_period, &exact_);
+    MakeTier(twin_model, twin_data, twin_model.opt.timestep, config_.control_period,
+             /*kinematic=*/false, &exact_);
   }
   CopyState(twin_model, twin_data);
   ExecutionManager& manager = *exact_.manager;

@@ -147,8 +147,10 @@ class Predictor {
     std::unique_ptr<ExecutionManager> manager;
     std::vector<PlantGroup> plant;  // kinematic tiers: what the plant moves
   };
+  // A kinematic tier's model and data hold no constraint rows (njmax 0): its plant only ever
+  // runs mj_kinematics, mj_comPos and mj_collision, whose contacts keep their full size.
   void MakeTier(const mjModel& model, const mjData& data, double timestep, double control_period,
-                Tier* tier);
+                bool kinematic, Tier* tier);
   void MakeKinematicTier(const mjModel& model, const mjData& data, double period, Tier* tier);
   static void CopyWelds(const mjModel& twin_model, mjModel* m);
   void CopyState(const mjModel& twin_model, const mjData& twin_data);
