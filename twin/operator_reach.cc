@@ -14,7 +14,7 @@ double PostureSeconds(const Posture& from, const Posture& to) {
 void ReachPlanner::Bind(const mjModel& model, const OperatorJointMap& joints,
                         const ReachLimits& limits) {
   model_ = &model;
-  scratch_ = MakeData(model);
+  scratch_ = std::make_unique<control::KinematicsScratch>(model);
   qpos_ = joints.qpos;
   dof_ = joints.dof;
   lower_ = joints.lower;
@@ -26,7 +26,7 @@ void ReachPlanner::Bind(const mjModel& model, const OperatorJointMap& joints,
 
 Eigen::Vector3d ReachPlanner::HandAt(Side side, const Eigen::Vector3d& base, const Posture& posture,
                                      const ArmPose& arm) {
-  mjData* d = scratch_.get();
+  mjData* d = scratch_->data();
   const std::array<double, 3> xyz = {base.x(), base.y(), base.z()};
   for (std::size_t i = 0; i < 3; ++i) d->qpos[qpos_[i]] = xyz[i];
   for (std::size_t i = 0; i < 2; ++i) {
@@ -47,7 +47,7 @@ bool ReachPlanner::PlanReach(const mjData& data, Side side, const Eigen::Vector3
                              const Eigen::Vector3d& point, double wrist, ArmPose* arm,
                              double* residual, const Posture& posture) {
   const mjModel& m = *model_;
-  mjData* d = scratch_.get();
+  mjData* d = scratch_->data();
   mju_copy(d->qpos, data.qpos, m.nq);
   d->qpos[qpos_[0]] = base.x();
   d->qpos[qpos_[1]] = base.y();

@@ -13,7 +13,9 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 
+#include "control/kinematics_scratch.h"
 #include "twin/mujoco_handles.h"
 #include "twin/operator_joints.h"
 
@@ -77,7 +79,9 @@ class ReachPlanner {
 
  private:
   const mjModel* model_ = nullptr;
-  MjDataPtr scratch_;
+  // the hand's kinematics only: data without constraint rows (3.6 MB less than an mjData of
+  // the cell, issue 19)
+  std::unique_ptr<control::KinematicsScratch> scratch_;
   std::array<int, kOperatorJoints> qpos_{}, dof_{};
   std::array<double, kOperatorJoints> lower_{}, upper_{};
   std::array<int, 2> hand_site_{};
