@@ -245,9 +245,11 @@ std::vector<unsigned char> EncodePng(const cv::Mat& image) {
     png_image_free(&png);
     throw std::runtime_error("EncodePng: libpng: " + message);
   }
-  bytes.resize(size);
   png_image_free(&png);
-  return bytes;
+  // the bound is the raw pixels' size (0.9 MB a 512^2 face, all zeroed and so resident) and the
+  // cell keeps its 24 faces for the whole run: return the PNG's bytes alone, not the bound
+  return std::vector<unsigned char>(bytes.begin(),
+                                    bytes.begin() + static_cast<std::ptrdiff_t>(size));
 }
 
 }  // namespace conchrc::twin

@@ -124,6 +124,8 @@ TEST(TagTextureTest, PngBytesRoundTrip) {
   const std::vector<unsigned char> png = EncodePng(texture);
   ASSERT_GT(png.size(), 8u);
   EXPECT_EQ(png[1], 'P');
+  // the cell keeps every face's bytes for the run: no spare room of libpng's bound (the pixels)
+  EXPECT_EQ(png.capacity(), png.size());
   const cv::Mat back = cv::imdecode(png, cv::IMREAD_COLOR);
   ASSERT_EQ(back.size(), texture.size());
   EXPECT_EQ(cv::norm(back, texture, cv::NORM_INF), 0.0);
