@@ -3,8 +3,8 @@
 # runs each for a bounded time, one after another (issue 20). Not part of CI.
 #
 #   scripts/fuzz.sh [seconds per target] [target ...]
-#     seconds: default 60; targets: default all (text_graph yaml_graph cell scenario har_trial
-#     har_model merge)
+#     seconds: default 60; targets: default all (text_graph yaml_graph graph_replay cell
+#     scenario har_trial har_model merge)
 #
 # Each target starts from its seeds in fuzz/corpus/<target> (read only) and keeps what it
 # learns in build-fuzz/corpus/<target>, so runs add up. A finding (crash, ASan/UBSan report,
@@ -18,7 +18,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
 shift || true
-all_targets=(text_graph yaml_graph cell scenario har_trial har_model merge)
+all_targets=(text_graph yaml_graph graph_replay cell scenario har_trial har_model merge)
 if (($# > 0)); then targets=("$@"); else targets=("${all_targets[@]}"); fi
 build_dir="$root/build-fuzz"
 nice_level="${CONCHRC_NICE:-10}"
@@ -38,7 +38,8 @@ bash "$root/scripts/install-fuzz-deps.sh"
 # the same configuration as scripts/sanitize.sh asan, which builds the test suite in this folder
 cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++-16 -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCONCHRC_FUZZ=ON \
-  -DCONCHRC_BUILD_BENCHMARKS=OFF -DCONCHRC_WITH_ROS=OFF >/dev/null
+  -DCONCHRC_BUILD_BENCHMARKS=OFF -DCONCHRC_WITH_ROS=OFF -DCONCHRC_PRECOMPILED_HEADERS=OFF \
+  >/dev/null
 nice -n "$nice_level" cmake --build "$build_dir" --parallel "$jobs" \
   --target "${targets[@]/#/fuzz_}"
 
