@@ -22,7 +22,7 @@ BridgeLoop::BridgeLoop(const twin::Cell& cell, const bridge::BridgeConfig& confi
       config_(config),
       node_(node),
       options_(std::move(options)),
-      model_(mj_copyModel(nullptr, &cell.physics_model())),
+      model_(mj_copyModel(nullptr, &cell.model())),
       data_(twin::MakeData(*model_, cell.home_key())),
       controllers_(*model_, 1.0 / config.control_rate),
       period_(1.0 / config.control_rate) {
@@ -240,8 +240,8 @@ twin::Frame BridgeCamera::View(const std::string& camera, int width, int height)
   // the depth of the same camera in the mirror (the measured arm, the tracked object)
   if (!renderer_) {
     context_ = std::make_unique<twin::EglContext>();
-    renderer_ =
-        std::make_unique<twin::OffscreenRenderer>(*context_, loop_.cell().model(), width, height);
+    renderer_ = std::make_unique<twin::OffscreenRenderer>(*context_, loop_.cell().render_model(),
+                                                          width, height);
   } else if (!context_->IsCurrent()) {
     context_->MakeCurrent();
   }

@@ -82,7 +82,7 @@ void RunRender(const RenderOptions& options) {
     throw std::runtime_error("MuJoCo warning while settling: " + loop.warnings());
   }
   twin::EglContext context;
-  twin::OffscreenRenderer renderer(context, loop.cell().model());  // textured (physics_loop.h)
+  twin::OffscreenRenderer renderer(context, loop.cell().render_model());
   const twin::Frame frame = renderer.Render(loop.data(), options.camera, width, height);
   // encoded in memory, then written all or nothing with every write checked (a full disk)
   // OpenCV's imgcodecs, in the codec module (app/video/codec_module.h: why)

@@ -57,7 +57,7 @@ class Server {
     int camera_id = -1;
     if (options_.camera) {
       context.emplace();
-      renderer = std::make_unique<twin::OffscreenRenderer>(*context, loop_.cell().model());
+      renderer = std::make_unique<twin::OffscreenRenderer>(*context, loop_.cell().render_model());
       try {
         camera_id = renderer->CameraId(config_.baxter.camera);
         renderer->CheckSize(config_.baxter.camera_width, config_.baxter.camera_height);

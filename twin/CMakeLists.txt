@@ -18,6 +18,7 @@ add_library(conchrc_twin
   cell_places.cc
   operator_body.cc
   cell_assembly.cc
+  cell_textures.cc
   cell.cc
   physics_loop.cc
   tag_texture.cc

@@ -15,18 +15,14 @@
 namespace conchrc::twin {
 namespace {
 
-// Which images a compile gets: the objects' real textures, or an 8x8 grey stand-in for each
-// (the same MJCF, so every array but the texture data compiles identically).
-enum class Textures { kReal, kPlaceholder };
-
-MjModelPtr Compile(const AssembledCell& cell, const std::string& mjcf, const std::string& what,
-                   Textures textures) {
+// Compiles `mjcf` with the cell's PNG assets replaced by an 8x8 grey stand-in each: the same
+// MJCF, so every array but the texture images compiles as the full files would (CellTest).
+MjModelPtr Compile(const AssembledCell& cell, const std::string& mjcf, const std::string& what) {
   Vfs vfs;
-  const std::vector<unsigned char> placeholder =
-      textures == Textures::kPlaceholder ? PlaceholderTexturePng() : std::vector<unsigned char>{};
-  for (const auto& [name, real] : cell.assets) {
-    const std::vector<unsigned char>& bytes = textures == Textures::kReal ? real : placeholder;
-    vfs.AddFile(name, std::as_bytes(std::span<const unsigned char>(bytes.data(), bytes.size())));
+  const std::vector<unsigned char> placeholder = PlaceholderTexturePng();
+  for (const auto& entry : cell.assets) {
+    vfs.AddFile(entry.first, std::as_bytes(std::span<const unsigned char>(placeholder.data(),
+                                                                          placeholder.size())));
   }
   vfs.AddFile("cell.xml", mjcf);
   return LoadModel(vfs, "cell.xml", what);
@@ -47,8 +43,7 @@ Cell Cell::Build(const CellConfig& config) {
   }
   CellAssembly assembly = AssembleCell(config);
   // First pass: compile without the keyframe to learn qpos addresses.
-  MjModelPtr draft = Compile(assembly.cell, assembly.cell.mjcf + "</mujoco>\n", config.source,
-                             Textures::kPlaceholder);
+  MjModelPtr draft = Compile(assembly.cell, assembly.cell.mjcf + "</mujoco>\n", config.source);
   std::vector<double> qpos(draft->qpos0, draft->qpos0 + draft->nq);
   std::vector<double> ctrl(static_cast<std::size_t>(draft->nu), 0.0);
   for (const auto& [joint, value] : assembly.home_qpos) {
@@ -67,11 +62,14 @@ Cell Cell::Build(const CellConfig& config) {
 
   Cell cell;
   cell.config_ = config;
-  cell.model_ = Compile(assembly.cell, assembly.cell.mjcf, config.source, Textures::kReal);
-  cell.physics_model_ =
-      Compile(assembly.cell, assembly.cell.mjcf, config.source, Textures::kPlaceholder);
-  cell.assembled_ = std::move(assembly.cell);
+  cell.model_ = Compile(assembly.cell, assembly.cell.mjcf, config.source);
+  cell.assembled_ = std::make_unique<AssembledCell>(std::move(assembly.cell));
   const mjModel* m = cell.model_.get();
+  std::map<int, CubeFaceFiles> cube_faces;
+  for (const auto& [texture, files] : assembly.cube_textures) {
+    cube_faces[mj_name2id(m, mjOBJ_TEXTURE, texture.c_str())] = files;
+  }
+  cell.textures_ = CellTextures(&cell.assembled_->assets, std::move(cube_faces));
   cell.home_key_ = mj_name2id(m, mjOBJ_KEY, "home");
   // A camera on a body no robot has was dropped without a word (issue 20): each must exist.
   for (std::size_t i = 0; i < config.cameras.size(); ++i) {
@@ -174,7 +172,7 @@ void Cell::Export(const std::string& directory) const {
   // checked (perception/output_file.h); on any failure the staging folder is removed and the
   // error names the folder (exit code 2), so nothing half-written is left.
   std::vector<std::string> names = {"cell.xml"};
-  for (const auto& entry : assembled_.assets) names.push_back(entry.first);
+  for (const auto& entry : assembled_->assets) names.push_back(entry.first);
   // every file it replaces must be a regular file or absent (a folder or device is refused)
   for (const std::string& name : names) {
     perception::ResolveOutputPath(target / name, /*create_folders=*/true);
@@ -185,8 +183,8 @@ void Cell::Export(const std::string& directory) const {
   try {
     fs::remove_all(staging);
     fs::create_directories(staging);
-    perception::WriteNewFile(staging / "cell.xml", assembled_.mjcf);
-    for (const auto& [name, bytes] : assembled_.assets) {
+    perception::WriteNewFile(staging / "cell.xml", assembled_->mjcf);
+    for (const auto& [name, bytes] : assembled_->assets) {
       perception::WriteNewFile(
           staging / name,
           std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
@@ -212,8 +210,8 @@ std::string Cell::ModelHash() const {
       hash *= 1099511628211ULL;
     }
   };
-  mix(reinterpret_cast<const unsigned char*>(assembled_.mjcf.data()), assembled_.mjcf.size());
-  for (const auto& [name, bytes] : assembled_.assets) {
+  mix(reinterpret_cast<const unsigned char*>(assembled_->mjcf.data()), assembled_->mjcf.size());
+  for (const auto& [name, bytes] : assembled_->assets) {
     mix(reinterpret_cast<const unsigned char*>(name.data()), name.size());
     mix(bytes.data(), bytes.size());
   }

@@ -10,13 +10,16 @@
 
 #include <Eigen/Core>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "control/execution_config.h"
 #include "twin/cell_config.h"
 #include "twin/cell_places.h"
+#include "twin/cell_textures.h"
 #include "twin/mujoco_handles.h"
+#include "twin/render_model.h"
 
 namespace conchrc::twin {
 
@@ -62,14 +65,17 @@ class Cell {
   Cell(const Cell&) = delete;
   Cell& operator=(const Cell&) = delete;
 
+  // The compiled cell. Its object textures are 8x8 grey stand-ins (19.7 MB less than the full
+  // images; every other array is what the full files compile to): physics, kinematics, the
+  // controllers and the predictor read it as it is; to draw it, render render_model(), which
+  // brings the full images (twin/render_model.h).
   const mjModel& model() const { return *model_; }
-  // The same model with an 8x8 grey stand-in for every object texture (19.7 MB of the default
-  // cell's 19.75 MB): identical in every array physics, kinematics and the controllers read, so
-  // copies that never render (the predictor's tiers) take it instead of model(). Never render
-  // with it.
-  const mjModel& physics_model() const { return *physics_model_; }
+  // model() with the full images of its object textures, decoded from assembled() when a
+  // renderer is made (OffscreenRenderer uploads them and keeps no copy).
+  RenderModel render_model() const { return RenderModel(*model_, textures_); }
+  const TextureSource& textures() const { return textures_; }
   const CellConfig& config() const { return config_; }
-  const AssembledCell& assembled() const { return assembled_; }
+  const AssembledCell& assembled() const { return *assembled_; }
 
   const std::vector<CellRobot>& robots() const { return robots_; }
   // What each robot agent's controllers drive, from the cell file's robots[i].controllers,
@@ -110,9 +116,10 @@ class Cell {
   Cell() = default;
 
   CellConfig config_;
-  AssembledCell assembled_;
+  // on the heap, so that textures_ may point at its assets across moves of the Cell
+  std::unique_ptr<AssembledCell> assembled_;
   MjModelPtr model_;
-  MjModelPtr physics_model_;
+  CellTextures textures_;
   std::vector<CellRobot> robots_;
   control::ControllerNames controller_names_;
   std::vector<CellObject> objects_;

@@ -327,6 +327,7 @@ CellAssembly AssembleCell(const CellConfig& config) {
     for (int f = 0; f < 6; ++f) {
       const std::string file = name + "_" + kFaceNames[f] + ".png";
       assembly.cell.assets[file] = EncodePng(faces[static_cast<std::size_t>(f)]);
+      assembly.cube_textures[name + "_tex"][static_cast<std::size_t>(f)] = file;
       assets << ' ' << kFaceAttributes[f] << "=\"" << file << "\"";
     }
     assets << "/>\n    <material name=\"" << name << "_mat\" texture=\"" << name

@@ -6,12 +6,14 @@
 #define CONCHRC_TWIN_CELL_ASSEMBLY_H_
 
 #include <Eigen/Core>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "twin/cell.h"
 #include "twin/cell_config.h"
+#include "twin/cell_textures.h"
 
 namespace conchrc::twin {
 
@@ -27,6 +29,8 @@ struct CellAssembly {
   std::vector<perception::InspectionLabel> labels;  // one per object
   std::vector<Eigen::Vector3d> object_positions;    // world [m], cylinder centre
   std::vector<std::pair<std::string, std::string>> holder_sites;  // site, its body
+  // Each object's cube texture (by name) and its six face files in `cell.assets`.
+  std::map<std::string, CubeFaceFiles> cube_textures;
 };
 
 // Throws CellConfigError / UrdfError (std::invalid_argument) naming the file and key.
@@ -37,7 +41,7 @@ CellAssembly AssembleCell(const CellConfig& config);
 int ContactCapacity(int objects);
 int ConstraintRowCapacity(int objects);
 
-// PNG bytes of the 8x8 grey image that stands in for every object texture in the physics model.
+// PNG bytes of the 8x8 grey image that stands in for every object texture face in Cell::model().
 std::vector<unsigned char> PlaceholderTexturePng();
 
 }  // namespace conchrc::twin

@@ -25,6 +25,7 @@
 
 #include "twin/egl_context.h"
 #include "twin/pixel_readback.h"
+#include "twin/render_model.h"
 
 namespace conchrc::twin {
 
@@ -81,18 +82,22 @@ class OffscreenRenderer {
   // frame (mjvScene capacity; extra geoms are dropped with a MuJoCo warning). Throws
   // std::logic_error if the context is not current here, twin::MujocoError if MuJoCo rejects
   // the OpenGL context.
-  OffscreenRenderer(const EglContext& context, const mjModel& model, int max_geoms = 5000);
+  //
+  // `model` is a model (its own texture images drawn) or a RenderModel with the source of its
+  // full texture images (Cell::render_model()), uploaded here in place of the model's stand-ins:
+  // the same pixels as a model compiled from the full files, with no copy of them kept here.
+  OffscreenRenderer(const EglContext& context, const RenderModel& model, int max_geoms = 5000);
   // Same, with an offscreen buffer of `buffer_width` x `buffer_height` pixels instead of the
   // model's (<visual><global offwidth offheight/>), for renderers that only ever draw smaller
   // views: the buffer is multisampled colour and depth, about 40 bytes a pixel on the software
   // renderer (1280x960: 49 MB), and the image of a view does not depend on the buffer around it.
   // Throws RenderSizeError when the size is not positive or exceeds the model's buffer.
-  OffscreenRenderer(const EglContext& context, const mjModel& model, int buffer_width,
+  OffscreenRenderer(const EglContext& context, const RenderModel& model, int buffer_width,
                     int buffer_height, int max_geoms = 5000);
   // Same, with the buffer's quality settings changed (the model itself is not touched). Throws
   // RenderSizeError as above, std::invalid_argument for samples above 16 or a shadow size
   // outside 16..8192.
-  OffscreenRenderer(const EglContext& context, const mjModel& model, int buffer_width,
+  OffscreenRenderer(const EglContext& context, const RenderModel& model, int buffer_width,
                     int buffer_height, const RenderQuality& quality, int max_geoms = 5000);
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
@@ -143,6 +148,9 @@ class OffscreenRenderer {
   // From depth_buffer_ (window depth, rows bottom-up) to upright metric depth.
   void ConvertDepth(cv::Mat* depth) const;
   void SetFreeCamera(const FreeCamera& camera);
+  // Uploads the full images of `textures` over the stand-ins mjr_makeContext uploaded from
+  // `sized` (the constructor's copy of the model).
+  void UploadTextures(const mjModel& sized, const TextureSource& textures);
 
   const EglContext& context_;
   const mjModel& model_;

@@ -27,7 +27,7 @@ bool MujocoHardware::Write(const mjModel& model, mjData* data,
 
 PhysicsLoop::PhysicsLoop(const Cell& cell, double control_period)
     : cell_(cell),
-      model_(mj_copyModel(nullptr, &cell.physics_model())),
+      model_(mj_copyModel(nullptr, &cell.model())),
       data_(MakeData(*model_, cell.home_key())),
       controllers_(*model_, control_period),
       hardware_(cell),

@@ -56,9 +56,9 @@ class PhysicsLoop {
   bool StepFor(double seconds);
 
   // The loop's own copy of the cell's model: grasps switch welds through mjModel::eq_active
-  // and eq_data (MuJoCo 2.2.2), which must not touch the shared, immutable Cell. It is a copy of
-  // Cell::physics_model() (the objects' textures are 8x8 stand-ins, 20 MB less): render the
-  // loop's data with cell().model(), never with this model.
+  // and eq_data (MuJoCo 2.2.2), which must not touch the shared, immutable Cell. Like
+  // Cell::model(), its object textures are 8x8 stand-ins: render the loop's data with
+  // cell().render_model(), which brings the full images.
   const mjModel& model() const { return *model_; }
   mjModel* mutable_model() { return model_.get(); }
   mjData* data() { return data_.get(); }

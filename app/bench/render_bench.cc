@@ -103,7 +103,7 @@ json Render(const BenchOptions& options, const twin::Cell& cell) {
   const int frames = options.quick ? 3 : 45;
   twin::PhysicsLoop loop(cell);
   twin::EglContext context;
-  twin::OffscreenRenderer renderer(context, loop.cell().model());  // textured (physics_loop.h)
+  twin::OffscreenRenderer renderer(context, loop.cell().render_model());
   const twin::FreeCamera camera = RecordView(loop.model());
   renderer.Render(loop.data(), camera, width, height, true);  // warm-up: shader compilation
 

@@ -255,10 +255,10 @@ class ExecutionAgents : public RobotAgents {
     prediction.control_period = config.control_period;
     prediction.gravity_compensated_dofs = loop.cell().gravity_compensated_dofs();
     prediction.execution = execution;
-    // the tiers never render: their copies take the cell's model without its textures
-    // (and run their inverse kinematics on the twin's arms' scratch: between the twin's ticks)
-    predictor_ = std::make_unique<control::Predictor>(loop.cell().physics_model(), *loop.data(),
-                                                      prediction, manager_->kinematics_scratch());
+    // the tiers never render (their copies of the cell's model keep its 8x8 texture stand-ins)
+    // and run their inverse kinematics on the twin's arms' scratch, between the twin's ticks
+    predictor_ = std::make_unique<control::Predictor>(loop.cell().model(), *loop.data(), prediction,
+                                                      manager_->kinematics_scratch());
   }
 
   std::vector<RobotForecast> Forecast(const std::vector<RobotTask>& plan) override {

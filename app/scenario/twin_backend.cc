@@ -26,9 +26,9 @@ twin::Frame TwinCamera::View(const std::string& camera, int width, int height) {
   if (!renderer_) {
     context_ = std::make_unique<twin::EglContext>();
     // a buffer of the views' size: the model's is sized for videos (49 MB at 1280x960); the
-    // cell's textured model (the loop steps one without the textures: twin/physics_loop.h)
-    renderer_ =
-        std::make_unique<twin::OffscreenRenderer>(*context_, loop_.cell().model(), width, height);
+    // cell's model with its full texture images (twin/render_model.h)
+    renderer_ = std::make_unique<twin::OffscreenRenderer>(*context_, loop_.cell().render_model(),
+                                                          width, height);
   } else if (!context_->IsCurrent()) {
     context_->MakeCurrent();  // an observer's renderer may have its own context current
   }

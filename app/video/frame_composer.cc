@@ -15,14 +15,14 @@ void CopyStateForRendering(const mjModel& model, const mjData& from, mjData* to)
   if (model.ntendon > 0) mj_tendon(&model, to);
 }
 
-FrameComposer::FrameComposer(const mjModel& model, const ResolvedVideo& video)
-    : model_(model),
+FrameComposer::FrameComposer(const twin::RenderModel& model, const ResolvedVideo& video)
+    : model_(*model.model),
       video_(video),
-      scratch_(twin::MakeData(model)),
-      free_camera_(twin::DefaultFreeCamera(model)) {
+      scratch_(twin::MakeData(model_)),
+      free_camera_(twin::DefaultFreeCamera(model_)) {
   // a buffer of the tile's size (the model's is the largest any view may need); resolving the
   // options checked the tile against the model's buffer
-  renderer_ = std::make_unique<twin::OffscreenRenderer>(context_, model_, video_.tile_width,
+  renderer_ = std::make_unique<twin::OffscreenRenderer>(context_, model, video_.tile_width,
                                                         video_.tile_height, video_.quality);
   frame_ = cv::Mat(video_.height, video_.width, CV_8UC3, cv::Scalar(0, 0, 0));
 }

@@ -30,9 +30,10 @@ void CopyStateForRendering(const mjModel& model, const mjData& from, mjData* to)
 
 class FrameComposer {
  public:
-  // `model` (the run's, outliving this) and `video` resolved against it (ResolveVideoOptions).
+  // `model` (the run's, outliving this; with the source of its full texture images when it
+  // holds stand-ins: twin/render_model.h) and `video` resolved against it (ResolveVideoOptions).
   // Throws twin::EglError when no OpenGL context can be made.
-  FrameComposer(const mjModel& model, const ResolvedVideo& video);
+  FrameComposer(const twin::RenderModel& model, const ResolvedVideo& video);
   FrameComposer(const FrameComposer&) = delete;
   FrameComposer& operator=(const FrameComposer&) = delete;
 

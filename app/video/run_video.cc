@@ -19,8 +19,9 @@ double Seconds(Clock::duration duration) { return std::chrono::duration<double>(
 }  // namespace
 
 RunVideo::RunVideo(const ResolvedVideo& video, std::filesystem::path path,
-                   const planning::Model* graphs)
+                   const twin::TextureSource* textures, const planning::Model* graphs)
     : video_(video),
+      textures_(textures),
       sink_(std::move(path), video.raw, video.width, video.height, video.fps, video.encoder_thread,
             video.preset),
       terminal_(isatty(STDERR_FILENO) != 0),
@@ -36,7 +37,11 @@ bool RunVideo::OnStep(const mjModel& model, const mjData& data) {
   while (FrameTime(frames_) < reach &&
          (video_.end < 0.0 || FrameTime(frames_) <= video_.end + kTimeSlack)) {
     if (frame == nullptr) {
-      if (!composer_) composer_ = std::make_unique<FrameComposer>(model, video_);
+      if (!composer_) {
+        composer_ = std::make_unique<FrameComposer>(
+            textures_ != nullptr ? twin::RenderModel(model, *textures_) : twin::RenderModel(model),
+            video_);
+      }
       frame = &composer_->Compose(data);
       if (video_.overlay) DrawOverlay(*frame, overlay_, data.time);
     }

@@ -30,10 +30,12 @@ namespace conchrc::app::video {
 class RunVideo : public RunObserver {
  public:
   // Opens the output (FrameSink) at once; the renderer is made at the first step, on the run's
-  // model. `video` must have been resolved against the cell's model. `graphs` (may be null)
-  // names the nodes solved arcs reach (OverlayState::SetGraphs).
+  // model, with the full texture images of `textures` (may be null: the model's own; the
+  // cell's: Cell::textures(), outliving this). `video` must have been resolved against the
+  // cell's model. `graphs` (may be null) names the nodes solved arcs reach
+  // (OverlayState::SetGraphs).
   RunVideo(const ResolvedVideo& video, std::filesystem::path path,
-           const planning::Model* graphs = nullptr);
+           const twin::TextureSource* textures, const planning::Model* graphs = nullptr);
 
   bool OnStep(const mjModel& model, const mjData& data) override;
   void OnEvent(const nlohmann::json& event) override;
@@ -49,6 +51,7 @@ class RunVideo : public RunObserver {
   void Progress(double time, bool last);
 
   ResolvedVideo video_;
+  const twin::TextureSource* textures_ = nullptr;
   FrameSink sink_;
   OverlayState overlay_;
   std::unique_ptr<FrameComposer> composer_;

@@ -34,7 +34,7 @@ std::unique_ptr<RunVideo> VideoBatch::Open(std::uint64_t seed, report::PlanningM
       planning::LoadModel(scenario_.GraphFor(mode), static_cast<int>(cell.objects().size()));
   return std::make_unique<RunVideo>(
       resolved_, VideoPathFor(options_, batch_, seed, report::ToString(mode), several_modes_),
-      &graphs);
+      &cell.textures(), &graphs);
 }
 
 void VideoBatch::Finish(std::unique_ptr<RunVideo> video, std::uint64_t seed,

@@ -33,7 +33,9 @@ TEST_F(InspectionEvaluationTest, ReplacedSurfacesChangeOnlyThoseObjectsTextures)
   spec.defects = {SurfaceDefectKind::kKnot};
   const MjModelPtr model =
       CompileWithObjectSurfaces(cell, {{1, GenerateSurfaceTexture(spec, 3).image}});
-  const mjModel& original = cell.model();
+  // the cell's own full compile (Cell::model() holds 8x8 stand-ins: twin/render_model.h)
+  const MjModelPtr full = CompileWithObjectSurfaces(cell, {});
+  const mjModel& original = *full;
   ASSERT_EQ(model->nbody, original.nbody);
   ASSERT_EQ(model->ntex, original.ntex);
   ASSERT_EQ(model->ntexdata, original.ntexdata);

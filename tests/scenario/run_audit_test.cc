@@ -35,7 +35,7 @@ TEST(RunAuditTest, SaysWhereEachObjectReallyIs) {
   twin::ApplyOverride(&config, "objects.labels=FAULTY,NON_FAULTY,NA,NA,FAULTY,NA");
   const twin::Cell cell = twin::Cell::Build(config);
   // the welds live in the model (MuJoCo 2.2.2): a copy the test may switch
-  twin::MjModelPtr owned(mj_copyModel(nullptr, &cell.physics_model()));
+  twin::MjModelPtr owned(mj_copyModel(nullptr, &cell.model()));
   ASSERT_NE(owned, nullptr);
   mjModel* model = owned.get();
   twin::MjDataPtr data = cell.MakeHomeData();

@@ -5,12 +5,14 @@
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <span>
 #include <string>
 
 #include "perception/defect_inspector.h"
 #include "tests/mujoco_fixture.h"
 #include "twin/cell.h"
 #include "twin/egl_context.h"
+#include "twin/mujoco_handles.h"
 #include "twin/offscreen_renderer.h"
 #include "twin/physics_loop.h"
 
@@ -35,6 +37,32 @@ cv::Point2d Project(const mjModel& m, const mjData& d, int camera, const Eigen::
           0.5 * height - focal * local.y() / -local.z()};
 }
 
+// Holds object `index` 0.3 m in front of the inspection camera (control::kPresentingDistance),
+// its axis across the image and a tag (object +x) towards the camera, as the right arm presents
+// it during `check object status` (nearer, the two rows of tags towards the ends fall outside
+// the 20 degree view); every other object is parked far away. Kinematics not recomputed.
+void PresentToInspectionCamera(const Cell& cell, const mjModel& m, mjData* d, std::size_t index) {
+  const int camera = cell.CameraId("inspection_camera");
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(d->cam_xmat +
+                                                                                9 * camera);
+  const Eigen::Vector3d position(d->cam_xpos + 3 * camera);
+  const Eigen::Vector3d at = position + rotation * Eigen::Vector3d(0, 0, -0.3);
+  Eigen::Matrix3d pose;
+  pose.col(0) = rotation.col(2);  // object x: towards the camera
+  pose.col(2) = rotation.col(0);  // object axis: along the image rows
+  pose.col(1) = pose.col(2).cross(pose.col(0));
+  const Eigen::Quaterniond q(pose);
+  for (const CellObject& other : cell.objects()) d->qpos[m.jnt_qposadr[other.joint] + 2] = -5.0;
+  const int adr = m.jnt_qposadr[cell.objects()[index].joint];
+  d->qpos[adr + 0] = at.x();
+  d->qpos[adr + 1] = at.y();
+  d->qpos[adr + 2] = at.z();
+  d->qpos[adr + 3] = q.w();
+  d->qpos[adr + 4] = q.x();
+  d->qpos[adr + 5] = q.y();
+  d->qpos[adr + 6] = q.z();
+}
+
 class CellRenderTest : public testing::MujocoTest {};
 
 TEST_F(CellRenderTest, EveryCameraRendersAnUprightNonEmptyImage) {
@@ -42,7 +70,7 @@ TEST_F(CellRenderTest, EveryCameraRendersAnUprightNonEmptyImage) {
   PhysicsLoop loop(cell);
   mj_forward(&loop.model(), loop.data());
   EglContext context;
-  OffscreenRenderer renderer(context, loop.cell().model());
+  OffscreenRenderer renderer(context, loop.cell().render_model());
   // The table top's centre is in view of the table, head and inspection cameras; the youBot
   // in the overview. Its colour where the projection puts it proves the image is not flipped.
   const Eigen::Vector3d table_top(cell.config().table_position.x() - 0.15,
@@ -83,43 +111,46 @@ TEST_F(CellRenderTest, EveryCameraRendersAnUprightNonEmptyImage) {
   }
 }
 
+// Cell::model() holds 8x8 stand-ins for the object textures; its render_model() uploads the
+// full images from the PNG assets: every camera's pixels and depth must be those of the model
+// compiled from the full files, and without the upload the held object must look different.
+TEST_F(CellRenderTest, RenderModelDrawsThePixelsOfTheFullCompile) {
+  const Cell& cell = DefaultCell();
+  Vfs vfs;
+  for (const auto& [name, bytes] : cell.assembled().assets) {
+    vfs.AddFile(name, std::as_bytes(std::span<const unsigned char>(bytes.data(), bytes.size())));
+  }
+  vfs.AddFile("cell.xml", cell.assembled().mjcf);
+  const MjModelPtr full = LoadModel(vfs, "cell.xml", "the assembled cell");
+  MjDataPtr data = cell.MakeHomeData();
+  PresentToInspectionCamera(cell, cell.model(), data.get(), 0);
+  mj_forward(&cell.model(), data.get());
+  EglContext context;
+  OffscreenRenderer uploaded(context, cell.render_model(), 320, 240);
+  OffscreenRenderer reference(context, *full, 320, 240);
+  OffscreenRenderer stand_ins(context, cell.model(), 320, 240);
+  for (const std::string& name : cell.CameraNames()) {
+    const Frame a = uploaded.Render(data.get(), name, 320, 240, /*with_depth=*/true);
+    const Frame b = reference.Render(data.get(), name, 320, 240, /*with_depth=*/true);
+    EXPECT_EQ(cv::norm(a.bgr, b.bgr, cv::NORM_INF), 0.0) << name;
+    EXPECT_EQ(cv::norm(a.depth, b.depth, cv::NORM_INF), 0.0) << name;
+  }
+  const Frame grey = stand_ins.Render(data.get(), "inspection_camera", 320, 240);
+  const Frame wood = uploaded.Render(data.get(), "inspection_camera", 320, 240);
+  EXPECT_GT(cv::norm(grey.bgr, wood.bgr, cv::NORM_L1), 320.0 * 240.0);  // > 1 level a pixel
+}
+
 TEST_F(CellRenderTest, TagOnACylinderUnderTheInspectionCameraDecodesToItsPayload) {
   const Cell& cell = DefaultCell();
   PhysicsLoop loop(cell);
   const mjModel& m = loop.model();
   mj_forward(&m, loop.data());
-  const int camera = cell.CameraId("inspection_camera");
-  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(
-      loop.data()->cam_xmat + 9 * camera);
-  const Eigen::Vector3d position(loop.data()->cam_xpos + 3 * camera);
   EglContext context;
-  OffscreenRenderer renderer(context, cell.model());  // textured (twin/physics_loop.h)
+  OffscreenRenderer renderer(context, cell.render_model());
   for (std::size_t i = 0; i < cell.objects().size(); ++i) {
     const CellObject& object = cell.objects()[i];
-    // Hold the object 0.3 m in front of the camera (control::kPresentingDistance), its axis
-    // across the image and a tag (object +x) towards the camera, as the right arm presents it
-    // during `check object status` (nearer, the two rows of tags towards the ends fall outside
-    // the 20 degree view).
-    const Eigen::Vector3d at = position + rotation * Eigen::Vector3d(0, 0, -0.3);
-    Eigen::Matrix3d pose;
-    pose.col(0) = rotation.col(2);  // object x: towards the camera
-    pose.col(2) = rotation.col(0);  // object axis: along the image rows
-    pose.col(1) = pose.col(2).cross(pose.col(0));
-    const Eigen::Quaterniond q(pose);
     mjData* d = loop.data();
-    const int adr = m.jnt_qposadr[object.joint];
-    // Park every object far away, then place this one.
-    for (const CellObject& other : cell.objects()) {
-      const int other_adr = m.jnt_qposadr[other.joint];
-      d->qpos[other_adr + 2] = -5.0;
-    }
-    d->qpos[adr + 0] = at.x();
-    d->qpos[adr + 1] = at.y();
-    d->qpos[adr + 2] = at.z();
-    d->qpos[adr + 3] = q.w();
-    d->qpos[adr + 4] = q.x();
-    d->qpos[adr + 5] = q.y();
-    d->qpos[adr + 6] = q.z();
+    PresentToInspectionCamera(cell, m, d, i);
     mj_forward(&m, d);
     perception::DefectInspector inspector;
     for (int view = 0; view < 4 && !inspector.Done(); ++view) {

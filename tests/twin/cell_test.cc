@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
+#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -181,11 +183,23 @@ TEST_F(CellTest, ExportedMjcfReloadsWithTheSameStructure) {
   std::filesystem::remove_all(directory);
 }
 
-// The predictor's copies take physics_model(): it must be the same model in every array but the
-// texture images, or its forecasts would be of another cell.
-TEST_F(CellTest, PhysicsModelIsTheModelWithoutItsTextureImages) {
-  const mjModel& a = DefaultCell().model();
-  const mjModel& b = DefaultCell().physics_model();
+// What the assembled cell compiles to with its full texture files: what Cell::model() stood for
+// before its stand-ins, and what its renderers must draw.
+MjModelPtr CompileWithFullTextures(const Cell& cell) {
+  Vfs vfs;
+  for (const auto& [name, bytes] : cell.assembled().assets) {
+    vfs.AddFile(name, std::as_bytes(std::span<const unsigned char>(bytes.data(), bytes.size())));
+  }
+  vfs.AddFile("cell.xml", cell.assembled().mjcf);
+  return LoadModel(vfs, "cell.xml", "the assembled cell");
+}
+
+// Physics, the controllers and the predictor's copies read model(): it must be the full compile
+// in every array but the texture images, or they would simulate another cell.
+TEST_F(CellTest, ModelIsTheFullCompileButItsTextureImages) {
+  const MjModelPtr full = CompileWithFullTextures(DefaultCell());
+  const mjModel& a = *full;
+  const mjModel& b = DefaultCell().model();
   EXPECT_LT(b.ntexdata, a.ntexdata / 20);  // the floor's checker stays
   EXPECT_EQ(std::memcmp(&a.opt, &b.opt, sizeof(mjOption)), 0);
   // the size fields and arrays of mjxmacro.h, compared one by one
@@ -205,13 +219,46 @@ TEST_F(CellTest, PhysicsModelIsTheModelWithoutItsTextureImages) {
   EXPECT_EQ(differing, textures);
 }
 
-// The physics loop steps a copy of physics_model() (20 MB less than model()); renderers take the
-// cell's textured model() with the loop's data (CellRenderTest, the inspection station).
-TEST_F(CellTest, PhysicsLoopStepsTheUntexturedModel) {
+// A renderer uploads textures() in place of model()'s stand-ins: each object texture's image is
+// the full compile's, byte for byte and of its size; the floor's checker is model()'s own.
+TEST_F(CellTest, TexturesAreTheFullCompilesImages) {
+  const Cell& cell = DefaultCell();
+  const MjModelPtr full = CompileWithFullTextures(cell);
+  int images = 0;
+  for (int id = 0; id < full->ntex; ++id) {
+    const std::optional<TextureImage> image = cell.textures().Image(id);
+    if (!image) {
+      const std::size_t size = 3 * static_cast<std::size_t>(full->tex_width[id]) *
+                               static_cast<std::size_t>(full->tex_height[id]);
+      ASSERT_EQ(cell.model().tex_width[id], full->tex_width[id]) << "texture " << id;
+      ASSERT_EQ(cell.model().tex_height[id], full->tex_height[id]) << "texture " << id;
+      EXPECT_EQ(std::memcmp(cell.model().tex_rgb + cell.model().tex_adr[id],
+                            full->tex_rgb + full->tex_adr[id], size),
+                0)
+          << "texture " << id;
+      continue;
+    }
+    ++images;
+    ASSERT_EQ(image->width, full->tex_width[id]) << "texture " << id;
+    ASSERT_EQ(image->height, full->tex_height[id]) << "texture " << id;
+    ASSERT_EQ(image->rgb.size(),
+              3 * static_cast<std::size_t>(image->width) * static_cast<std::size_t>(image->height));
+    EXPECT_EQ(std::memcmp(image->rgb.data(), full->tex_rgb + full->tex_adr[id], image->rgb.size()),
+              0)
+        << "texture " << id;
+  }
+  EXPECT_EQ(images, static_cast<int>(cell.objects().size()));
+  EXPECT_FALSE(cell.textures().Image(full->ntex).has_value());
+}
+
+// The physics loop steps a copy of model(), stand-ins and all; renderers take render_model()
+// with the loop's data (CellRenderTest, the inspection station).
+TEST_F(CellTest, PhysicsLoopStepsTheCellsModel) {
   const PhysicsLoop loop(DefaultCell());
-  EXPECT_EQ(loop.model().ntexdata, DefaultCell().physics_model().ntexdata);
-  EXPECT_LT(loop.model().ntexdata, DefaultCell().model().ntexdata / 20);
+  EXPECT_EQ(loop.model().ntexdata, DefaultCell().model().ntexdata);
   EXPECT_EQ(loop.model().nq, DefaultCell().model().nq);
+  EXPECT_EQ(DefaultCell().render_model().model, &DefaultCell().model());
+  EXPECT_EQ(DefaultCell().render_model().textures, &DefaultCell().textures());
 }
 
 TEST_F(CellTest, ObjectPlacementFollowsTheSeed) {
@@ -277,7 +324,7 @@ TEST_F(CellTest, MissingUrdfNamesTheFile) {
 // (campaign seed 1197).
 TEST_F(CellTest, AnObjectDroppedIntoABoxFromAboveTheRimStaysInIt) {
   const Cell& cell = DefaultCell();
-  const mjModel& m = cell.physics_model();
+  const mjModel& m = cell.model();
   const BoxConfig& box = cell.config().boxes.front();
   const CellObject& object = cell.objects().front();
   for (const double tilt_deg : {0.0, 30.0, 60.0, 90.0, 120.0, 150.0, 180.0}) {

@@ -1,0 +1,52 @@
+// What a renderer draws: a compiled model and, when that model was compiled with small stand-ins
+// for its texture images, where the full images are.
+//
+// Why apart: the cell's object textures are 24 cube faces of 512^2 (19.7 MB in a model's
+// tex_rgb) that only the GPU context reads, once, when a renderer is made (mjr_makeContext
+// uploads them; mjv_updateScene and mjr_render read the model's texture ids and types, never
+// its images). Cell::model() is compiled with an 8x8 grey stand-in for each face, and a renderer
+// of the cell uploads the full images from the cell's PNG assets instead (Cell::render_model()),
+// so no full copy of them stays in memory for the run.
+#ifndef CONCHRC_TWIN_RENDER_MODEL_H_
+#define CONCHRC_TWIN_RENDER_MODEL_H_
+
+#include <mujoco/mujoco.h>
+
+#include <optional>
+#include <vector>
+
+namespace conchrc::twin {
+
+// One texture's pixels laid out as MuJoCo's mjModel::tex_rgb holds them: 8-bit RGB, row-major,
+// width x height; a cube texture from six files is width x 6 width, its faces one below the other
+// in MuJoCo's file order (right, left, up, down, front, back).
+struct TextureImage {
+  int width = 0;
+  int height = 0;
+  std::vector<unsigned char> rgb;  // 3 * width * height bytes
+};
+
+// The full images of a model's textures.
+class TextureSource {
+ public:
+  virtual ~TextureSource() = default;
+  // The full image of texture `id` (0 <= id < ntex) of the model this source belongs to, or
+  // nullopt when the model's own image is the full one. Its type (2D, cube) is the model's.
+  virtual std::optional<TextureImage> Image(int id) const = 0;
+};
+
+struct RenderModel {
+  // A model whose texture images are its own (any model compiled from its full files).
+  RenderModel(const mjModel& own) : model(&own) {}  // NOLINT(google-explicit-constructor)
+  // A model compiled with stand-ins, with the source of its full images; both must outlive the
+  // renderer's constructor (the images are uploaded there and not read again).
+  RenderModel(const mjModel& stand_ins, const TextureSource& full)
+      : model(&stand_ins), textures(&full) {}
+
+  const mjModel* model;
+  const TextureSource* textures = nullptr;
+};
+
+}  // namespace conchrc::twin
+
+#endif  // CONCHRC_TWIN_RENDER_MODEL_H_
