@@ -58,6 +58,7 @@ void RunView(ViewOptions options) {
         const planning::Model graphs =
             planning::LoadModel(scenario.GraphFor(mode), static_cast<int>(cell.objects().size()));
         viewer->SetGraphs(graphs);
+        viewer->SetTextures(&cell.textures());
         const RunOutcome outcome =
             RunScenario(cell, scenario, seed, mode, recorder, {}, viewer.get());
         std::printf("%s seed %llu: %s after %.2f s simulated%s%s\n", report::ToString(mode).c_str(),

@@ -11,6 +11,7 @@ add_library(conchrc_twin
   mujoco_hooks.cc
   egl_context.cc
   offscreen_renderer.cc
+  render_model.cc
   pixel_readback.cc
   urdf_to_mjcf.cc
   cell_config.cc

@@ -98,7 +98,7 @@ OffscreenRenderer::OffscreenRenderer(const EglContext& context, const RenderMode
   try {
     // The font is only used for overlays, which are not drawn here: the smallest scale is fastest.
     mjr_makeContext(&sized, &gpu_, mjFONTSCALE_100);
-    if (render.textures != nullptr) UploadTextures(sized, *render.textures);
+    if (render.textures != nullptr) UploadTextureImages(sized, *render.textures, gpu_);
   } catch (...) {
     mjr_freeContext(&gpu_);
     mjv_freeScene(&scene_);
@@ -127,37 +127,6 @@ OffscreenRenderer::~OffscreenRenderer() {
     }
   }
   mjr_freeContext(&gpu_);
-}
-
-void OffscreenRenderer::UploadTextures(const mjModel& sized, const TextureSource& textures) {
-  for (int id = 0; id < sized.ntex; ++id) {
-    const std::optional<TextureImage> image = textures.Image(id);
-    if (!image) continue;
-    const bool cube = sized.tex_type[id] != mjTEXTURE_2D;
-    if (image->width <= 0 || image->height <= 0 ||
-        image->rgb.size() !=
-            3 * static_cast<std::size_t>(image->width) * static_cast<std::size_t>(image->height) ||
-        (cube && image->height != image->width && image->height != 6 * image->width)) {
-      throw std::logic_error("OffscreenRenderer: texture " + std::to_string(id) + "'s image of " +
-                             std::to_string(image->width) + "x" + std::to_string(image->height) +
-                             " pixels does not fit its type");
-    }
-    // mjr_uploadTexture reads the size, address and pixels of texture `id` from the model it is
-    // given: a copy of the struct whose texture arrays are ours for this one texture re-specifies
-    // the GL texture mjr_makeContext made (every level: it regenerates the mipmaps).
-    std::vector<int> widths(sized.tex_width, sized.tex_width + sized.ntex);
-    std::vector<int> heights(sized.tex_height, sized.tex_height + sized.ntex);
-    std::vector<int> addresses(sized.tex_adr, sized.tex_adr + sized.ntex);
-    widths[static_cast<std::size_t>(id)] = image->width;
-    heights[static_cast<std::size_t>(id)] = image->height;
-    addresses[static_cast<std::size_t>(id)] = 0;
-    mjModel full = sized;
-    full.tex_width = widths.data();
-    full.tex_height = heights.data();
-    full.tex_adr = addresses.data();
-    full.tex_rgb = const_cast<mjtByte*>(image->rgb.data());  // read only
-    mjr_uploadTexture(&full, &gpu_, id);
-  }
 }
 
 int OffscreenRenderer::max_width() const { return gpu_.offWidth; }

@@ -148,9 +148,6 @@ class OffscreenRenderer {
   // From depth_buffer_ (window depth, rows bottom-up) to upright metric depth.
   void ConvertDepth(cv::Mat* depth) const;
   void SetFreeCamera(const FreeCamera& camera);
-  // Uploads the full images of `textures` over the stand-ins mjr_makeContext uploaded from
-  // `sized` (the constructor's copy of the model).
-  void UploadTextures(const mjModel& sized, const TextureSource& textures);
 
   const EglContext& context_;
   const mjModel& model_;

@@ -47,6 +47,14 @@ struct RenderModel {
   const TextureSource* textures = nullptr;
 };
 
+// Uploads the full images of `textures` into `context` (made by mjr_makeContext from `model`, or
+// from a copy of its struct, in the OpenGL context current on this thread) over the stand-ins it
+// uploaded: each texture is re-specified with mjr_uploadTexture, mipmaps regenerated, the images
+// decoded one texture at a time and freed. Throws std::logic_error when an image does not fit
+// its texture's type (a bug of the source).
+void UploadTextureImages(const mjModel& model, const TextureSource& textures,
+                         const mjrContext& context);
+
 }  // namespace conchrc::twin
 
 #endif  // CONCHRC_TWIN_RENDER_MODEL_H_

@@ -130,7 +130,8 @@ class ScenarioRun {
     double last_progress = 0.0;
     double last_report = -1e9;
     RunOutcome outcome;
-    // observers (video, viewer) render: the cell's textured model (twin/physics_loop.h)
+    // observers (video, viewer) render the cell's model with the full images of its textures
+    // (Cell::textures(), given to them apart: twin/render_model.h)
     bool watching = !observer_ || observer_->OnStep(cell_.model(), *loop_.data());
     bool interrupted = false;
     while (true) {

@@ -131,6 +131,7 @@ bool Viewer::OnStep(const mjModel& model, const mjData& data) {
     glfwMakeContextCurrent(window_);
     mjv_makeScene(&model, &gl_->scene, kMaxGeoms);
     mjr_makeContext(&model, &gl_->context, mjFONTSCALE_150);
+    if (textures_ != nullptr) twin::UploadTextureImages(model, *textures_, gl_->context);
     mjv_defaultFreeCamera(&model, &gl_->camera);
     if (!options_.camera.empty())
       camera_ = mj_name2id(&model, mjOBJ_CAMERA, options_.camera.c_str());

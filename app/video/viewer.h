@@ -38,6 +38,7 @@
 #include "app/video/overlay.h"
 #include "planning/model.h"
 #include "twin/mujoco_handles.h"
+#include "twin/render_model.h"
 
 struct GLFWwindow;
 
@@ -68,6 +69,9 @@ class Viewer : public RunObserver {
 
   // The run's graphs, for the overlay (OverlayState::SetGraphs).
   void SetGraphs(const planning::Model& graphs) { overlay_.SetGraphs(graphs); }
+  // The full images of the run's model's textures when it holds stand-ins (the cell's:
+  // Cell::textures(), outliving the run; twin/render_model.h), uploaded at the first step.
+  void SetTextures(const twin::TextureSource* textures) { textures_ = textures; }
 
   bool OnStep(const mjModel& model, const mjData& data) override;
   void OnEvent(const nlohmann::json& event) override;
@@ -89,6 +93,7 @@ class Viewer : public RunObserver {
   GLFWwindow* window_ = nullptr;
   std::unique_ptr<Gl> gl_;
   const mjModel* model_ = nullptr;
+  const twin::TextureSource* textures_ = nullptr;
   twin::MjDataPtr scratch_;
   OverlayState overlay_;
   double rtf_ = 1.0;
