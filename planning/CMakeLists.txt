@@ -13,6 +13,7 @@ add_library(conchrc_planning
   name_index.cc
   name_arena.cc
   huge_page_allocator.cc
+  scratch_arena.cc
   traversal.cc
   cost_forest.cc
   slack_tree.cc

@@ -6,6 +6,8 @@
 #include <limits>
 #include <utility>
 
+#include "planning/scratch_arena.h"
+
 namespace conchrc::planning {
 
 namespace {
@@ -94,6 +96,9 @@ void CostForest::AttachPartially(const Model& model, NodeId d) {
 
 CostForest::CostForest(const Model& model) {
   const std::size_t n = model.nodes().size();
+  // the temporary arrays below (about 28 bytes a node, and the notification sets' entries)
+  ScratchArena scratch(64 * n + 4096);
+  const ScratchAllocator<std::uint32_t> u32s(&scratch);
   parent_.assign(n, kNone);
   slack_.assign(n, 0);
   carries_.assign(model.arcs().size(), 0);
@@ -134,13 +139,14 @@ CostForest::CostForest(const Model& model) {
     if (parent_[Index(d)] == kNone && node.in_arcs.size() > 1) AttachPartially(model, d);
   }
   // 2. Euler intervals (iterative: trees can be a million nodes deep)
-  std::vector<std::size_t> child_begin(n + 1, 0);
+  // (tree children as CSR of 32-bit offsets: fewer than n tree edges)
+  ScratchVector<std::uint32_t> child_begin(n + 1, 0, u32s);
   for (std::size_t v = 0; v < n; ++v)
     if (parent_[v] != kNone) ++child_begin[Index(parent_[v]) + 1];
   for (std::size_t v = 0; v < n; ++v) child_begin[v + 1] += child_begin[v];
-  std::vector<NodeId> children(child_begin[n]);
+  ScratchVector<NodeId> children(child_begin[n], ScratchAllocator<NodeId>(&scratch));
   {
-    std::vector<std::size_t> fill(child_begin.begin(), child_begin.end() - 1);
+    ScratchVector<std::uint32_t> fill(child_begin.begin(), child_begin.end() - 1, u32s);
     for (std::size_t v = 0; v < n; ++v)
       if (parent_[v] != kNone) children[fill[Index(parent_[v])]++] = static_cast<NodeId>(v);
   }
@@ -148,7 +154,9 @@ CostForest::CostForest(const Model& model) {
   end_.assign(n, 0);
   order_.clear();
   order_.reserve(n);
-  std::vector<std::pair<NodeId, std::size_t>> stack;
+  ScratchVector<std::pair<NodeId, std::uint32_t>> stack{
+      ScratchAllocator<std::pair<NodeId, std::uint32_t>>(&scratch)};
+  stack.reserve(n);  // (every node at most once on it)
   for (std::size_t root = 0; root < n; ++root) {
     if (parent_[root] != kNone) continue;
     stack.emplace_back(static_cast<NodeId>(root), child_begin[root]);
@@ -184,10 +192,11 @@ CostForest::CostForest(const Model& model) {
   // (one flat array of the final sets, in the order they are made, instead of a vector per node:
   // at 10^5 nodes those were 100,000 allocations of the load)
   overflow_.assign(n, 0);
-  std::vector<std::pair<NodeId, bool>> sets;                // every finished set, in the order made
-  std::vector<std::uint32_t> set_at(n, 0), set_size(n, 0);  // where node v's set is in sets
-  std::vector<std::pair<NodeId, bool>> set;                 // the set being made
-  const std::vector<NodeId>& topo = model.topological_order();
+  // every finished set, in the order made; where node v's set is in it; the set being made
+  ScratchVector<std::pair<NodeId, bool>> sets{ScratchAllocator<std::pair<NodeId, bool>>(&scratch)};
+  ScratchVector<std::uint32_t> set_at(n, 0, u32s), set_size(n, 0, u32s);
+  std::vector<std::pair<NodeId, bool>> set;
+  const HugeVector<NodeId>& topo = model.topological_order();
   for (auto it = topo.rbegin(); it != topo.rend(); ++it) {
     const NodeId x = *it;
     set.clear();
@@ -239,7 +248,7 @@ CostForest::CostForest(const Model& model) {
 std::size_t CostForest::MemoryBytes() const {
   return parent_.capacity() * sizeof(NodeId) + (begin_.capacity() + end_.capacity()) * sizeof(int) +
          order_.capacity() * sizeof(NodeId) + overflow_.capacity() +
-         notify_begin_.capacity() * sizeof(std::size_t) + notify_.capacity() * sizeof(NodeId) +
+         notify_begin_.capacity() * sizeof(std::uint32_t) + notify_.capacity() * sizeof(NodeId) +
          slack_.capacity() + carries_.capacity() + slack_prefix_.capacity() * sizeof(int) +
          slack_nodes_.capacity() * sizeof(NodeId);
 }
@@ -252,15 +261,18 @@ std::size_t CostForest::MemoryBytes() const {
 // root met by reporting its refined arc solved, while an unmet node below it is dead) gets the
 // count that cancels its parent's; its parent never changes again (that lower graph is inactive
 // for good), so the pair stays exact.
-void LazyCosts::Reset(const CostForest& forest, const std::vector<CostUnits>& cost) {
+void LazyCosts::Reset(const CostForest& forest, std::span<const CostUnits> cost,
+                      ScratchArena* scratch) {
+  const ScratchArena::Scope temporaries(*scratch);
   const std::size_t n = cost.size();
   own_.assign(n, 0);
   own_count_.assign(n, 0);
   sum_.assign(n + 1, 0);
   inf_.assign(n + 1, 0);
-  std::vector<std::uint64_t> finite(n, 0);  // per Euler position: the path's pair
-  std::vector<std::int32_t> infinite(n, 0);
-  const std::vector<NodeId>& order = forest.order();
+  // per Euler position: the path's pair
+  ScratchVector<std::uint64_t> finite(n, 0, ScratchAllocator<std::uint64_t>(scratch));
+  ScratchVector<std::int32_t> infinite(n, 0, ScratchAllocator<std::int32_t>(scratch));
+  const HugeVector<NodeId>& order = forest.order();
   for (std::size_t i = 0; i < n; ++i) {  // parents come before their children
     const NodeId v = order[i];
     const std::size_t vi = static_cast<std::size_t>(v);

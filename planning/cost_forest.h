@@ -55,6 +55,7 @@
 
 #include "planning/cost_units.h"
 #include "planning/model.h"
+#include "planning/scratch_arena.h"
 #include "planning/slack_tree.h"
 
 namespace conchrc::planning {
@@ -95,7 +96,7 @@ class CostForest {
   // Euler interval [begin, end) of n's subtree; order()[begin(n)] == n.
   int begin(NodeId n) const { return begin_[Index(n)]; }
   int end(NodeId n) const { return end_[Index(n)]; }
-  const std::vector<NodeId>& order() const { return order_; }
+  const HugeVector<NodeId>& order() const { return order_; }
   bool InSubtree(NodeId y, NodeId x) const {
     return begin_[Index(x)] <= begin_[Index(y)] && begin_[Index(y)] < end_[Index(x)];
   }
@@ -136,17 +137,17 @@ class CostForest {
   bool Reaches(NodeId t, NodeId u) const;  // u is t or one of its first kWalk tree ancestors
   bool Independent(const Model& model, NodeId t, NodeId u) const;  // u is surely not above t
   void AttachPartially(const Model& model, NodeId d);
-  std::vector<NodeId> parent_;
-  std::vector<std::uint8_t> slack_;    // per node
-  std::vector<std::uint8_t> carries_;  // per arc
-  std::vector<int> slack_prefix_;      // per Euler position (n + 1): slack nodes before it
-  std::vector<NodeId> slack_nodes_;
+  HugeVector<NodeId> parent_;
+  HugeVector<std::uint8_t> slack_;    // per node
+  HugeVector<std::uint8_t> carries_;  // per arc
+  HugeVector<int> slack_prefix_;      // per Euler position (n + 1): slack nodes before it
+  HugeVector<NodeId> slack_nodes_;
   std::size_t partial_ = 0;
-  std::vector<int> begin_, end_;
-  std::vector<NodeId> order_;
-  std::vector<std::uint8_t> overflow_;
-  std::vector<std::size_t> notify_begin_;  // CSR offsets, size n + 1
-  std::vector<NodeId> notify_;
+  HugeVector<int> begin_, end_;
+  HugeVector<NodeId> order_;
+  HugeVector<std::uint8_t> overflow_;
+  HugeVector<std::uint32_t> notify_begin_;  // CSR offsets, size n + 1 (at most 33 n entries)
+  HugeVector<NodeId> notify_;
   std::size_t attached_ = 0;
 };
 
@@ -154,8 +155,9 @@ class CostForest {
 // (three vectors), so Engine copies stay cheap "what if" states.
 class LazyCosts {
  public:
-  // Sets every node's R (cost[n]; kInfiniteUnits allowed) for the given forest.
-  void Reset(const CostForest& forest, const std::vector<CostUnits>& cost);
+  // Sets every node's R (cost[n]; kInfiniteUnits allowed) for the given forest; its temporary
+  // arrays are in *scratch.
+  void Reset(const CostForest& forest, std::span<const CostUnits> cost, ScratchArena* scratch);
   CostUnits Get(const CostForest& forest, NodeId n) const;
   // Sets F(x) so that R(x) becomes `value` (R of x's tree parent unchanged); the subtree shifts.
   void Set(const CostForest& forest, NodeId x, CostUnits value);
@@ -172,10 +174,10 @@ class LazyCosts {
   // finite parts in wrapping unsigned arithmetic (exact modulo 2^64, see above)
   std::pair<std::uint64_t, std::int32_t> Path(const CostForest& forest, NodeId n) const;
   void Add(std::size_t position, std::uint64_t finite, std::int32_t infinite);
-  std::vector<std::uint64_t> own_;       // F per node: finite part
-  std::vector<std::int32_t> own_count_;  // F per node: infinite count (see cost_forest.cc)
-  std::vector<std::uint64_t> sum_;       // Fenwick tree (1-based) of the finite parts
-  std::vector<std::int32_t> inf_;        // Fenwick tree (1-based) of the infinite counts
+  HugeVector<std::uint64_t> own_;       // F per node: finite part
+  HugeVector<std::int32_t> own_count_;  // F per node: infinite count (see cost_forest.cc)
+  HugeVector<std::uint64_t> sum_;       // Fenwick tree (1-based) of the finite parts
+  HugeVector<std::int32_t> inf_;        // Fenwick tree (1-based) of the infinite counts
   SlackTree slack_;
 };
 

@@ -88,16 +88,16 @@ inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // The logical state of a model: plain flag vectors indexed by id, cheap to copy.
 struct State {
-  std::vector<std::uint8_t> met;             // per node
-  std::vector<std::uint8_t> node_feasible;   // per node
-  std::vector<std::uint8_t> has_solved_in;   // per node: a solved arc leads into it
-  std::vector<std::uint8_t> solved;          // per arc
-  std::vector<std::uint8_t> disabled;        // per arc: made unfeasible by a sibling
-  std::vector<std::uint8_t> arc_feasible;    // per arc
-  std::vector<std::int32_t> unmet_children;  // per arc
-  std::vector<std::uint8_t> done;            // per action
-  std::vector<std::uint8_t> active;          // per graph instance
-  std::vector<std::int32_t> feasible_count;  // per graph instance: feasible nodes + arcs
+  HugeVector<std::uint8_t> met;             // per node
+  HugeVector<std::uint8_t> node_feasible;   // per node
+  HugeVector<std::uint8_t> has_solved_in;   // per node: a solved arc leads into it
+  HugeVector<std::uint8_t> solved;          // per arc
+  HugeVector<std::uint8_t> disabled;        // per arc: made unfeasible by a sibling
+  HugeVector<std::uint8_t> arc_feasible;    // per arc
+  HugeVector<std::int32_t> unmet_children;  // per arc
+  HugeVector<std::uint8_t> done;            // per action
+  HugeVector<std::uint8_t> active;          // per graph instance
+  HugeVector<std::int32_t> feasible_count;  // per graph instance: feasible nodes + arcs
   std::int64_t total_feasible = 0;
 };
 
@@ -238,7 +238,7 @@ class Engine {
   // Marks the topmost partially attached nodes strictly inside x's subtree whose keys are
   // negative (every topmost one with `all`).
   void MarkSlackBelow(NodeId x, bool all);
-  void CheckCostRange() const;
+  void CheckCostRange(ScratchArena* scratch) const;  // (its temporary bounds in *scratch)
   void MarkCostDirty(NodeId n);
   void PropagateCosts();
   void PropagateLazyCosts();
@@ -247,13 +247,13 @@ class Engine {
   EngineOptions options_;
   State state_;
   std::vector<CostUnits> cost_;  // eager costs (empty when forest_ is set: see lazy_)
-  std::vector<ArcId> best_;
+  HugeVector<ArcId> best_;
   std::shared_ptr<const CostForest> forest_;  // set with EngineOptions::lazy_costs
   LazyCosts lazy_;
   ActionCostFn cost_fn_;
   // Scratch for incremental propagation: a binary min-heap of topological ranks.
   std::vector<int> heap_;
-  std::vector<std::uint8_t> queued_;
+  HugeVector<std::uint8_t> queued_;
 };
 
 }  // namespace conchrc::planning

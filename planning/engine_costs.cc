@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "planning/engine.h"
+#include "planning/scratch_arena.h"
 
 namespace conchrc::planning {
 
@@ -141,13 +142,14 @@ std::vector<double> Engine::CostsFromScratch() const {
   return result;
 }
 
-void Engine::CheckCostRange() const {
+void Engine::CheckCostRange(ScratchArena* scratch) const {
   // W(n) >= |R(n)| in every state, for the current action costs: the costliest alternative of
   // every node, with magnitudes, +infinity terms left out (they are kept apart from the sums).
   // The same recursion as ComputeCost, so every partial sum of R is bounded by some W.
   const Model& m = *model_;
   const bool substitute = m.refined_arc_cost() == RefinedArcCost::kSubstitute;
-  std::vector<double> bound(m.nodes().size(), 0.0);
+  const ScratchArena::Scope temporaries(*scratch);
+  ScratchVector<double> bound(m.nodes().size(), 0.0, ScratchAllocator<double>(scratch));
   const auto finite = [](double cost) { return std::isinf(cost) ? 0.0 : std::fabs(cost); };
   const auto action_bound = [&](ActionId i) {
     const Action& action = m.action(i);
@@ -215,29 +217,39 @@ void Engine::CheckCostRange() const {
 }
 
 void Engine::RefreshCosts() {
-  CheckCostRange();  // before anything changes: a refused hook leaves the costs as they were
-  std::vector<CostUnits> cost(model_->nodes().size(), kInfiniteUnits);
-  best_.assign(model_->nodes().size(), kNone);
-  const auto get = [&cost](NodeId v) { return cost[Index(v)]; };
-  std::vector<std::pair<std::int64_t, std::int64_t>> keys;
-  if (forest_) keys.resize(forest_->slack_slots());
-  for (NodeId n : model_->topological_order()) {
-    ArcId best = kNone;
-    if (forest_ && forest_->slack(n)) {
-      SlackKeys k;
-      cost[Index(n)] = ComputeSlackCost(n, get, &best, &k);
-      keys[forest_->slack_begin(n)] = {k.below, k.above};
-    } else {
-      cost[Index(n)] = ComputeCost(n, get, &best);
+  // the temporary arrays (8 bytes a node for the range check's bounds, then for the lazy costs'
+  // values, and LazyCosts::Reset's 12)
+  const std::size_t nodes = model_->nodes().size();
+  ScratchArena scratch(24 * nodes + 1024);
+  CheckCostRange(
+      &scratch);  // before anything changes: a refused hook leaves the costs as they were
+  best_.assign(nodes, kNone);
+  const auto fill = [&](auto& cost) {
+    const auto get = [&cost](NodeId v) { return cost[Index(v)]; };
+    std::vector<std::pair<std::int64_t, std::int64_t>> keys;
+    if (forest_) keys.resize(forest_->slack_slots());
+    for (NodeId n : model_->topological_order()) {
+      ArcId best = kNone;
+      if (forest_ && forest_->slack(n)) {
+        SlackKeys k;
+        cost[Index(n)] = ComputeSlackCost(n, get, &best, &k);
+        keys[forest_->slack_begin(n)] = {k.below, k.above};
+      } else {
+        cost[Index(n)] = ComputeCost(n, get, &best);
+      }
+      best_[Index(n)] = best;
     }
-    best_[Index(n)] = best;
-  }
+    if (forest_) lazy_.slack().Build(keys);
+  };
   if (forest_) {
-    lazy_.slack().Build(keys);
-    lazy_.Reset(*forest_, cost);  // the lazy costs are the only ones from now on
+    ScratchVector<CostUnits> cost(nodes, kInfiniteUnits, ScratchAllocator<CostUnits>(&scratch));
+    fill(cost);
+    lazy_.Reset(*forest_, cost, &scratch);  // the lazy costs are the only ones from now on
     cost_.clear();
     cost_.shrink_to_fit();
   } else {
+    std::vector<CostUnits> cost(nodes, kInfiniteUnits);
+    fill(cost);
     cost_ = std::move(cost);
   }
   heap_.clear();
@@ -267,7 +279,7 @@ void Engine::PropagateCosts() {
     PropagateLazyCosts();
     return;
   }
-  const std::vector<NodeId>& order = model_->topological_order();
+  const HugeVector<NodeId>& order = model_->topological_order();
   const auto get = [this](NodeId v) { return cost_[Index(v)]; };
   while (!heap_.empty()) {
     std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
@@ -297,7 +309,7 @@ void Engine::MarkSlackBelow(NodeId x, bool all) {
 }
 
 void Engine::PropagateLazyCosts() {
-  const std::vector<NodeId>& order = model_->topological_order();
+  const HugeVector<NodeId>& order = model_->topological_order();
   const CostForest& forest = *forest_;
   const auto get = [this, &forest](NodeId v) { return lazy_.Get(forest, v); };
   while (!heap_.empty()) {
@@ -330,7 +342,7 @@ void Engine::PropagateLazyCosts() {
     if (before == kInfiniteUnits) {
       // back from +infinity (a lower root met by reporting its refined arc solved): the best
       // arcs of the subtree were left when it became infinite, so recompute all of it (rare)
-      const std::vector<NodeId>& euler = forest.order();
+      const HugeVector<NodeId>& euler = forest.order();
       for (int i = forest.begin(x) + 1; i < forest.end(x); ++i) MarkCostDirty(euler[Index(i)]);
     } else {
       // the shift is exact up to the partially attached nodes whose keys ran out; to +infinity,
@@ -341,7 +353,7 @@ void Engine::PropagateLazyCosts() {
       for (NodeId d : forest.notify(x)) MarkCostDirty(d);
       continue;
     }
-    const std::vector<NodeId>& euler = forest.order();
+    const HugeVector<NodeId>& euler = forest.order();
     for (int i = forest.begin(x); i < forest.end(x); ++i) {
       const NodeId y = euler[Index(i)];
       ForEachCostDependent(*model_, y, [&](NodeId d) {

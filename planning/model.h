@@ -39,6 +39,8 @@
 
 namespace conchrc::planning {
 
+class ScratchArena;  // planning/scratch_arena.h
+
 using NodeId = std::int32_t;
 using ArcId = std::int32_t;
 using GraphId = std::int32_t;
@@ -260,7 +262,7 @@ class Model {
   const HugeVector<Node>& nodes() const { return nodes_; }
   const HugeVector<Arc>& arcs() const { return arcs_; }
   const HugeVector<Action>& actions() const { return actions_; }
-  const std::vector<Graph>& graphs() const { return graphs_; }
+  const HugeVector<Graph>& graphs() const { return graphs_; }
   const std::vector<Agent>& agents() const { return agents_; }
   const Node& node(NodeId id) const { return nodes_[static_cast<std::size_t>(id)]; }
   const Arc& arc(ArcId id) const { return arcs_[static_cast<std::size_t>(id)]; }
@@ -293,7 +295,7 @@ class Model {
   // Node ids in an order where every node comes after the nodes its remaining cost depends on
   // (the children of the arcs into it, its mirror source, the root of a lower graph refining an
   // arc into it). rank(node) is its position in that order.
-  const std::vector<NodeId>& topological_order() const { return topo_; }
+  const HugeVector<NodeId>& topological_order() const { return topo_; }
   int rank(NodeId node) const { return rank_[static_cast<std::size_t>(node)]; }
 
  private:
@@ -308,9 +310,10 @@ class Model {
   };
   // Fills each node's in_arcs, out_arcs, mirrors and leaf flag, each graph's leaves, the cost
   // dependencies' topological order and ranks, and the name indices, from the seeds when given
-  // (model_links.cc). Throws GraphError at `where` on a cycle through entanglements or lower
-  // layers.
-  void Link(const SourceLocation& where, IndexSeed node_seed, IndexSeed arc_seed);
+  // (model_links.cc); its temporary arrays are in *scratch. Throws GraphError at `where` on a
+  // cycle through entanglements or lower layers.
+  void Link(const SourceLocation& where, IndexSeed node_seed, IndexSeed arc_seed,
+            ScratchArena* scratch);
   // Points every node's and arc's id lists at the flat arrays below.
   void PointLists();
   // Re-adds every node's, arc's and action's name and file name to names_ (a copy's own arena).
@@ -320,15 +323,15 @@ class Model {
   HugeVector<Node> nodes_;
   HugeVector<Arc> arcs_;
   HugeVector<Action> actions_;
-  std::vector<Graph> graphs_;
+  HugeVector<Graph> graphs_;
   std::vector<Agent> agents_;
   std::vector<GraphId> concurrent_;
   GraphId top_ = kNone;
   int objects_ = 1;
   RefinedArcCost refined_arc_cost_ = RefinedArcCost::kSubstitute;
   std::vector<std::string> warnings_;
-  std::vector<NodeId> topo_;
-  std::vector<int> rank_;
+  HugeVector<NodeId> topo_;
+  HugeVector<int> rank_;
   // The id lists, CSR: arc a's children are arc_children_[child_begin_[a] .. child_begin_[a + 1]),
   // and likewise for the others (per arc: unmapped; per node: in, out, mirrors).
   HugeVector<NodeId> arc_children_, unmapped_, mirror_list_;

@@ -10,6 +10,7 @@
 
 #include "planning/model.h"
 #include "planning/model_validation.h"
+#include "planning/scratch_arena.h"
 #include "planning/spec_validation.h"
 
 namespace conchrc::planning {
@@ -25,7 +26,8 @@ using internal::Where;
 // Builds a Model from a validated spec (see BuildModel).
 class ModelBuilder {
  public:
-  ModelBuilder(const ModelSpec& spec, int objects) : spec_(spec), specs_(IndexSpecs(spec)) {
+  ModelBuilder(const ModelSpec& spec, int objects)
+      : spec_(spec), specs_(IndexSpecs(spec)), scratch_(internal::ScratchBytes(spec)) {
     model_.objects_ = objects > 0 ? objects : std::max(1, spec.objects);
   }
 
@@ -33,27 +35,24 @@ class ModelBuilder {
     model_.name_ = spec_.name;
     model_.refined_arc_cost_ = spec_.refined_arc_cost;
     internal::ValidatedSpecs validated =
-        internal::ValidateModelSpec(spec_, specs_, &model_.warnings_);
+        internal::ValidateModelSpec(spec_, specs_, &model_.warnings_, &scratch_);
     roots_ = std::move(validated.roots);
     resolved_ = std::move(validated.resolved);
     {  // room for one instance of every spec (exact for flat models): no regrowth of big arrays
-      std::size_t nodes = 0, arcs = 0, actions = 0;
+      // (the children and actions as the validation counted them: no pass over the hyper-arcs)
+      std::size_t nodes = 0, arcs = 0, actions = 0, children = spec_.graphs.size() + 1;
       for (const GraphSpec& graph : spec_.graphs) {
         const std::size_t copies =
             graph.per_object ? static_cast<std::size_t>(model_.objects_) : std::size_t{1};
+        const ResolvedArcs& resolved = resolved_.at(&graph);
         nodes += copies * graph.nodes.size();
         arcs += copies * graph.arcs.size();
-        for (const ArcSpec& arc : graph.arcs) actions += copies * arc.actions.size();
+        actions += copies * resolved.actions;
+        children += copies * resolved.children.size();
       }
       model_.nodes_.reserve(nodes + spec_.graphs.size() + 1);
       model_.arcs_.reserve(arcs + 1);
       model_.actions_.reserve(actions);
-      std::size_t children = spec_.graphs.size() + 1;
-      for (const GraphSpec& graph : spec_.graphs) {
-        const std::size_t copies =
-            graph.per_object ? static_cast<std::size_t>(model_.objects_) : std::size_t{1};
-        for (const ArcSpec& arc : graph.arcs) children += copies * arc.children.size();
-      }
       model_.child_begin_.reserve(arcs + 2);
       model_.arc_children_.reserve(children);
     }
@@ -107,7 +106,7 @@ class ModelBuilder {
       for (std::size_t a = 1; a < model_.unmapped_begin_.size(); ++a)
         model_.unmapped_begin_[a] += model_.unmapped_begin_[a - 1];
     }
-    model_.Link(spec_.where, std::move(node_seed_), std::move(arc_seed_));
+    model_.Link(spec_.where, std::move(node_seed_), std::move(arc_seed_), &scratch_);
     return std::move(model_);
   }
 
@@ -182,7 +181,9 @@ class ModelBuilder {
     }
     // Nodes (per_object nodes of a graph that is not per-object expand to one copy per object).
     // ids[i]: the first id and the number of copies of spec.nodes[i] (copies are consecutive)
-    std::vector<std::pair<NodeId, int>> ids(spec.nodes.size());
+    const ScratchArena::Scope temporaries(scratch_);
+    ScratchVector<std::pair<NodeId, int>> ids(spec.nodes.size(),
+                                              ScratchAllocator<std::pair<NodeId, int>>(&scratch_));
     const bool expand = object == 0 && role != GraphRole::kLower;
     for (std::size_t i = 0; i < spec.nodes.size(); ++i) {
       const NodeSpec& node = spec.nodes[i];
@@ -478,6 +479,7 @@ class ModelBuilder {
 
   const ModelSpec& spec_;
   SpecIndex specs_;
+  ScratchArena scratch_;  // (before resolved_, whose arrays it holds)
   std::unordered_map<const GraphSpec*, ResolvedArcs> resolved_;
   Model model_;
   std::unordered_map<std::string, int> roots_;

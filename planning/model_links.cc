@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "planning/model.h"
+#include "planning/scratch_arena.h"
 
 namespace conchrc::planning {
 
@@ -38,8 +39,11 @@ void Model::PointLists() {
   }
 }
 
-void Model::Link(const SourceLocation& where, IndexSeed node_seed, IndexSeed arc_seed) {
+void Model::Link(const SourceLocation& where, IndexSeed node_seed, IndexSeed arc_seed,
+                 ScratchArena* scratch) {
   Model& m = *this;
+  const ScratchArena::Scope temporaries(*scratch);
+  const ScratchAllocator<std::int32_t> ints(scratch);
   const std::size_t node_count = m.nodes_.size(), arc_count = m.arcs_.size();
   // (the builder filled arc_children_, child_begin_, unmapped_ and unmapped_begin_)
   m.child_begin_.resize(arc_count + 1, static_cast<std::int32_t>(m.arc_children_.size()));
@@ -62,8 +66,8 @@ void Model::Link(const SourceLocation& where, IndexSeed node_seed, IndexSeed arc
   m.out_list_.resize(static_cast<std::size_t>(m.out_begin_.back()));
   m.mirror_list_.resize(static_cast<std::size_t>(m.mirror_begin_.back()));
   {
-    std::vector<std::int32_t> in_fill(m.in_begin_.begin(), m.in_begin_.end() - 1);
-    std::vector<std::int32_t> out_fill(m.out_begin_.begin(), m.out_begin_.end() - 1);
+    ScratchVector<std::int32_t> in_fill(m.in_begin_.begin(), m.in_begin_.end() - 1, ints);
+    ScratchVector<std::int32_t> out_fill(m.out_begin_.begin(), m.out_begin_.end() - 1, ints);
     for (std::size_t a = 0; a < arc_count; ++a) {
       const ArcId id = static_cast<ArcId>(a);
       m.in_list_[static_cast<std::size_t>(in_fill[static_cast<std::size_t>(m.arcs_[a].parent)]++)] =
@@ -74,7 +78,7 @@ void Model::Link(const SourceLocation& where, IndexSeed node_seed, IndexSeed arc
         m.out_list_[static_cast<std::size_t>(out_fill[c]++)] = id;
       }
     }
-    std::vector<std::int32_t>& mirror_fill = in_fill;  // (reused)
+    ScratchVector<std::int32_t>& mirror_fill = in_fill;  // (reused)
     mirror_fill.assign(m.mirror_begin_.begin(), m.mirror_begin_.end() - 1);
     for (std::size_t v = 0; v < node_count; ++v) {
       const NodeId source = m.nodes_[v].mirror_of;
@@ -94,7 +98,7 @@ void Model::Link(const SourceLocation& where, IndexSeed node_seed, IndexSeed arc
   // arc (of a refined one too when costs substitute, else only of its unmapped children),
   // lower root -> parent of the refined arc, mirror source -> mirror.
   const std::size_t n = m.nodes_.size();
-  std::vector<int> indegree(n, 0);
+  ScratchVector<int> indegree(n, 0, ints);
   auto for_each_dependent = [&](NodeId v, auto&& fn) {
     const Node& node = m.nodes_[static_cast<std::size_t>(v)];
     for (ArcId a : node.out_arcs) {

@@ -23,7 +23,7 @@ const GraphSpec& Named(const SpecIndex& specs, const SourceLocation& where,
 }  // namespace
 
 ValidatedSpecs ValidateModelSpec(const ModelSpec& spec, const SpecIndex& specs,
-                                 std::vector<std::string>* warnings) {
+                                 std::vector<std::string>* warnings, ScratchArena* scratch) {
   ValidatedSpecs result;
   std::unordered_set<std::string> names;
   for (const AgentSpec& agent : spec.agents) {
@@ -44,7 +44,7 @@ ValidatedSpecs ValidateModelSpec(const ModelSpec& spec, const SpecIndex& specs,
   ResolvedArcs* most_arcs = nullptr;
   for (const GraphSpec& graph : spec.graphs) {
     ResolvedArcs& resolved = result.resolved[&graph];
-    result.roots[graph.name] = ValidateGraphSpec(spec, specs, graph, warnings, &resolved);
+    result.roots[graph.name] = ValidateGraphSpec(spec, specs, graph, warnings, &resolved, scratch);
     if (most_nodes == nullptr || resolved.nodes.size() > most_nodes->nodes.size()) {
       if (most_nodes != nullptr) most_nodes->nodes = NameIndex();
       most_nodes = &resolved;

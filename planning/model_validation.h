@@ -19,9 +19,10 @@ struct ValidatedSpecs {
   std::unordered_map<const GraphSpec*, ResolvedArcs> resolved;  // per graph spec
 };
 
-// Warnings (the declared roots taken, planning/spec_validation.h) are appended to *warnings.
+// Warnings (the declared roots taken, planning/spec_validation.h) are appended to *warnings. The
+// resolved arcs' arrays are in *scratch, which must outlive them.
 ValidatedSpecs ValidateModelSpec(const ModelSpec& spec, const SpecIndex& specs,
-                                 std::vector<std::string>* warnings);
+                                 std::vector<std::string>* warnings, ScratchArena* scratch);
 
 }  // namespace conchrc::planning::internal
 

@@ -53,10 +53,22 @@ const GraphSpec* FindSpec(const SpecIndex& index, const std::string& name) {
   return it == index.end() ? nullptr : it->second;
 }
 
+std::size_t ScratchBytes(const ModelSpec& spec) {
+  // (from the graphs' sizes alone: a pass over every hyper-arc to count children would read the
+  // whole spec once more; more children than this and the arena takes another block)
+  std::size_t nodes = 0, arcs = 0;
+  for (const GraphSpec& graph : spec.graphs) {
+    nodes += graph.nodes.size();
+    arcs += graph.arcs.size();
+  }
+  return 48 * nodes + 64 * arcs + 4096;
+}
+
 // Per-graph validation on names; returns the index of the root node. Warnings go to *warnings;
 // the arcs by node index to *resolved.
 int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const GraphSpec& graph,
-                      std::vector<std::string>* warnings, ResolvedArcs* resolved) {
+                      std::vector<std::string>* warnings, ResolvedArcs* resolved,
+                      ScratchArena* scratch) {
   CheckName(graph.name, "graph", graph.where);
   const auto node_name = [&](std::int32_t i) -> const std::string& {
     return graph.nodes[static_cast<std::size_t>(i)].name;
@@ -80,24 +92,27 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
   }
   if (graph.nodes.empty()) throw GraphError(graph.where, "graph '" + graph.name + "' has no nodes");
   const int n = static_cast<int>(graph.nodes.size());
-  std::vector<int> is_child(static_cast<std::size_t>(n), kNone);
+  const ScratchAllocator<int> ints(scratch);
   const auto arc_name = [&](std::int32_t a) -> const std::string& {
     return graph.arcs[static_cast<std::size_t>(a)].name;
   };
   NameIndex& arc_names = resolved->arcs;
   arc_names.Clear();
   arc_names.Reserve(graph.arcs.size());
-  std::vector<int>& arc_parent = resolved->parent;
-  std::vector<int>& child_begin = resolved->child_begin;
-  std::vector<int>& all_children = resolved->children;
+  ScratchVector<int>& arc_parent = resolved->parent = ScratchVector<int>(ints);
+  ScratchVector<int>& child_begin = resolved->child_begin = ScratchVector<int>(ints);
+  ScratchVector<int>& all_children = resolved->children = ScratchVector<int>(ints);
   arc_parent.assign(graph.arcs.size(), kNone);
   child_begin.assign(graph.arcs.size() + 1, 0);
   all_children.clear();
-  {  // (exactly: growing by doubling touched twice the memory)
-    std::size_t children = 0;
-    for (const ArcSpec& arc : graph.arcs) children += arc.children.size();
-    all_children.reserve(children);
-  }
+  // (room for 4 children a hyper-arc without a pass to count them: untouched room in the arena
+  // costs nothing, and a graph with more grows it)
+  all_children.reserve(4 * graph.arcs.size() + 16);
+  resolved->actions = 0;
+  // (the arrays below are given back to the arena on return: the next graph's, Model::Link's
+  // and the builder's temporaries reuse their pages)
+  const ScratchArena::Scope temporaries(*scratch);
+  ScratchVector<int> is_child(static_cast<std::size_t>(n), kNone, ints);
   // arc a's children (valid once arc a is read)
   const auto arc_children = [&](std::size_t a) {
     return std::span<const int>(all_children.data() + child_begin[a],
@@ -138,6 +153,7 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
       is_child[static_cast<std::size_t>(*child)] = static_cast<int>(a);
     }
     child_begin[a + 1] = static_cast<int>(all_children.size());
+    resolved->actions += arc.actions.size();
 
     // Actions and precedence.
     if (arc.actions.empty() && arc.lower.empty()) continue;
@@ -258,7 +274,7 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
 
   // The arcs into and out of each node as flat arrays (CSR, in arc order): one allocation each,
   // not one per node.
-  std::vector<int> in_begin(static_cast<std::size_t>(n) + 1, 0), out_begin = in_begin;
+  ScratchVector<int> in_begin(static_cast<std::size_t>(n) + 1, 0, ints), out_begin = in_begin;
   for (std::size_t a = 0; a < graph.arcs.size(); ++a) {
     ++in_begin[static_cast<std::size_t>(arc_parent[a]) + 1];
     for (int c : arc_children(a)) ++out_begin[static_cast<std::size_t>(c) + 1];
@@ -267,11 +283,11 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
     in_begin[v + 1] += in_begin[v];
     out_begin[v + 1] += out_begin[v];
   }
-  std::vector<int> in_list(static_cast<std::size_t>(in_begin.back()));
-  std::vector<int> out_list(static_cast<std::size_t>(out_begin.back()));
+  ScratchVector<int> in_list(static_cast<std::size_t>(in_begin.back()), ints);
+  ScratchVector<int> out_list(static_cast<std::size_t>(out_begin.back()), ints);
   {
-    std::vector<int> in_fill(in_begin.begin(), in_begin.end() - 1);
-    std::vector<int> out_fill(out_begin.begin(), out_begin.end() - 1);
+    ScratchVector<int> in_fill(in_begin.begin(), in_begin.end() - 1, ints);
+    ScratchVector<int> out_fill(out_begin.begin(), out_begin.end() - 1, ints);
     for (std::size_t a = 0; a < graph.arcs.size(); ++a) {
       in_list[static_cast<std::size_t>(in_fill[static_cast<std::size_t>(arc_parent[a])]++)] =
           static_cast<int>(a);
@@ -293,9 +309,10 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
 
   // Reachability from the leaves (AND over children, OR over arcs).
   {
-    std::vector<char> reached(static_cast<std::size_t>(n), 0);
-    std::vector<int> missing(graph.arcs.size());
-    std::vector<int> queue;
+    ScratchVector<char> reached(static_cast<std::size_t>(n), 0, ScratchAllocator<char>(scratch));
+    ScratchVector<int> missing(graph.arcs.size(), ints);
+    ScratchVector<int> queue(ints);
+    queue.reserve(static_cast<std::size_t>(n));  // (at most every node once)
     for (int v = 0; v < n; ++v) {
       if (in_of(v).empty()) {
         reached[static_cast<std::size_t>(v)] = 1;
@@ -329,8 +346,11 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
 
   // Cycle check: iterative DFS over child -> parent edges (generated graphs can be 100,000 deep).
   {
-    std::vector<int> colour(static_cast<std::size_t>(n), 0);
-    std::vector<std::pair<int, std::size_t>> stack;  // (node, next out-arc index)
+    ScratchVector<int> colour(static_cast<std::size_t>(n), 0, ints);
+    // (node, next out-arc index); every node at most once on it
+    ScratchVector<std::pair<int, std::size_t>> stack{
+        ScratchAllocator<std::pair<int, std::size_t>>(scratch)};
+    stack.reserve(static_cast<std::size_t>(n));
     for (int start = 0; start < n; ++start) {
       if (colour[static_cast<std::size_t>(start)] != 0) continue;
       stack.emplace_back(start, 0);
@@ -361,7 +381,7 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
   }
 
   // Root: the only node that is not a child of any arc.
-  std::vector<int> roots;
+  ScratchVector<int> roots(ints);
   for (int v = 0; v < n; ++v)
     if (is_child[static_cast<std::size_t>(v)] == kNone) roots.push_back(v);
   int root = kNone;
@@ -386,8 +406,8 @@ int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const Grap
   if (roots.size() > 1 && root != kNone && graph.declared_root_wins) {
     // The declared root is taken (the original library's rule); every node that is neither the
     // root nor below it (through the hyper-arcs into it) cannot contribute: name them.
-    std::vector<char> below(static_cast<std::size_t>(n), 0);
-    std::vector<int> stack{root};
+    ScratchVector<char> below(static_cast<std::size_t>(n), 0, ScratchAllocator<char>(scratch));
+    ScratchVector<int> stack(1, root, ints);
     below[static_cast<std::size_t>(root)] = 1;
     while (!stack.empty()) {
       const int v = stack.back();

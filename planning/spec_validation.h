@@ -12,6 +12,7 @@
 
 #include "planning/model.h"
 #include "planning/name_index.h"
+#include "planning/scratch_arena.h"
 
 namespace conchrc::planning::internal {
 
@@ -37,19 +38,26 @@ const GraphSpec* FindSpec(const SpecIndex& index, const std::string& name);
 // graph.arcs; their key is that element's name): the model takes them over for an instance whose
 // names are the spec's (Model::IndexNames), so the names are hashed and probed once per load, not
 // twice. ValidateModelSpec keeps them for the graph with the most nodes (and the one with the most
-// arcs) only, and empties the others.
+// arcs) only, and empties the others. The three arrays are in the validation's scratch arena.
 struct ResolvedArcs {
-  std::vector<int> parent;
-  std::vector<int> child_begin;
-  std::vector<int> children;
+  ScratchVector<int> parent;
+  ScratchVector<int> child_begin;
+  ScratchVector<int> children;
   NameIndex nodes;
   NameIndex arcs;
+  std::size_t actions = 0;  // the graph's actions, over all its hyper-arcs
 };
 
+// Bytes for the validation's and Model::Link's temporary arrays, about their most at once (a first
+// block of a ScratchArena that is too big costs nothing: untouched pages are not faulted in).
+std::size_t ScratchBytes(const ModelSpec& spec);
+
 // Per-graph validation on names; returns the index of the root node. Warnings go to *warnings;
-// the arcs by node index and the name indices to *resolved. Throws GraphError.
+// the arcs by node index and the name indices to *resolved (its arrays in *scratch, which must
+// outlive them); the check's own temporary arrays are given back to *scratch. Throws GraphError.
 int ValidateGraphSpec(const ModelSpec& model, const SpecIndex& specs, const GraphSpec& graph,
-                      std::vector<std::string>* warnings, ResolvedArcs* resolved);
+                      std::vector<std::string>* warnings, ResolvedArcs* resolved,
+                      ScratchArena* scratch);
 
 }  // namespace conchrc::planning::internal
 

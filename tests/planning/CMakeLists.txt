@@ -12,6 +12,7 @@ conchrc_add_test(planning_tests
     name_lookups_test.cc
     name_arena_test.cc
     huge_page_allocator_test.cc
+    scratch_arena_test.cc
     traversal_test.cc
     inspection_test.cc
     property_test.cc

@@ -1,5 +1,6 @@
 // The huge-page allocator (planning/huge_page_allocator.h): vectors above and below the 2 MiB
-// threshold hold, copy, move and grow like std::vector; big blocks are 2 MiB aligned.
+// threshold hold, copy, move and grow like std::vector; big blocks are 2 MiB aligned; blocks of
+// 64 KiB to 2 MiB share pooled 2 MiB chunks, given back with their last block.
 #include "planning/huge_page_allocator.h"
 
 #include <gtest/gtest.h>
@@ -37,6 +38,32 @@ TEST(HugePageAllocator, SmallVectorsUseTheHeap) {
   EXPECT_EQ(v.size(), 1000u);
   EXPECT_EQ(v[999], 499.5);
   EXPECT_TRUE(HugePageAllocator<int>() == HugePageAllocator<double>());
+}
+
+TEST(HugePageAllocator, MidSizeBlocksShareAChunkThatGoesWithTheLastOfThem) {
+  const auto chunk = [](const void* p) {
+    return reinterpret_cast<std::uintptr_t>(p) / kHugePageBytes;
+  };
+  // the filler fits a chunk only from its start (after the 64-byte header): a fresh or empty one
+  HugeVector<char> filler(kHugePageBytes - 2 * kPooledMinBytes - 64, 'f');
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(filler.data()) % kHugePageBytes, 64u);
+  HugeVector<char> a(kPooledMinBytes, 'a');  // the chunk's rest holds it
+  EXPECT_EQ(chunk(a.data()), chunk(filler.data()));
+  const std::size_t mapped = MappedHugePageBytes();
+  {
+    HugeVector<char> b(2 * kPooledMinBytes, 'b');  // no room left: a new chunk
+    EXPECT_NE(chunk(b.data()), chunk(a.data()));
+    EXPECT_EQ(MappedHugePageBytes(), mapped + kHugePageBytes);
+    filler = HugeVector<char>();
+    EXPECT_EQ(a.front(), 'a');
+    EXPECT_EQ(MappedHugePageBytes(), mapped + kHugePageBytes);  // a still holds the first chunk
+    a = HugeVector<char>();
+    EXPECT_EQ(MappedHugePageBytes(), mapped);  // given back with its last block
+    EXPECT_EQ(b.back(), 'b');
+  }
+  HugeVector<char> c(kPooledMinBytes, 'c');  // the chunk being carved is reused from its start
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(c.data()) % kHugePageBytes, 64u);
+  EXPECT_EQ(MappedHugePageBytes(), mapped);
 }
 
 }  // namespace

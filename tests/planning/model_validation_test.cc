@@ -19,13 +19,14 @@ TEST(ModelValidation, GivesEachGraphsRootAndResolvedArcs) {
       "  - {name: l, nodes: [p, q], arcs: [{name: k, children: [p], parent: q}]}\n",
       "m.yaml");
   std::vector<std::string> warnings;
-  const ValidatedSpecs validated = ValidateModelSpec(spec, IndexSpecs(spec), &warnings);
+  ScratchArena scratch;
+  const ValidatedSpecs validated = ValidateModelSpec(spec, IndexSpecs(spec), &warnings, &scratch);
   EXPECT_TRUE(warnings.empty());
   EXPECT_EQ(validated.roots.at("g"), 2);
   EXPECT_EQ(validated.roots.at("l"), 1);
   const ResolvedArcs& g = validated.resolved.at(&spec.graphs[0]);
-  EXPECT_EQ(g.parent, std::vector<int>{2});
-  EXPECT_EQ(g.children, (std::vector<int>{0, 1}));
+  EXPECT_EQ(std::vector<int>(g.parent.begin(), g.parent.end()), std::vector<int>{2});
+  EXPECT_EQ(std::vector<int>(g.children.begin(), g.children.end()), (std::vector<int>{0, 1}));
 }
 
 TEST(ModelValidation, ADeclaredRootIsTakenWithAWarningNamingTheOthers) {
@@ -33,7 +34,8 @@ TEST(ModelValidation, ADeclaredRootIsTakenWithAWarningNamingTheOthers) {
   spec.name = "t";
   spec.graphs.push_back(ParseTextGraph("G 3 B\nA 0\nB 0\nX 0\nh 1 B 1 -\nA\n", "t.txt"));
   std::vector<std::string> warnings;
-  const ValidatedSpecs validated = ValidateModelSpec(spec, IndexSpecs(spec), &warnings);
+  ScratchArena scratch;
+  const ValidatedSpecs validated = ValidateModelSpec(spec, IndexSpecs(spec), &warnings, &scratch);
   EXPECT_EQ(validated.roots.at("G"), 1);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("'X'"), std::string::npos) << warnings[0];
@@ -43,8 +45,9 @@ TEST(ModelValidation, DuplicateAgentsAndAnUnknownTerminationAreNamed) {
   const auto error_of = [](const std::string& yaml) -> std::string {
     const ModelSpec spec = ParseYamlSpec(yaml, "m.yaml");
     std::vector<std::string> warnings;
+    ScratchArena scratch;
     try {
-      (void)ValidateModelSpec(spec, IndexSpecs(spec), &warnings);
+      (void)ValidateModelSpec(spec, IndexSpecs(spec), &warnings, &scratch);
     } catch (const GraphError& error) {
       return error.what();
     }
