@@ -32,6 +32,29 @@ double MaskedMedian(const cv::Mat& values, const cv::Mat& mask) {
   return 0.0;
 }
 
+// The largest connected region of `mask` after an opening that removes strands a few pixels
+// wide. A given mask can carry such strands besides the object: the scenario's (depth band and
+// colour, app/scenario/object_mask.h) keeps the anti-aliased outline of the gripper's fingers,
+// one or two pixels wide, as long as the object; the silhouette's minimum-area rectangle then
+// spans the fingers, its radius came out 144 instead of 90 px, the unwrap sampled the wrong
+// arc and sound wood read as a defect (scenario seeds 3, 5, 6, 7, 8 of issue 17).
+cv::Mat LargestSolidRegion(const cv::Mat& mask) {
+  cv::Mat opened;
+  cv::morphologyEx(mask, opened, cv::MORPH_OPEN,
+                   cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(7, 7)));
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(opened, labels, stats, centroids, 8);
+  int largest = 0;
+  for (int i = 1; i < n; ++i) {
+    if (largest == 0 ||
+        stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA)) {
+      largest = i;
+    }
+  }
+  if (largest == 0) return cv::Mat::zeros(mask.size(), CV_8U);
+  return labels == largest;
+}
+
 }  // namespace
 
 VisualDefectClassifier::VisualDefectClassifier(VisualDefectConfig config) : config_(config) {
@@ -64,8 +87,8 @@ ViewDefectEvidence VisualDefectClassifier::Analyse(const cv::Mat& image,
         "VisualDefectClassifier::Analyse: object_mask must be 8-bit and the image's size");
   }
   ViewDefectEvidence evidence;
-  const cv::Mat mask =
-      object_mask.empty() ? SegmentWoodObject(image, config_.wood) : (object_mask != 0);
+  const cv::Mat mask = object_mask.empty() ? SegmentWoodObject(image, config_.wood)
+                                           : LargestSolidRegion(object_mask != 0);
   if (cv::countNonZero(mask) < config_.min_object_area) return evidence;
   const auto silhouette = FitCylinderSilhouette(mask);
   if (!silhouette || silhouette->radius_px < 4.0) return evidence;
@@ -74,8 +97,17 @@ ViewDefectEvidence VisualDefectClassifier::Analyse(const cv::Mat& image,
   // the visible surface, unwrapped and scaled so the diameter is normalised_width pixels:
   // columns across the axis (uniform in arc length), rows along it
   const double scale = config_.normalised_width / (2.0 * silhouette->radius_px);
-  const double axis_cos =
-      config_.object_aspect > 0.0 ? EstimateAxisViewCos(*silhouette, config_.object_aspect) : 0.0;
+  // The oblique model (a camera above the object's upper end, its cap at the top of the
+  // silhouette) holds for an axis upright in the image only. With the axis across the image (the
+  // scenario's presentation) the silhouette is longer than the aspect by perspective alone (the
+  // caps' rims show), its ratio fell where EstimateAxisViewCos reads an axis turned some 75
+  // degrees from the line of sight, and the unwrap left out a "cap" of about half a radius at
+  // whichever end the fitted axis pointed to: a stain there was never analysed (eval-visual
+  // seed 9001, object 65, a severity 0.91 stain read 0.00 in every view).
+  const bool upright = std::abs(silhouette->axis.y) > std::abs(silhouette->axis.x);
+  const double axis_cos = config_.object_aspect > 0.0 && upright
+                              ? EstimateAxisViewCos(*silhouette, config_.object_aspect)
+                              : 0.0;
   const cv::Mat patch = UnwrapCylinder(image, *silhouette, config_.max_angle_rad, scale, axis_cos);
   cv::Mat inner = UnwrapCylinder(mask, *silhouette, config_.max_angle_rad, scale, axis_cos) > 128;
   const int trim_rows = static_cast<int>(config_.trim_fraction * patch.rows);

@@ -39,7 +39,8 @@ struct VisualDefectConfig {
   // from above the object (a camera looking down on an upright object: the cap shows at the top
   // of the silhouette): the angle between axis and line of sight is estimated from the
   // silhouette's proportions and the oblique unwrap of cylinder_unwrap.h leaves the cap out.
-  // 0: side views assumed.
+  // Applied only when the silhouette's axis is nearer the image's vertical than its horizontal
+  // (an axis across the image is a side view). 0: side views assumed.
   double object_aspect = 0.0;
   // Segmentation by colour when no mask is given.
   WoodColourRange wood;

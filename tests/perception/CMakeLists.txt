@@ -12,6 +12,7 @@ conchrc_add_test(perception_tests
     static_pose_filter_test.cc
     cylinder_unwrap_test.cc
     tag_view_data_test.cc
+    visual_view_data_test.cc
     # human activity recognition
     signal_filter_test.cc
     gmm_test.cc
