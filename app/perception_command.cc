@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "app/cell_options.h"
+#include "app/cli_checks.h"
 #include "app/evaluation/inspection_evaluation.h"
 
 namespace conchrc::app {
@@ -81,8 +82,8 @@ void Run(const EvalOptions& options, perception::InspectionMode mode) {
       config.views, config.width, config.height, config.camera.c_str(), config.distance_m,
       config.max_tilt_rad, config.max_offset_m);
   if (visual) {
-    std::printf(", defect probability %.2f, severity >= %.2f", config.defect_probability,
-                config.min_severity);
+    std::printf(", defect probability %.2f, severity %.2f .. %.2f", config.defect_probability,
+                config.min_severity, config.max_severity);
   }
   std::printf("\n\ntruth \\ answer   faulty  non_faulty      na\n");
   const char* names[] = {"faulty", "non_faulty", "na"};
@@ -155,8 +156,21 @@ void AddEvalOptions(CLI::App* command, EvalOptions* options, bool visual) {
         ->add_option("--defect-probability", options->config.defect_probability,
                      "share of objects with defects")
         ->check(CLI::Range(0.0, 1.0));
-    command->add_option("--min-severity", options->config.min_severity,
-                        "lowest defect contrast, (0, 1]");
+    CLI::Option* min_severity =
+        command
+            ->add_option("--min-severity", options->config.min_severity,
+                         "lowest defect contrast, (0, 1]; contrasts drawn up to 1")
+            ->check(FiniteNumberIn(0.0, 1.0, /*low_open=*/true));
+    command
+        ->add_option_function<double>(
+            "--severity",
+            [options](double severity) {
+              options->config.min_severity = severity;
+              options->config.max_severity = severity;
+            },
+            "every defect of this one contrast, (0, 1] (detection against severity)")
+        ->check(FiniteNumberIn(0.0, 1.0, /*low_open=*/true))
+        ->excludes(min_severity);
     command->add_option("--evidence-midpoint", options->config.inspector.visual.evidence_midpoint,
                         "blob area (normalised pixels) at defect probability 0.5");
   }

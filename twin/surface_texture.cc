@@ -156,9 +156,11 @@ SurfaceTexture GenerateSurfaceTexture(const SurfaceTextureSpec& spec, std::uint6
     throw std::invalid_argument("GenerateSurfaceTexture: width and height must be >= 64, got " +
                                 std::to_string(spec.width) + "x" + std::to_string(spec.height));
   }
-  if (!(spec.min_severity > 0.0 && spec.min_severity <= 1.0)) {
-    throw std::invalid_argument("GenerateSurfaceTexture: min_severity must be in (0, 1], got " +
-                                std::to_string(spec.min_severity));
+  if (!(spec.min_severity > 0.0 && spec.min_severity <= spec.max_severity &&
+        spec.max_severity <= 1.0)) {
+    throw std::invalid_argument(
+        "GenerateSurfaceTexture: expected 0 < min_severity <= max_severity <= 1, got " +
+        std::to_string(spec.min_severity) + " and " + std::to_string(spec.max_severity));
   }
   Rng rng(seed);
   const int w = spec.width;
@@ -197,7 +199,8 @@ SurfaceTexture GenerateSurfaceTexture(const SurfaceTextureSpec& spec, std::uint6
 
   SurfaceTexture out;
   for (SurfaceDefectKind kind : spec.defects) {
-    const double severity = Uniform(rng, spec.min_severity, 1.0);
+    // one draw either way, so the default range gives the pixels it always gave
+    const double severity = Uniform(rng, spec.min_severity, spec.max_severity);
     DrawnDefect drawn;
     switch (kind) {
       case SurfaceDefectKind::kCrack:

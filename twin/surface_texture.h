@@ -35,8 +35,10 @@ struct SurfaceTextureSpec {
   int height = 256;  // pixels along the axis, >= 64
   // Defects to draw, of these kinds, at random places; empty means a sound (non-faulty) surface.
   std::vector<SurfaceDefectKind> defects;
-  // Contrast of the defects, sampled uniformly in [min_severity, 1]; in (0, 1].
+  // Contrast of the defects, sampled uniformly in [min_severity, max_severity]; both in (0, 1],
+  // min_severity <= max_severity (equal: every defect of that one contrast).
   double min_severity = 0.6;
+  double max_severity = 1.0;
 };
 
 struct SurfaceTexture {
@@ -47,7 +49,7 @@ struct SurfaceTexture {
 
 // A sound wood surface (grain, growth rings, fibre noise, a per-seed wood tone) plus the requested
 // defects. Same spec and seed give the same pixels. Throws std::invalid_argument for sizes below
-// 64 or a min_severity outside (0, 1].
+// 64 or severities outside (0, 1] or min_severity > max_severity.
 SurfaceTexture GenerateSurfaceTexture(const SurfaceTextureSpec& spec, std::uint64_t seed);
 
 // A random spec for data sets: with probability `defect_probability` one or two defects of

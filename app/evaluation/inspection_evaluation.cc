@@ -133,6 +133,7 @@ PlannedObject PlanObject(const CellConfig& cell, const InspectionEvaluationConfi
     SurfaceTextureSpec spec =
         RandomSurfaceSpec(plan.record.seed, config.defect_probability, config.texture_width, h);
     spec.min_severity = config.min_severity;
+    spec.max_severity = config.max_severity;
     SurfaceTexture texture = GenerateSurfaceTexture(spec, plan.record.seed);
     plan.record.truth = texture.faulty() ? perception::InspectionLabel::kFaulty
                                          : perception::InspectionLabel::kNonFaulty;
@@ -230,6 +231,9 @@ InspectionEvaluation EvaluateInspection(
   Check(config.defect_probability >= 0.0 && config.defect_probability <= 1.0,
         "defect_probability must be in [0, 1]");
   Check(config.texture_width >= 64, "texture_width must be >= 64");
+  Check(config.min_severity > 0.0 && config.min_severity <= config.max_severity &&
+            config.max_severity <= 1.0,
+        "min_severity and max_severity must satisfy 0 < min_severity <= max_severity <= 1");
   perception::DefectInspectorConfig inspector_config = config.inspector;
   inspector_config.mode = config.mode;
   inspector_config.max_views = config.views;

@@ -69,9 +69,11 @@ struct InspectionEvaluationConfig {
   double max_tilt_rad = 0.1;
   double max_offset_m = 0.01;
   // Visual mode: probability that an object carries defects (one or two, random kinds:
-  // RandomSurfaceSpec), their contrast drawn in [min_severity, 1].
+  // RandomSurfaceSpec), their contrast drawn in [min_severity, max_severity] (equal: one fixed
+  // contrast, for a curve of detection against severity).
   double defect_probability = 0.5;
   double min_severity = 0.6;
+  double max_severity = 1.0;
   // Surface texture size: width around the circumference; the height follows the object's
   // aspect (height / (2 pi radius)).
   int texture_width = 640;

@@ -441,6 +441,21 @@ TEST(ConchrcPerception, AnObjectCountBeyondTheBoundIsRefusedBeforeAnyWork) {
   }
 }
 
+TEST(ConchrcPerception, ABadSeverityIsRefusedNamingTheOption) {
+  TempFolder temp;
+  for (const char* value : {"0", "1.5", "nan", "faint"}) {
+    const Outcome outcome =
+        Conchrc({"perception", "eval-visual", "--objects", "1", "--severity", value}, temp / "log");
+    EXPECT_EQ(outcome.code, kExitBadInput) << value << ": " << outcome.output;
+    EXPECT_NE(outcome.output.find("--severity"), std::string::npos) << outcome.output;
+    EXPECT_LT(outcome.output.size(), 300u) << outcome.output;
+  }
+  const Outcome both = Conchrc(
+      {"perception", "eval-visual", "--objects", "1", "--severity", "0.3", "--min-severity", "0.2"},
+      temp / "log");
+  EXPECT_EQ(both.code, kExitBadInput) << both.output;
+}
+
 TEST(ConchrcModel, ExportOnAFullDiskLeavesNothingAndNamesTheFolder) {
   TempFolder temp;
   const fs::path out = temp / "export";

@@ -75,6 +75,28 @@ TEST(SurfaceTextureTest, RejectsBadSpecs) {
   spec.width = 512;
   spec.min_severity = 0.0;
   EXPECT_THROW(GenerateSurfaceTexture(spec, 1), std::invalid_argument);
+  spec.min_severity = 0.5;
+  spec.max_severity = 0.4;  // an empty range
+  EXPECT_THROW(GenerateSurfaceTexture(spec, 1), std::invalid_argument);
+  spec.max_severity = 1.5;
+  EXPECT_THROW(GenerateSurfaceTexture(spec, 1), std::invalid_argument);
+}
+
+// A fixed severity (min = max, for the curve of detection against severity) gives every defect
+// that contrast and changes nothing else: the same places as a drawn severity.
+TEST(SurfaceTextureTest, AFixedSeverityGivesEveryDefectThatContrast) {
+  SurfaceTextureSpec spec;
+  spec.defects = {SurfaceDefectKind::kKnot, SurfaceDefectKind::kStain};
+  const SurfaceTexture drawn = GenerateSurfaceTexture(spec, 5);
+  spec.min_severity = 0.3;
+  spec.max_severity = 0.3;
+  const SurfaceTexture fixed = GenerateSurfaceTexture(spec, 5);
+  ASSERT_EQ(fixed.defects.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_DOUBLE_EQ(fixed.defects[i].severity, 0.3);
+    EXPECT_GT(drawn.defects[i].severity, 0.6 - 1e-12);
+    EXPECT_EQ(fixed.defects[i].box, drawn.defects[i].box);
+  }
 }
 
 }  // namespace
