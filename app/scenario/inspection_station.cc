@@ -1,15 +1,30 @@
 #include "app/scenario/inspection_station.h"
 
+#include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <string>
+#include <string_view>
 #include <utility>
+#include <vector>
 
 #include "app/report/event_log.h"
 #include "app/scenario/object_mask.h"
 #include "control/knowledge.h"
+#include "perception/output_file.h"
+#include "twin/tag_texture.h"
 
 namespace conchrc::app {
 using report::Round6;
+namespace {
+
+void WritePng(const std::filesystem::path& path, const cv::Mat& image) {
+  const std::vector<unsigned char> png = twin::EncodePng(image);
+  perception::WriteFileAtomically(
+      path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()),
+      /*create_folders=*/true);
+}
+
+}  // namespace
 
 InspectionStation::InspectionStation(const twin::Cell& cell, CameraSource& camera,
                                      const ScenarioConfig& config, std::mt19937_64& faults,
@@ -44,7 +59,14 @@ bool InspectionStation::TakeView(int view) {
       camera_.View(config_.inspection_camera, config_.view_width, config_.view_height);
   if (frame.bgr.empty()) return false;  // no image: the next view
   ++views_rendered_;
-  inspector_->AddView(frame.bgr, view, PresentedObjectMask(frame, presenting_depth_, !visual_));
+  const cv::Mat mask = PresentedObjectMask(frame, presenting_depth_, !visual_);
+  if (!config_.save_views.empty()) {
+    const std::string name = "seed-" + std::to_string(cell_.config().objects.seed) + "_object_" +
+                             std::to_string(inspecting_) + "_view_" + std::to_string(view);
+    WritePng(std::filesystem::path(config_.save_views) / (name + ".png"), frame.bgr);
+    WritePng(std::filesystem::path(config_.save_views) / (name + "_mask.png"), mask);
+  }
+  inspector_->AddView(frame.bgr, view, mask);
   return inspector_->Done();
 }
 

@@ -77,6 +77,7 @@ const Key kKeys[] = {
      .low = 16,
      .high = 4096},
     {.section = "inspection", .name = "views", .integer = &C::views, .low = 1, .high = 36},
+    {.section = "inspection", .name = "save_views", .text = &C::save_views},
     {.section = "inspection",
      .name = "min_confidence",
      .number = &C::min_confidence,

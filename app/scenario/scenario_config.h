@@ -42,6 +42,10 @@ struct ScenarioConfig {
   int view_height = 480;
   int views = 6;                // views per inspection, 1 .. 36
   double min_confidence = 0.7;  // below: na
+  // When non-empty, every inspection view is written into this folder (created) as PNG,
+  // seed-<objects.seed>_object_<n>_view_<k>.png, with the object mask the inspector got
+  // (..._mask.png): to see why an inspection read as it did. Empty: nothing written.
+  std::string save_views;
   // Operator variability.
   double reaction_median = 0.5;  // [s]
   double walk_speed = 1.3;       // [m/s] (comfortable adult gait, docs/operator.md)

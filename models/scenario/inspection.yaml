@@ -29,6 +29,7 @@ inspection:
   height: 480
   views: 6                       # views while the right arm rotates the object
   min_confidence: 0.7            # below: na, the object goes to the operator
+  save_views: ""                 # a folder: every view and its object mask written there as PNG
 
 operator:
   reaction_median: 0.5           # [s]

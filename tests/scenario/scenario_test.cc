@@ -195,9 +195,14 @@ TEST(ScenarioTest, WhenBaxterCannotGraspTheOperatorTakesTheObjectFromTheTable) {
 // Beyond the paper: the object carries rendered defects instead of a tag, and the inspection
 // classifies its surface from the views (object masked by depth and colour, the fingers out).
 // The classifier's accuracy is measured in docs/benchmarks.md; this run checks the wiring.
+// inspection.save_views writes every view taken, with its mask, for a look at what was read.
 TEST(ScenarioTest, AVisuallyFaultyObjectIsClassifiedFromItsSurface) {
-  const Outcome outcome = RunInspection({"FAULTY"}, 1, report::PlanningMode::kConcurrent, {},
-                                        {"objects.surface=visual"});
+  const std::filesystem::path views = std::filesystem::temp_directory_path() /
+                                      ("conchrc_scenario_views_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(views);
+  const Outcome outcome =
+      RunInspection({"FAULTY"}, 1, report::PlanningMode::kConcurrent,
+                    {"inspection.save_views=" + views.string()}, {"objects.surface=visual"});
   ASSERT_TRUE(outcome.run.completed) << outcome.run.reason;
   const auto inspection =
       std::find_if(outcome.events.begin(), outcome.events.end(),
@@ -206,6 +211,15 @@ TEST(ScenarioTest, AVisuallyFaultyObjectIsClassifiedFromItsSurface) {
   EXPECT_EQ((*inspection)["result"], "faulty");
   EXPECT_FALSE((*inspection)["views"].empty());
   EXPECT_EQ(outcome.where.at("object_0"), "faulty_box");
+  const int taken = (*inspection)["views_taken"].get<int>();
+  for (int k = 0; k < taken; ++k) {
+    const std::string name = "seed-1_object_0_view_" + std::to_string(k);
+    EXPECT_TRUE(std::filesystem::is_regular_file(views / (name + ".png"))) << name;
+    EXPECT_TRUE(std::filesystem::is_regular_file(views / (name + "_mask.png"))) << name;
+  }
+  EXPECT_FALSE(
+      std::filesystem::exists(views / ("seed-1_object_0_view_" + std::to_string(taken) + ".png")));
+  std::filesystem::remove_all(views);
 }
 
 TEST(ScenarioTest, SequentialModeTakesLongerThanConcurrentMode) {
