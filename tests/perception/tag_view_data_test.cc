@@ -3,35 +3,22 @@
 // scenario's object mask and aspect, and an NA tag is never read as another label.
 #include <gtest/gtest.h>
 
-#include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <vector>
 
 #include "perception/defect_inspector.h"
+#include "tests/include/saved_inspection_view.h"
 
 namespace conchrc::perception {
 namespace {
 
-struct TagView {
-  cv::Mat image, mask;
-};
+using TagView = testing::SavedInspectionView;
 
 TagView Load(const std::string& name) {
-  const std::string base = std::string(CONCHRC_TEST_DATA_DIR) + "/perception/tag_views/" + name;
-  TagView view{cv::imread(base + ".png", cv::IMREAD_COLOR),
-               cv::imread(base + "_mask.png", cv::IMREAD_GRAYSCALE)};
-  EXPECT_FALSE(view.image.empty()) << base;
-  EXPECT_EQ(view.mask.size(), view.image.size()) << base;
-  return view;
+  return testing::LoadSavedInspectionView("tag_views", name);
 }
 
-// As app/scenario/inspection_station.cc configures it: the cell's 2 cm x 10 cm cylinders.
-DefectInspectorConfig ScenarioConfig() {
-  DefectInspectorConfig config;
-  config.max_views = 6;
-  config.visual.object_aspect = 0.10 / (2.0 * 0.02);
-  return config;
-}
+DefectInspectorConfig ScenarioConfig() { return testing::ScenarioInspectorConfig(); }
 
 TEST(TagViewDataTest, TheSavedFailingViewsRead) {
   const std::vector<std::pair<std::string, InspectionLabel>> cases = {

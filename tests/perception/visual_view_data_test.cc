@@ -3,36 +3,24 @@
 // fail): with the scenario's object mask and aspect they read right now.
 #include <gtest/gtest.h>
 
-#include <opencv2/imgcodecs.hpp>
 #include <string>
 
 #include "perception/cylinder_unwrap.h"
 #include "perception/defect_inspector.h"
 #include "perception/visual_defect_classifier.h"
+#include "tests/include/saved_inspection_view.h"
 
 namespace conchrc::perception {
 namespace {
 
-struct SavedView {
-  cv::Mat image, mask;
-};
+using SavedView = testing::SavedInspectionView;
 
 SavedView Load(const std::string& name) {
-  const std::string base = std::string(CONCHRC_TEST_DATA_DIR) + "/perception/visual_views/" + name;
-  SavedView view{cv::imread(base + ".png", cv::IMREAD_COLOR),
-                 cv::imread(base + "_mask.png", cv::IMREAD_GRAYSCALE)};
-  EXPECT_FALSE(view.image.empty()) << base;
-  EXPECT_EQ(view.mask.size(), view.image.size()) << base;
-  return view;
+  return testing::LoadSavedInspectionView("visual_views", name);
 }
 
-// As app/scenario/inspection_station.cc configures it: the cell's 2 cm x 10 cm cylinders.
 DefectInspectorConfig ScenarioConfig() {
-  DefectInspectorConfig config;
-  config.mode = InspectionMode::kVisual;
-  config.max_views = 6;
-  config.visual.object_aspect = 0.10 / (2.0 * 0.02);
-  return config;
+  return testing::ScenarioInspectorConfig(InspectionMode::kVisual);
 }
 
 // The masks carry the fingers' outline (the silhouette fitted to them as given is far wider
