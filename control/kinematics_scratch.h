@@ -20,6 +20,8 @@
 
 #include <memory>
 
+#include "control/mujoco_ptr.h"
+
 namespace conchrc::control {
 
 class KinematicsScratch {
@@ -36,11 +38,8 @@ class KinematicsScratch {
   mjData* data() { return data_.get(); }
 
  private:
-  struct DataDeleter {
-    void operator()(mjData* data) const { mj_deleteData(data); }
-  };
   int nq_, nv_, njnt_, nbody_, nsite_, nmocap_, ngeom_;
-  std::unique_ptr<mjData, DataDeleter> data_;
+  MjDataPtr data_;
 };
 
 }  // namespace conchrc::control

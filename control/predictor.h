@@ -48,6 +48,7 @@
 
 #include "control/controller_manager.h"
 #include "control/execution_manager.h"
+#include "control/mujoco_ptr.h"
 
 namespace conchrc::control {
 
@@ -124,12 +125,6 @@ class Predictor {
   const PredictorConfig& config() const { return config_; }
 
  private:
-  struct ModelDeleter {
-    void operator()(mjModel* m) const { mj_deleteModel(m); }
-  };
-  struct DataDeleter {
-    void operator()(mjData* d) const { mj_deleteData(d); }
-  };
   // A servo group the kinematic plant moves to its reference; fingers stop on contact.
   struct PlantGroup {
     const ServoGroup* group = nullptr;
@@ -141,8 +136,8 @@ class Predictor {
 
   // One tier's private world: model copy, data, controllers and execution manager.
   struct Tier {
-    std::unique_ptr<mjModel, ModelDeleter> model;
-    std::unique_ptr<mjData, DataDeleter> data;
+    MjModelPtr model;
+    MjDataPtr data;
     std::unique_ptr<ControllerManager> controllers;
     std::unique_ptr<ExecutionManager> manager;
     std::vector<PlantGroup> plant;  // kinematic tiers: what the plant moves

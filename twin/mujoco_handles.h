@@ -15,16 +15,12 @@
 #include <string>
 #include <string_view>
 
+#include "control/mujoco_ptr.h"
+
 namespace conchrc::twin {
 
-struct MjModelDeleter {
-  void operator()(mjModel* model) const { mj_deleteModel(model); }
-};
-struct MjDataDeleter {
-  void operator()(mjData* data) const { mj_deleteData(data); }
-};
-using MjModelPtr = std::unique_ptr<mjModel, MjModelDeleter>;
-using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
+using control::MjDataPtr;
+using control::MjModelPtr;
 
 // A model that MuJoCo refused to compile: the message is MuJoCo's, prefixed by what was loaded.
 // Bad user input, hence std::invalid_argument (the CLI exits with code 2).

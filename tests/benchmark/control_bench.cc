@@ -24,6 +24,7 @@
 #include "control/base_controller.h"
 #include "control/controller_manager.h"
 #include "control/gripper_controller.h"
+#include "control/mujoco_ptr.h"
 #include "control/resolved_rate.h"
 #include "control/site_kinematics.h"
 #include "tests/control/test_models.h"
@@ -31,14 +32,8 @@
 namespace conchrc::control {
 namespace {
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
-using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+using ModelPtr = MjModelPtr;
+using DataPtr = MjDataPtr;
 
 // Compiles MJCF text through a VFS (the benchmark links only conchrc::control).
 ModelPtr Load(const std::string& mjcf) {
