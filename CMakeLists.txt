@@ -49,6 +49,20 @@ if(CONCHRC_FUZZ)
   target_link_options(conchrc_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+# Precompiled headers: the third-party headers a module's sources all parse (Eigen, MuJoCo,
+# OpenCV, nlohmann/json, CLI11, GoogleTest) are parsed once per target instead of once per
+# source, which is about half of a cold build's compile time. A target with few sources is not
+# worth its header's own compile. With ccache, set sloppiness=pch_defines,time_macros (see
+# DEVELOPERS.md) or every source that uses a precompiled header is compiled uncached.
+option(CONCHRC_PRECOMPILED_HEADERS "Precompile the heavy third-party headers per target" ON)
+function(conchrc_precompile target)
+  get_target_property(sources ${target} SOURCES)
+  list(LENGTH sources source_count)
+  if(CONCHRC_PRECOMPILED_HEADERS AND source_count GREATER_EQUAL 4)
+    target_precompile_headers(${target} PRIVATE <algorithm> <memory> <string> <vector> ${ARGN})
+  endif()
+endfunction()
+
 # Where the shipped data (robot models, cell and graph files) lives when running from the build.
 set(CONCHRC_MODELS_DIR "${PROJECT_SOURCE_DIR}/models" CACHE PATH "Directory of the shipped models")
 

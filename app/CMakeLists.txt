@@ -155,3 +155,8 @@ if(TARGET conchrc::bridge)
   target_link_libraries(conchrc PRIVATE conchrc::bridge)
   target_compile_definitions(conchrc PRIVATE CONCHRC_WITH_ROS=1)
 endif()
+conchrc_precompile(conchrc <CLI/CLI.hpp> <nlohmann/json.hpp> <mujoco/mujoco.h> <Eigen/Core>)
+conchrc_precompile(conchrc_report <nlohmann/json.hpp> <mujoco/mujoco.h>)
+conchrc_precompile(conchrc_scenario <nlohmann/json.hpp> <mujoco/mujoco.h> <Eigen/Core>
+                   <opencv2/core.hpp>)
+conchrc_precompile(conchrc_video <CLI/CLI.hpp> <nlohmann/json.hpp> <opencv2/core.hpp>)

@@ -110,3 +110,4 @@ add_library(conchrc::bridge ALIAS conchrc_bridge)
 target_link_libraries(conchrc_bridge
   PUBLIC conchrc::options conchrc::twin conchrc::ros_io yaml-cpp
   PRIVATE nlohmann_json::nlohmann_json)
+conchrc_precompile(conchrc_bridge <mujoco/mujoco.h> <Eigen/Core>)

@@ -30,3 +30,4 @@ add_library(conchrc_control
 add_library(conchrc::control ALIAS conchrc_control)
 target_link_libraries(conchrc_control PUBLIC conchrc::options mujoco::mujoco Eigen3::Eigen)
 target_compile_features(conchrc_control PUBLIC cxx_std_20)
+conchrc_precompile(conchrc_control <mujoco/mujoco.h> <Eigen/Core> <Eigen/Geometry>)

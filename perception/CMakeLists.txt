@@ -30,3 +30,4 @@ add_library(conchrc::perception ALIAS conchrc_perception)
 target_link_libraries(conchrc_perception
   PUBLIC conchrc::options Eigen3::Eigen ${OpenCV_LIBS} PkgConfig::zbar)
 target_include_directories(conchrc_perception SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+conchrc_precompile(conchrc_perception <Eigen/Core> <opencv2/core.hpp> <opencv2/imgproc.hpp>)

@@ -27,3 +27,4 @@ add_library(conchrc_planning
 )
 add_library(conchrc::planning ALIAS conchrc_planning)
 target_link_libraries(conchrc_planning PUBLIC conchrc::options PRIVATE yaml-cpp)
+conchrc_precompile(conchrc_planning <optional> <span> <string_view> <unordered_map>)

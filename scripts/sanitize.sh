@@ -62,8 +62,10 @@ case "$kind" in
     ;;
 esac
 
+# without precompiled headers: each source compiles from its own includes, and ccache caches
+# it without the PCH settings of DEVELOPERS.md
 cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_CXX_COMPILER_LAUNCHER=ccache "${configure[@]}" \
-  >/dev/null
+  -DCONCHRC_PRECOMPILED_HEADERS=OFF >/dev/null
 targets=()
 if [[ -n "${CONCHRC_SANITIZE_TARGETS:-}" ]]; then
   read -r -a names <<<"$CONCHRC_SANITIZE_TARGETS"

@@ -3,9 +3,12 @@ include(GoogleTest)
 
 # One test executable per module (few, larger binaries build faster on two cores).
 # conchrc_add_test(NAME SOURCES... LIBS ...)
+# PRECOMPILE: third-party headers most of its sources parse, besides GoogleTest's (see
+# conchrc_precompile in the root CMakeLists.txt).
 function(conchrc_add_test name)
-  cmake_parse_arguments(arg "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(arg "" "" "SOURCES;LIBS;PRECOMPILE" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
+  conchrc_precompile(${name} <gtest/gtest.h> <gmock/gmock.h> ${arg_PRECOMPILE})
   target_link_libraries(${name} PRIVATE conchrc::options ${arg_LIBS} GTest::gtest GTest::gmock
                         GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/include)

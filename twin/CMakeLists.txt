@@ -52,3 +52,5 @@ add_library(conchrc_twin_video video_writer.cc)
 add_library(conchrc::twin_video ALIAS conchrc_twin_video)
 target_link_libraries(conchrc_twin_video
   PUBLIC conchrc::twin opencv_imgcodecs opencv_videoio)
+conchrc_precompile(conchrc_twin <mujoco/mujoco.h> <Eigen/Core> <Eigen/Geometry>
+                   <opencv2/core.hpp> <yaml-cpp/yaml.h>)

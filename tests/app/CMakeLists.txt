@@ -18,6 +18,7 @@ conchrc_add_test(app_tests
     merge_test.cc
     report_reader_fuzz_test.cc
   LIBS conchrc::report EXPAT::EXPAT
+  PRECOMPILE <CLI/CLI.hpp> <nlohmann/json.hpp> <mujoco/mujoco.h>
 )
 add_dependencies(app_tests app_batch_child)
 target_compile_definitions(app_tests PRIVATE
@@ -60,6 +61,7 @@ conchrc_add_test(video_tests
   SOURCES video_test.cc viewer_test.cc frame_sink_test.cc h264_encoder_test.cc
           codec_module_test.cc
   LIBS conchrc::video conchrc::bench_tools conchrc_h264 opencv_imgcodecs opencv_videoio
+  PRECOMPILE <opencv2/core.hpp> <nlohmann/json.hpp> <mujoco/mujoco.h>
 )
 add_dependencies(video_tests conchrc)
 target_compile_definitions(video_tests PRIVATE CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>")

@@ -12,6 +12,7 @@ conchrc_add_test(bridge_tests
     serve_ros_test.cc
     twin_messages_test.cc
   LIBS conchrc::bridge nlohmann_json::nlohmann_json
+  PRECOMPILE <nlohmann/json.hpp> <mujoco/mujoco.h> <Eigen/Core>
 )
 add_dependencies(bridge_tests conchrc)
 

@@ -21,4 +21,6 @@ conchrc_add_test(control_tests
     state_validator_test.cc
     state_watchdog_test.cc
     velocity_limits_test.cc
-  LIBS conchrc::control conchrc::twin)
+  LIBS conchrc::control conchrc::twin
+  PRECOMPILE <mujoco/mujoco.h> <Eigen/Core> <Eigen/Geometry>
+)

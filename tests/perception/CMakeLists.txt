@@ -23,6 +23,7 @@ conchrc_add_test(perception_tests
     har_evaluation_test.cc
   # conchrc::twin for the texture generators that render the inspection tests' inputs.
   LIBS conchrc::perception conchrc::twin
+  PRECOMPILE <Eigen/Core> <opencv2/core.hpp> <opencv2/imgproc.hpp>
 )
 find_package(OpenCV REQUIRED COMPONENTS imgcodecs)
 target_link_libraries(perception_tests PRIVATE opencv_imgcodecs)  # tag_view_data_test's PNGs

@@ -7,4 +7,6 @@ conchrc_add_test(scenario_tests
     run_audit_test.cc
     simulated_operator_test.cc
     scene_average_test.cc
-  LIBS conchrc::scenario)
+  LIBS conchrc::scenario
+  PRECOMPILE <nlohmann/json.hpp> <mujoco/mujoco.h> <Eigen/Core>
+)

@@ -21,4 +21,6 @@ conchrc_add_test(twin_tests
     scene_observer_test.cc
     imu_sampler_test.cc
     ../control/allocation_counter.cc
-  LIBS conchrc::twin conchrc::twin_video conchrc::perception)
+  LIBS conchrc::twin conchrc::twin_video conchrc::perception
+  PRECOMPILE <mujoco/mujoco.h> <Eigen/Core> <opencv2/core.hpp> <yaml-cpp/yaml.h>
+)
