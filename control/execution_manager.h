@@ -96,10 +96,10 @@ class ExecutionManager {
   bool PollAcknowledgement(Acknowledgement* out);
 
   // Called (inside the physics step, at each settled view of check object status) when set.
-  // It returns true when no more views are needed (the classifier is confident): the action
-  // then skips the remaining views, turns the wrist straight to the last view's angle (where
-  // a full inspection leaves it) and ends done. Without a callback every view happens
-  // (predictions run without one, so they forecast the longest inspection).
+  // True when no more views are needed (the classifier is confident): the action ends done,
+  // at once at view 0 (taken at the spread's end angle), else after the wrist turns back to
+  // view 0's angle, where every inspection ends. Without a callback only view 0 happens
+  // (predictions run without one: they forecast an inspection confident at its first view).
   using ViewCallback = std::function<bool(const InspectionView&)>;
   void SetViewCallback(ViewCallback callback) { view_callback_ = std::move(callback); }
 

@@ -13,9 +13,16 @@ namespace {
 
 // [s] an arm over a box at rest this long within box_tolerance has arrived
 constexpr double kRestBeforeRelease = 0.2;
-// a kView step's index when it only turns the wrist to the last view's angle, without a view,
-// after the views ended early
+// a kView step's index when it only turns the wrist back to view 0's angle, without a view,
+// after the views ended at another view
 constexpr int kWristBack = -1;
+// The place of view `index` among `views` angles spread evenly (0: the spread's first angle).
+int ViewSlot(int index, int views) {
+  if (views < 3) return index;
+  if (index == 0) return views - 2;
+  if (index == 1) return views - 1;
+  return views - 1 - index;
+}
 
 }  // namespace
 
@@ -60,8 +67,12 @@ void ExecutionManager::EnterStep(Agent agent, const Step& step, double t, const 
       const ServoGroup& group = arm.group();
       const int n = group.size();
       GroupVector q = group.reference();
+      // The views run from the end of the spread backwards: view 0 is at the angle where the
+      // views end (the last angle of the spread, the configuration the next actions start from,
+      // whose hand-over and box goals are known to be reached from it), so an inspection that is
+      // confident at view 0 leaves the wrist there with no turn back.
       if (step.index == kWristBack) {
-        q[n - 1] = run.view_first + (config_.inspection_views - 1) * run.view_step;
+        q[n - 1] = run.view_first + ViewSlot(0, config_.inspection_views) * run.view_step;
         arm.SetJointGoal(q);
         break;
       }
@@ -76,7 +87,7 @@ void ExecutionManager::EnterStep(Agent agent, const Step& step, double t, const 
         run.view_first = first;
         run.view_step = views > 1 ? span / (views - 1) : 0.0;
       }
-      q[n - 1] = run.view_first + step.index * run.view_step;
+      q[n - 1] = run.view_first + ViewSlot(step.index, config_.inspection_views) * run.view_step;
       arm.SetJointGoal(q);
       break;
     }
@@ -146,27 +157,30 @@ Status ExecutionManager::PollStep(Agent agent, const Step& step, double t, const
       if (step.index == kWristBack) return Status::kDone;  // no view: the wrist is back
       if (run.still_since < 0) run.still_since = t;
       if (t - run.still_since + 1e-9 < config_.inspection_settle_time) return Status::kRunning;
+      // Without a callback (a prediction) the views are not judged: the forecast is of the
+      // usual inspection, confident at its first view.
+      bool enough = true;
       if (view_callback_) {
         const ServoGroup& group = slot(agent).arm->group();
         InspectionView view;
         view.object = holding_[a].object;
         view.index = step.index;
         view.angle = data->qpos[group.qpos_address(group.size() - 1)];
-        if (view_callback_(view)) {
-          // No more views needed: the views still planned are skipped, the last of them turning
-          // the wrist straight to the last view's angle, where a full inspection leaves it (the
-          // configuration the next actions start from; left at an earlier view's angle, or
-          // turned back to where the views began, the hand-over was found out of reach).
-          int last = run.current;
-          while (last + 1 < run.count &&
-                 run.steps[static_cast<size_t>(last + 1)].kind == StepKind::kView) {
-            ++last;
-          }
-          if (last > run.current) {
-            run.steps[static_cast<size_t>(last)].index = kWristBack;
-            run.current = last - 1;
-          }
-        }
+        enough = view_callback_(view);
+      }
+      int last = run.current;
+      while (last + 1 < run.count &&
+             run.steps[static_cast<size_t>(last + 1)].kind == StepKind::kView) {
+        ++last;
+      }
+      if (step.index == 0 && (enough || last == run.current)) {
+        run.current = last;  // done at the end angle: the action ends here, no turn
+      } else if (enough || last == run.current) {
+        // No more views (a confident reading, or the last view taken): the wrist turns back
+        // to view 0's angle, where every inspection ends (left at another view's angle the
+        // hand-over was found out of reach); the last view's slot is reused for that turn.
+        run.steps[static_cast<size_t>(last)].index = kWristBack;
+        run.current = last - 1;
       }
       return Status::kDone;
     }

@@ -125,6 +125,34 @@ TEST_F(ExecutionManagerTest, AConfidentViewEndsTheInspectionWithoutTheRemainingV
             confident + (renders - 2) * twin.manager->config().inspection_settle_time);
 }
 
+// A reading confident at the first view ends the inspection there: one render, and the wrist
+// stays at that view's angle (view 0 is taken at the angle every inspection ends at, so there
+// is no turn back); the hand-over that follows is reached from there.
+TEST_F(ExecutionManagerTest, AConfidentFirstViewIsOneRenderAndNoTurnBack) {
+  Twin twin(SharedCell(0.02));
+  GraspFromTheTable(twin);
+  int renders = 0;
+  double view_angle = 0.0, view_time = 0.0;
+  twin.manager->SetViewCallback([&](const InspectionView& view) {
+    ++renders;
+    view_angle = view.angle;
+    view_time = twin.loop.time();
+    return true;  // confident at once
+  });
+  const ServoGroup& wrist = twin.manager->arm(Agent::kBaxterRight).group();
+  const int w2 = wrist.qpos_address(wrist.size() - 1);
+  ExpectDone(twin.Run(Agent::kBaxterRight, {ActionKind::kCheckStatus, Target::kInspection, 0}),
+             "right check object status, view 0");
+  EXPECT_EQ(renders, 1);
+  // done within a tick or two of the render, the wrist where the view was taken
+  EXPECT_LT(twin.loop.time() - view_time, 0.05);
+  EXPECT_NEAR(twin.loop.data()->qpos[w2], view_angle, 0.01);
+  ExpectDone(twin.Run(Agent::kBaxterRight, {ActionKind::kApproach, Target::kHandover, 0}),
+             "right to hand-over pose");
+  ExpectDone(twin.Run(Agent::kBaxterLeft, {ActionKind::kApproach, Target::kHandover, 0}),
+             "left to hand-over pose");
+}
+
 TEST_F(ExecutionManagerTest, YoubotFetchesAnObjectAndCarriesItToTheOperator) {
   Twin twin(SharedCell(0.02));
   const int k = 0;
