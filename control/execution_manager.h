@@ -97,7 +97,7 @@ class ExecutionManager {
 
   // Called (inside the physics step, at each settled view of check object status) when set.
   // True when no more views are needed (the classifier is confident): the action ends done,
-  // at once at view 0 (taken at the spread's end angle), else after the wrist turns back to
+  // at once at view 0 (near the spread's end, ViewSlot), else after the wrist turns back to
   // view 0's angle, where every inspection ends. Without a callback only view 0 happens
   // (predictions run without one: they forecast an inspection confident at its first view).
   using ViewCallback = std::function<bool(const InspectionView&)>;

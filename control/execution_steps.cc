@@ -16,7 +16,15 @@ constexpr double kRestBeforeRelease = 0.2;
 // a kView step's index when it only turns the wrist back to view 0's angle, without a view,
 // after the views ended at another view
 constexpr int kWristBack = -1;
-// The place of view `index` among `views` angles spread evenly (0: the spread's first angle).
+// The place of view `index` among `views` angles spread evenly over the wrist's range (0: the
+// spread's first angle). View 0 is one step before the spread's end, view 1 the end, then
+// backwards. Near the end the inspection leaves the wrist where a full inspection did before
+// (the views ran first to last then, and the carries after it, the hand-over and the boxes,
+// are reached from there; left at the spread's lower end, at the wrist's limit, the null-space
+// push kept the arm moving, session 10). One step before the end rather than the
+// end: with the default 6 views 60 degrees apart and 3 tags a row (120 degrees apart), the end
+// faces the camera between two tags (11 of 43 first views read, seeds 1-12) and the step before
+// it a tag (26 of 43).
 int ViewSlot(int index, int views) {
   if (views < 3) return index;
   if (index == 0) return views - 2;
@@ -67,10 +75,8 @@ void ExecutionManager::EnterStep(Agent agent, const Step& step, double t, const 
       const ServoGroup& group = arm.group();
       const int n = group.size();
       GroupVector q = group.reference();
-      // The views run from the end of the spread backwards: view 0 is at the angle where the
-      // views end (the last angle of the spread, the configuration the next actions start from,
-      // whose hand-over and box goals are known to be reached from it), so an inspection that is
-      // confident at view 0 leaves the wrist there with no turn back.
+      // Every inspection ends at view 0's angle (ViewSlot), so one confident at view 0 leaves
+      // the wrist there with no turn back; the others turn back to it after their last view.
       if (step.index == kWristBack) {
         q[n - 1] = run.view_first + ViewSlot(0, config_.inspection_views) * run.view_step;
         arm.SetJointGoal(q);

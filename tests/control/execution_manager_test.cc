@@ -126,8 +126,8 @@ TEST_F(ExecutionManagerTest, AConfidentViewEndsTheInspectionWithoutTheRemainingV
 }
 
 // A reading confident at the first view ends the inspection there: one render, and the wrist
-// stays at that view's angle (view 0 is taken at the angle every inspection ends at, so there
-// is no turn back); the hand-over that follows is reached from there.
+// stays at that view's angle (every inspection ends at view 0's angle, so there is no turn
+// back); the hand-over that follows is reached from there.
 TEST_F(ExecutionManagerTest, AConfidentFirstViewIsOneRenderAndNoTurnBack) {
   Twin twin(SharedCell(0.02));
   GraspFromTheTable(twin);

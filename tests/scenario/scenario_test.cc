@@ -98,7 +98,7 @@ int ExpectForecastsMatchTheTwin(const Outcome& outcome) {
       at_start[key(e)] = forecast[key(e)];
     } else if (e["type"] == "action_finished" && e["result"] == "done" &&
                e["agent"] != "operator" && e["action"] != "check object status") {
-      // (check object status is forecast with every view: the simulator renders nothing, so it
+      // (check object status is forecast confident at view 0: the simulator renders nothing, so it
       // cannot know at which view the inspector will be confident; the twin stops there)
       const auto it = at_start.find(key(e));
       EXPECT_NE(it, at_start.end()) << key(e) << " ran without a forecast";
