@@ -25,3 +25,7 @@ conchrc_add_fuzzer(har_trial har_trial_fuzz.cc conchrc::perception)
 conchrc_add_fuzzer(har_model har_model_fuzz.cc conchrc::perception)
 conchrc_add_fuzzer(merge merge_fuzz.cc conchrc::report)
 conchrc_add_fuzzer(graph_replay graph_replay_fuzz.cc conchrc::planning)
+# The bridge's configuration is ROS-free (bridge/bridge_config.h), but bridge/ is built only
+# with ROS, which the fuzz build is not: its one source is compiled into the target itself.
+conchrc_add_fuzzer(bridge_config bridge_config_fuzz.cc conchrc::twin)
+target_sources(fuzz_bridge_config PRIVATE "${PROJECT_SOURCE_DIR}/bridge/bridge_config.cc")

@@ -4,7 +4,7 @@
 #
 #   scripts/fuzz.sh [seconds per target] [target ...]
 #     seconds: default 60; targets: default all (text_graph yaml_graph graph_replay cell
-#     scenario har_trial har_model merge)
+#     scenario har_trial har_model merge bridge_config)
 #
 # Each target starts from its seeds in fuzz/corpus/<target> (read only) and keeps what it
 # learns in build-fuzz/corpus/<target>, so runs add up. A finding (crash, ASan/UBSan report,
@@ -18,7 +18,8 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
 shift || true
-all_targets=(text_graph yaml_graph graph_replay cell scenario har_trial har_model merge)
+all_targets=(text_graph yaml_graph graph_replay cell scenario har_trial har_model merge
+  bridge_config)
 if (($# > 0)); then targets=("$@"); else targets=("${all_targets[@]}"); fi
 build_dir="$root/build-fuzz"
 nice_level="${CONCHRC_NICE:-10}"

@@ -1,0 +1,2 @@
+limits:
+  arm_joint_velocity: .nan
