@@ -13,6 +13,7 @@ add_library(conchrc_control
   execution_grounding.cc
   execution_steps.cc
   finger_contact.cc
+  forecast_worker.cc
   gripper_controller.cc
   hardware_interface.cc
   kinematics_scratch.cc
@@ -29,5 +30,7 @@ add_library(conchrc_control
 )
 add_library(conchrc::control ALIAS conchrc_control)
 target_link_libraries(conchrc_control PUBLIC conchrc::options mujoco::mujoco Eigen3::Eigen)
+find_package(Threads REQUIRED)  # forecast_worker's thread
+target_link_libraries(conchrc_control PRIVATE Threads::Threads)
 target_compile_features(conchrc_control PUBLIC cxx_std_20)
 conchrc_precompile(conchrc_control <mujoco/mujoco.h> <Eigen/Core> <Eigen/Geometry>)

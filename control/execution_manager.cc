@@ -183,11 +183,19 @@ bool ExecutionManager::PollAcknowledgement(Acknowledgement* out) {
 }
 
 void ExecutionManager::CopyHoldingFrom(const ExecutionManager& other) {
-  holding_ = other.holding_;
-  retreat_first_ = other.retreat_first_;
-  regrasp_ = other.regrasp_;
-  side_grasp_ = other.side_grasp_;
-  repose_ = other.repose_;
+  SetHoldingState(other.holding_state());
+}
+
+ExecutionManager::HoldingState ExecutionManager::holding_state() const {
+  return {holding_, retreat_first_, regrasp_, side_grasp_, repose_};
+}
+
+void ExecutionManager::SetHoldingState(const HoldingState& state) {
+  holding_ = state.holding;
+  retreat_first_ = state.retreat_first;
+  regrasp_ = state.regrasp;
+  side_grasp_ = state.side_grasp;
+  repose_ = state.repose;
 }
 
 void ExecutionManager::Reset(const mjData& data) {

@@ -108,6 +108,21 @@ class ExecutionManager {
 
   // Copies what agents hold from `other` (a manager of the same layout): for predictions.
   void CopyHoldingFrom(const ExecutionManager& other);
+  // What CopyHoldingFrom copies, as a value (a predictor's snapshot of the twin, taken on the
+  // twin's thread and predicted from later or elsewhere: control/predictor.h's PredictionStart).
+  struct Holding {
+    int object = -1;  // index
+    int weld = -1;
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // object centre in the site frame, m
+  };
+  struct HoldingState {
+    std::array<Holding, kAgentCount> holding{};
+    // per agent: back off before the next approach, the last grasp failed, held by a side
+    // grasp, the last action failed unreachable (see the members below)
+    std::array<bool, kAgentCount> retreat_first{}, regrasp{}, side_grasp{}, repose{};
+  };
+  HoldingState holding_state() const;
+  void SetHoldingState(const HoldingState& state);
   // Forgets running actions and pending acknowledgements and restarts every controller holding
   // the configuration in `data` (kinematics current). For predictions.
   void Reset(const mjData& data);
@@ -173,11 +188,6 @@ class ExecutionManager {
     bool dropped_injected = false;
     double view_first = 0.0;  // wrist angle of view 0, rad
     double view_step = 0.0;   // between views, rad
-  };
-  struct Holding {
-    int object = -1;  // index
-    int weld = -1;
-    Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // object centre in the site frame, m
   };
   struct ArmSlot {
     ArmController* arm = nullptr;

@@ -59,6 +59,10 @@ Predictor::Predictor(const mjModel& model, const mjData& data, PredictorConfig c
       free_qpos_[static_cast<size_t>(b)] = m->jnt_qposadr[j];
     }
   }
+  // the captures' sizes, so that capturing into them does not allocate
+  for (PredictionStart* start : {&start_, &handover_}) {
+    Capture(*m, *motion_.data, *motion_.manager, motion_.manager->knowledge(), start);
+  }
 }
 
 void Predictor::MakeKinematicTier(const mjModel& model, const mjData& data, double period,
@@ -147,27 +151,53 @@ void Predictor::CopyState(const mjModel& twin_model, const mjData& twin_data) {
   CopyPhysicsState(*m, twin_data, d, /*warm_start=*/true);
 }
 
-void Predictor::CopyKinematicState(const mjModel& twin_model, const mjData& twin_data) {
+void Predictor::Capture(const mjModel& twin_model, const mjData& twin_data,
+                        const ExecutionManager& twin, const KnowledgeBase& knowledge,
+                        PredictionStart* start) const {
+  const mjModel& m = twin_model;
+  start->qpos.assign(twin_data.qpos, twin_data.qpos + m.nq);
+  start->mocap_pos.assign(twin_data.mocap_pos, twin_data.mocap_pos + 3 * m.nmocap);
+  start->mocap_quat.assign(twin_data.mocap_quat, twin_data.mocap_quat + 4 * m.nmocap);
+  start->finger_bias.resize(finger_dofs_.size());
+  start->finger_applied.resize(finger_dofs_.size());
+  start->finger_constraint.resize(finger_dofs_.size());
+  for (std::size_t i = 0; i < finger_dofs_.size(); ++i) {
+    const int dof = finger_dofs_[i];
+    start->finger_bias[i] = twin_data.qfrc_bias[dof];
+    start->finger_applied[i] = twin_data.qfrc_applied[dof];
+    start->finger_constraint[i] = twin_data.qfrc_constraint[dof];
+  }
+  // the welds (what is attached, and how) live in the model in 2.2.2
+  start->eq_data.assign(m.eq_data, m.eq_data + mjNEQDATA * m.neq);
+  start->eq_active.assign(m.eq_active, m.eq_active + m.neq);
+  start->holding = twin.holding_state();
+  if (&start->knowledge != &knowledge) start->knowledge = knowledge;
+  start->faults = FaultRates::Of(twin.config());
+}
+
+void Predictor::CopyKinematicState(const PredictionStart& start) {
   mjModel* m = k_->model.get();
   mjData* d = k_->data.get();
-  CopyWelds(twin_model, m);
+  std::copy(start.eq_data.begin(), start.eq_data.end(), m->eq_data);
+  std::copy(start.eq_active.begin(), start.eq_active.end(), m->eq_active);
   // the configuration only, at rest, on the tier's own clock from zero (time is only ever used
   // relative to the action's start; the controllers' tick clock restarts when time goes back),
   // so that a prediction depends on the state it starts from, not on earlier predictions
   d->time = 0.0;
-  mju_copy(d->qpos, twin_data.qpos, m->nq);
+  std::copy(start.qpos.begin(), start.qpos.end(), d->qpos);
   mju_zero(d->qvel, m->nv);
-  mju_copy(d->mocap_pos, twin_data.mocap_pos, 3 * m->nmocap);
-  mju_copy(d->mocap_quat, twin_data.mocap_quat, 4 * m->nmocap);
+  std::copy(start.mocap_pos.begin(), start.mocap_pos.end(), d->mocap_pos);
+  std::copy(start.mocap_quat.begin(), start.mocap_quat.end(), d->mocap_quat);
   d->ncon = 0;
   mj_kinematics(m, d);
   mj_comPos(m, d);
   // the fingers' loads (a squeeze on a held object), so that the grippers' references come out
   // where the twin's are when Reset holds the present configuration (q_ref = q + offset)
-  for (const int dof : finger_dofs_) {
-    d->qfrc_bias[dof] = twin_data.qfrc_bias[dof];
-    d->qfrc_applied[dof] = twin_data.qfrc_applied[dof];
-    d->qfrc_constraint[dof] = twin_data.qfrc_constraint[dof];
+  for (std::size_t i = 0; i < finger_dofs_.size(); ++i) {
+    const int dof = finger_dofs_[i];
+    d->qfrc_bias[dof] = start.finger_bias[i];
+    d->qfrc_applied[dof] = start.finger_applied[i];
+    d->qfrc_constraint[dof] = start.finger_constraint[i];
   }
 }
 
@@ -278,7 +308,7 @@ void Predictor::AdvanceKinematics(double dt, bool contacts) {
 }
 
 double Predictor::FaultProbability(Agent agent, const ActionRequest& request,
-                                   const ExecutionConfig& faults, const ExecutionManager& holding) {
+                                   const FaultRates& faults, const ExecutionManager& holding) {
   if (agent == Agent::kYoubotArm && request.kind == ActionKind::kGrasp) {
     return faults.youbot_grasp_failure;
   }
@@ -315,13 +345,12 @@ void Predictor::Finalise(double fault_probability, double elapsed, Prediction* p
   prediction->success_probability = success * (1.0 - fault_probability);
 }
 
-void Predictor::BeginKinematic(Tier* tier, const mjModel& from_model, const mjData& from_data,
-                               const ExecutionManager& from, const KnowledgeBase& knowledge) {
+void Predictor::BeginKinematic(Tier* tier, const PredictionStart& start) {
   k_ = tier;
-  CopyKinematicState(from_model, from_data);
+  CopyKinematicState(start);
   ExecutionManager& manager = *k_->manager;
-  if (&manager.knowledge() != &knowledge) manager.knowledge() = knowledge;
-  manager.CopyHoldingFrom(from);
+  manager.knowledge() = start.knowledge;
+  manager.SetHoldingState(start.holding);
   manager.Reset(*k_->data);
   mjData* d = k_->data.get();
   for (const int dof : finger_dofs_) {
@@ -330,7 +359,7 @@ void Predictor::BeginKinematic(Tier* tier, const mjModel& from_model, const mjDa
 }
 
 Prediction Predictor::RunKinematic(Agent agent, const ActionRequest& request,
-                                   const ExecutionConfig& faults) {
+                                   const FaultRates& faults) {
   Prediction prediction;
   ExecutionManager& manager = *k_->manager;
   const double fault_probability = FaultProbability(agent, request, faults, manager);
@@ -345,6 +374,7 @@ Prediction Predictor::RunKinematic(Agent agent, const ActionRequest& request,
   const double start = d->time;
   const auto ticks = static_cast<long long>(std::ceil(config_.horizon / dt));
   for (long long i = 0; i < ticks; ++i) {
+    if (cancel_ && cancel_->load(std::memory_order_relaxed)) break;
     k_->controllers->UpdateIfDue(*m, d);
     ++prediction.steps;
     if (TakeAcknowledgement(&manager, agent, &prediction)) break;
@@ -364,30 +394,38 @@ Predictor::Tier* Predictor::KinematicTierFor(const ActionRequest& request) {
 Prediction Predictor::Predict(const mjModel& twin_model, const mjData& twin_data,
                               const ExecutionManager& twin, Agent agent,
                               const ActionRequest& request, const KnowledgeBase* knowledge) {
-  BeginKinematic(KinematicTierFor(request), twin_model, twin_data, twin,
-                 knowledge ? *knowledge : twin.knowledge());
-  return RunKinematic(agent, request, twin.config());
+  Capture(twin_model, twin_data, twin, knowledge ? *knowledge : twin.knowledge(), &start_);
+  BeginKinematic(KinematicTierFor(request), start_);
+  return RunKinematic(agent, request, start_.faults);
 }
 
 std::size_t Predictor::PredictSequence(const mjModel& twin_model, const mjData& twin_data,
                                        const ExecutionManager& twin,
                                        std::span<const PlannedAction> actions,
                                        std::span<Prediction> out, const KnowledgeBase* knowledge) {
+  Capture(twin_model, twin_data, twin, knowledge ? *knowledge : twin.knowledge(), &start_);
+  return PredictSequence(start_, actions, out);
+}
+
+std::size_t Predictor::PredictSequence(const PredictionStart& start,
+                                       std::span<const PlannedAction> actions,
+                                       std::span<Prediction> out) {
   const std::size_t count = std::min(actions.size(), out.size());
   Tier* previous = nullptr;
   for (std::size_t i = 0; i < count; ++i) {
     const PlannedAction& action = actions[i];
     Tier* tier = KinematicTierFor(action.request);
     if (previous == nullptr) {
-      BeginKinematic(tier, twin_model, twin_data, twin, knowledge ? *knowledge : twin.knowledge());
+      BeginKinematic(tier, start);
     } else if (tier != previous) {
       // the other tier takes over the predicted world: configuration, welds, what is held
-      BeginKinematic(tier, *previous->model, *previous->data, *previous->manager,
-                     previous->manager->knowledge());
+      Capture(*previous->model, *previous->data, *previous->manager, previous->manager->knowledge(),
+              &handover_);
+      BeginKinematic(tier, handover_);
     }
     // (same tier: the manager goes on from where its last action left it, as the twin's does;
     // restarting its controllers there shortened a youBot approach after a drive by a third)
-    out[i] = RunKinematic(action.agent, action.request, twin.config());
+    out[i] = RunKinematic(action.agent, action.request, start.faults);
     previous = tier;
     if (!out[i].accepted || out[i].result != ActionResult::kDone) return i + 1;
   }
@@ -406,7 +444,8 @@ Prediction Predictor::Simulate(const mjModel& twin_model, const mjData& twin_dat
   ExecutionManager& manager = *exact_.manager;
   manager.knowledge() = twin.knowledge();
   manager.CopyHoldingFrom(twin);
-  const double fault_probability = FaultProbability(agent, request, twin.config(), twin);
+  const double fault_probability =
+      FaultProbability(agent, request, FaultRates::Of(twin.config()), twin);
   manager.Reset(*exact_.data);
   const mjModel* m = exact_.model.get();
   mjData* d = exact_.data.get();

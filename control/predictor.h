@@ -41,6 +41,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <atomic>
 #include <memory>
 #include <random>
 #include <span>
@@ -48,6 +49,7 @@
 
 #include "control/controller_manager.h"
 #include "control/execution_manager.h"
+#include "control/knowledge.h"
 #include "control/mujoco_ptr.h"
 
 namespace conchrc::control {
@@ -84,6 +86,33 @@ struct PlannedAction {
   ActionRequest request;
 };
 
+// The configured fault probabilities a prediction reports beside its deterministic outcome
+// (ExecutionConfig's).
+struct FaultRates {
+  double youbot_grasp_failure = 0.0;
+  double youbot_drop = 0.0;
+  double baxter_grasp_failure = 0.0;
+  static FaultRates Of(const ExecutionConfig& config) {
+    return {config.youbot_grasp_failure, config.youbot_drop, config.baxter_grasp_failure};
+  }
+};
+
+// What a kinematic prediction starts from, copied out of the twin by Predictor::Capture: the
+// configuration, the motion-capture poses, the fingers' loads, the welds (what is attached, and
+// how), what the agents hold, the knowledge the actions are grounded in and the fault rates.
+// A prediction from it reads nothing of the twin, so it may run later or on another thread
+// (control/forecast_worker.h) while the twin steps on. Sizes are the twin model's.
+struct PredictionStart {
+  std::vector<mjtNum> qpos, mocap_pos, mocap_quat;
+  // per finger dof of the predictor (its finger_dofs_ order): bias, applied, constraint force
+  std::vector<mjtNum> finger_bias, finger_applied, finger_constraint;
+  std::vector<mjtNum> eq_data;
+  std::vector<mjtByte> eq_active;
+  ExecutionManager::HoldingState holding;
+  KnowledgeBase knowledge;
+  FaultRates faults;
+};
+
 class Predictor {
  public:
   // Copies `model` (the twin's: same layout) twice and makes each tier's data and controllers.
@@ -115,10 +144,25 @@ class Predictor {
                               const ExecutionManager& twin, std::span<const PlannedAction> actions,
                               std::span<Prediction> out, const KnowledgeBase* knowledge = nullptr);
 
+  // Copies what a kinematic prediction reads of the twin (`twin_model`'s welds, `twin_data`'s
+  // qpos, mocap poses and finger loads, what `twin` holds and its fault rates) and `knowledge`
+  // into `start`. Reads only the predictor's layout, never its tiers: it may run on the twin's
+  // thread while another thread predicts. Does not allocate once `start` has the sizes.
+  void Capture(const mjModel& twin_model, const mjData& twin_data, const ExecutionManager& twin,
+               const KnowledgeBase& knowledge, PredictionStart* start) const;
+  // PredictSequence from a captured start: the same prediction as from the twin it was captured
+  // from, at the moment of the capture. Does not allocate.
+  std::size_t PredictSequence(const PredictionStart& start, std::span<const PlannedAction> actions,
+                              std::span<Prediction> out);
+
   // Full closed-loop prediction, same arguments (see the file comment). The first call copies
   // the model once more (allocates).
   Prediction Simulate(const mjModel& twin_model, const mjData& twin_data,
                       const ExecutionManager& twin, Agent agent, const ActionRequest& request);
+
+  // A kinematic prediction under way ends at its next tick, unfinished, once `*cancel` is true
+  // (a worker thread told to stop: control/forecast_worker.h); null: never.
+  void SetCancel(const std::atomic<bool>* cancel) { cancel_ = cancel; }
 
   // The fast tier's model copy (the same layout as the twin's).
   const mjModel& model() const { return *motion_.model; }
@@ -149,27 +193,27 @@ class Predictor {
   void MakeKinematicTier(const mjModel& model, const mjData& data, double period, Tier* tier);
   static void CopyWelds(const mjModel& twin_model, mjModel* m);
   void CopyState(const mjModel& twin_model, const mjData& twin_data);
-  void CopyKinematicState(const mjModel& twin_model, const mjData& twin_data);
+  void CopyKinematicState(const PredictionStart& start);
   // The kinematic plant: joints to their servo references, held objects with their holders.
   void AdvanceKinematics(double dt, bool contacts);
   void AdvanceFingers(const PlantGroup& plant, double dt, bool contacts);
   bool FingerBlocked(const PlantGroup& plant, int finger) const;
   // The configured fault probability of the action given what `holding` holds at its start.
   static double FaultProbability(Agent agent, const ActionRequest& request,
-                                 const ExecutionConfig& faults, const ExecutionManager& holding);
+                                 const FaultRates& faults, const ExecutionManager& holding);
   static bool TakeAcknowledgement(ExecutionManager* manager, Agent agent, Prediction* prediction);
   static void Finalise(double fault_probability, double elapsed, Prediction* prediction);
   // The kinematic tier for the request, made the present one (k_) by BeginKinematic, which
-  // copies the world of `from_*` (the twin, or the other tier) into it.
+  // copies the world of `start` (captured from the twin, or from the other tier) into it.
   Tier* KinematicTierFor(const ActionRequest& request);
-  void BeginKinematic(Tier* tier, const mjModel& from_model, const mjData& from_data,
-                      const ExecutionManager& from, const KnowledgeBase& knowledge);
+  void BeginKinematic(Tier* tier, const PredictionStart& start);
   // Runs `request` in the present kinematic tier from its present state until acknowledged or
   // the horizon; `faults` gives the fault probabilities.
-  Prediction RunKinematic(Agent agent, const ActionRequest& request, const ExecutionConfig& faults);
+  Prediction RunKinematic(Agent agent, const ActionRequest& request, const FaultRates& faults);
 
   PredictorConfig config_;
   std::mt19937_64 random_{0};
+  const std::atomic<bool>* cancel_ = nullptr;
   std::shared_ptr<KinematicsScratch> scratch_;  // the tiers' inverse kinematics
   Tier exact_;
   Tier motion_;                 // kinematic, kinematic_period
@@ -177,6 +221,9 @@ class Predictor {
   Tier* k_ = &motion_;          // the kinematic tier of the present prediction
   std::vector<int> free_qpos_;  // per body: qpos address of its free joint, or -1
   std::vector<int> finger_dofs_;
+  // Predict's and PredictSequence's capture of the twin, and a sequence's hand-over between the
+  // tiers (sized at construction: capturing into them does not allocate)
+  PredictionStart start_, handover_;
   double servo_step_ = 0.002;  // the twin's physics timestep: the finger servos' substep, s
 };
 

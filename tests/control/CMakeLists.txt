@@ -9,6 +9,7 @@ conchrc_add_test(control_tests
     controller_manager_test.cc
     divergence_monitor_test.cc
     execution_manager_test.cc
+    forecast_worker_test.cc
     robot_action_test.cc
     gripper_controller_test.cc
     hardware_interface_test.cc
