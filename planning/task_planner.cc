@@ -125,6 +125,16 @@ bool TaskPlanner::MayStart(GraphId instance) const {
   return true;
 }
 
+bool TaskPlanner::Deferred(GraphId instance, bool started) const {
+  if (!deferred_) return false;
+  if (started) return deferred_(instance);
+  const std::string& name = group(instance);
+  for (const GraphId other : engine_->model().concurrent()) {
+    if (deferred_(other) && group(other) == name && !Started(other)) return true;
+  }
+  return false;
+}
+
 std::vector<Assignment> TaskPlanner::Assign() {
   MeetReachedNodes();
   if (before_allocation_ && before_allocation_()) engine_->RefreshCosts();
@@ -160,6 +170,7 @@ std::vector<Assignment> TaskPlanner::Assign() {
 
   std::vector<std::string> groups_starting;
   for (const Candidate& candidate : candidates) {
+    if (Deferred(candidate.instance, candidate.started)) continue;
     if (!candidate.started) {
       const std::string& name = group(candidate.instance);
       // One new instance per group per tick, and none while another still needs the robots.

@@ -66,6 +66,13 @@ class TaskPlanner {
   // to update the cost hook's answers from the settled state (the simulator's predictions).
   // Returns true when they changed; the engine's costs are then recomputed.
   void SetBeforeAllocation(std::function<bool()> update) { before_allocation_ = std::move(update); }
+  // Top-level instances whose assignments must wait (e.g. for a forecast of them that is still
+  // running), asked by Assign after the before-allocation hook: a deferred started instance is
+  // assigned nothing, and while an unstarted instance of a group is deferred no unstarted
+  // instance of that group starts (they are ranked against each other).
+  void SetDeferred(std::function<bool(GraphId instance)> deferred) {
+    deferred_ = std::move(deferred);
+  }
 
   // The agent finished the action: reports it to the engine and frees the agent.
   EventResult Done(const Assignment& assignment);
@@ -97,11 +104,13 @@ class TaskPlanner {
  private:
   bool NeedsRobot(GraphId graph) const;
   void MeetReachedNodes();
+  bool Deferred(GraphId instance, bool started) const;
 
   Engine* engine_;
   TaskPlannerOptions options_;
   ActionCostFn base_cost_;
   std::function<bool()> before_allocation_;
+  std::function<bool(GraphId)> deferred_;
   std::vector<Assignment> in_flight_;
   std::map<std::pair<ActionId, AgentId>, int> failures_;
   std::vector<bool> blocked_;         // per action

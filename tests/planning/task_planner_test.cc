@@ -162,5 +162,60 @@ TEST(TaskPlannerTest, CostsUpdatedBeforeAllocationChooseTheNextObject) {
   }
 }
 
+// Assignments that wait for a forecast still running (the bridge's background forecasts): a
+// deferred unstarted instance holds its whole group's start, a deferred started one gets
+// nothing; once no longer deferred they are assigned as they would have been.
+TEST(TaskPlannerTest, DeferredInstancesWaitAndHoldTheirGroupsStart) {
+  Engine engine(Inspection(3));
+  const Model& model = engine.model();
+  std::map<ActionId, double> predicted;
+  for (ActionId action = 0; action < static_cast<ActionId>(model.actions().size()); ++action) {
+    if (model.action(action).name != "move to object") continue;
+    const int object = model.graph(model.arc(model.action(action).arc).graph).object;
+    predicted[action] = object == 3 ? 5.0 : 50.0;
+  }
+  TaskPlanner planner(&engine, {},
+                      [&](const Model&, ActionId action, AgentId) -> std::optional<double> {
+                        const auto it = predicted.find(action);
+                        if (it == predicted.end()) return std::nullopt;
+                        return it->second;
+                      });
+  GraphId youbot3 = kNone;
+  for (const GraphId g : model.concurrent()) {
+    if (planner.group(g) == "youbot" && model.graph(g).object == 3) youbot3 = g;
+  }
+  ASSERT_NE(youbot3, kNone);
+  bool defer = true;
+  planner.SetDeferred([&](GraphId instance) { return defer && instance == youbot3; });
+  const auto youbot_assigned = [&](const std::vector<Assignment>& assigned) {
+    return std::count_if(assigned.begin(), assigned.end(), [&](const Assignment& a) {
+      return planner.group(planner.TopInstance(a.graph)) == "youbot";
+    });
+  };
+  // object 3's instance is deferred: no youBot instance starts, not even another object's
+  EXPECT_EQ(youbot_assigned(planner.Assign()), 0);
+  EXPECT_FALSE(planner.Started(youbot3));
+  defer = false;
+  const std::vector<Assignment> first = planner.Assign();
+  ASSERT_EQ(youbot_assigned(first), 1);
+  const auto fetch = std::find_if(first.begin(), first.end(), [&](const Assignment& a) {
+    return model.action(a.action).name == "move to object";
+  });
+  ASSERT_NE(fetch, first.end());
+  EXPECT_EQ(fetch->object, 3);
+  // started and deferred: its next action waits
+  ASSERT_TRUE(planner.Done(*fetch).ok());
+  defer = true;
+  EXPECT_EQ(youbot_assigned(planner.Assign()), 0);
+  defer = false;
+  const std::vector<Assignment> next = planner.Assign();
+  ASSERT_EQ(youbot_assigned(next), 1);
+  for (const Assignment& a : next) {
+    if (planner.group(planner.TopInstance(a.graph)) == "youbot") {
+      EXPECT_EQ(a.object, 3);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace conchrc::planning
