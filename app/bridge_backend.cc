@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <utility>
@@ -97,11 +98,19 @@ LoopStatus BridgeLoop::Step() {
       return LoopStatus::kFailed;
     }
   }
-  // Held up longer than the watchdog age (a forecast, a view): the messages in flight are as
-  // old as the hold-up; the robots' newest states arrive within a few periods of wall time.
-  if (now - data_->time > config_.watchdog_age) {
+  const double gap = now - data_->time;
+  ++gaps_[static_cast<std::size_t>(
+      std::lower_bound(kCycleGapBounds.begin(), kCycleGapBounds.end(), gap) -
+      kCycleGapBounds.begin())];
+  longest_gap_ = std::max(longest_gap_, gap);
+  if (gap > longest_.back().first) {
+    longest_.back() = {gap, now};
+    std::sort(longest_.begin(), longest_.end(), std::greater<>());
+  }
+  // Held up longer than the watchdog age (a view): the messages in flight are as old as the
+  // hold-up; the robots' newest states arrive within a few periods of wall time.
+  if (gap > config_.watchdog_age) {
     ++late_cycles_;
-    longest_gap_ = std::max(longest_gap_, now - data_->time);
     const long long before = hardware_->counts().joint_states;
     const auto until = WallClock::now() + std::chrono::duration<double>(options_.catch_up);
     while (hardware_->counts().joint_states < before + 4 && WallClock::now() < until) {
@@ -157,6 +166,10 @@ void BridgeLoop::ReportEvents() {
 
 nlohmann::json BridgeLoop::Summary() const {
   const bridge::RosHardwareCounts& c = hardware_->counts();
+  nlohmann::json longest = nlohmann::json::array();  // [gap, at] (s, run time)
+  for (const auto& [gap, at] : longest_) {
+    if (gap > 0.0) longest.push_back({std::round(gap * 1e6) / 1e6, std::round(at * 1e6) / 1e6});
+  }
   return {{"backend", "ros"},
           {"dry_run", options_.dry_run},
           {"cycles", steps_},
@@ -171,7 +184,10 @@ nlohmann::json BridgeLoop::Summary() const {
           {"divergences", divergences_},
           {"clock_restarts", clock_restarts_},
           {"late_cycles", late_cycles_},
-          {"longest_gap", std::round(longest_gap_ * 1e6) / 1e6}};
+          {"longest_gap", std::round(longest_gap_ * 1e6) / 1e6},
+          {"forecasts_in_background", options_.forecasts_in_background},
+          {"cycle_gaps", {{"upper", kCycleGapBounds}, {"cycles", gaps_}}},
+          {"longest_gaps", longest}};
 }
 
 void BridgeLoop::SpinFor(double seconds) {
@@ -189,7 +205,12 @@ void BridgeLoop::StopRobots() {
   mirror_->Write(*model_, data_.get(), stop);
 }
 
-BridgeCamera::BridgeCamera(BridgeLoop& loop, double wait) : loop_(loop), wait_(wait) {}
+BridgeCamera::BridgeCamera(BridgeLoop& loop, int width, int height, double wait)
+    : loop_(loop),
+      wait_(wait),
+      context_(std::make_unique<twin::EglContext>()),
+      renderer_(std::make_unique<twin::OffscreenRenderer>(*context_, loop.cell().render_model(),
+                                                          width, height)) {}
 
 BridgeCamera::~BridgeCamera() = default;
 
@@ -238,13 +259,7 @@ twin::Frame BridgeCamera::View(const std::string& camera, int width, int height)
     frame.bgr = image.clone();
   }
   // the depth of the same camera in the mirror (the measured arm, the tracked object)
-  if (!renderer_) {
-    context_ = std::make_unique<twin::EglContext>();
-    renderer_ = std::make_unique<twin::OffscreenRenderer>(*context_, loop_.cell().render_model(),
-                                                          width, height);
-  } else if (!context_->IsCurrent()) {
-    context_->MakeCurrent();
-  }
+  if (!context_->IsCurrent()) context_->MakeCurrent();
   frame.depth = renderer_->Render(loop_.data(), camera, width, height, /*with_depth=*/true).depth;
   return frame;
 }

@@ -22,9 +22,11 @@
 
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <chrono>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "app/scenario/scenario_loop.h"
 #include "bridge/bridge_config.h"
@@ -49,7 +51,15 @@ struct BridgeLoopOptions {
   // s wall: after a cycle held up longer than the watchdog age, how long the loop waits for the
   // robots' newest states before the cycle (the watchdog would stop the robots otherwise)
   double catch_up = 0.1;
+  // the simulator's forecasts on a worker thread while the loop goes on commanding (false: on
+  // the loop's thread, which they hold up; for comparison)
+  bool forecasts_in_background = true;
 };
+
+// The run clock's gaps between cycles [s] (one control period when the loop keeps up): a
+// histogram over kCycleGapBounds, the last bin open.
+inline constexpr std::array<double, 10> kCycleGapBounds = {0.0125, 0.015, 0.02, 0.05, 0.1,
+                                                           0.2,    0.5,   1.0,  2.0,  5.0};
 
 class BridgeLoop final : public ScenarioLoop {
  public:
@@ -76,8 +86,10 @@ class BridgeLoop final : public ScenarioLoop {
   // `divergence` events (a joint's measurement off the twin's one-period prediction for longer
   // than divergence_time, and back), and `watchdog` events (its state changes).
   void AttachEvents(EventFn event) override { event_ = std::move(event); }
-  // Frames, messages published and rejected, watchdog trips, clock restarts.
+  // Frames, messages published and rejected, watchdog trips, clock restarts, the cycles held
+  // up and the histogram of the gaps between cycles.
   nlohmann::json Summary() const override;
+  bool forecasts_in_background() const override { return options_.forecasts_in_background; }
 
   // Handles messages for `seconds` of wall time between cycles (stamps checked against the
   // run clock as it goes on).
@@ -122,13 +134,18 @@ class BridgeLoop final : public ScenarioLoop {
   int divergences_ = 0;
   long long late_cycles_ = 0;  // cycles held up longer than the watchdog age
   double longest_gap_ = 0.0;   // s on the run clock between two cycles
+  std::array<long long, kCycleGapBounds.size() + 1> gaps_{};  // cycles per gap bin
+  // the longest gaps: (gap, the run time of the cycle after it), longest first
+  std::array<std::pair<double, double>, 5> longest_{};
 };
 
 // The head camera over ROS (see the file comment). Keeps references to `loop`.
 class BridgeCamera final : public CameraSource {
  public:
-  // `wait`: seconds of wall time a view waits for an image stamped at or after it.
-  BridgeCamera(BridgeLoop& loop, double wait = 5.0);
+  // `wait`: seconds of wall time a view waits for an image stamped at or after it. Makes the
+  // render context for the views' depth now (at width x height), so that the first view does
+  // not hold the loop up for it.
+  BridgeCamera(BridgeLoop& loop, int width, int height, double wait = 5.0);
   ~BridgeCamera() override;
   // Subscribes the image topic (the robots' side renders only while someone subscribes);
   // View opens it, Close (after an inspection) unsubscribes.

@@ -35,12 +35,13 @@ struct BridgeOptions {
   double wait_for_master = 10.0;  // s wall
   std::string topic_prefix = "/conchrc";
   std::string record_bag;  // empty: no bag
+  bool forecasts_inline = false;
 };
 
 // The planners' state for people watching with ROS tools (std_msgs/String JSON): every event
 // of the run on <prefix>/events as it is logged, and on <prefix>/state (latched) the present
 // suggestion, each agent's action, the graph arcs solved so far and whether the robots are held.
-// Closes the camera's subscription when an inspection ends.
+// Opens the camera's subscription when an inspection is suggested, closes it when it ends.
 class PlannerStatePublisher final : public RunObserver {
  public:
   PlannerStatePublisher(bridge::RosNode& node, const std::string& prefix, BridgeCamera& camera)
@@ -60,6 +61,8 @@ class PlannerStatePublisher final : public RunObserver {
     bool changed = true;
     if (type == "suggestion") {
       state_json_["suggestion"] = event;
+      // an inspection: the images are coming by its first settled view
+      if (event.value("action", "") == "check object status") camera_.Open();
     } else if (type == "action_started") {
       state_json_["agents"][event.value("agent", "")] = {{"action", event.value("action", "")},
                                                          {"graph", event.value("graph", "")},
@@ -137,10 +140,11 @@ void RunBridge(const BridgeOptions& options) {
         const twin::CellConfig cell_config = CellForSeed(base_cell, options.scenario.cell, seed);
         const twin::Cell cell = twin::Cell::Build(cell_config);
         RequireCamera(cell, scenario.inspection_camera, config.source + ": baxter.camera");
-        BridgeLoop loop(
-            cell, config, node,
-            {.dry_run = options.dry_run, .confirm_topic = options.topic_prefix + "/confirm"});
-        BridgeCamera camera(loop);
+        BridgeLoop loop(cell, config, node,
+                        {.dry_run = options.dry_run,
+                         .confirm_topic = options.topic_prefix + "/confirm",
+                         .forecasts_in_background = !options.forecasts_inline});
+        BridgeCamera camera(loop, scenario.view_width, scenario.view_height);
         BridgeOperatorOptions operator_options;
         operator_options.instruction_topic = options.topic_prefix + "/operator/instruction";
         operator_options.done_topic = options.topic_prefix + "/operator/done";
@@ -200,6 +204,9 @@ void RegisterBridgeCommand(CLI::App& app, std::vector<std::string> arguments) {
   command->add_option("--record-bag", options->record_bag,
                       "also write every message the bridge reads and writes to this ROS bag "
                       "(format 2.0, stamped with wall time; FILE.partial until the run ends)");
+  command->add_flag("--forecasts-inline", options->forecasts_inline,
+                    "run the simulator's forecasts on the control loop's thread, holding its "
+                    "cycles up (as before they ran on a worker; for comparison)");
   command->footer(
       "Exit codes: 0 the run completed; 1 internal error or no ROS master; 2 bad input (a file, "
       "a key, a flag); 3 the run stalled or lost the master (summary.json says why); 130 / 143 "

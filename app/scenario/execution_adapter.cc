@@ -1,15 +1,19 @@
 #include "app/scenario/execution_adapter.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <deque>
 #include <map>
 #include <memory>
+#include <span>
 #include <string>
+#include <utility>
 
 #include "app/report/event_log.h"
 #include "control/execution_manager.h"
+#include "control/forecast_worker.h"
 #include "control/knowledge.h"
 #include "control/predictor.h"
 #include "perception/scene_perception.h"
@@ -255,34 +259,55 @@ class ExecutionAgents : public RobotAgents {
     prediction.control_period = config.control_period;
     prediction.gravity_compensated_dofs = loop.cell().gravity_compensated_dofs();
     prediction.execution = execution;
-    // the tiers never render (their copies of the cell's model keep its 8x8 texture stand-ins)
-    // and run their inverse kinematics on the twin's arms' scratch, between the twin's ticks
-    predictor_ = std::make_unique<control::Predictor>(loop.cell().model(), *loop.data(), prediction,
-                                                      manager_->kinematics_scratch());
+    // the tiers never render (their copies of the cell's model keep its 8x8 texture stand-ins).
+    // On the loop's thread they run their inverse kinematics on the twin's arms' scratch,
+    // between the twin's ticks; a worker's predictor has all of its own.
+    if (loop.forecasts_in_background()) {
+      worker_ =
+          std::make_unique<control::ForecastWorker>(loop.cell().model(), *loop.data(), prediction);
+    } else {
+      predictor_ = std::make_unique<control::Predictor>(loop.cell().model(), *loop.data(),
+                                                        prediction, manager_->kinematics_scratch());
+    }
   }
 
-  std::vector<RobotForecast> Forecast(const std::vector<RobotTask>& plan) override {
-    std::vector<RobotForecast> forecasts;
-    planned_.clear();
-    for (const RobotTask& task : plan) planned_.push_back({task.agent, task.request});
-    predicted_.resize(planned_.size());
+  bool StartForecasts(const std::vector<std::vector<RobotTask>>& plans) override {
+    if (ready_ || (worker_ && worker_->pending())) return false;
+    std::vector<std::vector<control::PlannedAction>> planned(plans.size());
+    for (std::size_t i = 0; i < plans.size(); ++i) {
+      for (const RobotTask& task : plans[i]) planned[i].push_back({task.agent, task.request});
+    }
     // grounded in what scene perception says now, as the tasks would be when started
     forecast_knowledge_ = manager_->knowledge();
     scene_.WriteObservations(&forecast_knowledge_);
     if (hand_site_ >= 0) {
       forecast_knowledge_.operator_hand = Eigen::Vector3d(loop_.data()->site_xpos + 3 * hand_site_);
     }
-    const std::size_t count = predictor_->PredictSequence(
-        loop_.model(), *loop_.data(), *manager_, planned_, predicted_, &forecast_knowledge_);
-    for (std::size_t i = 0; i < count; ++i) {
-      const control::Prediction& p = predicted_[i];
-      RobotForecast forecast;
-      forecast.accepted = p.accepted;
-      forecast.done = p.result == control::ActionResult::kDone;
-      forecast.reason = p.reason;
-      forecast.duration = p.duration;
-      forecast.success_probability = p.success_probability;
-      forecasts.push_back(std::move(forecast));
+    if (worker_) {
+      return worker_->Submit(loop_.model(), *loop_.data(), *manager_, forecast_knowledge_,
+                             std::move(planned));
+    }
+    ready_.emplace();
+    for (const std::vector<control::PlannedAction>& plan : planned) {
+      const auto start = std::chrono::steady_clock::now();
+      predicted_.resize(plan.size());
+      const std::size_t count = predictor_->PredictSequence(loop_.model(), *loop_.data(), *manager_,
+                                                            plan, predicted_, &forecast_knowledge_);
+      PlanForecasts& forecasts = ready_->emplace_back(ToForecasts({predicted_.data(), count}));
+      forecasts.seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    return true;
+  }
+
+  std::optional<std::vector<PlanForecasts>> TakeForecasts() override {
+    if (!worker_) return std::exchange(ready_, std::nullopt);
+    std::optional<std::vector<control::PlanForecast>> done = worker_->Take();
+    if (!done) return std::nullopt;
+    std::vector<PlanForecasts> forecasts;
+    for (const control::PlanForecast& plan : *done) {
+      forecasts.push_back(ToForecasts(plan.predictions));
+      forecasts.back().seconds = plan.seconds;
     }
     return forecasts;
   }
@@ -350,6 +375,20 @@ class ExecutionAgents : public RobotAgents {
     double waited = 0.0;  // s waited for the scene before the manager started it
   };
 
+  static PlanForecasts ToForecasts(std::span<const control::Prediction> predictions) {
+    PlanForecasts forecasts;
+    for (const control::Prediction& p : predictions) {
+      RobotForecast forecast;
+      forecast.accepted = p.accepted;
+      forecast.done = p.result == control::ActionResult::kDone;
+      forecast.reason = p.reason;
+      forecast.duration = p.duration;
+      forecast.success_probability = p.success_probability;
+      forecasts.forecasts.push_back(forecast);
+    }
+    return forecasts;
+  }
+
   // Grounds `request` in the scene's latest observations and starts it.
   bool StartNow(int id, control::Agent agent, const control::ActionRequest& request, double waited,
                 std::string* reason) {
@@ -395,9 +434,10 @@ class ExecutionAgents : public RobotAgents {
   ScenarioLoop& loop_;
   SceneFeed& scene_;
   std::unique_ptr<control::ExecutionManager> manager_;
-  std::unique_ptr<control::Predictor> predictor_;
-  std::vector<control::PlannedAction> planned_;  // Forecast's scratch
-  std::vector<control::Prediction> predicted_;
+  std::unique_ptr<control::Predictor> predictor_;    // forecasts on the loop's thread, or
+  std::unique_ptr<control::ForecastWorker> worker_;  // on a worker's
+  std::vector<control::Prediction> predicted_;       // the loop's predictor's scratch
+  std::optional<std::vector<PlanForecasts>> ready_;  // its forecasts, until taken
   control::KnowledgeBase forecast_knowledge_;
   ViewCallback callback_;
   std::map<int, Running> running_;  // agent -> the manager's running action

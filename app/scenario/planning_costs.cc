@@ -1,5 +1,6 @@
 #include "app/scenario/planning_costs.h"
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,9 +17,10 @@ PlanningCosts::PlanningCosts(const planning::Model& model, const ActionTable& ta
                              report::RunRecorder& recorder, EventFn events)
     : model_(model),
       table_(table),
+      robots_(robots),
       recorder_(recorder),
       events_(std::move(events)),
-      predicted_(robots, &table, failure_penalty) {}
+      predicted_(&table, failure_penalty) {}
 
 std::optional<double> PlanningCosts::Cost(planning::ActionId action,
                                           planning::AgentId agent) const {
@@ -35,12 +37,45 @@ bool PlanningCosts::BeforeAllocation(bool hands_full, const planning::Engine& en
                                      const planning::TaskPlanner& planner) {
   const bool hands_changed = hands_full != hands_full_;
   hands_full_ = hands_full;
-  if (!forecast_due_) return hands_changed;
+  bool changed = hands_changed;
+  if (pending_) {
+    const std::optional<std::vector<PlanForecasts>> done = robots_->TakeForecasts();
+    if (!done) return changed;
+    pending_ = false;
+    changed = Finish(*done, /*inline_done=*/false) || changed;
+  }
+  if (!forecast_due_) return changed;
   forecast_due_ = false;
+  request_ = predicted_.Prepare(engine, planner);
+  if (request_.plans.empty() || !robots_->StartForecasts(request_.plans)) return changed;
+  if (const std::optional<std::vector<PlanForecasts>> done = robots_->TakeForecasts()) {
+    return Finish(*done, /*inline_done=*/true) || changed;
+  }
+  pending_ = true;
+  json graphs = json::array();
+  for (const planning::GraphId instance : request_.instances) {
+    graphs.push_back(model_.graph(instance).name);
+  }
+  events_("forecast_started", {{"graphs", std::move(graphs)}});
+  return changed;
+}
+
+bool PlanningCosts::deferred(planning::GraphId instance) const {
+  return pending_ && std::find(request_.instances.begin(), request_.instances.end(), instance) !=
+                         request_.instances.end();
+}
+
+bool PlanningCosts::Finish(const std::vector<PlanForecasts>& done, bool inline_done) {
   std::vector<InstanceForecast> forecasts;
-  const bool changed = predicted_.Update(engine, planner, &forecasts) || hands_changed;
+  const bool changed = predicted_.Apply(request_, done, &forecasts);
+  if (!inline_done) {
+    double wall = 0.0;
+    for (const InstanceForecast& f : forecasts) wall += f.seconds;
+    events_("forecast_finished", {{"wall", Round6(wall)}});
+  }
   for (const InstanceForecast& f : forecasts) {
     simulator_seconds_ += f.seconds;
+    if (inline_done) inline_seconds_ += f.seconds;
     // each forecast action's share counts for its robot's side (a sequential instance has
     // both robots' actions)
     for (const InstanceForecast::Entry& e : f.entries) {

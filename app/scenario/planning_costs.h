@@ -37,24 +37,42 @@ class PlanningCosts {
 
   // The TaskPlanner's before-allocation hook, with whether the operator's hands are full now:
   // new forecasts when the state changed; returns true when a cost changed.
+  //
+  // Forecasts that run in the background (RobotAgents::StartForecasts over real robots) are
+  // pending until a later call finds them done: meanwhile the instances they forecast are
+  // deferred (TaskPlanner::SetDeferred), a `forecast_started` event names them, and when they
+  // are done a `forecast_finished` event (with the worker's wall time) comes before their
+  // `prediction` events. A state change while they run forecasts again once they are done.
+  // Over the twin every forecast is done at once: no deferral, no such events.
   bool BeforeAllocation(bool hands_full, const planning::Engine& engine,
                         const planning::TaskPlanner& planner);
 
   // The state changed (an action finished, a choice was resolved): forecast again.
   void StateChanged() { forecast_due_ = true; }
 
-  // Wall-clock time of the forecasts so far [s] (they run inside TaskPlanner::Assign).
+  // Whether `instance`'s assignments wait for a pending forecast of it.
+  bool deferred(planning::GraphId instance) const;
+
+  // Wall-clock time of the forecasts so far [s], and of the part of it spent on the caller's
+  // thread (inside TaskPlanner::Assign: all of it over the twin, none in the background).
   double simulator_seconds() const { return simulator_seconds_; }
+  double inline_seconds() const { return inline_seconds_; }
 
  private:
+  // The forecasts of request_ done: costs, module time and events.
+  bool Finish(const std::vector<PlanForecasts>& done, bool inline_done);
+
   const planning::Model& model_;
   const ActionTable& table_;
+  RobotAgents* robots_;
   report::RunRecorder& recorder_;
   EventFn events_;
   PredictedCosts predicted_;
-  bool forecast_due_ = true;  // the state changed since the last forecasts
-  bool hands_full_ = false;   // the operator holds an object in each hand
-  double simulator_seconds_ = 0.0;
+  PredictedCosts::Request request_;  // the forecasts started last
+  bool pending_ = false;             // request_'s forecasts run in the background
+  bool forecast_due_ = true;         // the state changed since the last forecasts
+  bool hands_full_ = false;          // the operator holds an object in each hand
+  double simulator_seconds_ = 0.0, inline_seconds_ = 0.0;
 };
 
 }  // namespace conchrc::app

@@ -1,7 +1,6 @@
 #include "app/scenario/predicted_costs.h"
 
 #include <algorithm>
-#include <chrono>
 
 #include "planning/traversal.h"
 
@@ -23,9 +22,8 @@ bool PredecessorsDone(const planning::Engine& engine, ActionId action) {
 
 }  // namespace
 
-PredictedCosts::PredictedCosts(RobotAgents* robots, const ActionTable* table,
-                               double failure_penalty)
-    : robots_(robots), table_(table), failure_penalty_(failure_penalty) {}
+PredictedCosts::PredictedCosts(const ActionTable* table, double failure_penalty)
+    : table_(table), failure_penalty_(failure_penalty) {}
 
 planning::ActionCostFn PredictedCosts::CostFn() const {
   return [this](const planning::Model&, ActionId action, AgentId agent) {
@@ -82,14 +80,14 @@ std::vector<std::pair<ActionId, AgentId>> PredictedCosts::Chain(
   return chain;
 }
 
-bool PredictedCosts::Update(const planning::Engine& engine, const planning::TaskPlanner& planner,
-                            std::vector<InstanceForecast>* forecasts) {
+PredictedCosts::Request PredictedCosts::Prepare(const planning::Engine& engine,
+                                                const planning::TaskPlanner& planner) const {
   const planning::Model& model = engine.model();
-  bool changed = false;
+  Request request;
   for (const GraphId instance : model.concurrent()) {
-    const std::vector<std::pair<ActionId, AgentId>> chain = Chain(engine, planner, instance);
+    std::vector<std::pair<ActionId, AgentId>> chain = Chain(engine, planner, instance);
     if (chain.empty()) continue;
-    std::vector<RobotTask> plan;
+    std::vector<RobotTask>& plan = request.plans.emplace_back();
     for (const auto& [action, agent] : chain) {
       const Performance& way = table_->performance(action, agent);
       RobotTask task;
@@ -98,14 +96,23 @@ bool PredictedCosts::Update(const planning::Engine& engine, const planning::Task
       task.request.object = model.graph(instance).object - 1;
       plan.push_back(std::move(task));
     }
-    const auto start = std::chrono::steady_clock::now();
-    const std::vector<RobotForecast> predicted = robots_->Forecast(plan);
+    request.instances.push_back(instance);
+    request.chains.push_back(std::move(chain));
+  }
+  return request;
+}
+
+bool PredictedCosts::Apply(const Request& request, const std::vector<PlanForecasts>& predicted,
+                           std::vector<InstanceForecast>* forecasts) {
+  bool changed = false;
+  for (std::size_t k = 0; k < request.instances.size() && k < predicted.size(); ++k) {
+    const std::vector<std::pair<ActionId, AgentId>>& chain = request.chains[k];
     InstanceForecast record;
-    record.instance = instance;
-    record.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    for (std::size_t i = 0; i < predicted.size() && i < chain.size(); ++i) {
-      const RobotForecast& forecast = predicted[i];
+    record.instance = request.instances[k];
+    record.seconds = predicted[k].seconds;
+    const std::vector<RobotForecast>& plan = predicted[k].forecasts;
+    for (std::size_t i = 0; i < plan.size() && i < chain.size(); ++i) {
+      const RobotForecast& forecast = plan[i];
       if (!forecast.accepted) break;
       // a failure forecast from a forecast world (not the first step) is not charged: such
       // chains have predicted a youBot approach unreachable that the twin then reached

@@ -2,17 +2,18 @@
 // task planner allocates by and ranks graph instances by (the next object is the one whose
 // whole operation is predicted quickest).
 //
-// Update() runs as the TaskPlanner's before-allocation hook whenever the state has changed. For
-// every top-level graph instance that could act now it forecasts, from the present state and
-// back to back (RobotAgents::Forecast), the robot actions left on the path the engine follows:
-// the path's unsolved arcs of that instance (not those of entangled sources, which forecast their
-// own) in the topological order of their parents, each arc's undone actions in order, each by
-// its cheapest allowed agent. The chain skips human actions (the operator is
-// not predicted: their file costs stay) and ends at a choice arc (what follows depends on
-// perception) and at an action whose agent is busy (mid-action: the predicted world would not be
-// the real one). An instance is forecast only when its first robot action is feasible now with
-// its agent idle and, when it has not started, when it may start (its planner group is free:
-// the moment the next object is chosen).
+// Prepare() and Apply() run in the TaskPlanner's before-allocation hook whenever the state has
+// changed (planning_costs.h; over real robots Apply comes cycles later). For
+// every top-level graph instance that could act now they forecast, from the present state and
+// back to back (RobotAgents::StartForecasts), the robot actions left on the path the engine
+// follows: the path's unsolved arcs of that instance (not those of entangled sources, which
+// forecast their own) in the topological order of their parents, each arc's undone actions in
+// order, each by its cheapest allowed agent. The chain skips human actions (the operator is not
+// predicted: their file costs stay) and ends at a choice arc (what follows depends on perception)
+// and at an action whose agent is busy (mid-action: the predicted world would not be the real one).
+// An instance is forecast only when its first robot action is feasible now with its agent idle and,
+// when it has not started, when it may start (its planner group is free: the moment the next object
+// is chosen).
 //
 // A forecast action costs its predicted duration plus (1 - its predicted success probability)
 // times the planner's failure penalty: the expected time when a failure costs what the planner
@@ -51,17 +52,24 @@ struct InstanceForecast {
 
 class PredictedCosts {
  public:
-  // `robots` and the planner's engine must outlive this.
-  // `table` resolves the planned actions into robot tasks; both are kept by pointer.
-  PredictedCosts(RobotAgents* robots, const ActionTable* table, double failure_penalty);
+  // `table` resolves the planned actions into robot tasks; kept by pointer.
+  PredictedCosts(const ActionTable* table, double failure_penalty);
 
   // The base cost hook for the TaskPlanner: the forecast cost where there is one.
   planning::ActionCostFn CostFn() const;
 
-  // Forecasts what can be forecast now (see the file comment). Returns true when a cost changed;
+  // What can be forecast now (see the file comment): per instance its chain and the chain's
+  // robot tasks, for RobotAgents::StartForecasts.
+  struct Request {
+    std::vector<planning::GraphId> instances;
+    std::vector<std::vector<std::pair<planning::ActionId, planning::AgentId>>> chains;
+    std::vector<std::vector<RobotTask>> plans;
+  };
+  Request Prepare(const planning::Engine& engine, const planning::TaskPlanner& planner) const;
+  // The forecasts of `request` (one per plan) become costs. Returns true when a cost changed;
   // `forecasts` receives one record per forecast instance.
-  bool Update(const planning::Engine& engine, const planning::TaskPlanner& planner,
-              std::vector<InstanceForecast>* forecasts);
+  bool Apply(const Request& request, const std::vector<PlanForecasts>& predicted,
+             std::vector<InstanceForecast>* forecasts);
 
   // The forecast cost of `action` by `agent`, if any.
   std::optional<double> cost(planning::ActionId action, planning::AgentId agent) const;
@@ -73,7 +81,6 @@ class PredictedCosts {
       const planning::Engine& engine, const planning::TaskPlanner& planner,
       planning::GraphId instance) const;
 
-  RobotAgents* robots_;
   const ActionTable* table_;
   double failure_penalty_;
   std::map<std::pair<planning::ActionId, planning::AgentId>, double> costs_;

@@ -49,6 +49,12 @@ struct RobotForecast {
   std::string reason_text() const { return std::string(control::ToString(reason)); }
 };
 
+// The forecasts of one plan (RobotAgents::StartForecasts), and the wall-clock time they took [s].
+struct PlanForecasts {
+  std::vector<RobotForecast> forecasts;
+  double seconds = 0.0;
+};
+
 // Called at each settled view of `check object status` with the view index; the scenario renders
 // the inspection camera and feeds the inspector. Returns true when no more views are needed: the
 // inspection then ends done at that view.
@@ -61,11 +67,17 @@ class RobotAgents {
   virtual bool Start(const RobotTask& task, std::string* reason) = 0;
   virtual std::optional<RobotAck> PopAck() = 0;
   virtual void SetViewCallback(ViewCallback callback) = 0;
-  // The paper's Simulator: predicts `plan` run back to back from the present state, without
-  // disturbing the robots (agents busy now are taken as idle where they are). One forecast per
-  // predicted task, in order; fewer than the plan's tasks when one cannot start or is predicted
-  // to fail (what follows depends on it); empty when these agents cannot predict.
-  virtual std::vector<RobotForecast> Forecast(const std::vector<RobotTask>& plan) = 0;
+  // The paper's Simulator: predicts each of `plans` run back to back from the present state,
+  // without disturbing the robots (agents busy now are taken as idle where they are). Per plan,
+  // one forecast per predicted task, in order; fewer than the plan's tasks when one cannot start
+  // or is predicted to fail (what follows depends on it); empty when these agents cannot
+  // predict. Over the twin the forecasts are done when StartForecasts returns; over real robots
+  // (ScenarioLoop::forecasts_in_background) they run on a worker thread from the state at the
+  // call while the loop goes on. False (nothing started) while a forecast is pending.
+  virtual bool StartForecasts(const std::vector<std::vector<RobotTask>>& plans) = 0;
+  // The forecasts of the pending StartForecasts, one per plan in its order, once all are done
+  // (on the caller's thread); nullopt while they run, or when none is pending.
+  virtual std::optional<std::vector<PlanForecasts>> TakeForecasts() = 0;
 };
 
 }  // namespace conchrc::app

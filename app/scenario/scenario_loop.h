@@ -60,6 +60,10 @@ class ScenarioLoop {
   virtual void AttachEvents(EventFn /*event*/) {}
   // The loop's facts for the log at the end of the run (a `loop` event), null for none.
   virtual nlohmann::json Summary() const { return nullptr; }
+  // Whether the simulator's forecasts run on a worker thread while the loop steps on (the real
+  // robots' commands must go out every period), the planners deferring what needs them; the
+  // twin's loop waits for them (simulated time stands still meanwhile).
+  virtual bool forecasts_in_background() const { return false; }
 };
 
 // One view of the inspection camera `camera` at width x height: the colour image (BGR) and the

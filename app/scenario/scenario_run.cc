@@ -98,6 +98,9 @@ class ScenarioRun {
         });
     planner_->SetBeforeAllocation(
         [this] { return costs_->BeforeAllocation(operator_->hands_full(), *engine_, *planner_); });
+    // over real robots: what waits for a forecast running in the background
+    planner_->SetDeferred(
+        [this](planning::GraphId instance) { return costs_->deferred(instance); });
     AddModuleTime(report::Side::kBaxter, report::Module::kTaskRepresentation, Since(start) / 2);
     AddModuleTime(report::Side::kYoubot, report::Module::kTaskRepresentation, Since(start) / 2);
 
@@ -290,10 +293,11 @@ class ScenarioRun {
       AddModuleTime(report::Side::kBaxter, report::Module::kTaskRepresentation, Since(start));
     }
     const auto start = Clock::now();
-    const double simulator_before = costs_->simulator_seconds();
+    const double simulator_before = costs_->inline_seconds();
     std::vector<planning::Assignment> assignments = planner_->Assign();
-    // the simulator's forecasts ran inside Assign: they count in their own row
-    const double seconds = Since(start) - (costs_->simulator_seconds() - simulator_before);
+    // the simulator's forecasts ran inside Assign (unless in the background): they count in
+    // their own row
+    const double seconds = Since(start) - (costs_->inline_seconds() - simulator_before);
     AddModuleTime(report::Side::kBaxter, report::Module::kTaskPlanner, seconds / 2);
     AddModuleTime(report::Side::kYoubot, report::Module::kTaskPlanner, seconds / 2);
     for (const planning::Assignment& a : assignments) {

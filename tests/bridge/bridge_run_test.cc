@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -185,6 +186,31 @@ TEST(BridgeRunTest, TheBridgeDrivesServeRosThroughAOneObjectInspection) {
 
   CommandWatch commands;
   commands.Watch(node);
+  // The simulator's forecasts run on a worker while the loop goes on: cmd_vel (sent every
+  // control period) counted over each window in which a forecast was pending, on the simulated
+  // clock (/clock), between the bridge's forecast_started and forecast_finished events.
+  struct Window {
+    double start = 0.0, end = -1.0;
+    long long first = 0, last = 0;  // cmd_vel messages received by then
+  };
+  std::vector<Window> windows;
+  double clock = 0.0;
+  long long twists = 0;
+  Subscription clock_topic =
+      node.Subscribe<ClockMsg>("/clock", 100, [&](const ClockMsg& m) { clock = m.clock; });
+  Subscription twist_topic =
+      node.Subscribe<TwistMsg>("cmd_vel", 1000, [&](const TwistMsg&) { ++twists; });
+  Subscription event_topic =
+      node.Subscribe<StringMsg>("/conchrc/events", 1000, [&](const StringMsg& m) {
+        const json e = json::parse(m.data, nullptr, false);
+        if (e.is_discarded()) return;
+        if (e.value("type", "") == "forecast_started") windows.push_back({clock, -1.0, twists, 0});
+        if (e.value("type", "") == "forecast_finished" && !windows.empty() &&
+            windows.back().end < 0.0) {
+          windows.back().end = clock;
+          windows.back().last = twists;
+        }
+      });
   // serve-ros is up when its joint states arrive
   int states = 0;
   Subscription joint_states = node.Subscribe<JointStateMsg>(
@@ -232,6 +258,73 @@ TEST(BridgeRunTest, TheBridgeDrivesServeRosThroughAOneObjectInspection) {
   ASSERT_TRUE(loop.is_object());
   EXPECT_EQ(loop["watchdog_trips"], 0);
   EXPECT_GT(instructions, 0);  // the operator's part went through the display topic
+
+  // the loop kept commanding while forecasts were pending: cmd_vel at half its rate over the
+  // whole run at least (the loop itself falls behind 100 Hz on a loaded machine), less one for
+  // the windows' edges (the event and the command topics are two connections). The forecasts
+  // take milliseconds here (1-4 periods each), so the windows are short: a loop held up by them
+  // would have sent nothing in them.
+  ASSERT_FALSE(windows.empty()) << "no forecast ran in the background; see " << out;
+  double pending = 0.0;
+  long long sent = 0;
+  for (const Window& w : windows) {
+    if (w.end < 0.0) continue;
+    pending += w.end - w.start;
+    sent += w.last - w.first;
+  }
+  const double rate = static_cast<double>(twists) / std::max(clock - windows.front().start, 1.0);
+  std::printf(
+      "forecasts pending %.2f s of simulated time in %zu windows: %lld cmd_vel (%.1f Hz "
+      "over the run)\n",
+      pending, windows.size(), sent, rate);
+  EXPECT_GT(pending, 0.0);
+  EXPECT_GE(static_cast<double>(sent), 0.5 * rate * pending - 1.0);
+
+  // The twin's run of the same scenario (what the bridge changes: its faults, the scene's
+  // noise and rate; serve-ros's operator without deviations or sloppy gestures) starts as the
+  // bridge did: the same first forecast from the same state (the mirror of serve-ros's cell
+  // before anything moved) and the same first suggestion. After the first action they may part
+  // (docs/bridge.md, "The bridge's plan and the twin's").
+  const std::filesystem::path twin_out = folder.path() / "twin";
+  std::vector<std::string> twin = {CONCHRC_EXECUTABLE, "run", "--out", twin_out.string()};
+  for (const char* key :
+       {"faults.youbot_grasp_failure=0", "faults.youbot_drop=0", "faults.baxter_grasp_failure=0",
+        "faults.misclassification=0", "faults.sloppy_gesture=0", "operator.deviation=0",
+        "scene.position_noise=0", "scene.orientation_noise=0", "scene.dropout=0",
+        "scene.rate=100"}) {
+    twin.insert(twin.end(), {"--set", key});
+  }
+  twin.insert(twin.end(), cell.begin(), cell.end());
+  ChildProcess twin_run(twin, (folder.path() / "twin.log").string());
+  for (int i = 0; i < 60000 && twin_run.running(); ++i) node.SpinFor(0.01);
+  const int twin_status = twin_run.Stop();
+  ASSERT_TRUE(WIFEXITED(twin_status) && WEXITSTATUS(twin_status) == 0)
+      << "see " << folder.path() / "twin.log";
+  const std::vector<json> twin_events = ReadEvents(twin_out / "events.jsonl");
+  const auto first = [](const std::vector<json>& log, const std::string& type) {
+    const auto it =
+        std::find_if(log.begin(), log.end(), [&](const json& e) { return e["type"] == type; });
+    return it == log.end() ? json() : *it;
+  };
+  const json bridge_forecast = first(events, "prediction"),
+             twin_forecast = first(twin_events, "prediction");
+  ASSERT_TRUE(bridge_forecast.is_object() && twin_forecast.is_object());
+  EXPECT_EQ(bridge_forecast["graph"], twin_forecast["graph"]);
+  ASSERT_EQ(bridge_forecast["actions"].size(), twin_forecast["actions"].size());
+  for (std::size_t i = 0; i < twin_forecast["actions"].size(); ++i) {
+    const json& b = bridge_forecast["actions"][i];
+    const json& t = twin_forecast["actions"][i];
+    EXPECT_EQ(b["agent"], t["agent"]) << i;
+    EXPECT_EQ(b["action"], t["action"]) << i;
+    EXPECT_EQ(b["result"], t["result"]) << i;
+    // the fast tier's durations come in 0.04 s ticks; serve-ros's cell settled a little
+    EXPECT_NEAR(b["duration"].get<double>(), t["duration"].get<double>(), 0.1) << i;
+  }
+  const json bridge_suggestion = first(events, "suggestion"),
+             twin_suggestion = first(twin_events, "suggestion");
+  for (const char* key : {"agent", "action", "graph", "object"}) {
+    EXPECT_EQ(bridge_suggestion[key], twin_suggestion[key]) << key;
+  }
 
   // every command within the paper's limits, none NaN
   EXPECT_GT(commands.messages, 1000);
