@@ -16,6 +16,7 @@
 
 #include "control/execution_manager.h"
 #include "control/knowledge.h"
+#include "control/predictor.h"
 #include "control/velocity_limits.h"
 #include "twin/cell.h"
 #include "twin/physics_loop.h"
@@ -123,6 +124,15 @@ struct Twin {
   SpeedStats speeds;
   std::vector<Acknowledgement> acks;
 };
+
+// The predictor's configuration for `cell`, as the app makes it (its gravity-compensated dofs,
+// its controllers' names).
+inline PredictorConfig PredictorConfigFor(const twin::Cell& cell) {
+  PredictorConfig config;
+  config.gravity_compensated_dofs = cell.gravity_compensated_dofs();
+  config.execution.names = cell.controller_names();
+  return config;
+}
 
 // A table spot in front of Baxter's right arm (the operator's put-down place).
 inline Eigen::Vector3d TableSpot(const twin::Cell& cell) {

@@ -13,17 +13,10 @@
 namespace conchrc::control {
 namespace {
 
-using testing::SharedCell;
-using testing::TableSpot;
-using testing::Twin;
 using ForecastWorkerTest = conchrc::testing::MujocoTest;
-
-PredictorConfig ConfigFor(const twin::Cell& cell) {
-  PredictorConfig config;
-  config.gravity_compensated_dofs = cell.gravity_compensated_dofs();
-  config.execution.names = cell.controller_names();
-  return config;
-}
+using testing::PredictorConfigFor;
+using testing::SharedCell;
+using testing::Twin;
 
 void ExpectSame(const Prediction& a, const Prediction& b, std::size_t plan, std::size_t step) {
   EXPECT_EQ(a.accepted, b.accepted) << plan << "/" << step;
@@ -38,7 +31,7 @@ TEST_F(ForecastWorkerTest, ForecastsTheCapturedStateWhileTheTwinStepsOn) {
   ExecutionConfig faults;
   faults.youbot_drop = 0.01;  // reported as a probability: the start carries the twin's rates
   Twin twin(SharedCell(0.02), faults);
-  twin.PlaceObject(0, TableSpot(twin.cell));
+  twin.PlaceObject(0, testing::TableSpot(twin.cell));
   const std::vector<std::vector<PlannedAction>> plans = {
       {{Agent::kBaxterRight, {ActionKind::kApproach, Target::kObject, 0}},
        {Agent::kBaxterRight, {ActionKind::kGrasp, Target::kObject, 0}},
@@ -49,7 +42,7 @@ TEST_F(ForecastWorkerTest, ForecastsTheCapturedStateWhileTheTwinStepsOn) {
        {Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kOperator, 1}}},
   };
   // what a predictor on the twin's thread says from the present state
-  Predictor here(*twin.model, *twin.loop.data(), ConfigFor(twin.cell));
+  Predictor here(*twin.model, *twin.loop.data(), PredictorConfigFor(twin.cell));
   std::vector<std::vector<Prediction>> expected;
   for (const std::vector<PlannedAction>& plan : plans) {
     std::vector<Prediction> out(plan.size());
@@ -59,7 +52,7 @@ TEST_F(ForecastWorkerTest, ForecastsTheCapturedStateWhileTheTwinStepsOn) {
   ASSERT_EQ(expected[0].size(), plans[0].size());
   ASSERT_EQ(expected[1].size(), plans[1].size());
 
-  ForecastWorker worker(*twin.model, *twin.loop.data(), ConfigFor(twin.cell));
+  ForecastWorker worker(*twin.model, *twin.loop.data(), PredictorConfigFor(twin.cell));
   EXPECT_FALSE(worker.pending());
   EXPECT_FALSE(worker.Take().has_value());  // nothing submitted
   ASSERT_TRUE(worker.Submit(*twin.model, *twin.loop.data(), *twin.manager,
@@ -105,7 +98,7 @@ TEST_F(ForecastWorkerTest, ForecastsTheCapturedStateWhileTheTwinStepsOn) {
 // A worker destroyed with a forecast under way ends (after the plan it is predicting).
 TEST_F(ForecastWorkerTest, DestroyedWhilePendingEnds) {
   Twin twin(SharedCell(0.02));
-  ForecastWorker worker(*twin.model, *twin.loop.data(), ConfigFor(twin.cell));
+  ForecastWorker worker(*twin.model, *twin.loop.data(), PredictorConfigFor(twin.cell));
   ASSERT_TRUE(worker.Submit(*twin.model, *twin.loop.data(), *twin.manager,
                             twin.manager->knowledge(),
                             {{{Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kObject, 1}}},

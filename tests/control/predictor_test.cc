@@ -18,16 +18,10 @@ namespace conchrc::control {
 namespace {
 
 using testing::SharedCell;
+constexpr auto ConfigFor = testing::PredictorConfigFor;
 using testing::TableSpot;
 using testing::Twin;
 using PredictorTest = conchrc::testing::MujocoTest;
-
-PredictorConfig ConfigFor(const twin::Cell& cell) {
-  PredictorConfig config;
-  config.gravity_compensated_dofs = cell.gravity_compensated_dofs();
-  config.execution.names = cell.controller_names();
-  return config;
-}
 
 // Everything of the twin a prediction could disturb.
 struct TwinSnapshot {
