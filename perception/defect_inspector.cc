@@ -192,10 +192,12 @@ InspectionResult DefectInspector::VisualResult() const {
   InspectionResult result;
   std::vector<int> seen;
   double worst = 0.0;
+  double faint = 0.0;  // the strongest faint evidence (VisualDefectConfig::faint_fraction)
   int worst_view = -1;
   for (const InspectionView& v : views_) {
     if (!v.visual.object_found) continue;
     seen.push_back(v.view_index);
+    faint = std::max(faint, v.visual.faint_probability);
     if (v.visual.defect_probability > worst || worst_view < 0) {
       worst = v.visual.defect_probability;
       worst_view = v.view_index;
@@ -220,7 +222,9 @@ InspectionResult DefectInspector::VisualResult() const {
   } else {
     const double coverage =
         std::min(1.0, static_cast<double>(seen.size()) / config_.min_views_visual);
-    confidence = (1.0 - worst) * coverage;
+    // as sure as the views are far from showing a defect: faint evidence near the thresholds
+    // (a defect a person would look at twice) lowers it
+    confidence = (1.0 - faint) * coverage;
     result.views_used = seen;
   }
   result.confidence = confidence;
@@ -228,13 +232,15 @@ InspectionResult DefectInspector::VisualResult() const {
     result.label = InspectionLabel::kNa;
     result.reason = "visual evidence for " + ToString(leading) + " too weak: confidence " +
                     Format("%.2f below %.2f", confidence, config_.min_confidence) +
-                    " (max defect probability " + Format("%.2f)", worst);
+                    " (max defect probability " +
+                    Format("%.2f, faint evidence %.2f)", worst, faint);
     return result;
   }
   result.label = leading;
   result.reason = "visual: " + ToString(leading) + ", max defect probability " +
                   Format("%.2f in view ", worst) + std::to_string(worst_view) + " of " +
-                  std::to_string(seen.size()) + " view(s) with the object";
+                  std::to_string(seen.size()) + " view(s) with the object" +
+                  Format(", faint evidence %.2f", faint);
   return result;
 }
 

@@ -73,6 +73,8 @@ VisualDefectClassifier::VisualDefectClassifier(VisualDefectConfig config) : conf
   require(config_.min_blob_area >= 1, "min_blob_area must be >= 1");
   require(config_.evidence_midpoint > 0.0 && config_.evidence_slope > 0.0,
           "evidence_midpoint and evidence_slope must be > 0");
+  require(config_.faint_fraction > 0.0 && config_.faint_fraction < 1.0,
+          "faint_fraction must be in (0, 1)");
   require(config_.min_object_area >= 1, "min_object_area must be >= 1");
   require(config_.object_aspect >= 0.0, "object_aspect must be >= 0");
 }
@@ -175,25 +177,38 @@ ViewDefectEvidence VisualDefectClassifier::Analyse(const cv::Mat& image,
   }
   row.swap(smooth);
 
+  // the anomalous pixels at the thresholds (255) and at faint_fraction of them (faint)
   cv::Mat anomalous = cv::Mat::zeros(lum.size(), CV_8U);
+  cv::Mat faint = cv::Mat::zeros(lum.size(), CV_8U);
+  const double f = config_.faint_fraction;
   for (int r = 0; r < lum.rows; ++r) {
     const float* l = lum.ptr<float>(r);
     const uchar* in = inner.ptr<uchar>(r);
     const uchar* sat = saturation.ptr<uchar>(r);
     uchar* out = anomalous.ptr<uchar>(r);
+    uchar* weak = faint.ptr<uchar>(r);
     for (int c = 0; c < lum.cols; ++c) {
       const double background = column[c] * row[r];
       if (in[c] == 0 || background <= 1.0) continue;
       const double darkness = 1.0 - l[c] / background;
-      if (darkness > config_.dark_threshold ||
-          (darkness > 0.5 * config_.dark_threshold && sat[c] < desaturated)) {
+      const bool grey = sat[c] < desaturated;
+      if (darkness > config_.dark_threshold || (darkness > 0.5 * config_.dark_threshold && grey)) {
         out[c] = 255;
+      }
+      if (darkness > f * config_.dark_threshold ||
+          (darkness > 0.5 * f * config_.dark_threshold && grey)) {
+        weak[c] = 255;
       }
     }
   }
 
+  const auto probability = [this](double area) {
+    if (area <= 0.0) return 0.0;
+    const double x = std::log(area / config_.evidence_midpoint);
+    return 1.0 / (1.0 + std::exp(-config_.evidence_slope * x));
+  };
   cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(anomalous, labels, stats, centroids, 8);
+  int n = cv::connectedComponentsWithStats(anomalous, labels, stats, centroids, 8);
   int anomalous_area = 0;
   for (int i = 1; i < n; ++i) {
     const int area = stats.at<int>(i, cv::CC_STAT_AREA);
@@ -202,13 +217,19 @@ ViewDefectEvidence VisualDefectClassifier::Analyse(const cv::Mat& image,
     anomalous_area += area;
     evidence.largest_blob_area = std::max(evidence.largest_blob_area, static_cast<double>(area));
   }
+  n = cv::connectedComponentsWithStats(faint, labels, stats, centroids, 8);
+  for (int i = 1; i < n; ++i) {
+    const int area = stats.at<int>(i, cv::CC_STAT_AREA);
+    if (area < config_.min_blob_area) continue;
+    evidence.largest_faint_blob_area =
+        std::max(evidence.largest_faint_blob_area, static_cast<double>(area));
+  }
   evidence.anomalous_fraction = static_cast<double>(anomalous_area) / inner_area;
   evidence.patch = patch;
   evidence.anomalies = anomalous;
-  if (evidence.largest_blob_area > 0.0) {
-    const double x = std::log(evidence.largest_blob_area / config_.evidence_midpoint);
-    evidence.defect_probability = 1.0 / (1.0 + std::exp(-config_.evidence_slope * x));
-  }
+  evidence.defect_probability = probability(evidence.largest_blob_area);
+  evidence.faint_probability =
+      std::max(evidence.defect_probability, probability(evidence.largest_faint_blob_area));
   return evidence;
 }
 

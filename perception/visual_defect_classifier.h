@@ -35,6 +35,12 @@ struct VisualDefectConfig {
   // 0.5 at `evidence_midpoint` normalised pixels, steepness `evidence_slope` per unit of log.
   double evidence_midpoint = 30.0;
   double evidence_slope = 3.0;
+  // Faint evidence: the same test at this fraction of the thresholds above, in (0, 1). Its
+  // largest blob, through the same logistic, is how near the view came to showing a defect: a
+  // sound reading's confidence is 1 minus the strongest such evidence (a defect too faint to
+  // cross the thresholds but plain at this fraction is sent to the operator, na, rather than
+  // called sound with confidence 1).
+  double faint_fraction = 0.8;
   // The objects' height / diameter (the cell's cylinders: 0.10 / 0.04 = 2.5), > 0 for views
   // from above the object (a camera looking down on an upright object: the cap shows at the top
   // of the silhouette): the angle between axis and line of sight is estimated from the
@@ -55,6 +61,9 @@ struct ViewDefectEvidence {
   double anomalous_fraction = 0.0;  // of the analysed (trimmed) object area
   int blobs = 0;                    // anomalous blobs above min_blob_area
   double defect_probability = 0.0;  // in [0, 1]; 0 when no object was found
+  // The same for the faint evidence (faint_fraction of the thresholds), >= the above.
+  double largest_faint_blob_area = 0.0;
+  double faint_probability = 0.0;
   // The normalised object patch (BGR) and its anomalous pixels (CV_8U, 255), for display and
   // reports; empty when no object was found.
   cv::Mat patch;

@@ -3,6 +3,7 @@
 // fail): with the scenario's object mask and aspect they read right now.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "perception/cylinder_unwrap.h"
@@ -60,6 +61,33 @@ TEST(VisualViewDataTest, SoundViewsNeverMakeAFaultyAnswer) {
     inspector.AddView(view.image, index++, view.mask);
   }
   EXPECT_NE(inspector.Result().label, InspectionLabel::kFaulty) << inspector.Result().reason;
+}
+
+// A faint stain (severity 0.3) that crosses no defect threshold in any of its six views, but
+// whose faint evidence is plain: before, it was called sound with confidence 1.00; now it goes
+// to the operator (na), while a sound view alone stays sound.
+TEST(VisualViewDataTest, AFaintStainIsSentToTheOperatorNotCalledSound) {
+  DefectInspector inspector(ScenarioConfig());
+  double defect = 0.0, faint = 0.0;
+  for (int k = 0; k < 6; ++k) {
+    const SavedView view = Load("faint_stain_view_" + std::to_string(k));
+    const InspectionView& read = inspector.AddView(view.image, k, view.mask);
+    ASSERT_TRUE(read.visual.object_found) << k;
+    defect = std::max(defect, read.visual.defect_probability);
+    faint = std::max(faint, read.visual.faint_probability);
+  }
+  EXPECT_LT(defect, 0.5);                                   // no view shows a defect
+  EXPECT_GT(faint, 1.0 - ScenarioConfig().min_confidence);  // but one nearly does
+  const InspectionResult result = inspector.Result();
+  EXPECT_EQ(result.label, InspectionLabel::kNa) << result.reason;
+  EXPECT_LT(result.confidence, ScenarioConfig().min_confidence);
+
+  DefectInspectorConfig one_view = ScenarioConfig();
+  one_view.min_views_visual = 1;
+  DefectInspector sound(one_view);
+  const SavedView view = Load("sound_finger_outline");
+  sound.AddView(view.image, 0, view.mask);
+  EXPECT_EQ(sound.Result().label, InspectionLabel::kNonFaulty) << sound.Result().reason;
 }
 
 }  // namespace
