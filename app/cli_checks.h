@@ -17,17 +17,18 @@
 namespace conchrc::app {
 
 // A finite number in [low, high] (`high` may be infinity: no upper bound); `low_open` excludes
-// `low` itself (a positive number).
-inline CLI::Validator FiniteNumberIn(double low, double high, bool low_open = false) {
+// `low` itself (a positive number), `high_open` excludes `high` (a fraction below 1).
+inline CLI::Validator FiniteNumberIn(double low, double high, bool low_open = false,
+                                     bool high_open = false) {
   std::ostringstream name;
-  name << (low_open ? "(" : "[") << low << " .. " << high << "]";
+  name << (low_open ? "(" : "[") << low << " .. " << high << (high_open ? ")" : "]");
   return CLI::Validator(
-      [low, high, low_open](std::string& text) -> std::string {
+      [low, high, low_open, high_open](std::string& text) -> std::string {
         char* end = nullptr;
         const double value = std::strtod(text.c_str(), &end);
         const bool parsed = end != text.c_str() && *end == '\0';
         if (parsed && std::isfinite(value) && (low_open ? value > low : value >= low) &&
-            value <= high) {
+            (high_open ? value < high : value <= high)) {
           return "";
         }
         std::ostringstream message;
@@ -38,7 +39,10 @@ inline CLI::Validator FiniteNumberIn(double low, double high, bool low_open = fa
           message << (low_open ? " above " : " of at least ") << low;
         } else {
           message << (low_open ? " above " : " from ") << low
-                  << (low_open ? " and at most " : " to ") << high;
+                  << (high_open  ? " and below "
+                      : low_open ? " and at most "
+                                 : " to ")
+                  << high;
         }
         message << ", got '" << text << "'";
         return message.str();

@@ -171,12 +171,14 @@ void AddEvalOptions(CLI::App* command, EvalOptions* options, bool visual) {
             "every defect of this one contrast, (0, 1] (detection against severity)")
         ->check(FiniteNumberIn(0.0, 1.0, /*low_open=*/true))
         ->excludes(min_severity);
-    command->add_option("--evidence-midpoint", options->config.inspector.visual.evidence_midpoint,
-                        "blob area (normalised pixels) at defect probability 0.5");
+    command
+        ->add_option("--evidence-midpoint", options->config.inspector.visual.evidence_midpoint,
+                     "blob area (normalised pixels) at defect probability 0.5")
+        ->check(PositiveNumber());
     command
         ->add_option("--faint-fraction", options->config.inspector.visual.faint_fraction,
                      "faint evidence at this fraction of the defect thresholds, (0, 1)")
-        ->check(FiniteNumberIn(0.0, 1.0, /*low_open=*/true));
+        ->check(FiniteNumberIn(0.0, 1.0, /*low_open=*/true, /*high_open=*/true));
   }
   command
       ->add_option("--presentation", options->config.presentation,

@@ -16,6 +16,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/report/run_summary.h"
@@ -454,6 +455,22 @@ TEST(ConchrcPerception, ABadSeverityIsRefusedNamingTheOption) {
       {"perception", "eval-visual", "--objects", "1", "--severity", "0.3", "--min-severity", "0.2"},
       temp / "log");
   EXPECT_EQ(both.code, kExitBadInput) << both.output;
+}
+
+// The classifier's own checks name its config fields; the options must be refused first, by name.
+TEST(ConchrcPerception, BadClassifierSettingsAreRefusedNamingTheOption) {
+  TempFolder temp;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--faint-fraction", "1"},     {"--faint-fraction", "1.0"},  {"--faint-fraction", "0"},
+      {"--faint-fraction", "nan"},   {"--evidence-midpoint", "0"}, {"--evidence-midpoint", "-3"},
+      {"--evidence-midpoint", "inf"}};
+  for (const auto& [option, value] : cases) {
+    const Outcome outcome =
+        Conchrc({"perception", "eval-visual", "--objects", "1", option, value}, temp / "log");
+    EXPECT_EQ(outcome.code, kExitBadInput) << option << " " << value << ": " << outcome.output;
+    EXPECT_NE(outcome.output.find(option), std::string::npos) << outcome.output;
+    EXPECT_EQ(outcome.output.find("VisualDefectConfig"), std::string::npos) << outcome.output;
+  }
 }
 
 TEST(ConchrcModel, ExportOnAFullDiskLeavesNothingAndNamesTheFolder) {
