@@ -178,7 +178,9 @@ TEST(CalibrateCommand, BadTargetsExitTwoNamingTheRowOrFile) {
 // fit starts at speeds 1 and pace 1.2 (the scenario's values, given with --set) on the same seed
 // and must find the parameters again: speeds within 0.03, the pace within 0.05, every row
 // within 2 % of the target's. (Known parameters of slower robots with a slow operator, e.g.
-// 0.6 / 0.5 / 1.2, stall this one-object run: docs/calibration.md.)
+// 0.6 / 0.5 / 1.2, stall this one-object run: docs/calibration.md.) Since an inspection ends at
+// its first confident view, a candidate close to the answer (0.592 / 0.500 / 1.013) stalls too,
+// and the fit needs 7 evaluations from this start (4 before): 8 are given.
 TEST(CalibrateCommand, RecoversKnownParametersFromATwinMadeTarget) {
   TempFolder temp;
   const std::vector<std::string> cell = {"--set", "objects.count=1",
@@ -201,14 +203,14 @@ TEST(CalibrateCommand, RecoversKnownParametersFromATwinMadeTarget) {
                                         "--seed",        "3",
                                         "--seeds",       "1",
                                         "--jobs",        "1",
-                                        "--evaluations", "4",
+                                        "--evaluations", "8",
                                         "--out",         (temp.path() / "fit").string()};
   calibrate.insert(calibrate.end(), cell.begin(), cell.end());
   calibrate.insert(calibrate.end(), {"--set", "operator.pace=1.2"});
   const bench::ProcessResult result = Conchrc(calibrate, err);
   ASSERT_EQ(result.exit_code, 0) << ReadText(err);
   // progress went to standard error, one line per evaluation
-  EXPECT_NE(ReadText(err).find("calibrate: evaluation 1/4"), std::string::npos);
+  EXPECT_NE(ReadText(err).find("calibrate: evaluation 1/8"), std::string::npos);
 
   const json fit = json::parse(ReadText(temp.path() / "fit/calibration.json"));
   const json& best = fit.at("best").at("parameters");
