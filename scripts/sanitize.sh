@@ -51,9 +51,9 @@ case "$kind" in
                -DCONCHRC_ENABLE_TSAN=ON -DCONCHRC_BUILD_BENCHMARKS=OFF -DCONCHRC_WITH_ROS=OFF)
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/scripts/sanitize-tsan.supp${TSAN_OPTIONS:+:$TSAN_OPTIONS}"
     if (($# == 0)); then
-      # The tests that start threads or child processes: the video encoder thread, batches
-      # (--jobs children), signals.
-      set -- -R 'H264|FrameSink|Batch|Jobs|Signal|Interrupt|Reliability'
+      # The tests that start threads or child processes: the video encoder thread, the
+      # bridge's forecast worker, batches (--jobs children), signals.
+      set -- -R 'H264|FrameSink|ForecastWorker|Batch|Jobs|Signal|Interrupt|Reliability'
     fi
     ;;
   *)
