@@ -104,6 +104,7 @@ add_library(conchrc_bridge
   robot_commands.cc
   ros_hardware.cc
   serve_ros.cc
+  state_intake.cc
   twin_messages.cc
 )
 add_library(conchrc::bridge ALIAS conchrc_bridge)

@@ -10,6 +10,7 @@ conchrc_add_test(bridge_tests
     robot_commands_test.cc
     ros_node_test.cc
     serve_ros_test.cc
+    state_intake_test.cc
     twin_messages_test.cc
   LIBS conchrc::bridge nlohmann_json::nlohmann_json
   PRECOMPILE <nlohmann/json.hpp> <mujoco/mujoco.h> <Eigen/Core>
