@@ -29,3 +29,15 @@ conchrc_add_fuzzer(graph_replay graph_replay_fuzz.cc conchrc::planning)
 # with ROS, which the fuzz build is not: its one source is compiled into the target itself.
 conchrc_add_fuzzer(bridge_config bridge_config_fuzz.cc conchrc::twin)
 target_sources(fuzz_bridge_config PRIVATE "${PROJECT_SOURCE_DIR}/bridge/bridge_config.cc")
+# The bridge's message handlers are ROS-free too (bridge/robot_commands.h: the twin's side of
+# serve-ros; bridge/state_intake.h: the bridge's side): their sources likewise.
+find_package(nlohmann_json REQUIRED)
+conchrc_add_fuzzer(robot_commands robot_commands_fuzz.cc conchrc::twin
+  nlohmann_json::nlohmann_json)
+target_sources(fuzz_robot_commands PRIVATE "${PROJECT_SOURCE_DIR}/bridge/bridge_config.cc"
+  "${PROJECT_SOURCE_DIR}/bridge/robot_commands.cc"
+  "${PROJECT_SOURCE_DIR}/bridge/commanded_servos.cc"
+  "${PROJECT_SOURCE_DIR}/bridge/twin_messages.cc")
+conchrc_add_fuzzer(robot_states robot_states_fuzz.cc conchrc::twin)
+target_sources(fuzz_robot_states PRIVATE "${PROJECT_SOURCE_DIR}/bridge/bridge_config.cc"
+  "${PROJECT_SOURCE_DIR}/bridge/state_intake.cc")

@@ -4,7 +4,7 @@
 #
 #   scripts/fuzz.sh [seconds per target] [target ...]
 #     seconds: default 60; targets: default all (text_graph yaml_graph graph_replay cell
-#     scenario har_trial har_model merge bridge_config)
+#     scenario har_trial har_model merge bridge_config robot_commands robot_states)
 #
 # Each target starts from its seeds in fuzz/corpus/<target> (read only) and keeps what it
 # learns in build-fuzz/corpus/<target>, so runs add up. A finding (crash, ASan/UBSan report,
@@ -19,7 +19,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
 shift || true
 all_targets=(text_graph yaml_graph graph_replay cell scenario har_trial har_model merge
-  bridge_config)
+  bridge_config robot_commands robot_states)
 if (($# > 0)); then targets=("$@"); else targets=("${all_targets[@]}"); fi
 build_dir="$root/build-fuzz"
 nice_level="${CONCHRC_NICE:-10}"
