@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 
 #include "twin/operator_model.h"
@@ -24,6 +25,9 @@ constexpr ArmPose kGestureDown = {0.05, 0.10, 0.10, -0.3};  // arm hanging strai
 
 // [m] how close a precise reach (a put-down) gets the hand to its point where it can
 constexpr double kPreciseReach = 0.005;
+// [m] how close a fetch's reach gets the hand to the object's centre where it can (the hand
+// takes an object within 5 cm of it: OperatorModel's kGraspReach)
+constexpr double kPreciseFetch = 0.01;
 
 }  // namespace
 
@@ -316,15 +320,49 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
       Eigen::Vector2d toward = object.head<2>() - from_world;
       if (toward.norm() < 1e-6) toward = Eigen::Vector2d(1, 0);
       toward.normalize();
-      const Eigen::Vector2d stand_xy = object.head<2>() - 0.3 * toward;
-      const Eigen::Vector3d floor_stand = JointBase(
-          Eigen::Vector3d(stand_xy.x(), stand_xy.y(), std::atan2(toward.y(), toward.x())));
+      // Where to stand: 0.3 m before the object on the way from here, else (that place is in
+      // the table's way, or the object out of reach from it: an object Baxter's gripper holds
+      // beside the table) the nearest place around it, turning the approach 30 degrees at a
+      // time either way. Like a step (ReachPlanner::FindStand), a place may keep as close to
+      // the table as the operator already stands, never closer.
+      const double least_clearance = std::min(0.0, reach_.Clearance(base_now.head<2>())) - 1e-9;
+      // Of those places the first from which the hand gets within kPreciseReach... of the
+      // object, else the first within the reach tolerance: a reach accepted at 2-3 cm left the
+      // hand 5-6 cm from an object on the youBot's plate, beyond its grasp (campaign seeds 1022,
+      // 1179), where another side reached it.
+      const auto reaches = [&](const Eigen::Vector3d& stand_at, double within) {
+        for (const Posture& candidate : kPostures) {
+          if (reach_.PlanReach(data, side, stand_at, object, 0.0, &q, &residual, candidate) &&
+              residual <= within) {
+            posture = candidate;
+            return true;
+          }
+        }
+        return false;
+      };
+      Eigen::Vector3d floor_stand = base_now;
+      bool found = false;
+      for (const double within : {kPreciseFetch, config_.reach_tolerance}) {
+        for (int k = 0; k < 12 && !found; ++k) {
+          // 0, +30, -30, +60, -60, ... 180 degrees
+          const double a = (k % 2 == 1 ? 1.0 : -1.0) * ((k + 1) / 2) * std::numbers::pi / 6;
+          const Eigen::Vector2d dir(std::cos(a) * toward.x() - std::sin(a) * toward.y(),
+                                    std::sin(a) * toward.x() + std::cos(a) * toward.y());
+          const Eigen::Vector2d stand_xy = object.head<2>() - 0.3 * dir;
+          const Eigen::Vector3d stand_at =
+              JointBase(Eigen::Vector3d(stand_xy.x(), stand_xy.y(), std::atan2(dir.y(), dir.x())));
+          if (reach_.Clearance(stand_at.head<2>()) < least_clearance) continue;
+          // squat and bend over it, then in: the posture that reaches the object itself
+          const bool ok_reach = reaches(stand_at, within);
+          if (ok_reach) {
+            floor_stand = stand_at;
+            found = true;
+          }
+        }
+      }
+      if (!found) return reject_reach(object);
       stand_up();
       AddWalk(base_now, floor_stand);
-      // squat and bend over it, then in: the posture that reaches the object itself
-      if (!reach_.PlanReachAnyPosture(data, side, floor_stand, object, &q, &posture, &residual)) {
-        return reject_reach(object);
-      }
       const ArmPose at_object = q;
       ArmPose over = at_object;
       const bool from_above =

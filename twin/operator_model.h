@@ -72,7 +72,8 @@ enum class Behaviour {
   kPutDownGesture,  // the `put_down` gesture: the right arm moves downward, then back
   kInspect,         // hold the object in front of the chest and turn it (duration drawn)
   kPutIntoBox,      // walk next to the box at `point` (its top centre), drop the object into it
-  kFetch,       // walk to the object `object` on the floor, bend-reach, take, walk back to `base`
+  kFetch,  // walk to the object `object` (on the floor, or out of reach where it is held), reach
+           // it in any posture, take it, walk back to `base`
   kFinalCheck,  // look over the table and both boxes (duration drawn)
 };
 std::string_view ToString(Behaviour behaviour);

@@ -126,12 +126,16 @@ std::vector<SimulatedOperator::Step> SimulatedOperator::OperatorPlan(const Opera
       steps.push_back(s);
       break;
     }
-    case OperatorAction::kTakeAtStation:
+    case OperatorAction::kTakeAtStation: {
       // from Baxter's right gripper (na), which holds it out over the table, or from the table
-      // where Baxter could not grasp it: from the station
+      // where Baxter could not grasp it: from the station; when it is out of reach from there
+      // (knocked to the floor by a failed grasp, say) the operator goes to it where it is
       steps.push_back(walk(places_.operator_base));
-      steps.push_back(step(B::kTake));
+      Step take = step(B::kTake);
+      take.fetch_when_out_of_reach = true;
+      steps.push_back(take);
       break;
+    }
     case OperatorAction::kInspectByHand:
       steps.push_back(step(B::kInspect));
       break;
@@ -259,7 +263,16 @@ void SimulatedOperator::Advance() {
         ObjectSpeed(next.object) > kRestSpeed && loop_.time() - job.started < kSettleTimeout) {
       return;
     }
-    const twin::StartResult started = body_->Start(job.steps[job.next].request, *loop_.data());
+    twin::StartResult started = body_->Start(job.steps[job.next].request, *loop_.data());
+    if (!started.accepted && job.steps[job.next].fetch_when_out_of_reach &&
+        started.reason.starts_with("out of reach")) {
+      // from where it lies or is held, then back to the station
+      Step& step = job.steps[job.next];
+      step.request.behaviour = twin::Behaviour::kFetch;
+      step.request.base = places_.operator_base;
+      step.fetch_when_out_of_reach = false;
+      started = body_->Start(step.request, *loop_.data());
+    }
     if (!started.accepted) {
       FinishFront(false, "operator: " + started.reason);
       continue;

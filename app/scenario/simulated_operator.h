@@ -53,6 +53,9 @@ class SimulatedOperator final : public OperatorAgent {
   struct Step {
     twin::OperatorRequest request;
     Gesture gesture = Gesture::kNone;
+    // a take that the body finds out of reach from where it stands becomes a fetch: the
+    // operator goes to the object (it fell off the table)
+    bool fetch_when_out_of_reach = false;
   };
   struct Job {
     OperatorTask task;

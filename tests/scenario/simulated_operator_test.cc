@@ -98,5 +98,46 @@ TEST(SimulatedOperatorTest, TheFinalCheckPutsAnObjectLyingBesideItsBoxIntoIt) {
   EXPECT_EQ(Holder(cell, loop.model(), 0), "");
 }
 
+// Issue 20, visual mode seed 9: a failed approach of Baxter's knocked the object off the table to
+// the floor (at 1.516, -0.355 m), and the operator's `take from table`, reached from the
+// station, was out of reach five times. Now the operator goes to it where it lies and takes it.
+TEST(SimulatedOperatorTest, ATakeFromTheTableOfAnObjectOnTheFloorFetchesItFromThere) {
+  twin::CellConfig cell_config = twin::LoadCellConfig(twin::DefaultCellPath());
+  twin::ApplyOverride(&cell_config, "objects.labels=NON_FAULTY");
+  const twin::Cell cell = twin::Cell::Build(cell_config);
+  ScenarioConfig config = LoadScenarioConfig("");
+  ApplyScenarioOverride(&config, "operator.deviation=0");
+  TwinBackend twin(cell, config.control_period);
+  ScenarioBackend backend = twin.backend();
+  ScenarioLoop& loop = backend.loop;
+  const double half_turn = std::sqrt(0.5);  // lying on its side, as it fell
+  Place(cell, loop.data(), 0, {1.516, -0.355, 0.021}, Eigen::Vector4d(half_turn, half_turn, 0, 0));
+  mj_forward(&loop.model(), loop.data());
+
+  bool finished = false, done = false;
+  std::string reason;
+  std::mt19937_64 body(11), judgement(12);
+  const std::unique_ptr<OperatorAgent> person = SimulatedOperatorFactory()(
+      loop, OperatorContext{config, body, judgement, 13, [](const std::string&, nlohmann::json) {},
+                            [&](int, bool ok, const std::string& why, double) {
+                              finished = true;
+                              done = ok;
+                              reason = why;
+                            }});
+  for (int i = 0; i < 250; ++i) loop.Step();  // it comes to rest on the floor
+  person->Start(OperatorTask{1, OperatorAction::kTakeAtStation, 0, "take from table"});
+  person->Advance();
+  const double deadline = loop.time() + 60.0;
+  while (!finished && loop.time() < deadline) {
+    ASSERT_NE(loop.Step(), LoopStatus::kFailed) << loop.status_text();
+    person->Sense();
+    person->PollActions();
+    person->PollGestures();
+  }
+  ASSERT_TRUE(finished);
+  EXPECT_TRUE(done) << reason;
+  EXPECT_EQ(Holder(cell, loop.model(), 0), "operator");
+}
+
 }  // namespace
 }  // namespace conchrc::app
