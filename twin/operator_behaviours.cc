@@ -162,7 +162,8 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
 
   // behaviours that do not reach start from standing upright
   if (b != Behaviour::kReach && b != Behaviour::kTake && b != Behaviour::kPutDown &&
-      b != Behaviour::kPutIntoBox && b != Behaviour::kFetch && b != Behaviour::kIdle) {
+      b != Behaviour::kPutIntoBox && b != Behaviour::kFetch && b != Behaviour::kIdle &&
+      b != Behaviour::kPose) {
     stand_up();
   }
   switch (b) {
@@ -396,6 +397,36 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
       AddYaw(yaw0 - look, turn);
       AddWait(dwell);
       AddYaw(yaw0, turn);
+      break;
+    }
+    case Behaviour::kPose: {
+      if (!std::isfinite(request.posture[0]) || !std::isfinite(request.posture[1]) ||
+          !std::all_of(request.arm.begin(), request.arm.end(),
+                       [](double v) { return std::isfinite(v); })) {
+        result.reason = "pose with a non-finite joint value";
+        return result;
+      }
+      if (!(request.duration > 0)) {
+        result.reason = "a pose needs a duration > 0";
+        return result;
+      }
+      // one segment for the trunk and the arm together, exactly as long as asked (the caller
+      // draws the variability; Fitts' law and the posture speeds are for goal-directed reaches)
+      Segment& move = Push(SegmentKind::kJoints);
+      for (int i = 0; i < 4; ++i) {
+        const auto k = static_cast<std::size_t>(off + i);
+        move.mask |= 1u << k;
+        move.target[k] = std::clamp(request.arm[static_cast<std::size_t>(i)], lower_[k], upper_[k]);
+        planned_arm_[side_k][static_cast<std::size_t>(i)] = move.target[k];
+      }
+      for (int i = 0; i < 2; ++i) {
+        const auto k = static_cast<std::size_t>(kPostureOffset + i);
+        move.mask |= 1u << k;
+        move.target[k] =
+            std::clamp(request.posture[static_cast<std::size_t>(i)], lower_[k], upper_[k]);
+        planned_posture_[static_cast<std::size_t>(i)] = move.target[k];
+      }
+      move.duration = request.duration;
       break;
     }
   }

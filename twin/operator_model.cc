@@ -44,6 +44,8 @@ std::string_view ToString(Behaviour behaviour) {
       return "fetch";
     case Behaviour::kFinalCheck:
       return "final_check";
+    case Behaviour::kPose:
+      return "pose";
   }
   return "unknown";
 }

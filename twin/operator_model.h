@@ -75,6 +75,10 @@ enum class Behaviour {
   kFetch,  // walk to the object `object` (on the floor, or out of reach where it is held), reach
            // it in any posture, take it, walk back to `base`
   kFinalCheck,  // look over the table and both boxes (duration drawn)
+  // the trunk to `posture` and the `side` arm to `arm` in one minimum-jerk move lasting
+  // `duration`, then stay there: the building block of scripted motions (sitting down, standing
+  // up, pouring) whose variability the caller draws, e.g. the HAR look-alike trials
+  kPose,
 };
 std::string_view ToString(Behaviour behaviour);
 
@@ -84,7 +88,9 @@ struct OperatorRequest {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  // world [m]
   Eigen::Vector3d base = Eigen::Vector3d::Zero();   // (x, y, yaw) world [m, m, rad]
   int object = -1;                                  // index into Cell::objects()
-  double duration = 1.0;                            // kIdle only [s]
+  double duration = 1.0;                            // kIdle, kPose (> 0) [s]
+  Posture posture = {0.0, 0.0};                     // kPose: (crouch [m], bend [rad])
+  ArmPose arm = {0.15, 0.08, 0.35, 0.0};            // kPose: the `side` arm [rad] (default: rest)
   bool react = true;                                // wait a drawn reaction time first
   // kPutIntoBox: where to walk afterwards (world x, y, yaw); none: back to where it started
   std::optional<Eigen::Vector3d> return_to;

@@ -368,6 +368,44 @@ TEST_F(OperatorModelTest, GesturesMoveTheWristUpAndDown) {
   EXPECT_FALSE(op_->Start(left, *loop_->data()).accepted);
 }
 
+// kPose (the HAR look-alike trials' building block): the trunk and the arm reach the asked
+// posture and pose together, in the asked time, and stay there; a pose without a positive
+// duration or with a non-finite joint value is rejected.
+TEST_F(OperatorModelTest, APoseMovesTrunkAndArmTogetherInTheAskedTimeAndHolds) {
+  const auto qpos = [&](const char* joint) {
+    const int id = mj_name2id(&loop_->model(), mjOBJ_JOINT, joint);
+    EXPECT_GE(id, 0) << joint;
+    return loop_->data()->qpos[loop_->model().jnt_qposadr[id]];
+  };
+  OperatorRequest pose;
+  pose.behaviour = Behaviour::kPose;
+  pose.react = false;
+  pose.posture = {-0.35, 0.5};
+  pose.arm = {0.9, 0.1, 0.6, -0.8};
+  pose.duration = 1.2;
+  const OperatorAck ack = Run(pose);
+  EXPECT_EQ(ack.result, AckResult::kDone);
+  EXPECT_NEAR(ack.end_time - ack.motion_start, 1.2, 0.05);
+  loop_->StepFor(1.0);
+  EXPECT_NEAR(qpos("operator_crouch"), -0.35, 0.02);
+  EXPECT_NEAR(qpos("operator_bend"), 0.5, 0.03);
+  EXPECT_NEAR(qpos("operator_right_shoulder_flex"), 0.9, 0.03);
+  EXPECT_NEAR(qpos("operator_right_wrist"), -0.8, 0.03);
+  // an idle that follows keeps the pose (nothing stands the operator up on its own)
+  OperatorRequest idle;
+  idle.behaviour = Behaviour::kIdle;
+  idle.react = false;
+  idle.duration = 0.5;
+  Run(idle);
+  EXPECT_NEAR(qpos("operator_crouch"), -0.35, 0.02);
+
+  pose.duration = 0.0;
+  EXPECT_FALSE(op_->Start(pose, *loop_->data()).accepted);
+  pose.duration = 1.0;
+  pose.arm[3] = std::nan("");
+  EXPECT_FALSE(op_->Start(pose, *loop_->data()).accepted);
+}
+
 TEST_F(OperatorModelTest, BusyRejectsHaltStopsAndAcknowledges) {
   OperatorRequest walk;
   walk.behaviour = Behaviour::kWalk;
