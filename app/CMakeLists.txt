@@ -72,6 +72,8 @@ target_link_libraries(conchrc PRIVATE conchrc::scenario)
 # evaluated on the twin's renders, the operator's HAR trials; measurement code, not the twin.
 add_library(conchrc_evaluation
   evaluation/inspection_evaluation.cc
+  evaluation/lookalike_trials.cc
+  evaluation/operator_session.cc
   evaluation/operator_trials.cc
 )
 add_library(conchrc::evaluation ALIAS conchrc_evaluation)

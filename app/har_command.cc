@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <iostream>
 #include <memory>
@@ -27,7 +28,24 @@ struct HarOptions {
   std::uint64_t seed = 1;
   perception::GestureTrainingConfig training;
   bool distances = false;
+  std::string compare = "relative";  // relative | raw (GestureDecisionConfig::relative)
+  double margin = perception::GestureDecisionConfig{}.margin;
 };
+
+// The decision options as a config; bad values name the option.
+perception::GestureDecisionConfig DecisionOf(const HarOptions& options) {
+  if (options.compare != "relative" && options.compare != "raw") {
+    throw std::invalid_argument("--compare: expected 'relative' or 'raw', got '" + options.compare +
+                                "'");
+  }
+  if (!(options.margin >= 0.0) || !std::isfinite(options.margin)) {
+    throw std::invalid_argument("--margin: expected a finite number >= 0");
+  }
+  perception::GestureDecisionConfig decision;
+  decision.relative = options.compare == "relative";
+  decision.margin = options.margin;
+  return decision;
+}
 
 // Sorted values, 3 significant digits.
 std::string Sorted(std::vector<double> values) {
@@ -40,14 +58,17 @@ std::string Sorted(std::vector<double> values) {
 
 // Every test trial's distance to every model, and the answer.
 void PrintDistances(const std::vector<perception::GestureModel>& models,
-                    const std::vector<perception::ActivityTrials>& dataset, std::ostream& out) {
+                    const std::vector<perception::ActivityTrials>& dataset,
+                    const perception::GestureDecisionConfig& decision, std::ostream& out) {
   for (const auto& activity : dataset) {
     for (const perception::AccelTrial& trial : activity.test_trials) {
-      const perception::TrialClassification result = perception::ClassifyTrial(models, trial);
+      const perception::TrialClassification result =
+          perception::ClassifyTrial(models, trial, decision);
       out << trial.source << ':';
       for (std::size_t i = 0; i < models.size(); ++i)
         out << ' ' << models[i].name() << ' ' << result.distances[i];
-      out << " -> " << (result.model ? models[*result.model].name() : std::string("none")) << '\n';
+      out << " -> " << (result.model ? models[*result.model].name() : std::string("none"))
+          << (result.ambiguous ? " (ambiguous)" : "") << '\n';
     }
   }
   out << '\n';
@@ -78,6 +99,7 @@ void PrintModels(const std::vector<perception::GestureModel>& models,
 }
 
 void Train(const HarOptions& options) {
+  const perception::GestureDecisionConfig decision = DecisionOf(options);
   const auto dataset = perception::ReadAccelDataset(options.dataset);
   perception::GestureTrainingConfig config = options.training;
   config.seed = options.seed;
@@ -96,10 +118,11 @@ void Train(const HarOptions& options) {
     return;
   }
   std::cout << "held-out trials of " << options.dataset << ":\n"
-            << perception::FormatEvaluation(perception::EvaluateModels(models, dataset));
+            << perception::FormatEvaluation(perception::EvaluateModels(models, dataset, decision));
 }
 
 void Eval(const HarOptions& options) {
+  const perception::GestureDecisionConfig decision = DecisionOf(options);
   const std::vector<perception::GestureModel> models =
       perception::LoadGestureModels(options.models);
   const auto dataset = perception::ReadAccelDataset(options.dataset);
@@ -107,8 +130,17 @@ void Eval(const HarOptions& options) {
     throw std::invalid_argument(options.dataset +
                                 ": no trials to evaluate (activity folders without _MODEL)");
   }
-  if (options.distances) PrintDistances(models, dataset, std::cout);
-  std::cout << perception::FormatEvaluation(perception::EvaluateModels(models, dataset));
+  if (options.distances) PrintDistances(models, dataset, decision, std::cout);
+  std::cout << perception::FormatEvaluation(perception::EvaluateModels(models, dataset, decision));
+}
+
+void AddDecisionOptions(CLI::App* command, HarOptions* options) {
+  command->add_option("--compare", options->compare,
+                      "compare the models' distances relative to their thresholds (relative, "
+                      "the default) or raw (the rule before issue 17)");
+  command->add_option("--margin", options->margin,
+                      "the nearest accepting model wins only if the next is this much farther "
+                      "(relative: 0.1 is 10 %); else no decision (0: the nearest wins)");
 }
 
 }  // namespace
@@ -136,6 +168,7 @@ void RegisterHarCommand(CLI::App& app) {
                     "threshold from this quantile of the cross-validated distances (0 .. 1]");
   train->add_option("--threshold-margin", options->training.threshold_margin,
                     "threshold = margin * that quantile (>= 1)");
+  AddDecisionOptions(train, options.get());
   train->callback([options] { Train(*options); });
 
   CLI::App* eval = har->add_subcommand(
@@ -146,6 +179,7 @@ void RegisterHarCommand(CLI::App& app) {
   eval->add_option("DIR", options->dataset, "dataset folder")->required();
   eval->add_flag("--distances", options->distances,
                  "also list every trial's distance to every model");
+  AddDecisionOptions(eval, options.get());
   eval->callback([options] { Eval(*options); });
 
   RegisterHarRecordCommand(har);

@@ -2,14 +2,17 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "app/cell_options.h"
+#include "app/evaluation/lookalike_trials.h"
 #include "app/evaluation/operator_trials.h"
 #include "perception/gesture_classifier.h"
 #include "perception/gesture_model.h"
@@ -27,13 +30,45 @@ struct RecordOptions {
   int sessions = 1;
   std::uint64_t seed = 1;
   double accel_noise_g = 0.01;
+  std::string activities = "gestures";  // gestures | lookalike
 };
 
+// The recording of `--activities`: the scenario's gestures with unrelated motions
+// (operator_trials.h) or the look-alike set (lookalike_trials.h).
+std::vector<perception::ActivityTrials> RecordTrials(const twin::Cell& cell,
+                                                     const RecordOptions& options) {
+  if (options.activities == "lookalike") {
+    LookalikeTrialsConfig config;
+    config.model_trials = options.trials;
+    config.test_trials = options.test_trials;
+    config.sessions = options.sessions;
+    config.seed = options.seed;
+    config.imu.accel_noise_sd_g = options.accel_noise_g;
+    return RecordLookalikeTrials(cell, config);
+  }
+  OperatorTrialsConfig config;
+  config.model_trials = options.trials;
+  config.test_trials = options.test_trials;
+  config.sessions = options.sessions;
+  config.seed = options.seed;
+  config.imu.accel_noise_sd_g = options.accel_noise_g;
+  return RecordOperatorTrials(cell, config);
+}
+
 void Record(const RecordOptions& options) {
-  if (options.trials < 3) {
-    throw std::invalid_argument("--trials: expected at least 3 (a gesture model needs 3 trials)");
+  if (options.activities != "gestures" && options.activities != "lookalike") {
+    throw std::invalid_argument("--activities: expected 'gestures' or 'lookalike', got '" +
+                                options.activities + "'");
+  }
+  // a look-alike recording of held-out sessions has no model trials at all
+  if (options.trials < 3 && !(options.activities == "lookalike" && options.trials == 0)) {
+    throw std::invalid_argument(
+        "--trials: expected at least 3 (a gesture model needs 3 trials; 0 with --activities "
+        "lookalike: test trials only)");
   }
   if (options.test_trials < 0) throw std::invalid_argument("--test-trials: expected >= 0");
+  if (options.trials + options.test_trials < 1)
+    throw std::invalid_argument("--trials, --test-trials: expected some trials to record");
   if (options.sessions < 1) throw std::invalid_argument("--sessions: expected >= 1");
   if (!(options.accel_noise_g >= 0)) throw std::invalid_argument("--noise: expected >= 0");
   const std::filesystem::path out(options.out);
@@ -42,14 +77,8 @@ void Record(const RecordOptions& options) {
     throw std::invalid_argument(options.out + ": expected a new or empty folder");
   }
   const twin::Cell cell = twin::Cell::Build(ResolveCellConfig(options.cell));
-  OperatorTrialsConfig config;
-  config.model_trials = options.trials;
-  config.test_trials = options.test_trials;
-  config.sessions = options.sessions;
-  config.seed = options.seed;
-  config.imu.accel_noise_sd_g = options.accel_noise_g;
   const auto start = std::chrono::steady_clock::now();
-  const auto trials = RecordOperatorTrials(cell, config);
+  const auto trials = RecordTrials(cell, options);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // write into a temporary sibling folder, renamed at the end: all or nothing
@@ -77,13 +106,24 @@ struct LiveOptions {
   std::uint64_t seed = 1;
   double sloppy = 0.0;
   bool events = false;
+  perception::StreamClassifierConfig stream;
+  std::string compare = "relative";
 };
 
 void Live(const LiveOptions& options) {
   if (options.rounds < 1) throw std::invalid_argument("--rounds: expected >= 1");
   if (!(options.sloppy >= 0 && options.sloppy <= 1))
     throw std::invalid_argument("--sloppy: expected a probability 0 .. 1");
-  perception::StreamingGestureClassifier classifier(perception::LoadGestureModels(options.models));
+  if (options.compare != "relative" && options.compare != "raw") {
+    throw std::invalid_argument("--compare: expected 'relative' or 'raw', got '" + options.compare +
+                                "'");
+  }
+  if (!(options.stream.decision.margin >= 0.0) || !std::isfinite(options.stream.decision.margin))
+    throw std::invalid_argument("--margin: expected a finite number >= 0");
+  perception::StreamClassifierConfig stream = options.stream;
+  stream.decision.relative = options.compare == "relative";
+  perception::StreamingGestureClassifier classifier(perception::LoadGestureModels(options.models),
+                                                    stream);
   const twin::Cell cell = twin::Cell::Build(ResolveCellConfig(options.cell));
   LiveSessionConfig config;
   config.rounds = options.rounds;
@@ -133,6 +173,10 @@ void RegisterHarRecordCommand(CLI::App* har) {
                      "sessions (fresh twin and watch each, seeds SEED, SEED+1, ...)");
   record->add_option("--seed", options->seed, "seed of the operator's variability and the noise");
   record->add_option("--noise", options->accel_noise_g, "accelerometer white noise sd [g]");
+  record->add_option("--activities", options->activities,
+                     "gestures (pick_up, put_down; idle, reach, walk) or lookalike (7 modelled "
+                     "look-alike activities and 6 unmodelled ones, app/evaluation/"
+                     "lookalike_trials.h)");
   AddCellOptions(record, &options->cell);
   record->callback([options] { Record(*options); });
 
@@ -148,6 +192,10 @@ void RegisterHarRecordCommand(CLI::App* har) {
   live_command->add_option("--sloppy", live->sloppy,
                            "probability of a gesture performed too small (default 0)");
   live_command->add_flag("--events", live->events, "list every event");
+  live_command->add_option("--compare", live->compare,
+                           "the stream's decision: relative (default) or raw distances");
+  live_command->add_option("--margin", live->stream.decision.margin,
+                           "the stream's decision margin (>= 0, see `har eval --margin`)");
   AddCellOptions(live_command, &live->cell);
   live_command->callback([live] { Live(*live); });
 }

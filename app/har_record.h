@@ -1,7 +1,8 @@
 // `conchrc har record --out DIR --trials N --seed S`: records twin trials of the simulated
-// operator's gestures (pick_up, put_down) and of unrelated motions (idle, reach, walk) in the
-// public wrist-accelerometer dataset format (perception/accel_dataset.h), ready for
-// `conchrc har train DIR` and `conchrc har eval`.
+// operator's gestures (pick_up, put_down) and of unrelated motions (idle, reach, walk), or with
+// `--activities lookalike` the look-alike set (app/evaluation/lookalike_trials.h), in the public
+// wrist-accelerometer dataset format (perception/accel_dataset.h), ready for `conchrc har train
+// DIR` and `conchrc har eval`.
 #ifndef CONCHRC_APP_HAR_RECORD_H_
 #define CONCHRC_APP_HAR_RECORD_H_
 

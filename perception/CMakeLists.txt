@@ -11,6 +11,7 @@ add_library(conchrc_perception
   gmm.cc
   gmr.cc
   gesture_model.cc
+  gesture_decision.cc
   gesture_classifier.cc
   accel_dataset.cc
   har_evaluation.cc

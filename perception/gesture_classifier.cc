@@ -15,18 +15,6 @@ bool SameFilter(const LowPassConfig& a, const LowPassConfig& b) {
          a.sample_rate_hz == b.sample_rate_hz;
 }
 
-// The nearest model whose distance is under its threshold.
-std::optional<std::size_t> Nearest(const std::vector<GestureModel>& models,
-                                   const std::vector<double>& distances) {
-  std::optional<std::size_t> best;
-  for (std::size_t i = 0; i < models.size(); ++i) {
-    if (distances[i] < models[i].threshold() && (!best || distances[i] < distances[*best])) {
-      best = i;
-    }
-  }
-  return best;
-}
-
 }  // namespace
 
 void ValidateModelSet(const std::vector<GestureModel>& models) {
@@ -39,9 +27,10 @@ void ValidateModelSet(const std::vector<GestureModel>& models) {
   }
 }
 
-TrialClassification ClassifyTrial(const std::vector<GestureModel>& models,
-                                  const AccelTrial& trial) {
+TrialClassification ClassifyTrial(const std::vector<GestureModel>& models, const AccelTrial& trial,
+                                  const GestureDecisionConfig& decision) {
   ValidateModelSet(models);
+  ValidateDecisionConfig(decision);
   if (trial.size() < 1) throw std::invalid_argument(trial.source + ": the trial has no samples");
   if (std::abs(trial.sample_rate_hz - models.front().sample_rate_hz()) > 1e-9) {
     std::ostringstream message;
@@ -51,7 +40,9 @@ TrialClassification ClassifyTrial(const std::vector<GestureModel>& models,
   }
   TrialClassification out;
   for (const GestureModel& m : models) out.distances.push_back(m.TrialDistance(trial));
-  out.model = Nearest(models, out.distances);
+  const GestureDecision decided = DecideGesture(models, out.distances, decision);
+  out.model = decided.model;
+  out.ambiguous = decided.ambiguous;
   return out;
 }
 
@@ -62,6 +53,7 @@ StreamingGestureClassifier::StreamingGestureClassifier(std::vector<GestureModel>
   if (!(config_.confirm_s >= 0.0) || !(config_.refractory_s >= 0.0)) {
     throw std::invalid_argument("stream classifier confirm_s and refractory_s must be >= 0");
   }
+  ValidateDecisionConfig(config_.decision);
   splitter_ = GravityBodySplitter(models_.front().filter());
   for (const GestureModel& m : models_)
     longest_window_ = std::max(longest_window_, m.window_samples());
@@ -122,7 +114,8 @@ std::optional<GestureEvent> StreamingGestureClassifier::Push(const ImuSample& sa
     last_distances_[i] =
         models_[i].RawWindowDistance(accel_.middleCols(start, w), &splitter_, &gravity_, &body_);
   }
-  const std::optional<std::size_t> best = Nearest(models_, last_distances_);
+  const std::optional<std::size_t> best =
+      DecideGesture(models_, last_distances_, config_.decision).model;
   if (best) {
     const double distance = last_distances_[*best];
     if (!candidate_ || distance < candidate_->distance) {

@@ -1,6 +1,6 @@
 // Gesture recognition with a set of gesture models: whole trials (evaluation, `conchrc har eval`)
 // and a live stream taken one sample at a time (the twin's simulated watch, the bridge's topic).
-// The answer is the nearest model whose distance is under its own threshold, else nothing.
+// The answer is the model DecideGesture picks (gesture_decision.h), else nothing.
 #pragma once
 
 #include <Eigen/Core>
@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "perception/gesture_decision.h"
 #include "perception/gesture_model.h"
 #include "perception/imu_trial.h"
 #include "perception/signal_filter.h"
@@ -17,16 +18,18 @@ namespace conchrc::perception {
 struct TrialClassification {
   std::optional<std::size_t> model;  // index of the recognised model, none if no model accepts
   std::vector<double> distances;     // TrialDistance to every model, in model order
+  bool ambiguous = false;            // accepted, but a look-alike model was within the margin
 };
 
 // Throws std::invalid_argument if models is empty or the models disagree on the filter (a
 // stream is filtered once, for every model).
 void ValidateModelSet(const std::vector<GestureModel>& models);
 
-// Classifies a whole trial: per model the best window's distance; the nearest model under its
-// threshold. Throws std::invalid_argument for an empty trial or a sample rate differing from the
-// models'.
-TrialClassification ClassifyTrial(const std::vector<GestureModel>& models, const AccelTrial& trial);
+// Classifies a whole trial: per model the best window's distance; then DecideGesture. Throws
+// std::invalid_argument for an empty trial, a sample rate differing from the models' or an
+// invalid decision config.
+TrialClassification ClassifyTrial(const std::vector<GestureModel>& models, const AccelTrial& trial,
+                                  const GestureDecisionConfig& decision = {});
 
 // Stream settings. Defaults, and valid values (all >= 0, in seconds of stream time):
 // - confirm_s 0.25: once some model accepts a window, the best (smallest-distance) window is kept
@@ -34,9 +37,11 @@ TrialClassification ClassifyTrial(const std::vector<GestureModel>& models, const
 //   emitted. This picks the window that fits best, not the first that crossed a threshold.
 // - refractory_s 1.0: after an event no other event is emitted for this long, so one gesture is
 //   one event even though many overlapping windows match it.
+// - decision: how a window's distances decide between the models (gesture_decision.h).
 struct StreamClassifierConfig {
   double confirm_s = 0.25;
   double refractory_s = 1.0;
+  GestureDecisionConfig decision;
 };
 
 struct GestureEvent {

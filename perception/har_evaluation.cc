@@ -41,7 +41,8 @@ double ModelRates::true_negative_rate() const {
 }
 
 HarEvaluation EvaluateModels(const std::vector<GestureModel>& models,
-                             const std::vector<ActivityTrials>& dataset) {
+                             const std::vector<ActivityTrials>& dataset,
+                             const GestureDecisionConfig& decision) {
   ValidateModelSet(models);
   HarEvaluation out;
   for (const GestureModel& m : models) {
@@ -53,7 +54,7 @@ HarEvaluation EvaluateModels(const std::vector<GestureModel>& models,
     out.activities.push_back(activity.activity);
     std::vector<int> row(models.size() + 1, 0);
     for (const AccelTrial& trial : activity.test_trials) {
-      const TrialClassification result = ClassifyTrial(models, trial);
+      const TrialClassification result = ClassifyTrial(models, trial, decision);
       row[result.model ? *result.model : models.size()] += 1;
       for (std::size_t i = 0; i < models.size(); ++i) {
         const bool recognised = result.model && *result.model == i;

@@ -40,7 +40,8 @@ struct HarEvaluation {
 // Classifies every test trial of the dataset (ClassifyTrial) and counts. Activities without a
 // model are negatives for every model (unrelated motion the recogniser must reject).
 HarEvaluation EvaluateModels(const std::vector<GestureModel>& models,
-                             const std::vector<ActivityTrials>& dataset);
+                             const std::vector<ActivityTrials>& dataset,
+                             const GestureDecisionConfig& decision = {});
 
 // The per-model rates and the confusion matrix as an aligned text table.
 std::string FormatEvaluation(const HarEvaluation& evaluation);

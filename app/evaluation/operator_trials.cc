@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "twin/physics_loop.h"
+#include "app/evaluation/operator_session.h"
 
 namespace conchrc::app {
 
@@ -26,93 +26,13 @@ using twin::ToString;
 
 namespace {
 
-struct Session {
-  Session(const Cell& cell, std::uint64_t seed, const ImuSamplerConfig& imu_base,
-          OperatorModelConfig operator_config)
-      : rng(seed),
-        loop(cell),
-        imu(
-            loop.model(),
-            [&] {
-              ImuSamplerConfig imu_config = imu_base;
-              imu_config.seed = imu_base.seed ^ (seed * 0x9E3779B97F4A7C15ull);
-              return imu_config;
-            }(),
-            loop.time()) {
-    op = &loop.controllers().Add(std::make_unique<OperatorModel>(operator_config, rng),
-                                 loop.model(), *loop.data());
-  }
-
-  // Steps until the running behaviour is acknowledged; returns the ack (none if rejected and
-  // `may_reject`).
-  std::optional<OperatorAck> TryRun(const OperatorRequest& request) {
-    if (!op->Start(request, *loop.data()).accepted) return std::nullopt;
-    for (;;) {
-      Step();
-      if (auto ack = op->PopAck()) return *ack;
-    }
-  }
-  OperatorAck Run(const OperatorRequest& request) {
-    const StartResult start = op->Start(request, *loop.data());
-    if (!start.accepted) {
-      std::fprintf(stderr, "operator trials: %s rejected: %s\n",
-                   std::string(ToString(request.behaviour)).c_str(), start.reason.c_str());
-      std::abort();
-    }
-    for (;;) {
-      Step();
-      if (auto ack = op->PopAck()) return *ack;
-    }
-  }
-
-  void Step() {
-    if (!loop.Step()) {
-      std::fprintf(stderr, "operator trials: MuJoCo warning: %s\n", loop.warnings().c_str());
-      std::abort();
-    }
-    if (auto sample = imu.Poll(*loop.data())) samples.push_back(*sample);
-  }
-
-  // The recorded samples with time in [from, to], as one trial.
-  perception::AccelTrial Cut(double from, double to, const std::string& source) const {
-    std::vector<const perception::ImuSample*> picked;
-    for (const auto& s : samples) {
-      if (s.time_s >= from - 1e-9 && s.time_s <= to + 1e-9) picked.push_back(&s);
-    }
-    perception::AccelTrial trial;
-    trial.sample_rate_hz = imu.period() > 0 ? 1.0 / imu.period() : 32.0;
-    trial.source = source;
-    trial.accel_g.resize(3, static_cast<Eigen::Index>(picked.size()));
-    trial.gyro_rad_s.resize(3, static_cast<Eigen::Index>(picked.size()));
-    for (std::size_t i = 0; i < picked.size(); ++i) {
-      trial.accel_g.col(static_cast<Eigen::Index>(i)) = picked[i]->accel_g;
-      trial.gyro_rad_s.col(static_cast<Eigen::Index>(i)) = *picked[i]->gyro_rad_s;
-    }
-    return trial;
-  }
-
-  double Uniform(double lo, double hi) {
-    return std::uniform_real_distribution<double>(lo, hi)(rng);
-  }
-
-  std::mt19937_64 rng;
-  PhysicsLoop loop;
-  ImuSampler imu;
-  OperatorModel* op = nullptr;
-  std::vector<perception::ImuSample> samples;
-};
-
-}  // namespace
-
-namespace {
-
 // One session's trials appended to out (see RecordOperatorTrials).
 void RecordSession(const Cell& cell, const OperatorTrialsConfig& config, std::uint64_t seed,
                    const std::string& tag, std::vector<perception::ActivityTrials>& out) {
   OperatorModelConfig operator_config = config.operator_config;
   operator_config.sloppy_gesture_probability = 0.0;
-  Session session(cell, seed, config.imu, operator_config);
-  const Eigen::Vector3d station = session.op->BasePose(*session.loop.data());
+  OperatorSession session(cell, seed, config.imu, operator_config);
+  const Eigen::Vector3d station = session.op().BasePose(session.data());
   const double facing = station.z();
 
   const auto pause = [&] {
@@ -133,7 +53,7 @@ void RecordSession(const Cell& cell, const OperatorTrialsConfig& config, std::ui
     const OperatorAck ack = session.Run(request);
     const double lead = session.Uniform(0.0, config.lead_s);
     // let the tail be recorded
-    while (session.loop.time() < ack.gesture_end + config.tail_s + 0.05) session.Step();
+    while (session.time() < ack.gesture_end + config.tail_s + 0.05) session.Step();
     auto& trials = model ? out[static_cast<std::size_t>(activity)].model_trials
                          : out[static_cast<std::size_t>(activity)].test_trials;
     trials.push_back(session.Cut(ack.gesture_start - lead, ack.gesture_end + config.tail_s,
@@ -152,18 +72,18 @@ void RecordSession(const Cell& cell, const OperatorTrialsConfig& config, std::ui
   for (int i = 0; i < config.test_trials; ++i) {
     // idle: standing with the arm where the last motion left it
     {
-      const double from = session.loop.time();
+      const double from = session.time();
       OperatorRequest idle;
       idle.behaviour = Behaviour::kIdle;
       idle.react = false;
       idle.duration = session.Uniform(2.0, 3.5);
       session.Run(idle);
-      out[0].test_trials.push_back(session.Cut(
-          from, session.loop.time(), "twin operator " + tag + "idle " + std::to_string(i)));
+      out[0].test_trials.push_back(
+          session.Cut(from, session.time(), "twin operator " + tag + "idle " + std::to_string(i)));
     }
     // reach to a point on the table in front of the operator, and back
     {
-      const Eigen::Vector3d base = session.op->BasePose(*session.loop.data());
+      const Eigen::Vector3d base = session.op().BasePose(session.data());
       std::optional<OperatorAck> there;
       for (int attempt = 0; attempt < 20 && !there; ++attempt) {
         // a point on the right-hand side of the table edge (a draw out of reach is drawn again)
@@ -245,7 +165,7 @@ void WriteOperatorTrials(const std::vector<perception::ActivityTrials>& trials,
 
 LiveSession RecordLiveSession(const Cell& cell, const LiveSessionConfig& config) {
   if (config.rounds < 1) throw std::invalid_argument("live session: rounds must be >= 1");
-  Session session(cell, config.seed, config.imu, config.operator_config);
+  OperatorSession session(cell, config.seed, config.imu, config.operator_config);
   LiveSession out;
   const auto label = [&out](std::string activity, double from, double to) {
     if (to > from) out.labels.push_back({std::move(activity), from, to});
@@ -264,10 +184,10 @@ LiveSession RecordLiveSession(const Cell& cell, const LiveSessionConfig& config)
     }
     return ack;
   };
-  const Eigen::Vector3d station = session.op->BasePose(*session.loop.data());
+  const Eigen::Vector3d station = session.op().BasePose(session.data());
   const double facing = station.z();
   const auto table_point = [&](double ahead_lo, double ahead_hi) {
-    const Eigen::Vector3d base = session.op->BasePose(*session.loop.data());
+    const Eigen::Vector3d base = session.op().BasePose(session.data());
     const double ahead = session.Uniform(ahead_lo, ahead_hi), aside = session.Uniform(-0.3, -0.1);
     return Eigen::Vector3d(base.x() + ahead * std::cos(facing) - aside * std::sin(facing),
                            base.y() + ahead * std::sin(facing) + aside * std::cos(facing),
@@ -278,10 +198,10 @@ LiveSession RecordLiveSession(const Cell& cell, const LiveSessionConfig& config)
       OperatorRequest reach;
       reach.behaviour = Behaviour::kReach;
       reach.point = table_point(0.2, 0.4);
-      if (!session.op->Start(reach, *session.loop.data()).accepted) continue;
+      if (!session.op().Start(reach, session.data()).accepted) continue;
       for (;;) {
         session.Step();
-        if (auto ack = session.op->PopAck()) {
+        if (auto ack = session.op().PopAck()) {
           label("wait", ack->start_time, ack->motion_start);
           label("reach", ack->motion_start, ack->end_time);
           break;
@@ -343,10 +263,10 @@ LiveSession RecordLiveSession(const Cell& cell, const LiveSessionConfig& config)
     }
   }
   // let the last windows be classified
-  const double end = session.loop.time() + 2.0;
-  while (session.loop.time() < end) session.Step();
-  label("idle", out.labels.empty() ? 0.0 : out.labels.back().end_s, session.loop.time());
-  out.samples = std::move(session.samples);
+  const double end = session.time() + 2.0;
+  while (session.time() < end) session.Step();
+  label("idle", out.labels.empty() ? 0.0 : out.labels.back().end_s, session.time());
+  out.samples = session.TakeSamples();
   return out;
 }
 

@@ -18,9 +18,11 @@ conchrc_add_test(perception_tests
     gmm_test.cc
     gmr_test.cc
     gesture_model_test.cc
+    gesture_decision_test.cc
     gesture_classifier_test.cc
     accel_dataset_test.cc
     har_evaluation_test.cc
+    har_lookalike_test.cc
   # conchrc::twin for the texture generators that render the inspection tests' inputs.
   LIBS conchrc::perception conchrc::twin
   PRECOMPILE <Eigen/Core> <opencv2/core.hpp> <opencv2/imgproc.hpp>

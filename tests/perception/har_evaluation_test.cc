@@ -12,8 +12,12 @@
 namespace conchrc::perception {
 namespace {
 
+using testing::Deg;
 using testing::MakeWristTrial;
 using testing::WristMotion;
+using testing::WristPose;
+using testing::WristSegment;
+using testing::WristSignalSynthesizer;
 
 // The whole `har train` / `har eval` path on a dataset folder written in the public format (so
 // quantised to its 0.048 g steps): model folders for the two gestures, held-out trials of both
@@ -65,6 +69,86 @@ TEST(HarEvaluation, DatasetFolderEndToEnd) {
   }
   EXPECT_THAT(table, ::testing::HasSubstr("confusion matrix"));
   EXPECT_THAT(table, ::testing::HasSubstr("lateral_swing"));
+}
+
+// A folder laid out like the public dataset: 14 activities, of which only 7 have <activity>_MODEL
+// folders. `har train DIR` trains exactly the 7; `har eval` classifies every activity's trials,
+// and the 7 unmodelled activities count only as negatives (a row of the confusion matrix, no
+// column, never a positive). Synthetic forearm motions, each activity its own move.
+TEST(HarEvaluation, FourteenActivitiesSevenModelledAsThePublicDataset) {
+  struct Activity {
+    const char* name;
+    WristPose move;  // added to the drawn start pose [rad]
+    double shake = 0.0;
+    bool modelled = false;
+  };
+  const std::vector<Activity> activities = {
+      {"a_lift", {Deg(85), 0, 0}, 0, true},       {"b_lower", {Deg(-70), 0, 0}, 0, true},
+      {"c_swing_left", {0, Deg(70), 0}, 0, true}, {"d_swing_right", {0, Deg(-70), 0}, 0, true},
+      {"e_twist_in", {0, 0, Deg(90)}, 0, true},   {"f_twist_out", {0, 0, Deg(-90)}, 0, true},
+      {"g_shake", {0, 0, 0}, Deg(12), true},      {"h_idle", {0, 0, 0}},
+      {"i_lift_swing", {Deg(60), Deg(60), 0}},    {"j_lower_twist", {Deg(-50), 0, Deg(80)}},
+      {"k_swing_twist", {0, Deg(-60), Deg(-80)}}, {"l_half_twist", {0, 0, Deg(35)}},
+      {"m_lift_twist", {Deg(60), 0, Deg(-80)}},   {"n_swing_lower", {Deg(-50), Deg(60), 0}},
+  };
+  const std::filesystem::path root =
+      std::filesystem::temp_directory_path() /
+      ("har_dataset_14_" + std::to_string(reinterpret_cast<std::uintptr_t>(&root)));
+  std::filesystem::remove_all(root);
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> timing(0.8, 1.2), scale(0.85, 1.15), rest(0.2, 0.5);
+  const auto trial = [&](const Activity& a) {
+    WristPose start = testing::RandomLowPose(rng);
+    if (a.move.pitch < 0) start.pitch += Deg(75);  // the lowering moves start raised
+    const double k = scale(rng);
+    const WristPose target{start.pitch + k * a.move.pitch, start.yaw + k * a.move.yaw,
+                           start.roll + k * a.move.roll};
+    WristSegment move{target, timing(rng), a.shake, a.shake > 0 ? 3.0 * k : 0.0};
+    const WristSignalSynthesizer synth(
+        start, {WristSegment{start, rest(rng)}, move, WristSegment{target, rest(rng) + 0.3}});
+    return synth.Sample(32.0, 0.02, rng);
+  };
+  constexpr int kModelTrials = 10, kTestTrials = 5;
+  for (const Activity& a : activities) {
+    for (int i = 0; i < kTestTrials + (a.modelled ? kModelTrials : 0); ++i) {
+      char name[24];
+      std::snprintf(name, sizeof name, "t%02d.txt", i);
+      const bool model = a.modelled && i >= kTestTrials;
+      WriteAccelTrialFile(root / (std::string(a.name) + (model ? "_MODEL" : "")) / name, trial(a));
+    }
+  }
+  const std::vector<ActivityTrials> dataset = ReadAccelDataset(root);
+  std::filesystem::remove_all(root);
+  ASSERT_EQ(dataset.size(), 14u);
+  GestureTrainingConfig training;
+  training.max_components = 6;
+  const std::vector<GestureModel> models = TrainModelsFromDataset(dataset, training);
+  ASSERT_EQ(models.size(), 7u);
+  for (std::size_t i = 0; i < models.size(); ++i) EXPECT_EQ(models[i].name(), activities[i].name);
+
+  const HarEvaluation evaluation = EvaluateModels(models, dataset);
+  ASSERT_EQ(evaluation.activities.size(), 14u);
+  ASSERT_EQ(evaluation.models.size(), 7u);
+  double tn = 0.0;  // the mean true-negative rate over the 7 models
+  const std::string table = FormatEvaluation(evaluation);
+  for (const ModelRates& r : evaluation.rates) {
+    EXPECT_EQ(r.positives, kTestTrials) << r.model;
+    EXPECT_EQ(r.negatives, 13 * kTestTrials) << r.model;  // the 6 other models' and the 7 others'
+    tn += r.true_negative_rate() / 7.0;
+  }
+  for (std::size_t a = 0; a < evaluation.activities.size(); ++a) {
+    ASSERT_EQ(evaluation.confusion[a].size(), 8u);  // 7 models and "none"
+    int total = 0;
+    for (const int n : evaluation.confusion[a]) total += n;
+    EXPECT_EQ(total, kTestTrials) << evaluation.activities[a];
+  }
+  // the rates themselves are not this test's point (a forearm swing barely changes gravity, and
+  // some unmodelled motions are halves of modelled ones): the pitch moves, clearly apart, are
+  // recognised, and the models reject most of what is not theirs
+  EXPECT_GE(evaluation.rates[0].true_positive_rate(), 0.8) << table;
+  EXPECT_GE(evaluation.rates[1].true_positive_rate(), 0.8) << table;
+  EXPECT_GE(tn, 0.9) << table;
+  EXPECT_THAT(table, ::testing::HasSubstr("n_swing_lower"));
 }
 
 TEST(HarEvaluation, DatasetWithoutModelFoldersIsAnError) {
