@@ -264,7 +264,30 @@ bool ArmController::SolveInverseKinematics(const mjModel& model, const mjData& d
   mjData* scratch = scratch_->data();
   // the rest of the model as it is now; the arm where it comes to rest
   std::copy(data.qpos, data.qpos + model.nq, scratch->qpos);
-  ik_q_ = group_.reference() - offset_;
+  const GroupVector rest = group_.reference() - offset_;
+  double position_error = 0.0;
+  if (IterateInverseKinematics(model, scratch, rest, &position_error)) return true;
+  // From some starts the damped iteration drives a joint into its limit and stops there, far
+  // from the goal, and the Cartesian law then stalls the same way: the youBot's 5 joints
+  // reaching down for an object from where the hand-over left them ended 0.2 m off with joints
+  // 3 and 4 at their limits, where a start 5 mrad away converged in 6 iterations (so the twin
+  // and its forecast, whose rests differ by the servos' sag, could disagree on whether an
+  // approach is possible). Such a start is tried once more from the middle of the joint
+  // ranges, away from every limit. A goal a fraction of a millimetre off a 5-joint arm's
+  // reachable manifold (the floor below) is not retried: no start does better.
+  constexpr double kRetryError = 0.01;  // m
+  if (position_error < kRetryError) return false;
+  GroupVector middle = rest;
+  for (int i = 0; i < group_.size(); ++i) {
+    const double lo = group_.lower(i), hi = group_.upper(i);
+    if (std::isfinite(lo) && std::isfinite(hi)) middle[i] = 0.5 * (lo + hi);
+  }
+  return IterateInverseKinematics(model, scratch, middle, &position_error);
+}
+
+bool ArmController::IterateInverseKinematics(const mjModel& model, mjData* scratch,
+                                             const GroupVector& start, double* position_error) {
+  ik_q_ = start;
   constexpr double kMaxStep = 0.2;  // rad per iteration, scaled as a whole
   // An arm with fewer than 6 joints (the youBot's 5) reaches a 6-d pose only on its 5-d
   // manifold: a goal a fraction of a millimetre off it (taken with the base where it was, the
@@ -275,6 +298,7 @@ bool ArmController::SolveInverseKinematics(const mjModel& model, const mjData& d
   const double position_floor = 0.25 * config_.position_tolerance;
   const double orientation_floor = 0.25 * config_.orientation_tolerance;
   double previous_error = std::numeric_limits<double>::infinity();
+  *position_error = std::numeric_limits<double>::infinity();
   for (int iteration = 0; iteration < config_.ik_iterations; ++iteration) {
     for (int i = 0; i < group_.size(); ++i) scratch->qpos[group_.qpos_address(i)] = ik_q_[i];
     mj_kinematics(&model, scratch);
@@ -288,12 +312,12 @@ bool ArmController::SolveInverseKinematics(const mjModel& model, const mjData& d
     // 0.1 mm / 0.1 mrad is close enough: the Cartesian law finishes on the measured pose (near
     // a singularity the damped iteration creeps, and a 1e-5 test failed far targets after 200
     // iterations at 4e-5, sending them on the slower straight line)
-    const double position_error = error.head<3>().norm();
+    *position_error = error.head<3>().norm();
     const double orientation_error = error.tail<3>().norm();
     const bool stationary = error.norm() > (1.0 - 1e-3) * previous_error;
     previous_error = error.norm();
-    if ((position_error < 1e-4 && orientation_error < 1e-4) ||
-        (stationary && position_error < position_floor && orientation_error < orientation_floor)) {
+    if ((*position_error < 1e-4 && orientation_error < 1e-4) ||
+        (stationary && *position_error < position_floor && orientation_error < orientation_floor)) {
       goal_q_ = ik_q_;
       return true;
     }

@@ -197,9 +197,13 @@ class ArmController final : public Controller {
   void SolveJointVelocities(const Eigen::Matrix<double, 6, 1>& twist, const GroupVector& q,
                             double null_scale);
   // Inverse kinematics of the pose goal from the predicted rest configuration, on scratch_
-  // (its whole qpos written first).
-  // On success stores the solution in goal_q_ and returns true.
+  // (its whole qpos written first), and once more from the middle of the joint ranges when
+  // that start ends far from the goal. On success stores the solution in goal_q_ and returns
+  // true.
   bool SolveInverseKinematics(const mjModel& model, const mjData& data);
+  // The damped iteration from `start` (on ik_q_); `position_error` [m] where it ended.
+  bool IterateInverseKinematics(const mjModel& model, mjData* scratch, const GroupVector& start,
+                                double* position_error);
   // Joint-space line towards goal_q_: fills qdot_ (not yet limited); returns the largest
   // predicted joint error.
   double JointLineVelocities();

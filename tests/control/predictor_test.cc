@@ -13,6 +13,7 @@
 #include "tests/control/allocation_counter.h"
 #include "tests/control/cell_fixture.h"
 #include "tests/mujoco_fixture.h"
+#include "twin/mujoco_handles.h"
 
 namespace conchrc::control {
 namespace {
@@ -274,6 +275,45 @@ TEST_F(PredictorTest, NextFetchFromTheHandOverMatchesTheTwin) {
     EXPECT_NEAR(predicted[i].duration, ack->duration,
                 0.1 * ack->duration + 2 * predictor.config().kinematic_period);
     if (ack->result != ActionResult::kDone) break;
+  }
+}
+
+// The youBot's approach to the next object, forecast from the arm as the hand-over left it and
+// from starts a few milliradians away: the inverse kinematics of the pre-grasp pose from some of
+// those starts drove joints 3 and 4 into their limits 0.2 m short, so the forecast said
+// `unreachable` where the twin reached the object (the bridge's mirrored arm and the twin's
+// friction cone each moved the start that much). Every start must be forecast done.
+TEST_F(PredictorTest, TheNextApproachForecastDoesNotHingeOnMilliradiansOfTheArm) {
+  Twin twin(SharedCell(0.02));
+  Predictor predictor(*twin.model, *twin.loop.data(), ConfigFor(twin.cell));
+  for (const PlannedAction& a : std::vector<PlannedAction>{
+           {Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kObject, 0}},
+           {Agent::kYoubotArm, {ActionKind::kApproach, Target::kObject, 0}},
+           {Agent::kYoubotArm, {ActionKind::kGrasp, Target::kObject, 0}},
+           {Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kOperator, 0}},
+           {Agent::kYoubotArm, {ActionKind::kUngrasp, Target::kNone, 0}},
+       }) {
+    const auto ack = twin.Run(a.agent, a.request);
+    ASSERT_TRUE(ack.has_value());
+    ASSERT_EQ(ack->result, ActionResult::kDone) << ToString(ack->reason);
+  }
+  const std::vector<PlannedAction> next = {
+      {Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kObject, 2}},
+      {Agent::kYoubotArm, {ActionKind::kApproach, Target::kObject, 2}},
+  };
+  const mjModel& m = *twin.model;
+  twin::MjDataPtr start = twin::MakeData(m);
+  std::vector<Prediction> predicted(next.size());
+  for (const char* joint : {"arm_joint_2", "arm_joint_3", "arm_joint_4"}) {
+    for (const double delta : {-0.01, -0.005, 0.005, 0.01}) {
+      mj_copyData(start.get(), &m, twin.loop.data());
+      start->qpos[m.jnt_qposadr[twin.cell.JointId(joint)]] += delta;
+      mj_forward(&m, start.get());
+      ASSERT_EQ(predictor.PredictSequence(m, *start, *twin.manager, next, predicted), next.size())
+          << joint << " " << delta;
+      EXPECT_EQ(predicted[1].result, ActionResult::kDone)
+          << joint << " " << delta << ": " << ToString(predicted[1].reason);
+    }
   }
 }
 
