@@ -129,25 +129,17 @@ double HomeValue(const ConvertedJoint& joint, const std::map<std::string, double
   return std::clamp(0.0, joint.lower, joint.upper);
 }
 
-// A position servo kp (ctrl - q) - kv qdot. `kv_in_joint`: the joint's damping carries kv (the
-// actuator's bias is then 0, -kp, 0), which MuJoCo 2.2.2's Euler integrates implicitly; an
-// actuator velocity bias is explicit and diverges once h kv (M^-1)_ii > 2 (operator_yaw: 2.21
-// at 2.5 ms). Exact only without a force limit: with one, forcerange would bound kp (ctrl - q)
-// alone instead of the whole servo force (docs/benchmarks.md, issue 19, session 14: the robots
-// keep theirs explicit).
 struct ServoSpec {
   std::string joint;
   double kp = 0, kv = 0, lower = 0, upper = 0, effort = 0;
   bool limited = false;
-  bool kv_in_joint = false;
 };
 
 std::string ServoXml(const ServoSpec& servo) {
   std::ostringstream out;
   out << "    <general name=\"" << servo.joint << "\" joint=\"" << servo.joint
       << "\" gaintype=\"fixed\" biastype=\"affine\" gainprm=\"" << FormatNumbers({servo.kp})
-      << "\" biasprm=\"" << FormatNumbers({0, -servo.kp, servo.kv_in_joint ? 0.0 : -servo.kv})
-      << "\"";
+      << "\" biasprm=\"" << FormatNumbers({0, -servo.kp, -servo.kv}) << "\"";
   if (servo.limited) {
     out << " ctrllimited=\"true\" ctrlrange=\"" << FormatNumbers({servo.lower, servo.upper})
         << "\"";
@@ -217,8 +209,7 @@ CellAssembly AssembleCell(const CellConfig& config) {
     for (const ConvertedJoint& joint : converted.joints) {
       joint_names.push_back(joint.name);
       assembly.home_qpos.emplace_back(joint.name, HomeValue(joint, robot.home));
-      ServoSpec servo{joint.name,    0,    0, joint.lower, joint.upper, joint.effort,
-                      joint.limited, false};
+      ServoSpec servo{joint.name, 0, 0, joint.lower, joint.upper, joint.effort, joint.limited};
       bool matched = false;
       for (const ServoGain& gain : robot.servo_gains) {
         if (std::regex_search(joint.name, std::regex(gain.match))) {
@@ -255,9 +246,8 @@ CellAssembly AssembleCell(const CellConfig& config) {
   world << human.body_xml;
   for (const OperatorJoint& joint : human.joints) {
     assembly.home_qpos.emplace_back(joint.name, joint.home);
-    // no force limit, and the body puts kv into the joint's damping (twin/operator_body.h)
     servos.push_back(
-        {joint.name, joint.kp, joint.kv, joint.lower, joint.upper, 0.0, joint.limited, true});
+        {joint.name, joint.kp, joint.kv, joint.lower, joint.upper, 0.0, joint.limited});
     assembly.gravity_joints.push_back(joint.name);
   }
   assembly.robot_joints.emplace_back("operator", [&] {

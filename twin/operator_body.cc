@@ -21,40 +21,28 @@ constexpr double kKneeHeight = 0.285;
 constexpr double kMaxCrouch = 0.45;  // [m]
 constexpr double kMaxBend = 1.3;     // [rad]
 
-// The MJCF joint's damping: the body's own plus the servo's velocity gain (operator_body.h).
-std::string JointDamping(const OperatorJoint& joint) {
-  return FormatNumbers({joint.damping + joint.kv});
-}
-
 // `shoulder_z`: the shoulder's height in the frame of the body that carries the arm.
 std::string Arm(const char* side, double sign, double height, double shoulder_z,
                 const std::string& geom_bits, std::vector<OperatorJoint>* joints) {
   // sign: -1 right arm (abduction towards -y), +1 left arm.
   const std::string s(side);
   const double upper = kUpperArm * height, fore = kForearm * height, hand = kHand * height;
-  const double flex_kp = 150, flex_kv = 12;
-  const OperatorJoint flex{
-      "operator_" + s + "_shoulder_flex", true, -0.8, 3.0, 0.15, flex_kp, flex_kv, 1};
-  const OperatorJoint abd{
-      "operator_" + s + "_shoulder_abd", true, -0.3, 1.5, 0.08, flex_kp, flex_kv, 1};
-  const OperatorJoint elbow{"operator_" + s + "_elbow", true, 0.0, 2.6, 0.35, 60, 4, 0.5};
-  const OperatorJoint wrist{"operator_" + s + "_wrist", true, -1.2, 1.2, 0.0, 10, 0.4, 0.2};
   std::ostringstream out;
   out << "      <body name=\"operator_" << s << "_upper_arm\" pos=\""
       << FormatNumbers({0, sign * 0.19, shoulder_z}) << "\">\n"
-      << "        <joint name=\"" << flex.name
-      << "\" type=\"hinge\" axis=\"0 -1 0\" limited=\"true\" range=\"-0.8 3.0\" damping=\""
-      << JointDamping(flex) << "\" armature=\"0.02\"/>\n"
-      << "        <joint name=\"" << abd.name << "\" type=\"hinge\" axis=\""
-      << FormatNumbers({sign, 0, 0}) << "\" limited=\"true\" range=\"-0.3 1.5\" damping=\""
-      << JointDamping(abd) << "\" armature=\"0.02\"/>\n"
+      << "        <joint name=\"operator_" << s
+      << "_shoulder_flex\" type=\"hinge\" axis=\"0 -1 0\" limited=\"true\" range=\"-0.8 3.0\" "
+         "damping=\"1\" armature=\"0.02\"/>\n"
+      << "        <joint name=\"operator_" << s << "_shoulder_abd\" type=\"hinge\" axis=\""
+      << FormatNumbers({sign, 0, 0})
+      << "\" limited=\"true\" range=\"-0.3 1.5\" damping=\"1\" armature=\"0.02\"/>\n"
       << "        <geom type=\"capsule\" fromto=\"0 0 0 0 0 " << FormatNumbers({-upper})
       << "\" size=\"0.045\" mass=\"2.0\" rgba=\"0.25 0.35 0.6 1\" " << geom_bits << "/>\n"
       << "        <body name=\"operator_" << s << "_forearm\" pos=\"0 0 " << FormatNumbers({-upper})
       << "\">\n"
-      << "          <joint name=\"" << elbow.name
-      << "\" type=\"hinge\" axis=\"0 -1 0\" limited=\"true\" range=\"0 2.6\" damping=\""
-      << JointDamping(elbow) << "\" armature=\"0.01\"/>\n"
+      << "          <joint name=\"operator_" << s
+      << "_elbow\" type=\"hinge\" axis=\"0 -1 0\" limited=\"true\" range=\"0 2.6\" "
+         "damping=\"0.5\" armature=\"0.01\"/>\n"
       << "          <geom type=\"capsule\" fromto=\"0 0 0 0 0 " << FormatNumbers({-fore})
       << "\" size=\"0.04\" mass=\"1.3\" rgba=\"0.85 0.7 0.6 1\" " << geom_bits << "/>\n";
   if (sign < 0) {
@@ -65,9 +53,9 @@ std::string Arm(const char* side, double sign, double height, double shoulder_z,
   }
   out << "          <body name=\"operator_" << s << "_hand\" pos=\"0 0 " << FormatNumbers({-fore})
       << "\">\n"
-      << "            <joint name=\"" << wrist.name
-      << "\" type=\"hinge\" axis=\"0 -1 0\" limited=\"true\" range=\"-1.2 1.2\" damping=\""
-      << JointDamping(wrist) << "\" armature=\"0.005\"/>\n"
+      << "            <joint name=\"operator_" << s
+      << "_wrist\" type=\"hinge\" axis=\"0 -1 0\" limited=\"true\" range=\"-1.2 1.2\" "
+         "damping=\"0.2\" armature=\"0.005\"/>\n"
       << "            <geom type=\"box\" pos=\"0 0 " << FormatNumbers({-hand / 2}) << "\" size=\""
       << FormatNumbers({0.02, 0.045, hand / 2}) << "\" mass=\"0.5\" rgba=\"0.85 0.7 0.6 1\" "
       << geom_bits << "/>\n"
@@ -76,7 +64,11 @@ std::string Arm(const char* side, double sign, double height, double shoulder_z,
       << "          </body>\n"
       << "        </body>\n"
       << "      </body>\n";
-  for (const OperatorJoint& joint : {flex, abd, elbow, wrist}) joints->push_back(joint);
+  const double flex_kp = 150, flex_kv = 12;
+  joints->push_back({"operator_" + s + "_shoulder_flex", true, -0.8, 3.0, 0.15, flex_kp, flex_kv});
+  joints->push_back({"operator_" + s + "_shoulder_abd", true, -0.3, 1.5, 0.08, flex_kp, flex_kv});
+  joints->push_back({"operator_" + s + "_elbow", true, 0.0, 2.6, 0.35, 60, 4});
+  joints->push_back({"operator_" + s + "_wrist", true, -1.2, 1.2, 0.0, 10, 0.4});
   return out.str();
 }
 
@@ -88,23 +80,19 @@ OperatorBody MakeOperatorBody(const OperatorConfig& config, int contype, int con
   const std::string geom_bits = "contype=\"" + std::to_string(contype) + "\" conaffinity=\"" +
                                 std::to_string(conaffinity) + "\"";
   // The base joints are world slides: the body's own position is the standing place.
-  const OperatorJoint slide_x{"operator_x", false, 0, 0, 0.0, 20000, 4000, 50};
-  const OperatorJoint slide_y{"operator_y", false, 0, 0, 0.0, 20000, 4000, 50};
+  body.joints.push_back({"operator_x", false, 0, 0, 0.0, 20000, 4000});
+  body.joints.push_back({"operator_y", false, 0, 0, 0.0, 20000, 4000});
   // The facing direction is the yaw joint's home value, so the slides stay world-aligned.
-  const OperatorJoint yaw{"operator_yaw", false, 0, 0, config.yaw, 3000, 600, 20};
-  for (const OperatorJoint& joint : {slide_x, slide_y, yaw}) body.joints.push_back(joint);
+  body.joints.push_back({"operator_yaw", false, 0, 0, config.yaw, 3000, 600});
   std::ostringstream out;
   out << "    <body name=\"operator\" pos=\""
       << FormatNumbers({config.position.x(), config.position.y(), config.position.z()}) << "\">\n"
       << "      <joint name=\"operator_x\" type=\"slide\" axis=\"1 0 0\" limited=\"false\" "
-         "damping=\""
-      << JointDamping(slide_x) << "\"/>\n"
+         "damping=\"50\"/>\n"
       << "      <joint name=\"operator_y\" type=\"slide\" axis=\"0 1 0\" limited=\"false\" "
-         "damping=\""
-      << JointDamping(slide_y) << "\"/>\n"
+         "damping=\"50\"/>\n"
       << "      <joint name=\"operator_yaw\" type=\"hinge\" axis=\"0 0 1\" limited=\"false\" "
-         "damping=\""
-      << JointDamping(yaw) << "\"/>\n";
+         "damping=\"20\"/>\n";
   // Shanks on the base; thighs on the pelvis, which the squat lowers; trunk, head and arms on
   // the torso, which bends at the hip (the twin does not simulate walking gaits).
   const double hip = kHipHeight * h;
@@ -113,14 +101,9 @@ OperatorBody MakeOperatorBody(const OperatorConfig& config, int contype, int con
         << FormatNumbers({0, y, 0.07, 0, y, kKneeHeight * h})
         << "\" size=\"0.065\" mass=\"4\" rgba=\"0.2 0.2 0.25 1\" " << geom_bits << "/>\n";
   }
-  // Posture servos (after the arms' in the joint order: OperatorModel's). The squat carries the
-  // whole upper body (~58 kg): stiff, well damped.
-  const OperatorJoint crouch{"operator_crouch", true, -kMaxCrouch, 0.0, 0.0, 20000, 2500, 200};
-  const OperatorJoint bend{"operator_bend", true, 0.0, kMaxBend, 0.0, 3000, 350, 60};
   out << "      <body name=\"operator_pelvis\">\n"
       << "        <joint name=\"operator_crouch\" type=\"slide\" axis=\"0 0 1\" limited=\"true\" "
-      << "range=\"" << FormatNumbers({-kMaxCrouch, 0}) << "\" damping=\"" << JointDamping(crouch)
-      << "\"/>\n";
+      << "range=\"" << FormatNumbers({-kMaxCrouch, 0}) << "\" damping=\"200\"/>\n";
   for (const double y : {-0.1, 0.1}) {
     out << "        <geom type=\"capsule\" fromto=\""
         << FormatNumbers({0, y, kKneeHeight * h + 0.02, 0, y, hip})
@@ -128,8 +111,7 @@ OperatorBody MakeOperatorBody(const OperatorConfig& config, int contype, int con
   }
   out << "        <body name=\"operator_torso\" pos=\"" << FormatNumbers({0, 0, hip}) << "\">\n"
       << "          <joint name=\"operator_bend\" type=\"hinge\" axis=\"0 1 0\" limited=\"true\" "
-      << "range=\"" << FormatNumbers({0, kMaxBend}) << "\" damping=\"" << JointDamping(bend)
-      << "\" armature=\"0.1\"/>\n"
+      << "range=\"" << FormatNumbers({0, kMaxBend}) << "\" damping=\"60\" armature=\"0.1\"/>\n"
       << "          <geom type=\"capsule\" fromto=\""
       << FormatNumbers({0, 0, 0.08, 0, 0, (kShoulderHeight - 0.04) * h - hip})
       << "\" size=\"0.15\" mass=\"30\" rgba=\"0.25 0.35 0.6 1\" " << geom_bits << "/>\n"
@@ -140,8 +122,10 @@ OperatorBody MakeOperatorBody(const OperatorConfig& config, int contype, int con
   out << "        </body>\n"
       << "      </body>\n"
       << "    </body>\n";
-  body.joints.push_back(crouch);
-  body.joints.push_back(bend);
+  // Posture servos after the arms' (OperatorModel's joint order). The squat carries the whole
+  // upper body (~58 kg): stiff, well damped.
+  body.joints.push_back({"operator_crouch", true, -kMaxCrouch, 0.0, 0.0, 20000, 2500});
+  body.joints.push_back({"operator_bend", true, 0.0, kMaxBend, 0.0, 3000, 350});
   body.body_xml = out.str();
   body.sensor_xml = std::string("    <accelerometer name=\"") + kOperatorAccelerometer +
                     "\" site=\"" + kOperatorWristSite + "\"/>\n    <gyro name=\"" + kOperatorGyro +

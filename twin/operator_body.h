@@ -26,10 +26,6 @@ struct OperatorJoint {
   double lower = 0.0, upper = 0.0;  // [rad] or [m]
   double home = 0.0;
   double kp = 0.0, kv = 0.0;  // position servo gains
-  // The joint's own viscous damping (the body's, not the servo's). The MJCF joint carries
-  // damping + kv and the servo's actuator kp alone: MuJoCo 2.2.2's Euler integrates joint
-  // damping implicitly, so the stiff base and trunk servos stay stable at larger timesteps.
-  double damping = 0.0;
 };
 
 struct OperatorBody {

@@ -96,9 +96,7 @@ void OperatorModel::Start(const mjModel& model, const mjData& data) {
     qpos_[k] = model.jnt_qposadr[j];
     dof_[k] = model.jnt_dofadr[j];
     kp_[k] = model.actuator_gainprm[a * mjNGAIN];
-    // all the joint's viscous torque per speed: the servo's kv sits in the joint's damping
-    // (twin/operator_body.h), beside the body's own; an actuator velocity bias, if any, too
-    kv_[k] = model.dof_damping[dof_[k]] - model.actuator_biasprm[a * mjNBIAS + 2];
+    kv_[k] = -model.actuator_biasprm[a * mjNBIAS + 2];
     if (!(kp_[k] > 0)) {
       throw control::ControllerConfigError(std::string("operator model: ") + kOperatorActuators[k] +
                                            " is not a position servo");
@@ -355,9 +353,8 @@ control::UpdateResult OperatorModel::Update(double t, double /*dt*/, const mjMod
     ++segment_;
     segment_started_ = false;
   }
-  // the servo and the joint give kp (ctrl - q) - kv qdot (kv: the joint's damping with the
-  // servo's): adding kv / kp * the reference velocity makes it a PD on (reference - q, reference
-  // velocity - qdot), so the body does not lag its plan
+  // the servo force is kp (ctrl - q) - kv qdot: adding kv / kp * the reference velocity makes it
+  // a PD on (reference - q, reference velocity - qdot), so the body does not lag its plan
   for (int i = 0; i < kJoints; ++i) {
     const auto k = static_cast<std::size_t>(i);
     double ctrl = ref_[k] + kv_[k] / kp_[k] * ref_velocity_[k];

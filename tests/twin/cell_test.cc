@@ -169,68 +169,6 @@ TEST_F(CellTest, EveryRobotRestsAtHomeForTenSeconds) {
   }
 }
 
-// Issue 19: an operator servo's velocity gain kv is its joint's damping, which MuJoCo 2.2.2's
-// Euler integrates implicitly; its actuator is kp (ctrl - q) alone (no force limit, so the move
-// is exact). The robots' servos keep kv in the actuator, where their force limit bounds it.
-TEST_F(CellTest, OperatorServosCarryTheirVelocityGainsInTheJointsDamping) {
-  const Cell& cell = DefaultCell();
-  const mjModel& m = cell.model();
-  // the body's damping + kv (twin/operator_body.cc)
-  const std::map<std::string, double> damping = {
-      {"operator_x", 50.0 + 4000},      {"operator_y", 50.0 + 4000},
-      {"operator_yaw", 20.0 + 600},     {"operator_crouch", 200.0 + 2500},
-      {"operator_bend", 60.0 + 350},    {"operator_right_shoulder_flex", 1.0 + 12},
-      {"operator_left_elbow", 0.5 + 4}, {"operator_right_wrist", 0.2 + 0.4}};
-  for (const auto& [joint, value] : damping) {
-    const int id = cell.JointId(joint);
-    const int a = cell.ActuatorId(joint);
-    ASSERT_GE(id, 0) << joint;
-    ASSERT_GE(a, 0) << joint;
-    EXPECT_NEAR(m.dof_damping[m.jnt_dofadr[id]], value, 1e-9) << joint;
-    EXPECT_EQ(m.actuator_biasprm[mjNBIAS * a + 2], 0.0) << joint;
-    EXPECT_FALSE(m.actuator_forcelimited[a]) << joint;
-  }
-  // a robot servo: kv 80 in the actuator, the URDF's 0.7 in the joint, the effort bounding both
-  const int e0 = cell.ActuatorId("right_e0");
-  EXPECT_EQ(m.actuator_biasprm[mjNBIAS * e0 + 2], -80.0);
-  EXPECT_NEAR(m.dof_damping[m.jnt_dofadr[cell.JointId("right_e0")]], 0.7, 1e-9);
-  EXPECT_EQ(m.actuator_forcerange[2 * e0 + 1], 50.0);
-}
-
-// operator_yaw, the servo that limited the timestep with an explicit kv (h kv (M^-1)_ii 2.21 at
-// 2.5 ms, 4.41 at 5 ms; past 2, explicit Euler's velocity error grows and flips sign every
-// step), answers a step of its reference at 5 ms: its speed settles without flipping sign from
-// step to step, and it arrives without overshoot.
-TEST_F(CellTest, OperatorYawFollowsAReferenceStepWithoutRingingAtFiveMilliseconds) {
-  CellConfig config = LoadCellConfig(DefaultCellPath());
-  config.timestep = 0.005;
-  const Cell cell = Cell::Build(config);
-  PhysicsLoop loop(cell);
-  const mjModel& m = loop.model();
-  const int id = cell.JointId("operator_yaw");
-  const int a = cell.ActuatorId("operator_yaw");
-  ASSERT_GE(id, 0);
-  ASSERT_GE(a, 0);
-  const int adr = m.jnt_qposadr[id], dof = m.jnt_dofadr[id];
-  const double step = 0.3;
-  const double target = loop.data()->qpos[adr] + step;
-  loop.data()->ctrl[a] = target;
-  int flips = 0;
-  double previous = 0.0, overshoot = 0.0;
-  for (int k = 0; k < 400; ++k) {  // 2 s
-    ASSERT_TRUE(loop.Step()) << loop.warnings();
-    const double v = loop.data()->qvel[dof];
-    if (v * previous < 0.0) ++flips;
-    previous = v;
-    overshoot = std::max(overshoot, (loop.data()->qpos[adr] - target) / step);
-  }
-  // a damped servo crosses zero speed a few times at most; explicit ringing does every step
-  EXPECT_LE(flips, 4);
-  EXPECT_LT(overshoot, 0.05);
-  EXPECT_NEAR(loop.data()->qpos[adr], target, 1e-3);
-  EXPECT_LT(std::abs(loop.data()->qvel[dof]), 1e-3);
-}
-
 TEST_F(CellTest, ExportedMjcfReloadsWithTheSameStructure) {
   const Cell& cell = DefaultCell();
   const std::string directory =
