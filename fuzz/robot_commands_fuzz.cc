@@ -162,6 +162,13 @@ bool Finite(const double* values, int n) {
 
 }  // namespace
 
+// The cell is built before the first input (several seconds under ASan on a loaded machine),
+// so that it does not count against the first input's -timeout.
+extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
+  static_cast<void>(TheFixture());
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const Fixture& f = TheFixture();
   conchrc::twin::PhysicsLoop loop(f.cell, 1.0 / f.config.control_rate);

@@ -176,6 +176,13 @@ void RequireSafe(const control::CommandFrame& frame, const control::CommandLimit
 
 }  // namespace
 
+// The cell is built before the first input (several seconds under ASan on a loaded machine),
+// so that it does not count against the first input's -timeout.
+extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
+  static_cast<void>(TheFixture());
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const Fixture& f = TheFixture();
   Bridge b(f);
