@@ -18,34 +18,24 @@
 
 #include "bridge/bridge_config.h"
 #include "bridge/robot_commands.h"
+#include "fuzz/bridge_fixture.h"
 #include "fuzz/message_reader.h"
 #include "twin/cell.h"
 #include "twin/physics_loop.h"
 
 namespace {
 
-using conchrc::bridge::BridgeConfig;
 using conchrc::fuzz::MessageReader;
 namespace bridge = conchrc::bridge;
 
-void Require(bool promise) {
-  if (!promise) std::abort();
-}
+using conchrc::fuzz::Require;
 
-struct Fixture {
-  Fixture()
-      : cell(conchrc::twin::Cell::Build(
-            conchrc::twin::LoadCellConfig(conchrc::twin::DefaultCellPath()))),
-        config(bridge::LoadBridgeConfig(bridge::DefaultBridgeConfigPath(CONCHRC_MODELS_DIR))) {
-    for (const auto* joints : {&config.baxter.joints, &config.youbot.joints}) {
-      for (const bridge::JointMapping& joint : *joints) names.push_back(joint.robot);
-    }
-    names.insert(names.end(), {"", "torso_t0", "arm_joint_9", "left_s0 ", "s^-1 rad", "m", "rad",
-                               config.youbot.velocity_unit, config.youbot.gripper_unit});
+// The shared fixture, with units in the vocabulary and the gripper's commands.
+struct Fixture : conchrc::fuzz::BridgeFixture {
+  Fixture() {
+    names.insert(names.end(),
+                 {"s^-1 rad", "m", "rad", config.youbot.velocity_unit, config.youbot.gripper_unit});
   }
-  conchrc::twin::Cell cell;
-  BridgeConfig config;
-  std::vector<std::string> names;  // joint names and units, right and wrong
   const std::vector<std::string> commands = {"go",
                                              "grip",
                                              "release",

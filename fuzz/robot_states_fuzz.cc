@@ -28,6 +28,7 @@
 #include "control/hardware_interface.h"
 #include "control/knowledge.h"
 #include "control/mirror_hardware.h"
+#include "fuzz/bridge_fixture.h"
 #include "fuzz/message_reader.h"
 #include "twin/cell.h"
 #include "twin/mujoco_handles.h"
@@ -38,24 +39,8 @@ using conchrc::fuzz::MessageReader;
 namespace bridge = conchrc::bridge;
 namespace control = conchrc::control;
 
-void Require(bool promise) {
-  if (!promise) std::abort();
-}
-
-struct Fixture {
-  Fixture()
-      : cell(conchrc::twin::Cell::Build(
-            conchrc::twin::LoadCellConfig(conchrc::twin::DefaultCellPath()))),
-        config(bridge::LoadBridgeConfig(bridge::DefaultBridgeConfigPath(CONCHRC_MODELS_DIR))) {
-    for (const auto* joints : {&config.baxter.joints, &config.youbot.joints}) {
-      for (const bridge::JointMapping& joint : *joints) names.push_back(joint.robot);
-    }
-    names.insert(names.end(), {"", "torso_t0", "arm_joint_9", "left_s0 "});
-  }
-  conchrc::twin::Cell cell;
-  bridge::BridgeConfig config;
-  std::vector<std::string> names;  // joint names, right and wrong
-};
+using conchrc::fuzz::Require;
+using Fixture = conchrc::fuzz::BridgeFixture;
 
 const Fixture& TheFixture() {
   static const Fixture* fixture = new Fixture();  // one cell for every input, never freed

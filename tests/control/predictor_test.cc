@@ -238,21 +238,25 @@ TEST_F(PredictorTest, BaxterSequenceMatchesTheTwinRunBackToBack) {
 
 // The next fetch, forecast where the scenario forecasts it: the youBot at the operator, its
 // arm at the hand-over pose after letting go of the previous object.
-TEST_F(PredictorTest, NextFetchFromTheHandOverMatchesTheTwin) {
-  Twin twin(SharedCell(0.02));
-  Predictor predictor(*twin.model, *twin.loop.data(), ConfigFor(twin.cell));
-  const std::vector<PlannedAction> first = {
-      {Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kObject, 0}},
-      {Agent::kYoubotArm, {ActionKind::kApproach, Target::kObject, 0}},
-      {Agent::kYoubotArm, {ActionKind::kGrasp, Target::kObject, 0}},
-      {Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kOperator, 0}},
-      {Agent::kYoubotArm, {ActionKind::kUngrasp, Target::kNone, 0}},
-  };
-  for (const PlannedAction& a : first) {
-    const auto ack = twin.Run(a.agent, a.request);
+// The youBot's fetch of object 0 up to the hand-over, in the twin, every action done.
+void RunFirstFetch(Twin* twin) {
+  for (const PlannedAction& a : std::vector<PlannedAction>{
+           {Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kObject, 0}},
+           {Agent::kYoubotArm, {ActionKind::kApproach, Target::kObject, 0}},
+           {Agent::kYoubotArm, {ActionKind::kGrasp, Target::kObject, 0}},
+           {Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kOperator, 0}},
+           {Agent::kYoubotArm, {ActionKind::kUngrasp, Target::kNone, 0}},
+       }) {
+    const auto ack = twin->Run(a.agent, a.request);
     ASSERT_TRUE(ack.has_value());
     ASSERT_EQ(ack->result, ActionResult::kDone) << ToString(ack->reason);
   }
+}
+
+TEST_F(PredictorTest, NextFetchFromTheHandOverMatchesTheTwin) {
+  Twin twin(SharedCell(0.02));
+  Predictor predictor(*twin.model, *twin.loop.data(), ConfigFor(twin.cell));
+  ASSERT_NO_FATAL_FAILURE(RunFirstFetch(&twin));
   const std::vector<PlannedAction> next = {
       {Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kObject, 2}},
       {Agent::kYoubotArm, {ActionKind::kApproach, Target::kObject, 2}},
@@ -286,17 +290,7 @@ TEST_F(PredictorTest, NextFetchFromTheHandOverMatchesTheTwin) {
 TEST_F(PredictorTest, TheNextApproachForecastDoesNotHingeOnMilliradiansOfTheArm) {
   Twin twin(SharedCell(0.02));
   Predictor predictor(*twin.model, *twin.loop.data(), ConfigFor(twin.cell));
-  for (const PlannedAction& a : std::vector<PlannedAction>{
-           {Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kObject, 0}},
-           {Agent::kYoubotArm, {ActionKind::kApproach, Target::kObject, 0}},
-           {Agent::kYoubotArm, {ActionKind::kGrasp, Target::kObject, 0}},
-           {Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kOperator, 0}},
-           {Agent::kYoubotArm, {ActionKind::kUngrasp, Target::kNone, 0}},
-       }) {
-    const auto ack = twin.Run(a.agent, a.request);
-    ASSERT_TRUE(ack.has_value());
-    ASSERT_EQ(ack->result, ActionResult::kDone) << ToString(ack->reason);
-  }
+  ASSERT_NO_FATAL_FAILURE(RunFirstFetch(&twin));
   const std::vector<PlannedAction> next = {
       {Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kObject, 2}},
       {Agent::kYoubotArm, {ActionKind::kApproach, Target::kObject, 2}},
