@@ -77,7 +77,12 @@ LoopStatus BridgeLoop::Step() {
     base_ = run_ = 0.0;
     origin_ = last_ros_;
   }
-  const double target = data_->time + period_;
+  // The run clock is a sum of /clock's differences, which carry the rounding of seconds as
+  // doubles (8.84 - 8.83 = 0.0099999999999998): a cycle due at exactly one period was put off to
+  // the next /clock message, and a third of the cycles took two periods (the loop at 74 Hz, its
+  // references at 74 % of their speed). A microsecond is far below any clock's quantum.
+  constexpr double kClockSlack = 1e-6;
+  const double target = data_->time + period_ - kClockSlack;
   double now = Clock();
   while (now < target) {
     if (!node_.ok()) {

@@ -88,6 +88,15 @@ class Controller {
   // allocates, never reads the wall clock. The default does nothing (ctrl held).
   virtual void Substep(const mjModel& /*model*/, mjData* /*data*/) {}
 
+  // After an Update, on hardware whose cycle is a whole control period (the real robots:
+  // hardware_interface.h): moves the servo references to the end of the period, as the
+  // Substeps of the period would, without their guard of the measured speeds. There is no new
+  // measurement within the period: the mirror's velocities are the ones the Update read, and
+  // guarding the same sample at every substep compounded the governor's braking (with a few
+  // periods of command latency it rang at full amplitude; docs/bridge.md). The default does
+  // nothing.
+  virtual void FinishPeriod(const mjModel& /*model*/, mjData* /*data*/) {}
+
   // After an Update: the command of each claimed actuator into by_actuator[actuator id] (the
   // span covers every actuator of the model). Never throws, never allocates. The default
   // exports nothing (a controller whose actuators no hardware but the twin's drives).

@@ -59,7 +59,7 @@ void ControllerManager::AddController(std::unique_ptr<Controller> controller, co
   results_.push_back(UpdateResult{});
 }
 
-bool ControllerManager::UpdateIfDue(const mjModel& model, mjData* data) {
+bool ControllerManager::UpdateIfDue(const mjModel& model, mjData* data, double period) {
   const double half_step = 0.5 * model.opt.timestep;
   // a reset (time going back) or the first call restarts the tick clock
   if (next_tick_ < 0.0 || data->time + half_step < next_tick_ - control_period_) {
@@ -74,8 +74,9 @@ bool ControllerManager::UpdateIfDue(const mjModel& model, mjData* data) {
   next_tick_ += control_period_;
   mj_kinematics(&model, data);
   mj_comPos(&model, data);
+  const double dt = period > 0.0 ? period : control_period_;
   for (size_t i = 0; i < controllers_.size(); ++i) {
-    results_[i] = controllers_[i]->Update(data->time, control_period_, model, data);
+    results_[i] = controllers_[i]->Update(data->time, dt, model, data);
   }
   return true;
 }

@@ -43,8 +43,10 @@ class ControllerManager {
 
   // Runs the controllers if a tick is due (for callers that step the physics themselves, once
   // per physics step, before mj_step), else their Substep. Returns whether they ran. Does not
-  // allocate.
-  bool UpdateIfDue(const mjModel& model, mjData* data);
+  // allocate. `period` > 0: the length of the control period the tick commands, instead of
+  // control_period() (hardware whose cycle is a whole period and whose cycles come late:
+  // ControlCycle passes the time since its last tick).
+  bool UpdateIfDue(const mjModel& model, mjData* data, double period = 0.0);
 
   // Every controller's command of the last update (Controller::ExportCommands) into
   // by_actuator, indexed by actuator id (model.nu entries; the others left as they are). For

@@ -21,13 +21,26 @@ bool ControlCycle::Run(const mjModel& model, mjData* data) {
   CycleCommands cycle;
   cycle.read = last_read_;
   if (last_read_ == ReadStatus::kOk) {
-    last_tick_ = controllers_->UpdateIfDue(model, data);
+    double period = 0.0;  // the manager's
+    if (hardware_->cycle_is_control_period()) {
+      // The period the tick commands is the cycles' own: a robot carries out a velocity command
+      // until the next one, and references integrated over a fixed period while the cycles came
+      // every 1.5-2 periods (a loaded machine, wall-time jitter) moved at 50-70 % of their
+      // command. The time since the last tick, within [1, kMaxPeriods] periods (a longer hold-up
+      // is an exception the mirror's position correction settles).
+      const double nominal = controllers_->control_period();
+      period = nominal;
+      if (last_tick_time_ >= 0.0 && data->time > last_tick_time_) {
+        period = std::clamp(data->time - last_tick_time_, nominal, kMaxPeriods * nominal);
+      }
+    }
+    last_tick_ = controllers_->UpdateIfDue(model, data, period);
+    if (last_tick_) last_tick_time_ = data->time;
     if (last_tick_ && hardware_->cycle_is_control_period()) {
-      // (what UpdateIfDue does at the physics steps between ticks)
-      for (int i = 1; i < controllers_->decimation(); ++i) {
-        for (int c = 0; c < controllers_->size(); ++c) {
-          controllers_->controller(c).Substep(model, data);
-        }
+      // the references to the period's end (what the Substeps of the period do, less their
+      // guard of a measurement that does not change within the period)
+      for (int c = 0; c < controllers_->size(); ++c) {
+        controllers_->controller(c).FinishPeriod(model, data);
       }
     }
     if (last_tick_ && hardware_->takes_exported_commands()) {
@@ -36,6 +49,7 @@ bool ControlCycle::Run(const mjModel& model, mjData* data) {
       cycle.actuators = commands_;
     }
   }
+  if (last_read_ != ReadStatus::kOk) last_tick_time_ = -1.0;  // no period across a pause
   cycle.tick = last_tick_;
   return hardware_->Write(model, data, cycle);
 }

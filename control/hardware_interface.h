@@ -63,15 +63,17 @@ class HardwareInterface {
   // skips the export).
   virtual bool takes_exported_commands() const = 0;
   // Whether one cycle is a whole control period (the real robots) rather than one physics step
-  // (the twin). Then after a tick the cycle also runs the controllers' substeps of the rest of
-  // the period, so their servo references reach the period's end as in the twin (a reference
-  // advanced by one physics step per period would move at a fraction of its command).
+  // (the twin). Then a tick commands the time since the last tick (the cycles' own period, not
+  // the nominal one), and after it the cycle moves the controllers' servo references to the
+  // period's end (Controller::FinishPeriod), as the twin's substeps do (a reference advanced by
+  // one physics step per period would move at a fraction of its command).
   virtual bool cycle_is_control_period() const { return false; }
 };
 
 // One read-update-write cycle over a hardware interface: Read; unless stale, the controllers
-// when a tick is due (ControllerManager::UpdateIfDue: else their Substep; after a tick, for a
-// hardware whose cycle is a control period, the period's remaining substeps); on a tick, their
+// when a tick is due (ControllerManager::UpdateIfDue: else their Substep; for a hardware whose
+// cycle is a control period, over the time since the last tick, and after it FinishPeriod); on a
+// tick, their
 // exported commands when the hardware takes them; Write. The manager and the hardware must
 // outlive the cycle.
 class ControlCycle {
@@ -93,8 +95,11 @@ class ControlCycle {
   ControllerManager* controllers_;
   HardwareInterface* hardware_;
   std::vector<ActuatorCommand> commands_;
+  // The longest control period a tick on period hardware commands, in nominal periods.
+  static constexpr double kMaxPeriods = 3.0;
   ReadStatus last_read_ = ReadStatus::kOk;
   bool last_tick_ = false;
+  double last_tick_time_ = -1.0;  // data->time of the last tick; < 0: none since a pause
 };
 
 }  // namespace conchrc::control

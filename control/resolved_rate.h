@@ -147,6 +147,7 @@ class ArmController final : public Controller {
   void Start(const mjModel& model, const mjData& data) override;
   UpdateResult Update(double t, double dt, const mjModel& model, mjData* data) override;
   void Substep(const mjModel& model, mjData* data) override;
+  void FinishPeriod(const mjModel& /*model*/, mjData* data) override { group_.Finish(data); }
   void ExportCommands(std::span<ActuatorCommand> by_actuator) const override {
     group_.ExportCommands(by_actuator);
   }

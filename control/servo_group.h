@@ -136,6 +136,11 @@ class ServoGroup {
     elapsed_ = std::min(period_, elapsed_ + timestep_);
     Write(data);
   }
+  // The reference at the end of the period (Advance to the end at once) and Write.
+  void Finish(mjData* data) {
+    elapsed_ = period_;
+    Write(data);
+  }
   // The present period's command of every actuator of the group into by_actuator[actuator id]:
   // velocity() and reference() (hardware_interface.h). Does not allocate.
   void ExportCommands(std::span<ActuatorCommand> by_actuator) const {

@@ -325,6 +325,30 @@ TEST(BridgeRunTest, TheBridgeDrivesServeRosThroughAOneObjectInspection) {
   for (const char* key : {"agent", "action", "graph", "object"}) {
     EXPECT_EQ(bridge_suggestion[key], twin_suggestion[key]) << key;
   }
+  // The youBot's motions (from the same start: the first forecast agreed) take the twin's time
+  // on simulated time, within 15 % and 10 cycles: they took 1.4-2 times it when the governor
+  // braked on stale measurements and a third of the cycles were two periods long
+  // (docs/bridge.md, "Motion durations over ROS"). Each action that both runs finished done, at
+  // its first time (the runs may part after the first move: then only that one).
+  int compared = 0;
+  for (const char* action : {"move to object", "approach", "grasp", "move to operator"}) {
+    const auto done = [&](const std::vector<json>& log) {
+      for (const json& e : log) {
+        if (e["type"] == "action_finished" && e["action"] == action &&
+            e["agent"].get<std::string>().rfind("youbot", 0) == 0) {
+          return e["result"] == "done" ? e["duration"].get<double>() : -1.0;
+        }
+      }
+      return -1.0;
+    };
+    const double over_ros = done(events), in_twin = done(twin_events);
+    if (over_ros < 0.0 || in_twin < 0.0) continue;
+    ++compared;
+    std::printf("youBot %s: %.2f s over ROS, %.2f s in the twin\n", action, over_ros, in_twin);
+    EXPECT_LE(over_ros, 1.15 * in_twin + 0.1) << action;
+    EXPECT_GE(over_ros, 0.85 * in_twin - 0.1) << action;
+  }
+  EXPECT_GE(compared, 1);
 
   // every command within the paper's limits, none NaN
   EXPECT_GT(commands.messages, 1000);

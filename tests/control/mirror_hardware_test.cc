@@ -2,11 +2,15 @@
 // execution manager. The robot at the other end is a velocity-mode robot integrated
 // kinematically (what a real robot's joint velocity interface does, without its dynamics): it
 // follows the frames the mirror sends and reports its joint states and odometry back, stamped.
+// It can act on each frame some periods late (the command's hop to a robot and the age of its
+// state messages: serve-ros over ROS is 2-3 periods behind).
 #include "control/mirror_hardware.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <random>
@@ -51,6 +55,16 @@ class KinematicRobot final : public CommandSink {
   }
 
   void Send(const CommandFrame& frame) override {
+    if (latency == 0) return Apply(frame);
+    in_flight_.push_back({frame.stop, {frame.groups.begin(), frame.groups.end()}});
+    if (static_cast<int>(in_flight_.size()) <= latency) return;
+    const Late late = std::move(in_flight_.front());
+    in_flight_.pop_front();
+    CommandFrame acted{frame.time, late.stop, late.groups};
+    Apply(acted);
+  }
+
+  void Apply(const CommandFrame& frame) {
     ++frames;
     last_stop = frame.stop;
     for (size_t k = 0; k < frame.groups.size(); ++k) {
@@ -128,8 +142,14 @@ class KinematicRobot final : public CommandSink {
   bool all_zero = true;  // every velocity of every stop frame was zero
   double max_joint_speed = 0.0, max_base_linear = 0.0, max_base_angular = 0.0;
   int stuck_joint = -1;
+  int latency = 0;  // frames sent and not yet acted on
 
  private:
+  struct Late {
+    bool stop = false;
+    std::vector<GroupCommand> groups;
+  };
+  std::deque<Late> in_flight_;
   struct Group {
     CommandKind kind;
     std::vector<int> index;
@@ -162,13 +182,14 @@ struct MirrorRig {
     cycle = std::make_unique<ControlCycle>(*model, &controllers, mirror.get());
   }
 
-  // One control period: the robot reports (unless `silent`), the cycle runs, the robot moves.
+  // One cycle: the robot reports (unless `silent`), the cycle runs, the robot moves for
+  // `cycle` periods (a loop that falls behind) before the next.
   void Period(bool silent = false) {
     if (!silent) robot.Report(t);
     mirror->SetTime(t);
     ASSERT_TRUE(cycle->Run(*model, data.get()));
-    robot.Advance(kPeriod);
-    t += kPeriod;
+    robot.Advance(cycle_periods * kPeriod);
+    t += cycle_periods * kPeriod;
   }
 
   // Periods until `agent`'s acknowledgement (every acknowledgement is kept in acks).
@@ -194,6 +215,7 @@ struct MirrorRig {
   std::unique_ptr<MirrorHardware> mirror;
   std::unique_ptr<ControlCycle> cycle;
   double t = 0.0;
+  int cycle_periods = 1;
   std::vector<Acknowledgement> acks;
 };
 
@@ -225,6 +247,55 @@ TEST(MirrorHardwareTest, TheExecutionManagerDrivesTheBaseAndAnArmOverTheMirrorWi
   EXPECT_GT(rig.robot.max_base_linear, 0.1);
   EXPECT_EQ(rig.mirror->watchdog().trips(), 0);
   EXPECT_EQ(rig.mirror->divergence().diverged_count(), 0);
+}
+
+// The robots' motions over the mirror take the twin's time although the robot acts on every
+// command two periods late and, in the second case, the cycles come every two periods. Over
+// serve-ros they took 1.7-2.8 times the twin's: the speed governor braked on the same stale
+// measurement at each of a period's substeps (with latency, ringing between 0 and 0.6 rad/s),
+// and the references were integrated over the nominal period whatever the cycles' own
+// (docs/bridge.md, "Motion durations over ROS").
+TEST(MirrorHardwareTest, MotionsOverTheMirrorTakeTheTwinsTimeDespiteLatencyAndLateCycles) {
+  const twin::Cell& cell = testing::SharedCell(0.02);
+  struct Motion {
+    Agent agent;
+    ActionRequest request;
+  };
+  const Motion motions[] = {{Agent::kBaxterRight, {ActionKind::kApproach, Target::kInspection}},
+                            {Agent::kYoubotArm, {ActionKind::kApproach, Target::kOperator}},
+                            {Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kOperator}}};
+  for (const Motion& motion : motions) {
+    SCOPED_TRACE(std::string(ToString(motion.agent)));
+    testing::Twin twin(cell);
+    // the youBot's home is its carry configuration: a hand-over pose 0.8 rad round arm_joint_1
+    twin.manager->knowledge().youbot_handover_joints[0] -= 0.8;
+    const std::optional<Acknowledgement> in_twin = twin.Run(motion.agent, motion.request, 30.0);
+    ASSERT_TRUE(in_twin.has_value());
+    ASSERT_EQ(in_twin->result, ActionResult::kDone);
+    const double twin_time = twin.loop.time();
+    for (const int cycle_periods : {1, 2}) {
+      SCOPED_TRACE(cycle_periods);
+      MirrorRig rig(cell);
+      rig.robot.latency = 2 / cycle_periods;  // 20 ms either way
+      rig.cycle_periods = cycle_periods;
+      rig.manager->knowledge().youbot_handover_joints[0] -= 0.8;
+      ASSERT_TRUE(rig.manager->Start(motion.agent, motion.request, rig.t));
+      const std::optional<Acknowledgement> over = rig.Await(motion.agent, 30.0);
+      ASSERT_TRUE(over.has_value());
+      EXPECT_EQ(over->result, ActionResult::kDone) << ToString(over->reason);
+      // Done within 15 % of the twin's time, or 40 cycles (2.0-2.8 times it before). The
+      // latency makes the joints overshoot by the commands in flight, which the position
+      // correction then takes back: the youBot arm's short turn, 1.56 s in the twin, 1.89 s.
+      std::printf("%s every %d periods: %.2f s, the twin %.2f s\n",
+                  std::string(ToString(motion.agent)).c_str(), cycle_periods, rig.t, twin_time);
+      EXPECT_LE(rig.t, std::max(1.15 * twin_time, twin_time + 40 * kPeriod));
+      EXPECT_GE(rig.t, 0.9 * twin_time);  // and not by going faster than the twin
+      EXPECT_LE(rig.robot.max_joint_speed, kArmJointSpeedLimit);
+      EXPECT_LE(rig.robot.max_base_linear, kBaseLinearSpeedLimit);
+      EXPECT_LE(rig.robot.max_base_angular, kBaseAngularSpeedLimit);
+      EXPECT_EQ(rig.mirror->watchdog().trips(), 0);
+    }
+  }
 }
 
 TEST(MirrorHardwareTest, StatesThatStopArrivingStopTheRobotsUntilFreshAndConfirmed) {
