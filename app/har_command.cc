@@ -168,6 +168,9 @@ void RegisterHarCommand(CLI::App& app) {
                     "threshold from this quantile of the cross-validated distances (0 .. 1]");
   train->add_option("--threshold-margin", options->training.threshold_margin,
                     "threshold = margin * that quantile (>= 1)");
+  train->add_option("--watch-bias-sd", options->training.watch_bias_sd_g,
+                    "factor out a watch's constant accelerometer bias of this prior spread per "
+                    "axis [g] (>= 0; 0, the default: none)");
   AddDecisionOptions(train, options.get());
   train->callback([options] { Train(*options); });
 

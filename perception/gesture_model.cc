@@ -43,12 +43,13 @@ ExpectedCurve MakeCurve(const Gmm& gmm, int window, double rate) {
   return curve;
 }
 
-double MeanMahalanobis(const Eigen::Ref<const Eigen::Matrix3Xd>& x, const ExpectedCurve& curve) {
+double MeanMahalanobis(const Eigen::Ref<const Eigen::Matrix3Xd>& x, const ExpectedCurve& curve,
+                       const Eigen::Vector3d& offset) {
   const Eigen::Index window = curve.mean.cols();
   const Eigen::Index n = x.cols();
   double sum = 0.0;
   for (Eigen::Index k = 0; k < window; ++k) {
-    const Eigen::Vector3d r = x.col(std::min(k, n - 1)) - curve.mean.col(k);
+    const Eigen::Vector3d r = x.col(std::min(k, n - 1)) - offset - curve.mean.col(k);
     sum +=
         std::sqrt(std::max(0.0, r.dot(curve.inverse_covariance[static_cast<std::size_t>(k)] * r)));
   }
@@ -58,25 +59,44 @@ double MeanMahalanobis(const Eigen::Ref<const Eigen::Matrix3Xd>& x, const Expect
 }  // namespace
 
 GestureModel::GestureModel(std::string name, LowPassConfig filter, int window_samples, Gmm gravity,
-                           Gmm body, double threshold)
+                           Gmm body, double threshold, double watch_bias_sd_g)
     : name_(std::move(name)),
       filter_(filter),
       window_samples_(window_samples),
       gravity_gmm_(std::move(gravity)),
       body_gmm_(std::move(body)),
-      threshold_(threshold) {
+      threshold_(threshold),
+      watch_bias_sd_g_(watch_bias_sd_g) {
   Demand(window_samples_ >= 1, "gesture model window >= 1");
+  Demand(std::isfinite(watch_bias_sd_g_) && watch_bias_sd_g_ >= 0.0, "watch bias spread >= 0");
   Demand(
       gravity_gmm_.dimension() == kFeatureDimension && body_gmm_.dimension() == kFeatureDimension,
       "gesture GMMs are over (t, x, y, z)");
   gravity_curve_ = MakeCurve(gravity_gmm_, window_samples_, filter_.sample_rate_hz);
   body_curve_ = MakeCurve(body_gmm_, window_samples_, filter_.sample_rate_hz);
+  if (watch_bias_sd_g_ > 0.0) {
+    Eigen::Matrix3d information =
+        Eigen::Matrix3d::Identity() / (watch_bias_sd_g_ * watch_bias_sd_g_);
+    for (const Eigen::Matrix3d& inverse : gravity_curve_.inverse_covariance) information += inverse;
+    bias_gain_ = information.inverse();
+  }
 }
 
 double GestureModel::WindowDistance(const Eigen::Ref<const Eigen::Matrix3Xd>& gravity,
                                     const Eigen::Ref<const Eigen::Matrix3Xd>& body) const {
   Demand(gravity.cols() >= 1 && body.cols() == gravity.cols(), "window has samples");
-  return 0.5 * (MeanMahalanobis(gravity, gravity_curve_) + MeanMahalanobis(body, body_curve_));
+  Eigen::Vector3d bias = Eigen::Vector3d::Zero();
+  if (watch_bias_sd_g_ > 0.0) {
+    const Eigen::Index n = gravity.cols();
+    Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+    for (Eigen::Index k = 0; k < gravity_curve_.mean.cols(); ++k) {
+      weighted += gravity_curve_.inverse_covariance[static_cast<std::size_t>(k)] *
+                  (gravity.col(std::min(k, n - 1)) - gravity_curve_.mean.col(k));
+    }
+    bias = bias_gain_ * weighted;
+  }
+  return 0.5 * (MeanMahalanobis(gravity, gravity_curve_, bias) +
+                MeanMahalanobis(body, body_curve_, Eigen::Vector3d::Zero()));
 }
 
 double GestureModel::RawWindowDistance(const Eigen::Ref<const Eigen::Matrix3Xd>& accel_g,
@@ -184,6 +204,8 @@ GestureModel TrainGestureModel(const std::string& name, const std::vector<AccelT
   if (!(config.threshold_quantile > 0.0 && config.threshold_quantile <= 1.0))
     fail("threshold_quantile must be in (0, 1]");
   if (!(config.accel_variance_floor_g2 > 0.0)) fail("accel_variance_floor_g2 must be > 0");
+  if (!(config.watch_bias_sd_g >= 0.0 && std::isfinite(config.watch_bias_sd_g)))
+    fail("watch_bias_sd_g must be finite and >= 0");
 
   // the same causal pipeline as the stream, trial by trial.
   std::vector<FilteredTrial> filtered;
@@ -228,9 +250,9 @@ GestureModel TrainGestureModel(const std::string& name, const std::vector<AccelT
     const std::uint64_t seed = config.seed + 2 + 2 * fold;
     const Eigen::MatrixXd g = GestureTrainingData(train, window, rate, false);
     const Eigen::MatrixXd b = GestureTrainingData(train, window, rate, true);
-    const GestureModel partial(name, config.filter, window,
-                               FitGmm(g, gravity_components, gmm_config, seed),
-                               FitGmm(b, body_components, gmm_config, seed + 1), 1.0);
+    const GestureModel partial(
+        name, config.filter, window, FitGmm(g, gravity_components, gmm_config, seed),
+        FitGmm(b, body_components, gmm_config, seed + 1), 1.0, config.watch_bias_sd_g);
     for (const std::size_t i : held_out) distances[i] = partial.TrialDistance(trials[i]);
   }
   std::vector<double> sorted = distances;
@@ -243,7 +265,8 @@ GestureModel TrainGestureModel(const std::string& name, const std::vector<AccelT
     report->body_components = body_components;
     report->cv_distances = distances;
   }
-  return GestureModel(name, config.filter, window, std::move(gravity), std::move(body), threshold);
+  return GestureModel(name, config.filter, window, std::move(gravity), std::move(body), threshold,
+                      config.watch_bias_sd_g);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -388,7 +411,7 @@ Gmm ReadGmm(ModelReader& reader, const std::string& which) {
 void SaveGestureModels(const std::filesystem::path& path, const std::vector<GestureModel>& models) {
   std::ostringstream out;
   out << "# conchrc HAR gesture models: two GMMs over (t [s], x, y, z [g]) per gesture\n";
-  out << "conchrc_har_models 1\n";
+  out << "conchrc_har_models 2\n";
   for (const GestureModel& m : models) {
     out << "model " << m.name() << '\n'
         << "sample_rate_hz " << FormatNumber(m.filter().sample_rate_hz) << '\n'
@@ -396,7 +419,8 @@ void SaveGestureModels(const std::filesystem::path& path, const std::vector<Gest
         << "filter_ripple_db " << FormatNumber(m.filter().ripple_db) << '\n'
         << "filter_cutoff_hz " << FormatNumber(m.filter().cutoff_hz) << '\n'
         << "window_samples " << m.window_samples() << '\n'
-        << "threshold " << FormatNumber(m.threshold()) << '\n';
+        << "threshold " << FormatNumber(m.threshold()) << '\n'
+        << "watch_bias_sd_g " << FormatNumber(m.watch_bias_sd_g()) << '\n';
     WriteGmm(out, "gravity", m.gravity_gmm());
     WriteGmm(out, "body", m.body_gmm());
     out << "end_model\n";
@@ -413,8 +437,9 @@ void SaveGestureModels(const std::filesystem::path& path, const std::vector<Gest
 std::vector<GestureModel> LoadGestureModels(const std::filesystem::path& path) {
   ModelReader reader(path);
   reader.Expect("conchrc_har_models", 1);
-  if (reader.Integer("conchrc_har_models", 1, 1) != 1)
-    reader.Fail("conchrc_har_models", "expected format version 1");
+  const int version = reader.Integer("conchrc_har_models", 1, 1);
+  if (version != 1 && version != 2)
+    reader.Fail("conchrc_har_models", "expected format version 1 or 2");
   std::vector<GestureModel> models;
   std::set<std::string> names;
   while (reader.Next()) {
@@ -447,10 +472,17 @@ std::vector<GestureModel> LoadGestureModels(const std::filesystem::path& path) {
     reader.Expect("threshold", 1);
     const double threshold = reader.Number("threshold", 1);
     if (!(threshold > 0.0)) reader.Fail("threshold", "expected a threshold > 0");
+    double watch_bias_sd_g = 0.0;  // format 1: no bias factored out
+    if (version >= 2) {
+      reader.Expect("watch_bias_sd_g", 1);
+      watch_bias_sd_g = reader.Number("watch_bias_sd_g", 1);
+      if (!(watch_bias_sd_g >= 0.0)) reader.Fail("watch_bias_sd_g", "expected a spread >= 0");
+    }
     Gmm gravity = ReadGmm(reader, "gravity");
     Gmm body = ReadGmm(reader, "body");
     reader.Expect("end_model", 0);
-    models.emplace_back(name, filter, window, std::move(gravity), std::move(body), threshold);
+    models.emplace_back(name, filter, window, std::move(gravity), std::move(body), threshold,
+                        watch_bias_sd_g);
   }
   return models;
 }

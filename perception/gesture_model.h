@@ -44,6 +44,18 @@ namespace conchrc::perception {
 //   that performances as atypical as those are rejected (the operator repeats the gesture).
 //   0.9: on twin trials the largest cross-validated distance was 1.6 .. 2x the 0.9 quantile, and
 //   with it a still arm in the gesture's ready pose passed for pick_up on the live stream.
+// - watch_bias_sd_g (>= 0): the prior spread of a watch's constant accelerometer bias per axis
+//   (g), which the model's distance then factors out (GestureModel::WindowDistance); 0, the
+//   default, factors nothing out. Every watch has its own bias, unknown to the model:
+//   smartwatch MEMS accelerometers specify a zero-g offset of about +-40 mg (e.g. Bosch
+//   BMI160, ST LSM6DS3), hence 0.04 for the scenario's models (models/har/README.md). The
+//   value itself hardly matters (0.03 and 0.06 gave thresholds 1.729 and 1.732 on the twin's
+//   trials). It pays where the training trials are many and start from one pose (60 per
+//   gesture from the twin's ready pose: a bias of 0.03-0.06 g on one axis had put a third of a
+//   session's gestures over their thresholds); on few trials, or trials whose start pose varies
+//   by tens of degrees, the offset it allows absorbs real differences (8 twin trials per gesture:
+//   idling at the ready pose passed for pick_up; synthetic trials: 34 instead of 37 of 40
+//   put_down recognised), so it is not the default.
 // - seed: every random choice (k-means seeding) derives from it.
 struct GestureTrainingConfig {
   LowPassConfig filter;
@@ -56,6 +68,7 @@ struct GestureTrainingConfig {
   int threshold_folds = 5;
   double threshold_quantile = 0.9;
   double threshold_margin = 1.1;
+  double watch_bias_sd_g = 0.0;
   std::uint64_t seed = 1;
 };
 
@@ -68,9 +81,10 @@ struct ExpectedCurve {
 
 class GestureModel {
  public:
-  // Aborts on broken invariants (GMMs not of dimension 4, window < 1); callers validate input.
+  // Aborts on broken invariants (GMMs not of dimension 4, window < 1, a negative or non-finite
+  // bias spread); callers validate input.
   GestureModel(std::string name, LowPassConfig filter, int window_samples, Gmm gravity, Gmm body,
-               double threshold);
+               double threshold, double watch_bias_sd_g = 0.0);
 
   [[nodiscard]] const std::string& name() const { return name_; }
   [[nodiscard]] const LowPassConfig& filter() const { return filter_; }
@@ -79,12 +93,17 @@ class GestureModel {
   [[nodiscard]] const Gmm& gravity_gmm() const { return gravity_gmm_; }
   [[nodiscard]] const Gmm& body_gmm() const { return body_gmm_; }
   [[nodiscard]] double threshold() const { return threshold_; }
+  [[nodiscard]] double watch_bias_sd_g() const { return watch_bias_sd_g_; }
   void set_threshold(double threshold) { threshold_ = threshold; }
   [[nodiscard]] const ExpectedCurve& gravity_curve() const { return gravity_curve_; }
   [[nodiscard]] const ExpectedCurve& body_curve() const { return body_curve_; }
 
   // Mean Mahalanobis distance of a window to the expected curves:
-  //   D = ( mean_k |g_k - mu_g(k)|_{Sg(k)} + mean_k |b_k - mu_b(k)|_{Sb(k)} ) / 2.
+  //   D = ( mean_k |g_k - o - mu_g(k)|_{Sg(k)} + mean_k |b_k - mu_b(k)|_{Sb(k)} ) / 2,
+  // where o is the watch's constant bias as the window shows it: the most probable offset of the
+  // gravity curve under a normal prior of spread watch_bias_sd_g per axis,
+  //   o = (sum_k Sg(k)^-1 + I / sd^2)^-1 sum_k Sg(k)^-1 (g_k - mu_g(k)),
+  // (o = 0 when the spread is 0). The body part is high-passed: a constant bias is not in it.
   // gravity and body are 3 x n filtered samples starting at the window's first sample; if n <
   // window_samples the last column stands for the missing ones. Precondition: n >= 1.
   [[nodiscard]] double WindowDistance(const Eigen::Ref<const Eigen::Matrix3Xd>& gravity,
@@ -111,6 +130,9 @@ class GestureModel {
   double threshold_ = 0.0;
   ExpectedCurve gravity_curve_;
   ExpectedCurve body_curve_;
+  double watch_bias_sd_g_ = 0.0;
+  // (sum_k Sg(k)^-1 + I / sd^2)^-1, the bias estimate's gain; zero when the spread is 0
+  Eigen::Matrix3d bias_gain_ = Eigen::Matrix3d::Zero();
 };
 
 // Trains one gesture's model from its trials: filter each trial; window W from the lengths; for
@@ -143,7 +165,7 @@ class ModelFileError : public std::invalid_argument {
 };
 
 // Model file format (text, one key and its values per line, '#' starts a comment line):
-//   conchrc_har_models 1
+//   conchrc_har_models 2             (1 is read too)
 //   model <name>                      (then, in this order:)
 //   sample_rate_hz <Hz>
 //   filter_order <n>
@@ -151,14 +173,15 @@ class ModelFileError : public std::invalid_argument {
 //   filter_cutoff_hz <Hz>
 //   window_samples <W>
 //   threshold <mean Mahalanobis distance>
+//   watch_bias_sd_g <g>               (format 2 only; a format 1 file's models have 0)
 //   gmm gravity <K>                   (then K lines:)
 //   component <weight> <mean: 4 numbers> <covariance: 16 numbers, row-major>
 //   gmm body <K>                      (then K component lines)
 //   end_model
 // Any number of models; names unique. Loading checks every value (finite numbers, positive
 // weights summing to 1, symmetric positive definite covariances, a valid filter, W >= 1,
-// threshold > 0) and throws ModelFileError "file:line: key: expected ...". Saving writes a
-// temporary file then renames it, so a failed save leaves no half-written file.
+// threshold > 0, bias spread >= 0) and throws ModelFileError "file:line: key: expected ...". Saving
+// writes a temporary file then renames it, so a failed save leaves no half-written file.
 void SaveGestureModels(const std::filesystem::path& path, const std::vector<GestureModel>& models);
 std::vector<GestureModel> LoadGestureModels(const std::filesystem::path& path);
 
