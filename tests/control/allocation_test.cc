@@ -2,6 +2,7 @@
 // allocation_counter.cc around many steps of the manager with each controller running.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 #include "control/base_controller.h"
@@ -132,6 +133,8 @@ TEST_F(AllocationTest, CellArmsAndBaseMovingTogetherDoNotAllocate) {
   const ServoGroup& base_group = base.group();
   const double bx = loop.data()->qpos[base_group.qpos_address(0)];
   const double by = loop.data()->qpos[base_group.qpos_address(1)];
+  // 1 s of simulated time per goal at the cell's timestep (the base is still under way after 2 s)
+  const long steps_per_second = std::lround(1.0 / model.opt.timestep);
   long allocations = 0;
   bool stepped = true;
   {
@@ -140,9 +143,9 @@ TEST_F(AllocationTest, CellArmsAndBaseMovingTogetherDoNotAllocate) {
     arms[1]->SetPoseGoal(goals[1].position, goals[1].rotation, PoseMotion::kStraightLine);
     arms[2]->SetJointGoal(youbot_joints);
     base.SetGoal(bx + 0.8, by - 0.4, 1.0);
-    for (int i = 0; i < 500 && stepped; ++i) stepped = loop.Step();
+    for (long i = 0; i < steps_per_second && stepped; ++i) stepped = loop.Step();
     arms[2]->SetPoseGoal(goals[2].position, goals[2].rotation);
-    for (int i = 0; i < 500 && stepped; ++i) stepped = loop.Step();
+    for (long i = 0; i < steps_per_second && stepped; ++i) stepped = loop.Step();
     allocations = counter.count();
   }
   ASSERT_TRUE(stepped) << loop.warnings();

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -154,7 +155,9 @@ TEST(TwinHardwareTest, ThePhysicsLoopStepsAsTheHandWrittenSequence) {
   }
   const mjModel& m = *by_hand.model;
   mjData* d = by_hand.loop.data();
-  for (int step = 0; step < 1500; ++step) {
+  // 3 s of simulated time at the cell's timestep: the base is still moving at the end
+  const long steps = std::lround(3.0 / m.opt.timestep);
+  for (long step = 0; step < steps; ++step) {
     ASSERT_TRUE(seam.loop.Step());
     mj_step1(&m, d);
     for (const int dof : cell.gravity_compensated_dofs()) d->qfrc_applied[dof] = d->qfrc_bias[dof];

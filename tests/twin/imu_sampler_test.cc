@@ -66,17 +66,21 @@ class ImuSamplerTest : public conchrc::testing::MujocoTest {
 Cell* ImuSamplerTest::cell_ = nullptr;
 
 TEST_F(ImuSamplerTest, SkippingUnusedSensorStepsKeepsEverySampleBitIdentical) {
-  for (const double rate : {32.0, 249.0}) {
+  // the watch's rate, and one just below half the physics rate (a sample in every other step,
+  // so the steps a sample needs overlap the next one's): 249 Hz at 2 ms, 99.6 Hz at 5 ms
+  const double dt = cell_->model().opt.timestep;
+  for (const double rate : {32.0, 0.498 / dt}) {
     const Recording all = Record(false, rate);
     const Recording skipped = Record(true, rate);
     ASSERT_GT(all.values.size(), 60u) << rate;
     EXPECT_EQ(all.values, skipped.values) << "rate " << rate << " Hz";
     EXPECT_EQ(all.steps, skipped.steps);
     EXPECT_EQ(all.steps_without_sensors, 0);
-    // at 32 Hz and 500 Hz steps about 3 steps in 15.6 compute sensors
-    if (rate == 32.0) {
-      EXPECT_GT(skipped.steps_without_sensors, skipped.steps * 7 / 10);
-    }
+    // a sample needs the readings of at most three steps (the two it lies between and the
+    // margin step), the first step's included: at 32 Hz that is about 3 steps in 15.6 at 2 ms,
+    // 3 in 6.25 at 5 ms; the rest are skipped
+    const int samples = static_cast<int>(skipped.values.size() / 6);
+    EXPECT_LE(skipped.steps - skipped.steps_without_sensors, 3 * samples + 1) << rate;
   }
 }
 
