@@ -23,6 +23,8 @@
 
 #include "app/bench/process.h"
 #include "temp_folder.h"
+#include "twin/cell.h"
+#include "twin/cell_config.h"
 
 namespace conchrc::app::video {
 namespace {
@@ -31,8 +33,9 @@ namespace fs = std::filesystem;
 using testing::ReadFile;
 using testing::TempFolder;
 
-// The model's timestep (models/cell/inspection_cell.yaml): a right arrow advances this much.
-constexpr double kTimestep = 0.002;
+// The shipped cell's timestep (models/cell/inspection_cell.yaml, which the viewer loads): a
+// right arrow advances this much.
+double Timestep() { return twin::LoadCellConfig(twin::DefaultCellPath()).timestep; }
 
 int RunShell(const std::string& command) {
   const int status = std::system(command.c_str());
@@ -274,13 +277,14 @@ TEST(ViewCommand, KeysAndMouseDriveTheRunAndTheView) {
   EXPECT_EQ(TimeOf(line), t0) << line;
 
   // right arrow: one physics step, then still again
+  const double timestep = Timestep();
   ASSERT_EQ(viewer.Key("Right"), 0);
   line = viewer.WaitFor("view: stepped");
-  EXPECT_NEAR(TimeOf(line), t0 + kTimestep, 1e-6) << line;
+  EXPECT_NEAR(TimeOf(line), t0 + timestep, 1e-6) << line;
   ASSERT_EQ(viewer.Key("Right"), 0);
   line = viewer.WaitFor("view: stepped");
   const double t1 = TimeOf(line);
-  EXPECT_NEAR(t1, t0 + 2 * kTimestep, 1e-6) << line;
+  EXPECT_NEAR(t1, t0 + 2 * timestep, 1e-6) << line;
 
   // the mouse: a left drag turns the free camera, the wheel zooms; the picture changes
   ASSERT_EQ(viewer.Xdo("mousemove --window " + viewer.window() +
