@@ -15,7 +15,8 @@ function(conchrc_add_test name)
   target_compile_definitions(${name} PRIVATE
     CONCHRC_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     CONCHRC_MODELS_DIR="${CONCHRC_MODELS_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  # LABELS: the binary, so that one binary's tests can be run alone (ctest -L, scripts/sanitize.sh)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS ${name})
 endfunction()
 
 set(conchrc_test_modules planning perception control twin app scenario)

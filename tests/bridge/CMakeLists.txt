@@ -33,7 +33,8 @@ target_link_libraries(bridge_msgs_tests PRIVATE conchrc::ros_options conchrc::br
                       GTest::gtest GTest::gtest_main)
 target_compile_definitions(bridge_msgs_tests PRIVATE
   CONCHRC_MSG_MD5_FILE="${CONCHRC_MSG_MD5_FILE}")
-gtest_discover_tests(bridge_msgs_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+gtest_discover_tests(bridge_msgs_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900
+                     LABELS bridge_msgs_tests)
 
 # `conchrc bridge` against serve-ros (child processes, a real rosmaster): its own binary.
 conchrc_add_test(bridge_run_tests
