@@ -466,12 +466,30 @@ std::uint64_t RosNode::FinishBag() {
   return impl_->recorder->Finish();
 }
 
+template <typename Message>
+bool DecodeRosMessage(const std::uint8_t* bytes, std::size_t size, Message* message) {
+  using Ros = typename RosType<Message>::type;
+  // as roscpp's SubscriptionCallbackHelperT::deserialize, inside MessageDeserializer's catch
+  Ros in;
+  try {
+    ros::serialization::IStream stream(const_cast<std::uint8_t*>(bytes),
+                                       static_cast<std::uint32_t>(size));
+    ros::serialization::deserialize(stream, in);
+  } catch (const std::exception&) {
+    return false;
+  }
+  *message = Message();
+  FromRos(in, message);
+  return true;
+}
+
 // The message types of ros_messages.h, instantiated here (the only place that knows ROS).
 #define CONCHRC_ROS_MESSAGE(Plain)                                                    \
   template class Publisher<Plain>;                                                    \
   template Publisher<Plain> RosNode::Advertise<Plain>(const std::string&, int, bool); \
   template Subscription RosNode::Subscribe<Plain>(const std::string&, int,            \
-                                                  std::function<void(const Plain&)>);
+                                                  std::function<void(const Plain&)>); \
+  template bool DecodeRosMessage<Plain>(const std::uint8_t*, std::size_t, Plain*);
 CONCHRC_ROS_MESSAGE(ClockMsg)
 CONCHRC_ROS_MESSAGE(BoolMsg)
 CONCHRC_ROS_MESSAGE(StringMsg)

@@ -17,6 +17,7 @@
 #ifndef CONCHRC_BRIDGE_ROS_NODE_H_
 #define CONCHRC_BRIDGE_ROS_NODE_H_
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -64,6 +65,14 @@ class Subscription {
   friend class RosNode;
   std::shared_ptr<Impl> impl_;
 };
+
+// One message as roscpp's subscription decodes it before a Subscribe callback sees it: `bytes`
+// (the body of a TCPROS frame) through ros::serialization into the ROS type, then onto the plain
+// type by the same field list. False when the bytes do not hold a whole message (roscpp logs and
+// drops those, and any other exception of the decoding). Needs no node: for the fuzz target of
+// the wire (fuzz/ros_wire_fuzz.cc, issue 20).
+template <typename Message>
+bool DecodeRosMessage(const std::uint8_t* bytes, std::size_t size, Message* message);
 
 class RosNode {
  public:

@@ -4,7 +4,8 @@
 #
 #   scripts/fuzz.sh [seconds per target] [target ...]
 #     seconds: default 60; targets: default all (text_graph yaml_graph graph_replay cell
-#     scenario har_trial har_model merge bridge_config robot_commands robot_states)
+#     scenario har_trial har_model merge bridge_config robot_commands robot_states, and ros_wire
+#     when Debian's roscpp is installed)
 #
 # Each target starts from its seeds in fuzz/corpus/<target> (read only) and keeps what it
 # learns in build-fuzz/corpus/<target>, so runs add up. A finding (crash, ASan/UBSan report,
@@ -20,6 +21,8 @@ seconds="${1:-60}"
 shift || true
 all_targets=(text_graph yaml_graph graph_replay cell scenario har_trial har_model merge
   bridge_config robot_commands robot_states)
+# the bridge's wire (roscpp's deserialisers) only where the bridge is built, with Debian's roscpp
+if pkg-config --exists roscpp; then with_ros=ON; all_targets+=(ros_wire); else with_ros=OFF; fi
 if (($# > 0)); then targets=("$@"); else targets=("${all_targets[@]}"); fi
 build_dir="$root/build-fuzz"
 nice_level="${CONCHRC_NICE:-10}"
@@ -37,9 +40,10 @@ done
 
 bash "$root/scripts/install-fuzz-deps.sh"
 # the same configuration as scripts/sanitize.sh asan, which builds the test suite in this folder
+# (the bridge with ROS whenever roscpp is there, as there)
 cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++-16 -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCONCHRC_FUZZ=ON \
-  -DCONCHRC_BUILD_BENCHMARKS=OFF -DCONCHRC_WITH_ROS=OFF -DCONCHRC_PRECOMPILED_HEADERS=OFF \
+  -DCONCHRC_BUILD_BENCHMARKS=OFF "-DCONCHRC_WITH_ROS=$with_ros" -DCONCHRC_PRECOMPILED_HEADERS=OFF \
   >/dev/null
 nice -n "$nice_level" cmake --build "$build_dir" --parallel "$jobs" \
   --target "${targets[@]/#/fuzz_}"
