@@ -31,14 +31,18 @@ packages=()    # pkg-config packages
 link=()        # more link flags
 defines=()
 children=()    # name=source: instrumented child executables the tests run
+extra_targets=()  # more targets of build/ the part needs
 case "$part" in
   video)
+    # the MP4 encoders stay in build/'s module (app/video/codec_module.h), opened uninstrumented
     sources=(app/video/frame_sink.cc app/video/h264_encoder.cc app/video/video_options.cc
-             app/report/event_log.cc)
+             app/video/codec_module.cc app/report/event_log.cc)
     tests=(tests/app/frame_sink_test.cc tests/app/h264_encoder_test.cc)
     libraries=(twin/conchrc_twin control/conchrc_control perception/conchrc_perception)
+    extra_targets=(conchrc_codecs)
     packages=(opencv4 libavformat libavcodec libavutil)
-    link=(-lmujoco)
+    link=(-lmujoco -ldl)
+    defines=(-DCONCHRC_CODEC_MODULE="\"$release/app/libconchrc_codecs.so\"")
     ;;
   signals)
     sources=(app/signals.cc app/batch.cc app/merge_command.cc perception/output_file.cc)
@@ -63,7 +67,7 @@ if [[ ! -f "$release/build.ninja" ]]; then
   cmake -S "$root" -B "$release" -G Ninja -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >/dev/null
 fi
-release_targets=("${libraries[@]##*/}")
+release_targets=("${libraries[@]##*/}" "${extra_targets[@]}")
 nice -n "$nice_level" cmake --build "$release" --parallel 2 --target "${release_targets[@]}"
 
 pkg_cflags=()
