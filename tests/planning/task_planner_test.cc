@@ -19,6 +19,15 @@ std::shared_ptr<const Model> Inspection(int objects, const char* file = "inspect
       LoadModel(std::string(CONCHRC_MODELS_DIR) + "/graphs/" + file, objects));
 }
 
+// A forecast of 300 s for every youBot action, far above the operator's fetch's static 40 + 5,
+// and none for the other agents (their static costs stand).
+ActionCostFn SlowYoubot() {
+  return [](const Model& model, ActionId, AgentId agent) -> std::optional<double> {
+    if (model.agent(agent).name.starts_with("youbot")) return 300.0;
+    return std::nullopt;
+  };
+}
+
 // Plays the model to the end: every assignment completes at once, classification choices are
 // resolved from `labels` (per object, 1-based index - 1). Returns the largest number of actions
 // in flight at once.
@@ -112,12 +121,7 @@ TEST(TaskPlannerTest, RepeatedGraspFailuresHandTheObjectToTheOperator) {
 TEST(TaskPlannerTest, TheOperatorFetchesOnlyAfterTheYoubotFailedHoweverSlowItIsForecast) {
   Engine engine(Inspection(1));
   const Model& model = engine.model();
-  TaskPlanner planner(&engine, {},
-                      [&](const Model&, ActionId, AgentId agent) -> std::optional<double> {
-                        // a youBot forecast at 300 s per action
-                        if (model.agent(agent).name.starts_with("youbot")) return 300.0;
-                        return std::nullopt;
-                      });
+  TaskPlanner planner(&engine, {}, SlowYoubot());
   const ArcId fetches = model.FindArc("youbot#1/operator fetches");
   ASSERT_NE(fetches, kNone);
   std::vector<std::string> done;
@@ -151,11 +155,7 @@ TEST(TaskPlannerTest, TheOperatorFetchesOnlyAfterTheYoubotFailedHoweverSlowItIsF
 TEST(TaskPlannerTest, AForecastFailureOpensTheRecoveryAsAFailureWould) {
   Engine engine(Inspection(1));
   const Model& model = engine.model();
-  TaskPlanner planner(&engine, {},
-                      [&](const Model&, ActionId, AgentId agent) -> std::optional<double> {
-                        if (model.agent(agent).name.starts_with("youbot")) return 300.0;
-                        return std::nullopt;
-                      });
+  TaskPlanner planner(&engine, {}, SlowYoubot());
   const ArcId pick = model.FindArc("youbot#1/pick object");
   const ArcId fetches = model.FindArc("youbot#1/operator fetches");
   ASSERT_NE(pick, kNone);
@@ -179,11 +179,7 @@ TEST(TaskPlannerTest, ASlowHealthyYoubotKeepsItsFetchesAndADropOpensThePickUp) {
   for (const bool drop : {false, true}) {
     Engine engine(Inspection(1));
     const Model& model = engine.model();
-    TaskPlanner planner(&engine, {},
-                        [&](const Model&, ActionId, AgentId agent) -> std::optional<double> {
-                          if (model.agent(agent).name.starts_with("youbot")) return 300.0;
-                          return std::nullopt;
-                        });
+    TaskPlanner planner(&engine, {}, SlowYoubot());
     std::vector<std::string> operator_actions;
     for (int tick = 0; tick < 50; ++tick) {
       const std::vector<Assignment> assigned = planner.Assign();
