@@ -1,7 +1,7 @@
-// What the bridge's message targets (robot_commands, robot_states; issue 20) share: the default
-// cell and the shipped bridge file, built once per process, the robots' joint names as the
-// vocabulary message names are drawn from (fuzz/message_reader.h), and the rule that a broken
-// promise is a finding.
+// What the bridge's message targets (robot_commands, robot_states, ros_wire; issue 20) share:
+// the default cell and the shipped bridge file, built once per process, the robots' joint names
+// as the vocabulary message names are drawn from (fuzz/message_reader.h), a command sink that
+// drops every frame, and the rule that a broken promise is a finding.
 #ifndef CONCHRC_FUZZ_BRIDGE_FIXTURE_H_
 #define CONCHRC_FUZZ_BRIDGE_FIXTURE_H_
 
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bridge/bridge_config.h"
+#include "control/mirror_hardware.h"
 #include "twin/cell.h"
 #include "twin/cell_config.h"
 
@@ -34,6 +35,21 @@ struct BridgeFixture {
   // the robots' joint names, then wrong ones (empty, Baxter's unmapped torso, no such joint, a
   // trailing space); a target may append more (the seeds rely on this order)
   std::vector<std::string> names;
+};
+
+// One fixture of type F (BridgeFixture or a target's own extension of it) per process, built on
+// the first input and never freed: one cell for every input.
+template <typename F = BridgeFixture>
+const F& SharedFixture() {
+  static const F* fixture = new F();
+  return *fixture;
+}
+
+// The robots' end of the command stream, dropping every frame: the targets check each frame
+// where it is made (MirrorHardware::last_frame).
+class DiscardingCommandSink final : public control::CommandSink {
+ public:
+  void Send(const control::CommandFrame& /*frame*/) override {}
 };
 
 }  // namespace conchrc::fuzz

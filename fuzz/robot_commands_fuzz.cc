@@ -47,11 +47,6 @@ struct Fixture : conchrc::fuzz::BridgeFixture {
                                              "clear_calibration"};
 };
 
-const Fixture& TheFixture() {
-  static const Fixture* fixture = new Fixture();  // one cell for every input, never freed
-  return *fixture;
-}
-
 std::string GripperArgs(MessageReader& in) {
   switch (in.Count(5)) {
     case 0: {
@@ -155,12 +150,12 @@ bool Finite(const double* values, int n) {
 // The cell is built before the first input (several seconds under ASan on a loaded machine),
 // so that it does not count against the first input's -timeout.
 extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
-  static_cast<void>(TheFixture());
+  static_cast<void>(conchrc::fuzz::SharedFixture<Fixture>());
   return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const Fixture& f = TheFixture();
+  const Fixture& f = conchrc::fuzz::SharedFixture<Fixture>();
   conchrc::twin::PhysicsLoop loop(f.cell, 1.0 / f.config.control_rate);
   bridge::RobotCommands commands(f.cell, f.config, loop);
   MessageReader in(data, size);

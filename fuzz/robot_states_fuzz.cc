@@ -42,17 +42,6 @@ namespace control = conchrc::control;
 using conchrc::fuzz::Require;
 using Fixture = conchrc::fuzz::BridgeFixture;
 
-const Fixture& TheFixture() {
-  static const Fixture* fixture = new Fixture();  // one cell for every input, never freed
-  return *fixture;
-}
-
-// Collects nothing: the frame is checked where it is made (MirrorHardware::last_frame).
-class Robots final : public control::CommandSink {
- public:
-  void Send(const control::CommandFrame& /*frame*/) override {}
-};
-
 // The bridge's loop (app/bridge_backend.cc, tests/bridge/ros_hardware_test.cc's rig) without ROS.
 struct Bridge {
   explicit Bridge(const Fixture& f)
@@ -86,7 +75,7 @@ struct Bridge {
   control::ControllerManager controllers;
   std::mt19937_64 random;
   std::unique_ptr<control::ExecutionManager> manager;
-  Robots robots;
+  conchrc::fuzz::DiscardingCommandSink robots;
   std::unique_ptr<control::MirrorHardware> mirror;
   std::unique_ptr<bridge::StateIntake> intake;
   std::unique_ptr<control::ControlCycle> cycle;
@@ -164,12 +153,12 @@ void RequireSafe(const control::CommandFrame& frame, const control::CommandLimit
 // The cell is built before the first input (several seconds under ASan on a loaded machine),
 // so that it does not count against the first input's -timeout.
 extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
-  static_cast<void>(TheFixture());
+  static_cast<void>(conchrc::fuzz::SharedFixture<Fixture>());
   return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const Fixture& f = TheFixture();
+  const Fixture& f = conchrc::fuzz::SharedFixture<Fixture>();
   Bridge b(f);
   MessageReader in(data, size);
   const double period = 1.0 / f.config.control_rate;

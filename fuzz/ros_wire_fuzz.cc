@@ -35,16 +35,6 @@ namespace control = conchrc::control;
 using conchrc::fuzz::Require;
 using Fixture = conchrc::fuzz::BridgeFixture;
 
-const Fixture& TheFixture() {
-  static const Fixture* fixture = new Fixture();  // one cell for every input, never freed
-  return *fixture;
-}
-
-class Robots final : public control::CommandSink {
- public:
-  void Send(const control::CommandFrame& /*frame*/) override {}
-};
-
 long long Counted(const bridge::StateIntake& intake) {
   const bridge::StateIntakeCounts& c = intake.counts();
   return c.joint_states + c.odometry + c.poses + intake.rejected_total();
@@ -54,17 +44,17 @@ long long Counted(const bridge::StateIntake& intake) {
 
 // The cell is built before the first input, so that it does not count against its -timeout.
 extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
-  static_cast<void>(TheFixture());
+  static_cast<void>(conchrc::fuzz::SharedFixture<Fixture>());
   return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
-  const Fixture& f = TheFixture();
+  const Fixture& f = conchrc::fuzz::SharedFixture<Fixture>();
   const mjModel& model = f.cell.model();
   conchrc::twin::MjDataPtr state = conchrc::twin::MakeData(model, f.cell.home_key());
   mj_forward(&model, state.get());
-  Robots robots;
+  conchrc::fuzz::DiscardingCommandSink robots;
   control::MirrorHardware mirror(
       model, *state, bridge::MirrorConfigFromBridge(f.config, f.cell.controller_names(), model),
       &robots);
