@@ -68,7 +68,7 @@ GestureModel::GestureModel(std::string name, LowPassConfig filter, int window_sa
       threshold_(threshold),
       watch_bias_sd_g_(watch_bias_sd_g) {
   Demand(window_samples_ >= 1, "gesture model window >= 1");
-  Demand(std::isfinite(watch_bias_sd_g_) && watch_bias_sd_g_ >= 0.0, "watch bias spread >= 0");
+  Demand(ValidWatchBiasSd(watch_bias_sd_g_), "watch bias spread 0 or within its bounds");
   Demand(
       gravity_gmm_.dimension() == kFeatureDimension && body_gmm_.dimension() == kFeatureDimension,
       "gesture GMMs are over (t, x, y, z)");
@@ -204,8 +204,7 @@ GestureModel TrainGestureModel(const std::string& name, const std::vector<AccelT
   if (!(config.threshold_quantile > 0.0 && config.threshold_quantile <= 1.0))
     fail("threshold_quantile must be in (0, 1]");
   if (!(config.accel_variance_floor_g2 > 0.0)) fail("accel_variance_floor_g2 must be > 0");
-  if (!(config.watch_bias_sd_g >= 0.0 && std::isfinite(config.watch_bias_sd_g)))
-    fail("watch_bias_sd_g must be finite and >= 0");
+  if (!ValidWatchBiasSd(config.watch_bias_sd_g)) fail("watch_bias_sd_g must be 0 or in [1e-06, 1]");
 
   // the same causal pipeline as the stream, trial by trial.
   std::vector<FilteredTrial> filtered;
@@ -476,7 +475,8 @@ std::vector<GestureModel> LoadGestureModels(const std::filesystem::path& path) {
     if (version >= 2) {
       reader.Expect("watch_bias_sd_g", 1);
       watch_bias_sd_g = reader.Number("watch_bias_sd_g", 1);
-      if (!(watch_bias_sd_g >= 0.0)) reader.Fail("watch_bias_sd_g", "expected a spread >= 0");
+      if (!ValidWatchBiasSd(watch_bias_sd_g))
+        reader.Fail("watch_bias_sd_g", "expected a spread of 0 or 1e-06 .. 1 g");
     }
     Gmm gravity = ReadGmm(reader, "gravity");
     Gmm body = ReadGmm(reader, "body");

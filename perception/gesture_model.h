@@ -44,7 +44,8 @@ namespace conchrc::perception {
 //   that performances as atypical as those are rejected (the operator repeats the gesture).
 //   0.9: on twin trials the largest cross-validated distance was 1.6 .. 2x the 0.9 quantile, and
 //   with it a still arm in the gesture's ready pose passed for pick_up on the live stream.
-// - watch_bias_sd_g (>= 0): the prior spread of a watch's constant accelerometer bias per axis
+// - watch_bias_sd_g (0, or 1e-6 .. 1): the prior spread of a watch's constant accelerometer bias
+// per axis
 //   (g), which the model's distance then factors out (GestureModel::WindowDistance); 0, the
 //   default, factors nothing out. Every watch has its own bias, unknown to the model:
 //   smartwatch MEMS accelerometers specify a zero-g offset of about +-40 mg (e.g. Bosch
@@ -79,10 +80,20 @@ struct ExpectedCurve {
   std::vector<Eigen::Matrix3d> inverse_covariance;  // W, for the Mahalanobis distance
 };
 
+// The bias spreads a model accepts besides 0: below the minimum its square underflows towards 0
+// and the bias estimate's gain is no longer finite; a bias of more than 1 g is no watch's.
+inline constexpr double kMinWatchBiasSdG = 1e-6;
+inline constexpr double kMaxWatchBiasSdG = 1.0;
+
+// Whether `sd` is a valid watch bias spread: 0 (nothing factored out) or within the bounds.
+inline bool ValidWatchBiasSd(double sd) {
+  return sd == 0.0 || (sd >= kMinWatchBiasSdG && sd <= kMaxWatchBiasSdG);
+}
+
 class GestureModel {
  public:
-  // Aborts on broken invariants (GMMs not of dimension 4, window < 1, a negative or non-finite
-  // bias spread); callers validate input.
+  // Aborts on broken invariants (GMMs not of dimension 4, window < 1, a bias spread that is not 0
+  // or in [kMinWatchBiasSdG, kMaxWatchBiasSdG]); callers validate input.
   GestureModel(std::string name, LowPassConfig filter, int window_samples, Gmm gravity, Gmm body,
                double threshold, double watch_bias_sd_g = 0.0);
 
@@ -173,7 +184,7 @@ class ModelFileError : public std::invalid_argument {
 //   filter_cutoff_hz <Hz>
 //   window_samples <W>
 //   threshold <mean Mahalanobis distance>
-//   watch_bias_sd_g <g>               (format 2 only; a format 1 file's models have 0)
+//   watch_bias_sd_g <g>               (0, or 1e-6 .. 1; format 2 only, format 1 models have 0)
 //   gmm gravity <K>                   (then K lines:)
 //   component <weight> <mean: 4 numbers> <covariance: 16 numbers, row-major>
 //   gmm body <K>                      (then K component lines)

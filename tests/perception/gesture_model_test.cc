@@ -96,7 +96,11 @@ TEST(GestureModelFile, InvalidFilesNameFileLineAndKey) {
   EXPECT_THAT(LoadError(Replace(text, "conchrc_har_models 2", "conchrc_har_models 3")),
               ::testing::HasSubstr(":2: conchrc_har_models: expected format version 1 or 2"));
   EXPECT_THAT(LoadError(Replace(text, "watch_bias_sd_g ", "watch_bias_sd_g -")),
-              ::testing::HasSubstr(":10: watch_bias_sd_g: expected a spread >= 0"));
+              ::testing::HasSubstr(":10: watch_bias_sd_g: expected a spread of 0 or 1e-06 .. 1 g"));
+  // a spread whose square underflows would make the bias estimate's gain infinite
+  EXPECT_THAT(
+      LoadError(Replace(text, "watch_bias_sd_g 0.040000000000000001", "watch_bias_sd_g 1e-200")),
+      ::testing::HasSubstr(":10: watch_bias_sd_g: expected a spread of 0 or 1e-06 .. 1 g"));
   EXPECT_THAT(LoadError(Replace(text, "watch_bias_sd_g ", "bias ")),
               ::testing::HasSubstr(":10: watch_bias_sd_g: expected 'watch_bias_sd_g', found"));
   EXPECT_THAT(
