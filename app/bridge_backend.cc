@@ -184,6 +184,7 @@ nlohmann::json BridgeLoop::Summary() const {
           {"odometry", c.odometry},
           {"poses", c.poses},
           {"rejected", hardware_->rejected_total()},
+          {"malformed", node_.malformed()},
           {"watchdog_trips", mirror_->watchdog().trips()},
           {"confirmations", c.confirmations},
           {"divergences", divergences_},

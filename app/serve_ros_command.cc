@@ -49,10 +49,10 @@ void RunServeRos(const ServeRosCommandOptions& options) {
       cell, config, serve, [] { return StopRequested(); }, simulated.get());
   std::cerr << "serve-ros: " << stats.simulated_seconds << " s simulated in " << stats.wall_seconds
             << " s wall, " << stats.steps << " steps; commands " << stats.commands_accepted
-            << " accepted, " << stats.commands_rejected << " rejected; "
-            << stats.joint_states_published << " joint states, " << stats.images_published
-            << " images published; grasps held " << stats.grasp_holds << ", released "
-            << stats.grasp_releases << "\n";
+            << " accepted, " << stats.commands_rejected << " rejected, " << stats.frames_malformed
+            << " malformed frames dropped; " << stats.joint_states_published << " joint states, "
+            << stats.images_published << " images published; grasps held " << stats.grasp_holds
+            << ", released " << stats.grasp_releases << "\n";
 }
 
 }  // namespace

@@ -88,12 +88,19 @@ if(conchrc_link_flags)
 endif()
 target_include_directories(conchrc_ros_options INTERFACE ${PROJECT_SOURCE_DIR})
 
+# The plain messages' wire format, decoded with bounds (bridge/ros_wire.h): no ROS. Compiled as
+# C++20, its header valid C++17: conchrc::options (cxx_std_20) stays private, so that the C++17
+# ROS code can link it.
+add_library(conchrc_ros_wire ros_wire.cc)
+add_library(conchrc::ros_wire ALIAS conchrc_ros_wire)
+target_link_libraries(conchrc_ros_wire PUBLIC conchrc::ros_options PRIVATE conchrc::options)
+
 # The ROS wall (bridge/ros_node.h): roscpp behind plain C++ messages (bridge/ros_messages.h).
 add_library(conchrc_ros_io ros_node.cc bag_writer.cc)
 add_library(conchrc::ros_io ALIAS conchrc_ros_io)
 set_target_properties(conchrc_ros_io PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_link_libraries(conchrc_ros_io
-  PUBLIC conchrc::ros_options
+  PUBLIC conchrc::ros_options conchrc_ros_wire
   PRIVATE conchrc::bridge_msgs)
 
 # The bridge library (C++20, no ROS header): configuration, serve-ros, the bridge.

@@ -95,10 +95,15 @@ void RosHardware::SetClockOrigin(double origin) {
 RosHardwareCounts RosHardware::counts() const {
   RosHardwareCounts counts = counts_;
   if (intake_) static_cast<StateIntakeCounts&>(counts) = intake_->counts();
+  for (const Subscription& subscription : subscriptions_) {
+    counts.malformed += subscription.malformed();
+  }
   return counts;
 }
 
-long long RosHardware::rejected_total() const { return intake_ ? intake_->rejected_total() : 0; }
+long long RosHardware::rejected_total() const {
+  return (intake_ ? intake_->rejected_total() : 0) + counts().malformed;
+}
 
 void RosHardware::Send(const control::CommandFrame& frame) {
   ++counts_.frames;

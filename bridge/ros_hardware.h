@@ -34,6 +34,9 @@ struct RosHardwareCounts : StateIntakeCounts {
   long long frames = 0;     // command frames handed over by the mirror
   long long published = 0;  // command messages published (0 with dry_run)
   long long confirmations = 0;
+  // frames on the state and confirmation topics whose bytes were not a message (dropped
+  // before the intake, bridge/ros_wire.h)
+  long long malformed = 0;
 };
 
 class RosHardware final : public control::CommandSink {
@@ -66,6 +69,7 @@ class RosHardware final : public control::CommandSink {
   const control::StateValidator& youbot_validator() const {
     return intake_->validator(StateSource::kYoubot);
   }
+  // The intake's rejections and the malformed frames.
   long long rejected_total() const;
 
  private:

@@ -20,15 +20,16 @@
 #include <std_msgs/Bool.h>
 #include <std_msgs/String.h>
 
-#include <array>
 #include <atomic>
-#include <boost/array.hpp>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <mutex>
-#include <type_traits>
+#include <optional>
 #include <vector>
+
+#include "bridge/ros_wire.h"
 
 namespace conchrc::bridge {
 namespace {
@@ -62,202 +63,66 @@ CONCHRC_ROS_TYPE(JointPositionsMsg, brics_actuator::JointPositions)
 CONCHRC_ROS_TYPE(JointVelocitiesMsg, brics_actuator::JointVelocities)
 #undef CONCHRC_ROS_TYPE
 
-// The field lists. Each pair of a plain struct (ros_messages.h) and its ROS message is written
-// once, as Fields(plain, ros, link): `link(plain.a, ros.b)` for every field the cell uses. The
-// same list converts both ways: a Link<kToRos> copies each plain field onto the ROS one
-// (Publish), a Link<kFromRos> each ROS field onto the plain one (Subscribe). Plain and Ros are
-// deduced with their constness (const on the side read), so one body serves both.
-#define CONCHRC_FIELDS(PlainType, RosType)                                  \
-  template <typename Plain, typename Ros, typename Link>                    \
-  std::enable_if_t<std::is_same_v<std::remove_const_t<Plain>, PlainType> && \
-                   std::is_same_v<std::remove_const_t<Ros>, RosType>>       \
-  Fields(Plain& plain, Ros& ros, const Link& link)
-
-// Points and vectors as (x, y, z).
-template <typename Plain, typename Ros, typename Link>
-std::enable_if_t<std::is_same_v<std::remove_const_t<Plain>, std::array<double, 3>> &&
-                 (std::is_same_v<std::remove_const_t<Ros>, geometry_msgs::Vector3> ||
-                  std::is_same_v<std::remove_const_t<Ros>, geometry_msgs::Point>)>
-Fields(Plain& plain, Ros& ros, const Link& link) {
-  link(plain[0], ros.x);
-  link(plain[1], ros.y);
-  link(plain[2], ros.z);
-}
-// Quaternions: plain (w, x, y, z).
-using Wxyz = std::array<double, 4>;
-CONCHRC_FIELDS(Wxyz, geometry_msgs::Quaternion) {
-  link(plain[0], ros.w);
-  link(plain[1], ros.x);
-  link(plain[2], ros.y);
-  link(plain[3], ros.z);
-}
-CONCHRC_FIELDS(Header, std_msgs::Header) {
-  link(plain.stamp, ros.stamp);
-  link(plain.frame_id, ros.frame_id);
-}
-CONCHRC_FIELDS(ClockMsg, rosgraph_msgs::Clock) { link(plain.clock, ros.clock); }
-CONCHRC_FIELDS(BoolMsg, std_msgs::Bool) { link(plain.data, ros.data); }
-CONCHRC_FIELDS(StringMsg, std_msgs::String) { link(plain.data, ros.data); }
-CONCHRC_FIELDS(JointStateMsg, sensor_msgs::JointState) {
-  link(plain.header, ros.header);
-  link(plain.name, ros.name);
-  link(plain.position, ros.position);
-  link(plain.velocity, ros.velocity);
-  link(plain.effort, ros.effort);
-}
-CONCHRC_FIELDS(JointCommandMsg, baxter_core_msgs::JointCommand) {
-  link(plain.mode, ros.mode);
-  link(plain.command, ros.command);
-  link(plain.names, ros.names);
-}
-CONCHRC_FIELDS(EndEffectorCommandMsg, baxter_core_msgs::EndEffectorCommand) {
-  link(plain.id, ros.id);
-  link(plain.command, ros.command);
-  link(plain.args, ros.args);
-  link(plain.sender, ros.sender);
-  link(plain.sequence, ros.sequence);
-}
-CONCHRC_FIELDS(EndEffectorStateMsg, baxter_core_msgs::EndEffectorState) {
-  link(plain.timestamp, ros.timestamp);
-  link(plain.id, ros.id);
-  link(plain.enabled, ros.enabled);
-  link(plain.calibrated, ros.calibrated);
-  link(plain.ready, ros.ready);
-  link(plain.moving, ros.moving);
-  link(plain.gripping, ros.gripping);
-  link(plain.missed, ros.missed);
-  link(plain.error, ros.error);
-  link(plain.reverse, ros.reverse);
-  link(plain.position, ros.position);
-  link(plain.force, ros.force);
-  link(plain.state, ros.state);
-  link(plain.command, ros.command);
-  link(plain.command_sender, ros.command_sender);
-  link(plain.command_sequence, ros.command_sequence);
-}
-CONCHRC_FIELDS(HeadPanCommandMsg, baxter_core_msgs::HeadPanCommand) {
-  link(plain.target, ros.target);
-  link(plain.speed_ratio, ros.speed_ratio);
-  link(plain.enable_pan_request, ros.enable_pan_request);
-}
-CONCHRC_FIELDS(TwistMsg, geometry_msgs::Twist) {
-  link(plain.linear, ros.linear);
-  link(plain.angular, ros.angular);
-}
-CONCHRC_FIELDS(PoseMsg, geometry_msgs::Pose) {
-  link(plain.position, ros.position);
-  link(plain.orientation, ros.orientation);
-}
-// the covariances stay zero
-CONCHRC_FIELDS(OdometryMsg, nav_msgs::Odometry) {
-  link(plain.header, ros.header);
-  link(plain.child_frame_id, ros.child_frame_id);
-  link(plain.pose, ros.pose.pose);
-  link(plain.twist, ros.twist.twist);
-}
-CONCHRC_FIELDS(PoseStampedMsg, geometry_msgs::PoseStamped) {
-  link(plain.header, ros.header);
-  link(plain.pose, ros.pose);
-}
-CONCHRC_FIELDS(ImuMsg, sensor_msgs::Imu) {
-  link(plain.header, ros.header);
-  link(plain.orientation, ros.orientation);
-  link(plain.orientation_covariance, ros.orientation_covariance);
-  link(plain.angular_velocity, ros.angular_velocity);
-  link(plain.angular_velocity_covariance, ros.angular_velocity_covariance);
-  link(plain.linear_acceleration, ros.linear_acceleration);
-  link(plain.linear_acceleration_covariance, ros.linear_acceleration_covariance);
-}
-CONCHRC_FIELDS(ImageMsg, sensor_msgs::Image) {
-  link(plain.header, ros.header);
-  link(plain.height, ros.height);
-  link(plain.width, ros.width);
-  link(plain.encoding, ros.encoding);
-  link(plain.is_bigendian, ros.is_bigendian);
-  link(plain.step, ros.step);
-  link(plain.data, ros.data);
-}
-CONCHRC_FIELDS(PoisonMsg, brics_actuator::Poison) {
-  link(plain.originator, ros.originator);
-  link(plain.description, ros.description);
-  link(plain.qos, ros.qos);
-}
-CONCHRC_FIELDS(JointValueMsg, brics_actuator::JointValue) {
-  link(plain.time_stamp, ros.timeStamp);
-  link(plain.joint_uri, ros.joint_uri);
-  link(plain.unit, ros.unit);
-  link(plain.value, ros.value);
-}
-CONCHRC_FIELDS(JointPositionsMsg, brics_actuator::JointPositions) {
-  link(plain.poison_stamp, ros.poisonStamp);
-  link(plain.positions, ros.positions);
-}
-CONCHRC_FIELDS(JointVelocitiesMsg, brics_actuator::JointVelocities) {
-  link(plain.poison_stamp, ros.poisonStamp);
-  link(plain.velocities, ros.velocities);
-}
-#undef CONCHRC_FIELDS
-
-template <typename T>
-struct IsSequence : std::false_type {};  // a variable-length list: resized to the source's
-template <typename T, typename A>
-struct IsSequence<std::vector<T, A>> : std::true_type {};
-template <typename T>
-struct IsFixedArray : std::false_type {};  // a fixed-size array of numbers (covariances)
-template <std::size_t N>
-struct IsFixedArray<std::array<double, N>> : std::true_type {};
-template <std::size_t N>
-struct IsFixedArray<boost::array<double, N>> : std::true_type {};
-
-enum class Direction { kToRos, kFromRos };
-
-// One field copied in direction D. Leaves: a value of the same type, or a number of another
-// arithmetic type, assigned (as the fields' own assignment converts); times as seconds
-// (ros::Time refuses negative times, so unset, 0 or below, stays zero); lists element by element;
-// anything else is a nested message with a field list of its own.
-template <Direction D>
-struct Link {
-  template <typename Plain, typename Ros>
-  void operator()(Plain& plain, Ros& ros) const {
-    using P = std::remove_const_t<Plain>;
-    using R = std::remove_const_t<Ros>;
-    if constexpr (std::is_same_v<P, R> || (std::is_arithmetic_v<P> && std::is_arithmetic_v<R>)) {
-      if constexpr (D == Direction::kToRos) {
-        ros = plain;
-      } else {
-        plain = ros;
-      }
-    } else if constexpr (std::is_same_v<P, double> && std::is_same_v<R, ros::Time>) {
-      if constexpr (D == Direction::kToRos) {
-        ros = plain > 0.0 ? ros::Time(plain) : ros::Time();
-      } else {
-        plain = ros.toSec();
-      }
-    } else if constexpr (IsSequence<P>::value && IsSequence<R>::value) {
-      if constexpr (D == Direction::kToRos) {
-        ros.resize(plain.size());
-      } else {
-        plain.resize(ros.size());
-      }
-      for (std::size_t i = 0; i < plain.size(); ++i) (*this)(plain[i], ros[i]);
-    } else if constexpr (IsFixedArray<P>::value && IsFixedArray<R>::value) {
-      static_assert(std::tuple_size<P>::value == R::static_size, "arrays of different sizes");
-      for (std::size_t i = 0; i < plain.size(); ++i) (*this)(plain[i], ros[i]);
-    } else {
-      Fields(plain, ros, *this);
-    }
-  }
+// A plain message as roscpp carries it (the type Publisher and Subscribe hand roscpp): the
+// frame body's bytes and, received, what bridge/ros_wire.h's bounded decoder made of them or why
+// it could not. roscpp sees the ROS type's data type, MD5 and definition (the traits below), so
+// publishers and subscribers of the real types connect as before; its serializer for this type
+// copies the bytes, and decoding never throws into roscpp's callback queue.
+template <typename Plain>
+struct Wire {
+  std::vector<std::uint8_t> bytes;  // kept received too: the bag records what came in
+  Plain message;
+  std::optional<WireError> error;
 };
 
-// The two directions of every message's one field list.
-template <typename Message>
-void ToRos(const Message& plain, typename RosType<Message>::type* ros) {
-  Link<Direction::kToRos>()(plain, *ros);
-}
-template <typename Message>
-void FromRos(const typename RosType<Message>::type& ros, Message* plain) {
-  Link<Direction::kFromRos>()(*plain, ros);
-}
+}  // namespace
+}  // namespace conchrc::bridge
+
+namespace ros {
+namespace message_traits {
+#define CONCHRC_WIRE_TRAIT(Trait)                                                     \
+  template <typename Plain>                                                           \
+  struct Trait<conchrc::bridge::Wire<Plain>> {                                        \
+    using Ros = typename conchrc::bridge::RosType<Plain>::type;                       \
+    static const char* value() { return Trait<Ros>::value(); }                        \
+    static const char* value(const conchrc::bridge::Wire<Plain>&) { return value(); } \
+  };
+CONCHRC_WIRE_TRAIT(MD5Sum)
+CONCHRC_WIRE_TRAIT(DataType)
+CONCHRC_WIRE_TRAIT(Definition)
+#undef CONCHRC_WIRE_TRAIT
+// roscpp writes the sequence number into a published header itself
+template <typename Plain>
+struct HasHeader<conchrc::bridge::Wire<Plain>>
+    : HasHeader<typename conchrc::bridge::RosType<Plain>::type> {};
+}  // namespace message_traits
+
+namespace serialization {
+template <typename Plain>
+struct Serializer<conchrc::bridge::Wire<Plain>> {
+  template <typename Stream>
+  inline static void write(Stream& stream, const conchrc::bridge::Wire<Plain>& wire) {
+    const auto size = static_cast<uint32_t>(wire.bytes.size());
+    std::memcpy(stream.advance(size), wire.bytes.data(), size);
+  }
+  // roscpp hands the whole frame body: all of it is the message (trailing bytes are an error)
+  template <typename Stream>
+  inline static void read(Stream& stream, conchrc::bridge::Wire<Plain>& wire) {
+    const uint32_t size = stream.getLength();
+    const std::uint8_t* data = stream.getData();
+    wire.bytes.assign(data, data + size);
+    wire.error = conchrc::bridge::DecodeWire(data, size, &wire.message);
+    stream.advance(size);
+  }
+  inline static uint32_t serializedLength(const conchrc::bridge::Wire<Plain>& wire) {
+    return static_cast<uint32_t>(wire.bytes.size());
+  }
+};
+}  // namespace serialization
+}  // namespace ros
+
+namespace conchrc::bridge {
+namespace {
 
 // The node's bag, shared by its publishers and subscriptions (publishing is thread-safe).
 class BagRecorder {
@@ -268,8 +133,10 @@ class BagRecorder {
     connections_.clear();
     failure_.clear();
   }
-  template <typename Ros>
-  void Record(const std::string& topic, const Ros& message) {
+  // One message's frame body on `topic`, of the ROS type behind `Plain`.
+  template <typename Plain>
+  void Record(const std::string& topic, const std::vector<std::uint8_t>& bytes) {
+    using Ros = typename RosType<Plain>::type;
     std::lock_guard<std::mutex> lock(mutex_);
     if (!bag_) return;
     // the connection (with its message definition, a few KB for an Image) is made once per
@@ -282,14 +149,9 @@ class BagRecorder {
                                                  ros::message_traits::Definition<Ros>::value()}))
                   .first;
     }
-    const std::uint32_t connection = found->second;
-    const std::uint32_t length = ros::serialization::serializationLength(message);
-    buffer_.resize(length);
-    ros::serialization::OStream stream(buffer_.data(), length);
-    ros::serialization::serialize(stream, message);
     const ros::WallTime now = ros::WallTime::now();
     try {
-      bag_->Write(connection, {now.sec, now.nsec}, buffer_.data(), length);
+      bag_->Write(found->second, {now.sec, now.nsec}, bytes.data(), bytes.size());
     } catch (const BagError& error) {
       // a full disk must not stop the robots: the recording ends, FinishBag says why
       failure_ = error.what();
@@ -314,7 +176,6 @@ class BagRecorder {
   std::unique_ptr<BagWriter> bag_;
   std::map<std::string, std::uint32_t> connections_;  // topic -> the bag's connection id
   std::string failure_;
-  std::vector<std::uint8_t> buffer_;
 };
 
 }  // namespace
@@ -329,10 +190,10 @@ struct Publisher<Message>::Impl {
 template <typename Message>
 void Publisher<Message>::Publish(const Message& message) const {
   if (!impl_) return;
-  typename RosType<Message>::type out;
-  ToRos(message, &out);
+  Wire<Message> out;
+  EncodeWire(message, &out.bytes);
   impl_->publisher.publish(out);
-  impl_->recorder->Record(impl_->topic, out);
+  impl_->recorder->template Record<Message>(impl_->topic, out.bytes);
 }
 
 template <typename Message>
@@ -346,19 +207,37 @@ const std::string& Publisher<Message>::topic() const {
   return impl_ ? impl_->topic : kNone;
 }
 
+// The frames a subscription dropped as malformed (counted from the callback queue's thread,
+// read from any).
+struct MalformedCount {
+  std::atomic<long long> count{0};
+  mutable std::mutex mutex;
+  std::optional<WireError> last;
+};
+
 struct Subscription::Impl {
   ros::Subscriber subscriber;
+  std::shared_ptr<MalformedCount> malformed = std::make_shared<MalformedCount>();
 };
 
 int Subscription::publishers() const {
   return impl_ ? static_cast<int>(impl_->subscriber.getNumPublishers()) : 0;
 }
 
+long long Subscription::malformed() const { return impl_ ? impl_->malformed->count.load() : 0; }
+
+std::optional<WireError> Subscription::last_malformed() const {
+  if (!impl_) return std::nullopt;
+  std::lock_guard<std::mutex> lock(impl_->malformed->mutex);
+  return impl_->malformed->last;
+}
+
 struct RosNode::Impl {
   ros::CallbackQueue queue;
   std::unique_ptr<ros::NodeHandle> handle;
   std::shared_ptr<BagRecorder> recorder = std::make_shared<BagRecorder>();
-  Subscription clock_recording;  // roscpp reads /clock itself: the bag's own subscription
+  Subscription clock_recording;         // roscpp reads /clock itself: the bag's own subscription
+  std::atomic<long long> malformed{0};  // every subscription's, since the node started
 };
 
 RosNode::RosNode(const std::string& name, const std::string& master_uri, double wait_for_master)
@@ -409,21 +288,35 @@ Publisher<Message> RosNode::Advertise(const std::string& topic, int queue_size, 
 template <typename Message>
 Subscription RosNode::Subscribe(const std::string& topic, int queue_size,
                                 std::function<void(const Message&)> callback) {
-  using Ros = typename RosType<Message>::type;
+  Subscription subscription;
+  subscription.impl_ = std::make_shared<Subscription::Impl>();
+  const std::string resolved = impl_->handle->resolveName(topic);
   ros::SubscribeOptions options;
-  options.template init<Ros>(
+  options.template init<Wire<Message>>(
       topic, static_cast<uint32_t>(queue_size),
-      [callback, recorder = impl_->recorder,
-       resolved = impl_->handle->resolveName(topic)](const boost::shared_ptr<const Ros>& in) {
-        recorder->Record(resolved, *in);
-        Message message;
-        FromRos(*in, &message);
-        callback(message);
+      [callback, recorder = impl_->recorder, resolved, malformed = subscription.impl_->malformed,
+       total = &impl_->malformed](const boost::shared_ptr<const Wire<Message>>& in) {
+        if (in->error) {
+          // dropped and counted; logged once per subscription, so that a flood of bad frames
+          // does not flood the log
+          WireError error = *in->error;
+          error.topic = resolved;
+          ++*total;
+          if (malformed->count++ == 0) {
+            std::fprintf(stderr,
+                         "conchrc: dropped a malformed message (the next ones on this topic are "
+                         "counted, not logged): %s\n",
+                         ToString(error).c_str());
+          }
+          std::lock_guard<std::mutex> lock(malformed->mutex);
+          malformed->last = std::move(error);
+          return;
+        }
+        recorder->template Record<Message>(resolved, in->bytes);
+        callback(in->message);
       });
   options.callback_queue = &impl_->queue;
   options.transport_hints = ros::TransportHints().tcpNoDelay();
-  Subscription subscription;
-  subscription.impl_ = std::make_shared<Subscription::Impl>();
   subscription.impl_->subscriber = impl_->handle->subscribe(options);
   return subscription;
 }
@@ -442,6 +335,8 @@ bool RosNode::SimTime() const { return ros::Time::isSimTime(); }
 
 bool RosNode::ok() const { return ros::ok(); }
 bool RosNode::MasterReachable() const { return ros::master::check(); }
+
+long long RosNode::malformed() const { return impl_->malformed.load(); }
 
 void RosNode::SetParam(const std::string& key, bool value) { ros::param::set(key, value); }
 void RosNode::SetParam(const std::string& key, double value) { ros::param::set(key, value); }
@@ -466,30 +361,12 @@ std::uint64_t RosNode::FinishBag() {
   return impl_->recorder->Finish();
 }
 
-template <typename Message>
-bool DecodeRosMessage(const std::uint8_t* bytes, std::size_t size, Message* message) {
-  using Ros = typename RosType<Message>::type;
-  // as roscpp's SubscriptionCallbackHelperT::deserialize, inside MessageDeserializer's catch
-  Ros in;
-  try {
-    ros::serialization::IStream stream(const_cast<std::uint8_t*>(bytes),
-                                       static_cast<std::uint32_t>(size));
-    ros::serialization::deserialize(stream, in);
-  } catch (const std::exception&) {
-    return false;
-  }
-  *message = Message();
-  FromRos(in, message);
-  return true;
-}
-
 // The message types of ros_messages.h, instantiated here (the only place that knows ROS).
 #define CONCHRC_ROS_MESSAGE(Plain)                                                    \
   template class Publisher<Plain>;                                                    \
   template Publisher<Plain> RosNode::Advertise<Plain>(const std::string&, int, bool); \
   template Subscription RosNode::Subscribe<Plain>(const std::string&, int,            \
-                                                  std::function<void(const Plain&)>); \
-  template bool DecodeRosMessage<Plain>(const std::uint8_t*, std::size_t, Plain*);
+                                                  std::function<void(const Plain&)>);
 CONCHRC_ROS_MESSAGE(ClockMsg)
 CONCHRC_ROS_MESSAGE(BoolMsg)
 CONCHRC_ROS_MESSAGE(StringMsg)

@@ -13,6 +13,9 @@
 // twin's mjData handles messages at step boundaries (MuJoCo simulate's pattern). Publishing is
 // thread-safe.
 //
+// The bytes: roscpp carries the frames (TCPROS) under the ROS types' data type, MD5 and
+// definition; bridge/ros_wire.h turns them into the plain messages and back, with bounds.
+//
 // One node per process (roscpp's rule): constructing a second RosNode while one lives aborts.
 #ifndef CONCHRC_BRIDGE_ROS_NODE_H_
 #define CONCHRC_BRIDGE_ROS_NODE_H_
@@ -21,11 +24,13 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "bridge/bag_writer.h"
 #include "bridge/ros_messages.h"
+#include "bridge/ros_wire.h"
 
 namespace conchrc::bridge {
 
@@ -59,20 +64,16 @@ class Subscription {
   void Reset() { impl_.reset(); }
   // Publishers connected now.
   int publishers() const;
+  // Frames whose bytes were not a message of the subscribed type (bridge/ros_wire.h), dropped
+  // before the callback: how many, and the last one's error (its topic set).
+  long long malformed() const;
+  std::optional<WireError> last_malformed() const;
   struct Impl;
 
  private:
   friend class RosNode;
   std::shared_ptr<Impl> impl_;
 };
-
-// One message as roscpp's subscription decodes it before a Subscribe callback sees it: `bytes`
-// (the body of a TCPROS frame) through ros::serialization into the ROS type, then onto the plain
-// type by the same field list. False when the bytes do not hold a whole message (roscpp logs and
-// drops those, and any other exception of the decoding). Needs no node: for the fuzz target of
-// the wire (fuzz/ros_wire_fuzz.cc, issue 20).
-template <typename Message>
-bool DecodeRosMessage(const std::uint8_t* bytes, std::size_t size, Message* message);
 
 class RosNode {
  public:
@@ -91,6 +92,10 @@ class RosNode {
   Publisher<Message> Advertise(const std::string& topic, int queue_size = 10, bool latch = false);
 
   // `callback` runs inside Spin(), once per message received on `topic` since the last Spin.
+  // The bytes are decoded by bridge/ros_wire.h (every length checked before anything is
+  // allocated); a malformed frame never reaches `callback`: it is dropped, counted
+  // (Subscription::malformed, RosNode::malformed) and, the first on each subscription, logged
+  // to stderr with its topic, type and field.
   template <typename Message>
   Subscription Subscribe(const std::string& topic, int queue_size,
                          std::function<void(const Message&)> callback);
@@ -109,6 +114,8 @@ class RosNode {
   // Whether roscpp is running and the master answers now.
   bool ok() const;
   bool MasterReachable() const;
+  // Malformed frames dropped by every subscription of the node so far.
+  long long malformed() const;
 
   // Parameters on the master (e.g. "/use_sim_time").
   void SetParam(const std::string& key, bool value);

@@ -103,6 +103,7 @@ class Server {
     commands_.StopAll();
     stats_.commands_accepted = commands_.accepted();
     stats_.commands_rejected = commands_.rejected();
+    stats_.frames_malformed = node.malformed();
     if (holds) {
       stats_.grasp_holds = holds->holds();
       stats_.grasp_releases = holds->releases();

@@ -64,9 +64,10 @@ struct ServeRosStats {
   double wall_seconds = 0.0;
   long long commands_accepted = 0;
   long long commands_rejected = 0;  // malformed, never acted on
+  long long frames_malformed = 0;   // bytes that were no message (bridge/ros_wire.h), dropped
   long long joint_states_published = 0;
   long long images_published = 0;
-  long long grasp_holds = 0;     // objects a gripper took hold of (grasp_holds.h)
+  long long grasp_holds = 0;  // objects a gripper took hold of (grasp_holds.h)
   long long grasp_releases = 0;
 };
 

@@ -41,8 +41,8 @@ target_sources(fuzz_robot_commands PRIVATE "${PROJECT_SOURCE_DIR}/bridge/bridge_
 conchrc_add_fuzzer(robot_states robot_states_fuzz.cc conchrc::twin)
 target_sources(fuzz_robot_states PRIVATE "${PROJECT_SOURCE_DIR}/bridge/bridge_config.cc"
   "${PROJECT_SOURCE_DIR}/bridge/state_intake.cc")
-# The same state messages as bytes on the wire (roscpp's deserialisers, then the intake): only with
-# ROS, which bridge::DecodeRosMessage (bridge/ros_node.cc) needs.
-if(CONCHRC_WITH_ROS)
-  conchrc_add_fuzzer(ros_wire ros_wire_fuzz.cc conchrc::bridge)
-endif()
+# The same state messages, and every other type the bridge receives, as bytes on the wire: the
+# bounded decoder (bridge/ros_wire.cc) is ROS-free too.
+conchrc_add_fuzzer(ros_wire ros_wire_fuzz.cc conchrc::twin)
+target_sources(fuzz_ros_wire PRIVATE "${PROJECT_SOURCE_DIR}/bridge/bridge_config.cc"
+  "${PROJECT_SOURCE_DIR}/bridge/state_intake.cc" "${PROJECT_SOURCE_DIR}/bridge/ros_wire.cc")

@@ -4,8 +4,7 @@
 #
 #   scripts/fuzz.sh [seconds per target] [target ...]
 #     seconds: default 60; targets: default all (text_graph yaml_graph graph_replay cell
-#     scenario har_trial har_model merge bridge_config robot_commands robot_states, and ros_wire
-#     when Debian's roscpp is installed)
+#     scenario har_trial har_model merge bridge_config robot_commands robot_states ros_wire)
 #
 # Each target starts from its seeds in fuzz/corpus/<target> (read only) and keeps what it
 # learns in build-fuzz/corpus/<target>, so runs add up. A finding (crash, ASan/UBSan report,
@@ -20,9 +19,10 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
 shift || true
 all_targets=(text_graph yaml_graph graph_replay cell scenario har_trial har_model merge
-  bridge_config robot_commands robot_states)
-# the bridge's wire (roscpp's deserialisers) only where the bridge is built, with Debian's roscpp
-if pkg-config --exists roscpp; then with_ros=ON; all_targets+=(ros_wire); else with_ros=OFF; fi
+  bridge_config robot_commands robot_states ros_wire)
+# the bridge's targets are ROS-free (they compile their bridge/ sources themselves); the build
+# still configures the bridge with ROS where roscpp is installed, as scripts/sanitize.sh does
+if pkg-config --exists roscpp; then with_ros=ON; else with_ros=OFF; fi
 if (($# > 0)); then targets=("$@"); else targets=("${all_targets[@]}"); fi
 build_dir="$root/build-fuzz"
 nice_level="${CONCHRC_NICE:-10}"

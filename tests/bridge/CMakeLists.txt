@@ -9,6 +9,7 @@ conchrc_add_test(bridge_tests
     commanded_servos_test.cc
     robot_commands_test.cc
     ros_node_test.cc
+    ros_wire_test.cc
     serve_ros_test.cc
     state_intake_test.cc
     twin_messages_test.cc
@@ -23,14 +24,17 @@ conchrc_add_test(bridge_hardware_tests
   LIBS conchrc::bridge
 )
 target_compile_definitions(bridge_tests PRIVATE CONCHRC_EXECUTABLE="$<TARGET_FILE:conchrc>"
-                                               CONCHRC_BAG_READER="${CMAKE_CURRENT_SOURCE_DIR}/bag_reader.py")
+                                               CONCHRC_BAG_READER="${CMAKE_CURRENT_SOURCE_DIR}/bag_reader.py"
+                                               CONCHRC_RAW_PUBLISHER="${CMAKE_CURRENT_SOURCE_DIR}/raw_publisher.py")
 
-# The generated message headers are ROS code: C++17 (see bridge/CMakeLists.txt), so their test is
-# an executable of its own rather than a conchrc_add_test (C++20) one.
-add_executable(bridge_msgs_tests msg_checksum_test.cc)
+# The generated message headers and roscpp's serializer are ROS code: C++17 (see
+# bridge/CMakeLists.txt), so their tests (the checksums; roscpp as the oracle of the bounded
+# decoder, bridge/ros_wire.h) are an executable of their own rather than a conchrc_add_test
+# (C++20) one.
+add_executable(bridge_msgs_tests msg_checksum_test.cc ros_wire_oracle_test.cc)
 set_target_properties(bridge_msgs_tests PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_link_libraries(bridge_msgs_tests PRIVATE conchrc::ros_options conchrc::bridge_msgs
-                      GTest::gtest GTest::gtest_main)
+                      conchrc::ros_wire GTest::gtest GTest::gtest_main)
 target_compile_definitions(bridge_msgs_tests PRIVATE
   CONCHRC_MSG_MD5_FILE="${CONCHRC_MSG_MD5_FILE}")
 gtest_discover_tests(bridge_msgs_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900

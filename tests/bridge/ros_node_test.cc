@@ -1,14 +1,20 @@
 // The ROS wall (bridge/ros_node.h) over a real rosmaster: plain messages out through roscpp and
 // back in, the robots' own types included, every message type field for field, callbacks only
-// inside Spin.
+// inside Spin, malformed frames from another node dropped and counted.
 #include "bridge/ros_node.h"
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "bridge/ros_wire.h"
+#include "ros_test_env.h"
 #include "shared_ros.h"
 
 namespace conchrc::bridge {
@@ -22,7 +28,7 @@ class RosNodeTest : public ::testing::Test {
     return conchrc::testing::Ros().SpinUntil(done, 10.0);
   }
   // `message` published on `topic` and received back through roscpp: every field out by the
-  // message's ToRos conversion and in by its FromRos one.
+  // message's encoder and in by its bounded decoder (bridge/ros_wire.h).
   template <typename Message>
   Message RoundTrip(const std::string& topic, const Message& message) {
     std::vector<Message> received;
@@ -38,7 +44,7 @@ class RosNodeTest : public ::testing::Test {
 };
 
 // Every plain message type, each field set to a value other than its default, comes back equal:
-// the one field list per message (bridge/ros_node.cc) converts both ways.
+// the one field list per message (bridge/ros_wire.cc) serves both ways.
 TEST_F(RosNodeTest, EveryMessageTypeRoundTripsEveryField) {
   EXPECT_DOUBLE_EQ(RoundTrip("/rt/clock", ClockMsg{4.5}).clock, 4.5);
   EXPECT_TRUE(RoundTrip("/rt/bool", BoolMsg{true}).data);
@@ -259,6 +265,64 @@ TEST_F(RosNodeTest, ImagesAndParameters) {
   EXPECT_TRUE(node_->GetParam("/use_sim_time", &sim_time));
   EXPECT_TRUE(sim_time);
   EXPECT_TRUE(node_->MasterReachable());
+}
+
+std::string Hex(const std::vector<std::uint8_t>& bytes) {
+  std::string hex;
+  char digits[3];
+  for (const std::uint8_t byte : bytes) {
+    std::snprintf(digits, sizeof digits, "%02x", byte);
+    hex += digits;
+  }
+  return hex;
+}
+
+// Frames from another node on the master that are not messages of their type (the 266-byte
+// JointState the wire fuzz target found, which had roscpp allocate 13.7 GB; a message cut short;
+// one with a byte more) never reach the callback: each is dropped and counted, the last one's
+// error names the topic, type and field, and the valid message sent among them gets through.
+TEST_F(RosNodeTest, MalformedFramesFromAPeerAreDroppedAndCounted) {
+  const std::string topic = "/malformed/joint_states";
+  std::vector<JointStateMsg> received;
+  Subscription subscription = node_->Subscribe<JointStateMsg>(
+      topic, 10, [&](const JointStateMsg& m) { received.push_back(m); });
+  const long long malformed_before = node_->malformed();
+
+  std::ifstream seed(std::filesystem::path(CONCHRC_TEST_DATA_DIR) /
+                         "../../fuzz/corpus/ros_wire/youbot_position_13gb",
+                     std::ios::binary);
+  ASSERT_TRUE(seed);
+  std::vector<std::uint8_t> finding((std::istreambuf_iterator<char>(seed)),
+                                    std::istreambuf_iterator<char>());
+  finding.erase(finding.begin());  // byte 0: the fuzz target's topic
+  JointStateMsg valid;
+  valid.header = {5.0, "base"};
+  valid.name = {"arm_joint_1"};
+  valid.position = {0.25};
+  std::vector<std::uint8_t> good, cut, longer;
+  EncodeWire(valid, &good);
+  cut.assign(good.begin(), good.end() - 3);
+  longer = good;
+  longer.push_back(0);
+
+  conchrc::testing::ChildProcess peer(
+      {"/usr/bin/python3", CONCHRC_RAW_PUBLISHER, topic, "sensor_msgs/JointState",
+       // sensor_msgs/JointState's MD5 (roscpp checks it on connection)
+       "3066dcd76a6cfaef579bd0f34173e9fd", Hex(finding), Hex(cut), Hex(good), Hex(longer)});
+  ASSERT_TRUE(conchrc::testing::Ros().SpinUntil(
+      [&] { return subscription.malformed() == 3 && received.size() == 1; }, 60.0))
+      << subscription.malformed() << " malformed, " << received.size() << " received";
+  EXPECT_EQ(received[0].name, valid.name);
+  EXPECT_EQ(received[0].position, valid.position);
+  EXPECT_EQ(node_->malformed() - malformed_before, 3);
+  const std::optional<WireError> last = subscription.last_malformed();
+  ASSERT_TRUE(last);
+  EXPECT_EQ(last->topic, topic);
+  EXPECT_EQ(last->type, "sensor_msgs/JointState");
+  EXPECT_EQ(last->fault, WireFault::kTrailingBytes);
+  EXPECT_NE(ToString(*last).find("sensor_msgs/JointState on /malformed/joint_states"),
+            std::string::npos)
+      << ToString(*last);
 }
 
 }  // namespace
