@@ -20,6 +20,8 @@
 # Environment: CONCHRC_NICE (nice level, default 10). Build folder: build-tsan-<part>.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# shellcheck source=scripts/sanitizer-reports.sh
+source "$root/scripts/sanitizer-reports.sh"
 part="${1:-}"
 shift || true
 release="$root/build"
@@ -104,16 +106,8 @@ nice -n "$nice_level" g++ -fsanitize=thread "${test_objects[@]}" "${objects[@]}"
 # Reports go to files (log_path), so that a child's report is seen whatever its test expects of
 # its exit code; the script fails if any is there.
 reports="$out/reports"
-rm -rf "$reports"
-mkdir -p "$reports"
+sanitizer_reports_reset "$reports"
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/scripts/sanitize-tsan.supp:log_path=$reports/tsan${TSAN_OPTIONS:+:$TSAN_OPTIONS}"
 status=0
 nice -n "$nice_level" "$out/tsan_${part}_tests" "$@" || status=$?
-if compgen -G "$reports/*" >/dev/null; then
-  for report in "$reports"/*; do
-    echo "sanitize-tsan-parts.sh: report $report:" >&2
-    cat "$report" >&2
-  done
-  status=1
-fi
-exit "$status"
+exit "$(sanitizer_reports_status "$reports" sanitize-tsan-parts.sh "$status")"

@@ -21,6 +21,8 @@
 # video_tests", and run only the tests of the test binaries among them).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# shellcheck source=scripts/sanitizer-reports.sh
+source "$root/scripts/sanitizer-reports.sh"
 kind="${1:-asan}"
 shift || true
 jobs="${CONCHRC_SANITIZE_JOBS:-2}"
@@ -89,16 +91,8 @@ if [[ -n "${CONCHRC_SANITIZE_TARGETS:-}" ]]; then
   only=(-L "^($(IFS='|'; echo "${names[*]}"))\$")
 fi
 nice -n "$nice_level" cmake --build "$build_dir" --parallel "$jobs" "${targets[@]}"
-rm -rf "$reports"
-mkdir -p "$reports"
+sanitizer_reports_reset "$reports"
 status=0
 env "${test_env[@]}" nice -n "$nice_level" ctest --test-dir "$build_dir" --output-on-failure \
   --parallel "$jobs" --timeout 3600 "${only[@]}" "$@" || status=$?
-if compgen -G "$reports/*" >/dev/null; then
-  for report in "$reports"/*; do
-    echo "sanitize.sh: report $report:" >&2
-    cat "$report" >&2
-  done
-  status=1
-fi
-exit "$status"
+exit "$(sanitizer_reports_status "$reports" sanitize.sh "$status")"
