@@ -16,6 +16,11 @@
 #              children (signal_child.cc, batch_child.cc) instrumented too. The tests that run
 #              `conchrc` itself (Conchrc*) are left out by default: they would run an
 #              uninstrumented one (gtest arguments replace that filter).
+#     egl:     the EGL context (twin/egl_context.cc: one context per thread, handed between
+#              threads) and the offscreen renderer on it (twin/offscreen_renderer.cc), with their
+#              tests that make and use contexts on other threads: tsan_egl_tests
+#              (tests/twin/egl_context_test.cc, offscreen_renderer_test.cc). Mesa's llvmpipe
+#              (its own render threads) stays uninstrumented.
 #
 # Environment: CONCHRC_NICE (nice level, default 10). Build folder: build-tsan-<part>.
 set -euo pipefail
@@ -58,8 +63,15 @@ case "$part" in
              -DCONCHRC_EXECUTABLE="\"$release/app/conchrc\"")
     if (($# == 0)); then set -- --gtest_filter='-Conchrc*'; fi
     ;;
+  egl)
+    sources=(twin/egl_context.cc twin/offscreen_renderer.cc)
+    tests=(tests/twin/egl_context_test.cc tests/twin/offscreen_renderer_test.cc)
+    libraries=(twin/conchrc_twin control/conchrc_control perception/conchrc_perception)
+    packages=(opencv4 egl libpng yaml-cpp urdfdom)
+    link=(-lmujoco)
+    ;;
   *)
-    echo "sanitize-tsan-parts.sh: unknown part '$part' (expected video or signals)" >&2
+    echo "sanitize-tsan-parts.sh: unknown part '$part' (expected video, signals or egl)" >&2
     exit 2
     ;;
 esac
