@@ -91,6 +91,7 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
   current_.behaviour = b;
   current_.start_time = data.time;
   current_.motion_start = data.time;
+  SeedStreams(b);
   if (request.react) AddWait(DrawReactionTime());
   AddMark(0);
 
@@ -243,41 +244,42 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
         result.reason = "gestures are made with the right arm (the smartwatch's)";
         return result;
       }
-      const bool sloppy = std::uniform_real_distribution<double>(0.0, 1.0)(rng_) <
-                          config_.sloppy_gesture_probability;
-      const double amplitude = sloppy ? std::uniform_real_distribution<double>(0.15, 0.3)(rng_)
-                                      : Normal(1.0, config_.gesture_amplitude_sd, 0.75, 1.25);
+      constexpr Stream g = Stream::kGesture;
+      const bool sloppy = Uniform(g, 0.0, 1.0) < config_.sloppy_gesture_probability;
+      const double amplitude =
+          sloppy ? Uniform(g, 0.15, 0.3) : Normal(g, 1.0, config_.gesture_amplitude_sd, 0.75, 1.25);
       current_.sloppy = sloppy;
       const ArmPose& goal = b == Behaviour::kPickUpGesture ? kGestureUp : kGestureDown;
       // the stroke, hold and return are what the gesture models were trained on; the lead-in to
       // the ready pose is a reach, and a short pause before the stroke
       AddReach(side, kReady, 0.15);
-      AddWait(pace_ * std::uniform_real_distribution<double>(0.1, 0.25)(rng_));
+      AddWait(pace_ * Uniform(g, 0.1, 0.25));
       ArmPose stroke{};
       for (std::size_t i = 0; i < 4; ++i) {
         // every performance slightly different: amplitude and a little per-joint scatter
-        stroke[i] = kReady[i] + amplitude * (goal[i] - kReady[i]) + Normal(0.0, 0.04, -0.1, 0.1);
+        stroke[i] = kReady[i] + amplitude * (goal[i] - kReady[i]) + Normal(g, 0.0, 0.04, -0.1, 0.1);
       }
       const double stroke_s =
-          Normal(config_.gesture_stroke_mean_s, config_.gesture_stroke_sd_s, 0.3, 1.0);
+          Normal(g, config_.gesture_stroke_mean_s, config_.gesture_stroke_sd_s, 0.3, 1.0);
       AddMark(1);
       AddArm(side, stroke, stroke_s);
-      AddWait(Normal(config_.gesture_hold_mean_s, config_.gesture_hold_sd_s, 0.1, 0.6));
-      AddArm(side, kReady, stroke_s * Normal(1.25, 0.1, 1.0, 1.6));
+      AddWait(Normal(g, config_.gesture_hold_mean_s, config_.gesture_hold_sd_s, 0.1, 0.6));
+      AddArm(side, kReady, stroke_s * Normal(g, 1.25, 0.1, 1.0, 1.6));
       AddMark(2);
       break;
     }
     case Behaviour::kInspect: {
+      constexpr Stream i = Stream::kInspect;
       const double total =
-          std::clamp(LogNormal(config_.inspect_median_s, config_.inspect_log_sigma), 1.5, 30.0);
+          std::clamp(LogNormal(i, config_.inspect_median_s, config_.inspect_log_sigma), 1.5, 30.0);
       AddReach(side, kChest, 0.15);
       // turn the object back and forth with the wrist, about 1.2 s per half turn
       double left = total - 0.8;
       ArmPose turned = kChest;
       double sign = 1.0;
       while (left > 0.3 && plan_size_ < kMaxSegments - 3) {
-        const double half = std::min(left, Normal(1.2, 0.2, 0.7, 1.8));
-        turned[3] = sign * Normal(0.9, 0.1, 0.6, 1.15);
+        const double half = std::min(left, Normal(i, 1.2, 0.2, 0.7, 1.8));
+        turned[3] = sign * Normal(i, 0.9, 0.1, 0.6, 1.15);
         AddArm(side, turned, half);
         left -= half;
         sign = -sign;
@@ -385,8 +387,9 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
     case Behaviour::kFinalCheck: {
       // look at the faulty box, the table, the non-faulty box (turning the body), then back
       // a glance at each (fixations of a few hundred ms each), the body turning between them
-      const double total = std::clamp(
-          LogNormal(config_.final_check_median_s, config_.final_check_log_sigma), 2.5, 30.0);
+      const double total = std::clamp(LogNormal(Stream::kFinalCheck, config_.final_check_median_s,
+                                                config_.final_check_log_sigma),
+                                      2.5, 30.0);
       const double yaw0 = base_now.z();
       const double look = 0.5, turn = TurnSeconds(look);
       const double dwell = std::max(0.2, (total - 4.0 * turn) / 3.0);
@@ -437,6 +440,7 @@ StartResult OperatorModel::Start(const OperatorRequest& request, const mjData& d
   segment_started_ = false;
   failure_ = {};
   current_.id = next_id_++;
+  ++started_[static_cast<std::size_t>(b)];  // the next one of this kind draws anew
   result.accepted = true;
   result.id = current_.id;
   return result;

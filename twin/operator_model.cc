@@ -84,6 +84,8 @@ OperatorModel::OperatorModel(OperatorModelConfig config, std::mt19937_64& rng, O
   // this run's operator: one pace for all their motions (drawn first, from the caller's seed)
   std::normal_distribution<double> normal(0.0, 1.0);
   pace_ = config.pace_median * std::clamp(std::exp(config.pace_log_sigma * normal(rng_)), 0.7, 1.4);
+  // then the seed of the behaviours' own streams (common random numbers: operator_model.h)
+  stream_seed_ = rng_();
 }
 
 OperatorModel::~OperatorModel() = default;

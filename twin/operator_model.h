@@ -14,7 +14,14 @@
 // facing direction yaw (0: facing +x). The servo references of the base joints are relative to
 // the operator body's position in the model (operator_x = world x - body x).
 //
-// Natural variability (all drawn from the caller's std::mt19937_64, so one seed gives one run):
+// Natural variability (all from the caller's std::mt19937_64, so one seed gives one run). Common
+// random numbers: the caller's generator gives the pace and one stream seed when the model is
+// made, and DrawDeviation's draws; nothing else. Each accepted behaviour draws from small engines
+// of its own, seeded from (stream seed, behaviour kind, how many of that kind came before, the
+// quantity's stream), one per quantity below (reaction, arm factors, walk speed, gesture,
+// inspection, final check). So the third take's reaction, the first final check's duration or a
+// gesture's stroke are the same whatever the plan drew before them: a table spot moved 3 cm (more
+// or fewer motions in a put-down) no longer reshuffles every later draw of the run.
 // - the run's pace: every motion duration times one log-normal factor (median pace_median,
 //   default 1, log-sigma pace_log_sigma 0.12, clamped to 0.7 .. 1.4 times the median), drawn
 //   when the model is made;
@@ -45,6 +52,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <random>
 #include <span>
@@ -197,8 +205,6 @@ class OperatorModel : public control::Controller {
 
   // A draw of the deviation probability (true: the operator does not follow the suggestion).
   bool DrawDeviation();
-  // A reaction time as the model draws them [s].
-  double DrawReactionTime();
 
   // Present hand site position (world) and base pose (x, y, yaw world).
   Eigen::Vector3d HandPosition(const mjData& data, Side side) const;
@@ -252,8 +258,25 @@ class OperatorModel : public control::Controller {
   void AddBaseLine(double x, double y, double speed, double yaw, double turn_seconds);
   void AddMark(int mark);
   Segment& Push(SegmentKind kind);
-  double LogNormal(double median, double log_sigma);
-  double Normal(double mean, double sd, double lo, double hi);
+  // The quantities drawn while planning a behaviour, each from its own engine (see the file
+  // comment): how many numbers one of them takes never moves the others' draws.
+  enum class Stream { kReaction, kArm, kWalk, kGesture, kInspect, kFinalCheck, kCount };
+  // SplitMix64 (Steele, Lea & Flood 2014): a 64-bit generator with one word of state, cheap to
+  // seed per behaviour and quantity, whose outputs are well mixed even from adjacent seeds.
+  struct StreamEngine {
+    using result_type = std::uint64_t;
+    static constexpr result_type min() { return 0; }
+    static constexpr result_type max() { return ~result_type{0}; }
+    result_type operator()();
+    std::uint64_t state = 0;
+  };
+  // Seeds the streams of the behaviour about to be planned (Start, once it is valid).
+  void SeedStreams(Behaviour behaviour);
+  StreamEngine& Draws(Stream stream) { return streams_[static_cast<std::size_t>(stream)]; }
+  double LogNormal(Stream stream, double median, double log_sigma);
+  double Normal(Stream stream, double mean, double sd, double lo, double hi);
+  double Uniform(Stream stream, double lo, double hi);
+  double DrawReactionTime();
   Eigen::Vector3d JointBase(const Eigen::Vector3d& world) const;  // world pose -> base refs
   void Finish(double t, AckResult result, std::string_view reason);
   void BeginSegment(double t);
@@ -291,6 +314,9 @@ class OperatorModel : public control::Controller {
   std::array<double, 2> posture_from_{};  // where a pending posture change starts
   double posture_seconds_ = 0.0;          // and how long it takes
   double pace_ = 1.0;                     // this run's pace factor (pace_log_sigma)
+  std::uint64_t stream_seed_ = 0;         // drawn once from the caller's generator
+  std::array<int, static_cast<std::size_t>(Behaviour::kPose) + 1> started_{};  // accepted, by kind
+  std::array<StreamEngine, static_cast<std::size_t>(Stream::kCount)> streams_{};
   int plan_size_ = 0, segment_ = 0;
   bool active_ = false, segment_started_ = false;
   double segment_start_ = 0.0;

@@ -2,6 +2,7 @@
 // segments a behaviour is planned into (see operator_model.h). Start-time only.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
@@ -13,22 +14,47 @@
 
 namespace conchrc::twin {
 
-double OperatorModel::LogNormal(double median, double log_sigma) {
-  std::normal_distribution<double> normal(0.0, 1.0);
-  return median * std::exp(log_sigma * normal(rng_));
+OperatorModel::StreamEngine::result_type OperatorModel::StreamEngine::operator()() {
+  std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
 }
 
-double OperatorModel::Normal(double mean, double sd, double lo, double hi) {
+void OperatorModel::SeedStreams(Behaviour behaviour) {
+  // (stream seed, kind, ordinal) -> one behaviour seed; then one engine per quantity. Each mix
+  // goes through SplitMix64's output function, so neighbouring ordinals or streams are unrelated.
+  StreamEngine mix{stream_seed_ ^ (static_cast<std::uint64_t>(behaviour) << 32)};
+  mix.state ^= static_cast<std::uint64_t>(started_[static_cast<std::size_t>(behaviour)]);
+  const std::uint64_t base = mix();
+  for (std::size_t s = 0; s < streams_.size(); ++s) {
+    StreamEngine quantity{base ^ (0x632be59bd9b4e019ULL * (s + 1))};
+    streams_[s].state = quantity();
+  }
+}
+
+double OperatorModel::LogNormal(Stream stream, double median, double log_sigma) {
   std::normal_distribution<double> normal(0.0, 1.0);
-  return std::clamp(mean + sd * normal(rng_), lo, hi);
+  return median * std::exp(log_sigma * normal(Draws(stream)));
+}
+
+double OperatorModel::Normal(Stream stream, double mean, double sd, double lo, double hi) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  return std::clamp(mean + sd * normal(Draws(stream)), lo, hi);
+}
+
+double OperatorModel::Uniform(Stream stream, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(Draws(stream));
 }
 
 double OperatorModel::DrawReactionTime() {
-  return std::clamp(LogNormal(config_.reaction_median_s, config_.reaction_log_sigma),
-                    config_.reaction_min_s, config_.reaction_max_s);
+  return std::clamp(
+      LogNormal(Stream::kReaction, config_.reaction_median_s, config_.reaction_log_sigma),
+      config_.reaction_min_s, config_.reaction_max_s);
 }
 
 bool OperatorModel::DrawDeviation() {
+  // the caller's generator: one draw per suggestion, whatever the plans drew
   return std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < config_.deviation_probability;
 }
 
@@ -82,8 +108,9 @@ void OperatorModel::AddReach(Side side, const ArmPose& q, double width) {
   const Eigen::Vector3d from = reach_.HandAt(side, planned_base_, from_posture, planned_arm_[s]);
   const Eigen::Vector3d to = reach_.HandAt(side, planned_base_, planned_posture_, q);
   const double bits = std::log2((to - from).norm() / std::max(width, 1e-3) + 1.0);
-  const double seconds = pace_ * (config_.fitts_a_s + config_.fitts_b_s * bits) *
-                         std::clamp(LogNormal(1.0, config_.arm_duration_log_sigma), 0.7, 1.5);
+  const double seconds =
+      pace_ * (config_.fitts_a_s + config_.fitts_b_s * bits) *
+      std::clamp(LogNormal(Stream::kArm, 1.0, config_.arm_duration_log_sigma), 0.7, 1.5);
   AddArm(side, q, std::max(seconds, config_.arm_min_s));
 }
 
@@ -121,7 +148,7 @@ void OperatorModel::AddBaseLine(double x, double y, double speed, double yaw, do
 void OperatorModel::AddWalk(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
   FlushPosture();
   planned_base_ = from;
-  const double speed = Normal(config_.walk_speed_mean, config_.walk_speed_sd,
+  const double speed = Normal(Stream::kWalk, config_.walk_speed_mean, config_.walk_speed_sd,
                               config_.walk_speed_min, config_.walk_speed_max) /
                        pace_;
   const Eigen::Vector2d a = from.head<2>(), b = to.head<2>();

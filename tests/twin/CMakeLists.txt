@@ -17,6 +17,7 @@ conchrc_add_test(twin_tests
     pixel_readback_test.cc
     video_writer_test.cc
     operator_model_test.cc
+    operator_streams_test.cc
     operator_motion_test.cc
     operator_route_test.cc
     operator_reach_test.cc

@@ -337,29 +337,28 @@ TEST_F(OperatorModelTest, TheLeftHandTakesAnObjectHeldOutOnTheRightBySteppingAlo
 TEST_F(OperatorModelTest, GesturesMoveTheWristUpAndDown) {
   const int site = cell_->SiteId(kOperatorWristSite);
   for (const Behaviour gesture : {Behaviour::kPickUpGesture, Behaviour::kPutDownGesture}) {
-    OperatorRequest request;
-    request.behaviour = gesture;
-    ASSERT_TRUE(op_->Start(request, *loop_->data()).accepted);
-    double lowest = 1e9, highest = -1e9, at_start = 0;
-    bool started = false;
-    while (op_->busy()) {
-      ASSERT_TRUE(loop_->Step());
-      const double z = loop_->data()->site_xpos[3 * site + 2];
-      if (!started && loop_->time() > 0) at_start = z;
-      started = true;
-      lowest = std::min(lowest, z);
-      highest = std::max(highest, z);
-    }
-    const OperatorAck ack = *op_->PopAck();
-    EXPECT_EQ(ack.result, AckResult::kDone);
-    EXPECT_GT(ack.gesture_end, ack.gesture_start);
-    EXPECT_GT(ack.gesture_start, ack.motion_start);
-    (void)at_start;
-    // the stroke: up by tens of centimetres above the ready pose, or down below it
-    if (gesture == Behaviour::kPickUpGesture) {
-      EXPECT_GT(highest, 1.45) << "wrist height " << highest;
-    } else {
-      EXPECT_LT(lowest, 0.95) << "wrist height " << lowest;
+    // a sloppy gesture (drawn with probability 0.05) is too small: the operator makes it again
+    for (int attempt = 0; attempt < 4; ++attempt) {
+      OperatorRequest request;
+      request.behaviour = gesture;
+      ASSERT_TRUE(op_->Start(request, *loop_->data()).accepted);
+      double lowest = 1e9, highest = -1e9;
+      while (op_->busy()) {
+        ASSERT_TRUE(loop_->Step());
+        const double z = loop_->data()->site_xpos[3 * site + 2];
+        lowest = std::min(lowest, z);
+        highest = std::max(highest, z);
+      }
+      const OperatorAck ack = *op_->PopAck();
+      EXPECT_EQ(ack.result, AckResult::kDone);
+      EXPECT_GT(ack.gesture_end, ack.gesture_start);
+      EXPECT_GT(ack.gesture_start, ack.motion_start);
+      // the stroke: up by tens of centimetres above the ready pose, or down below it; a sloppy
+      // one stays short of that
+      const bool full = gesture == Behaviour::kPickUpGesture ? highest > 1.45 : lowest < 0.95;
+      EXPECT_EQ(full, !ack.sloppy) << "wrist from " << lowest << " to " << highest;
+      if (!ack.sloppy) break;
+      EXPECT_LT(attempt, 2) << "three sloppy gestures in a row";
     }
   }
   OperatorRequest left;
