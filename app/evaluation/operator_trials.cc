@@ -42,8 +42,9 @@ void RecordSession(const Cell& cell, const OperatorTrialsConfig& config, std::ui
     idle.duration = session.Uniform(0.3, 1.0);
     session.Run(idle);
   };
-  const auto gesture = [&](int activity, bool model) {
-    if (session.Uniform(0.0, 1.0) < 0.5) {
+  // `lowered`: from the hanging arm (a retract first), else from where the last motion left it
+  const auto gesture = [&](int activity, bool model, bool lowered) {
+    if (lowered) {
       OperatorRequest lower;
       lower.behaviour = Behaviour::kRetract;
       session.Run(lower);
@@ -63,11 +64,13 @@ void RecordSession(const Cell& cell, const OperatorTrialsConfig& config, std::ui
     pause();
   };
 
-  // the gestures, interleaved so both see the same range of starting states
+  // the gestures, interleaved so both see the same range of starting states: each starts from
+  // the hanging arm every other time (alternating, not drawn: with a few trials a coin could give
+  // a model one such start in eight, an outlier that loosens its threshold)
   for (int i = 0; i < config.model_trials + config.test_trials; ++i) {
     const bool model = i < config.model_trials;
-    gesture(1, model);
-    gesture(2, model);
+    gesture(1, model, i % 2 == 0);
+    gesture(2, model, i % 2 == 1);
   }
   for (int i = 0; i < config.test_trials; ++i) {
     // idle: standing with the arm where the last motion left it
