@@ -57,6 +57,10 @@ struct ExecutionConfig {
 
   int inspection_views = 4;             // N views of check object status, >= 1
   double inspection_settle_time = 0.2;  // s still before each view
+  // Views taken before a confident one may end the inspection, >= 1 (1: the first confident
+  // view ends it; inspection_views or more: every view is taken, as a pipeline that reads the
+  // whole rotation before it answers). Applies to forecasts too, whose views are not judged.
+  int inspection_min_views = 1;
   // Named points (camera, boxes, hand-over, operator): a stalled approach this close (m)
   // counts as arrived.
   double point_tolerance = 0.02;
@@ -78,6 +82,12 @@ struct ExecutionConfig {
   // Fingers still this long before an open or close is done, s, >= 0 (a real gripper's time to
   // report its state).
   double gripper_settle_time = 0.05;
+  // The youBot's fingers held this long after a close on an object or a waited-for open before
+  // the action goes on, s, >= 0 (its driver reports no completion of a gripper command; the
+  // real cell's programs waited a fixed time). The youBot base held at its goal this long
+  // before a move is done, s, >= 0 (a stop and re-localisation under motion capture).
+  double youbot_gripper_dwell = 0.0;
+  double base_settle_time = 0.0;
 
   // Fault probabilities in [0, 1].
   double youbot_grasp_failure = 0.0;

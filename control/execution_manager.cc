@@ -1,5 +1,6 @@
 #include "control/execution_manager.h"
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <utility>
@@ -58,8 +59,15 @@ ExecutionManager::ExecutionManager(ExecutionConfig config, mjModel* model, const
       throw ControllerConfigError(std::string("execution manager: ") + key + " must be in (0, 1]");
     }
   }
-  if (!(config_.gripper_settle_time >= 0.0)) {
-    throw ControllerConfigError("execution manager: gripper_settle_time must be >= 0");
+  for (const auto& [time, key] : {std::pair{config_.gripper_settle_time, "gripper_settle_time"},
+                                  std::pair{config_.youbot_gripper_dwell, "youbot_gripper_dwell"},
+                                  std::pair{config_.base_settle_time, "base_settle_time"}}) {
+    if (!(time >= 0.0 && std::isfinite(time))) {
+      throw ControllerConfigError(std::string("execution manager: ") + key + " must be >= 0");
+    }
+  }
+  if (config_.inspection_min_views < 1) {
+    throw ControllerConfigError("execution manager: inspection_min_views must be >= 1");
   }
   if (!(config_.action_timeout > 0.0)) {
     throw ControllerConfigError("execution manager: action_timeout must be > 0");

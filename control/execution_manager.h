@@ -182,6 +182,7 @@ class ExecutionManager {
     int ticks = 0;     // ticks since the current step was entered
     double still_since = -1.0;
     double still_error = 0.0;  // the position error when the arm was last seen moving
+    double done_since = -1.0;  // when the current step was first done (its dwell runs from it)
     bool fault = false;        // an injected fault is armed
     double drop_after = 0.0;   // m of base travel before the injected drop
     PlanarPose base_start;
@@ -218,6 +219,10 @@ class ExecutionManager {
   // Polls the current step: kRunning, kDone (next step) or kFailed with *reason.
   Status PollStep(Agent agent, const Step& step, double t, const mjModel& model, mjData* data,
                   FailReason* reason);
+  // PollStep without the step's dwell (StepDwell: held this long once done).
+  Status PollStepOnce(Agent agent, const Step& step, double t, const mjModel& model, mjData* data,
+                      FailReason* reason);
+  double StepDwell(Agent agent, const Step& step) const;
   void HoldAgent(Agent agent);
   void Release(Agent agent);
   void Push(const Acknowledgement& ack);

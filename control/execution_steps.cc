@@ -41,6 +41,7 @@ void ExecutionManager::EnterStep(Agent agent, const Step& step, double t, const 
   Running& run = running_[a];
   run.ticks = 0;
   run.still_since = -1.0;
+  run.done_since = -1.0;
   switch (step.kind) {
     case StepKind::kPose: {
       const Eigen::Vector3d position =
@@ -117,8 +118,33 @@ void ExecutionManager::EnterStep(Agent agent, const Step& step, double t, const 
   (void)model;
 }
 
+// The youBot's waited-for gripper steps and its base's moves hold on once done (the calibrated
+// dwells, execution_config.h); nothing else does. Only steps whose done is free of side effects.
+double ExecutionManager::StepDwell(Agent agent, const Step& step) const {
+  switch (step.kind) {
+    case StepKind::kClose:
+      return agent == Agent::kYoubotArm ? config_.youbot_gripper_dwell : 0.0;
+    case StepKind::kOpen:
+      return agent == Agent::kYoubotArm && step.distance > 0.0 ? config_.youbot_gripper_dwell : 0.0;
+    case StepKind::kBase:
+      return config_.base_settle_time;
+    default:
+      return 0.0;
+  }
+}
+
 Status ExecutionManager::PollStep(Agent agent, const Step& step, double t, const mjModel& model,
                                   mjData* data, FailReason* reason) {
+  const Status status = PollStepOnce(agent, step, t, model, data, reason);
+  const double dwell = StepDwell(agent, step);
+  if (status != Status::kDone || dwell <= 0.0) return status;
+  Running& run = running_[static_cast<int>(agent)];
+  if (run.done_since < 0) run.done_since = t;
+  return t - run.done_since + 1e-9 >= dwell ? Status::kDone : Status::kRunning;
+}
+
+Status ExecutionManager::PollStepOnce(Agent agent, const Step& step, double t, const mjModel& model,
+                                      mjData* data, FailReason* reason) {
   const int a = static_cast<int>(agent);
   Running& run = running_[a];
   auto controller_status = [&](int index) {
@@ -174,6 +200,8 @@ Status ExecutionManager::PollStep(Agent agent, const Step& step, double t, const
         view.angle = data->qpos[group.qpos_address(group.size() - 1)];
         enough = view_callback_(view);
       }
+      // a pipeline that reads more of the rotation goes on to inspection_min_views views
+      enough = enough && step.index + 1 >= config_.inspection_min_views;
       int last = run.current;
       while (last + 1 < run.count &&
              run.steps[static_cast<size_t>(last + 1)].kind == StepKind::kView) {

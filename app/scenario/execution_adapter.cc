@@ -243,6 +243,9 @@ class ExecutionAgents : public RobotAgents {
     execution.youbot_speed_scale = config.youbot_speed;
     execution.gripper_settle_time = config.gripper_settle;
     execution.inspection_settle_time = config.view_settle;
+    execution.inspection_min_views = config.min_views;
+    execution.youbot_gripper_dwell = config.youbot_gripper_dwell;
+    execution.base_settle_time = config.base_settle;
     manager_ = std::make_unique<control::ExecutionManager>(
         execution, loop.mutable_model(), *loop.data(), &loop.controllers(), &faults);
     control::KnowledgeBase& knowledge = manager_->knowledge();

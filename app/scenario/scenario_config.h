@@ -40,7 +40,10 @@ struct ScenarioConfig {
   std::string inspection_camera = "inspection_camera";
   int view_width = 640;
   int view_height = 480;
-  int views = 6;                // views per inspection, 1 .. 36
+  int views = 6;  // views per inspection, 1 .. 36
+  // Views taken before a confident one may end the inspection, 1 .. 36 (1: the first confident
+  // view ends it; `views` or more: every view is taken, docs/calibration.md)
+  int min_views = 1;
   double min_confidence = 0.7;  // below: na
   // When non-empty, every inspection view is written into this folder (created) as PNG,
   // seed-<objects.seed>_object_<n>_view_<k>.png, with the object mask the inspector got
@@ -60,6 +63,9 @@ struct ScenarioConfig {
   double youbot_speed = 1.0;
   double gripper_settle = 0.05;  // [s] fingers still before an open or close is done, 0 .. 2
   double view_settle = 0.2;      // [s] the arm still before each inspection view, 0.05 .. 2
+  // [s] the youBot's fingers held after a close on an object or an open at the hand-over, 0 .. 4
+  double youbot_gripper_dwell = 0.0;
+  double base_settle = 0.0;  // [s] the youBot's base held at its goal after a move, 0 .. 3
   // Scene perception: the motion-capture stand-in that grounds the robots' knowledge base
   // (app/scenario/execution_adapter.h, SceneFeed; docs/scenario.md). The noise defaults are of
   // the order of an eight-camera OptiTrack system's sub-millimetre precision. A depth camera's

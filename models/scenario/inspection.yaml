@@ -29,6 +29,7 @@ inspection:
   height: 480
   views: 6                       # views while the right arm rotates the object
   min_confidence: 0.7            # below: na, the object goes to the operator
+  min_views: 1                   # views taken before a confident one ends it (6: every view)
   save_views: ""                 # a folder: every view and its object mask written there as PNG
 
 operator:
@@ -42,6 +43,8 @@ timing:                          # the robots' timing; `conchrc calibrate` fits 
   youbot_speed: 1.0              # the same for the youBot's arm and base (0.6 rad/s, 0.4 m/s, 0.3 rad/s)
   gripper_settle: 0.05           # [s] fingers still before an open or close is done, 0 .. 2
   view_settle: 0.2               # [s] the arm still before each inspection view, 0.05 .. 2
+  youbot_gripper_dwell: 0.0      # [s] the youBot's fingers held after a close or hand-over open, 0 .. 4
+  base_settle: 0.0               # [s] the youBot's base held at its goal after a move, 0 .. 3
 
 scene:                           # the motion-capture stand-in (paper: 8 OptiTrack Flex 13 cameras)
   # The robots' actions are grounded in these observations of the objects and boxes, never in

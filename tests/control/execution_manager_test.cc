@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -151,6 +152,46 @@ TEST_F(ExecutionManagerTest, AConfidentFirstViewIsOneRenderAndNoTurnBack) {
              "right to hand-over pose");
   ExpectDone(twin.Run(Agent::kBaxterLeft, {ActionKind::kApproach, Target::kHandover, 0}),
              "left to hand-over pose");
+}
+
+// The calibration's timing keys (app/calibrate_fit.h): with inspection_min_views at every view
+// a reading confident at once still takes them all; the youBot's gripper dwell holds its grasp
+// (the close) that long more, the base's settle time each move.
+TEST_F(ExecutionManagerTest, TheMinimumViewsAndTheYoubotsDwellsTakeTheirTime) {
+  ExecutionConfig config;
+  config.inspection_min_views = config.inspection_views;
+  Twin twin(SharedCell(0.02), config);
+  GraspFromTheTable(twin);
+  int renders = 0;
+  twin.manager->SetViewCallback([&](const InspectionView&) {
+    ++renders;
+    return true;  // confident at every view
+  });
+  ExpectDone(twin.Run(Agent::kBaxterRight, {ActionKind::kCheckStatus, Target::kInspection, 0}),
+             "right check object status, min views");
+  EXPECT_EQ(renders, config.inspection_views);
+
+  const auto youbot = [](const ExecutionConfig& c) {
+    Twin t(SharedCell(0.02), c);
+    std::array<double, 2> durations{};
+    std::optional<Acknowledgement> ack =
+        t.Run(Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kObject, 0});
+    ExpectDone(ack, "youbot move to object");
+    durations[0] = ack ? ack->duration : 0.0;
+    ExpectDone(t.Run(Agent::kYoubotArm, {ActionKind::kApproach, Target::kObject, 0}),
+               "youbot arm approach object");
+    ack = t.Run(Agent::kYoubotArm, {ActionKind::kGrasp, Target::kObject, 0});
+    ExpectDone(ack, "youbot arm grasp");
+    durations[1] = ack ? ack->duration : 0.0;
+    return durations;
+  };
+  const std::array<double, 2> plain = youbot(ExecutionConfig{});
+  ExecutionConfig dwell;
+  dwell.base_settle_time = 0.5;
+  dwell.youbot_gripper_dwell = 1.0;
+  const std::array<double, 2> held = youbot(dwell);
+  EXPECT_NEAR(held[0] - plain[0], 0.5, 0.03);
+  EXPECT_NEAR(held[1] - plain[1], 1.0, 0.03);
 }
 
 TEST_F(ExecutionManagerTest, YoubotFetchesAnObjectAndCarriesItToTheOperator) {
