@@ -39,12 +39,68 @@ struct CalibrateOptions {
   std::string out;
   std::string write_scenario;
   bool force = false;
+  std::vector<std::string> fit;     // keys the fit moves (empty: every parameter)
+  std::vector<std::string> bounds;  // KEY=LOW:HIGH, narrower bounds of the fit
 };
 
 std::string Number(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3f", value);
   return text;
+}
+
+// --fit and --bound into the fit's options (bounds first, so the start is checked against
+// them). Throws std::invalid_argument naming the option and the key.
+void ApplyParameterOptions(const CalibrateOptions& options, FitOptions* fit) {
+  if (!options.fit.empty()) fit->fitted.fill(false);
+  for (const std::string& key : options.fit) {
+    const int i = ParameterIndex(key);
+    if (i < 0) {
+      std::string known;
+      for (int j = 0; j < kCalibrationParameters; ++j) {
+        known += ' ';
+        known += Spec(j).key;
+      }
+      throw std::invalid_argument("--fit " + key + ": not a parameter of the fit (one of" + known +
+                                  ")");
+    }
+    fit->fitted[i] = true;
+  }
+  for (const std::string& bound : options.bounds) {
+    const std::size_t equals = bound.find('=');
+    const std::size_t colon = bound.find(':', equals == std::string::npos ? 0 : equals);
+    const std::string key = bound.substr(0, equals);
+    const int i = ParameterIndex(key);
+    if (i < 0) {
+      throw std::invalid_argument("--bound " + bound + ": " + key +
+                                  " is not a parameter of the fit");
+    }
+    double low = 0.0, high = 0.0;
+    bool parsed = equals != std::string::npos && colon != std::string::npos;
+    if (parsed) {
+      try {
+        std::size_t used_low = 0, used_high = 0;
+        const std::string low_text = bound.substr(equals + 1, colon - equals - 1);
+        const std::string high_text = bound.substr(colon + 1);
+        low = std::stod(low_text, &used_low);
+        high = std::stod(high_text, &used_high);
+        parsed = used_low == low_text.size() && used_high == high_text.size();
+      } catch (const std::exception&) {
+        parsed = false;
+      }
+    }
+    if (!parsed) {
+      throw std::invalid_argument("--bound " + bound + ": expected " + key + "=LOW:HIGH");
+    }
+    const ParameterSpec& spec = Spec(i);
+    if (!(low >= spec.low && high <= spec.high && low <= high)) {
+      throw std::invalid_argument("--bound " + bound + ": the bounds of " + key +
+                                  " must lie within " + Number(spec.low) + " .. " +
+                                  Number(spec.high) + " with LOW <= HIGH (docs/calibration.md)");
+    }
+    fit->low[i] = low;
+    fit->high[i] = high;
+  }
 }
 
 // The last lines of a child's log, for an error message.
@@ -93,15 +149,33 @@ void RunCalibrate(const CalibrateOptions& options, const std::string& command) {
     throw std::invalid_argument("--evaluations " + std::to_string(options.evaluations) +
                                 ": expected 1 .. 100");
   }
+  FitOptions fit_options;
+  fit_options.max_evaluations = options.evaluations;
+  ApplyParameterOptions(options, &fit_options);
   bool fits_something = false;
   for (int i = 0; i < kCalibrationParameters; ++i) {
-    fits_something = fits_something || target.row(Spec(i).row).has_value();
+    fits_something =
+        fits_something || (fit_options.fitted[i] && target.row(Spec(i).row).has_value());
   }
   if (!fits_something) {
     throw CalibrationTargetError(target.source +
-                                 ": no row that a parameter drives (baxter_actions, "
+                                 ": no row that a fitted parameter drives (baxter_actions, "
                                  "youbot_actions, human_actions)");
   }
+  // the start: the scenario's values, into the fit's bounds; a parameter held out of the fit
+  // must lie within them as it is
+  ParameterVector start = ParametersOf(scenario);
+  for (int i = 0; i < kCalibrationParameters; ++i) {
+    if (fit_options.fitted[i]) {
+      start[i] = std::clamp(start[i], fit_options.low[i], fit_options.high[i]);
+    } else {
+      // not moved: only the physical bounds apply (the scenario's key ranges may be wider)
+      fit_options.low[i] = std::min(fit_options.low[i], start[i]);
+      fit_options.high[i] = std::max(fit_options.high[i], start[i]);
+    }
+  }
+  fit_options.start = start;
+  CheckFitOptions(fit_options);
   const fs::path out = options.out.empty() ? fs::path("calibration") : fs::path(options.out);
   std::error_code error;
   if (fs::exists(out, error) && !fs::is_directory(out, error)) {
@@ -118,7 +192,6 @@ void RunCalibrate(const CalibrateOptions& options, const std::string& command) {
   // the output file's folder must exist (nothing is written before the fit ends)
   perception::ResolveOutputPath(scenario_file);
 
-  ParameterVector start = ParametersOf(scenario);
   const std::string self = bench::SelfExecutable();
   int index = 0;
   const Evaluator evaluate = [&](const ParameterVector& parameters) {
@@ -194,23 +267,21 @@ void RunCalibrate(const CalibrateOptions& options, const std::string& command) {
   std::cerr << "calibrate: target " << target.source << "; " << options.seeds
             << " seed(s) per candidate from " << options.seed << ", " << options.jobs
             << " job(s), at most " << options.evaluations << " evaluations\n";
-  FitOptions fit_options;
-  fit_options.max_evaluations = options.evaluations;
-  for (int i = 0; i < kCalibrationParameters; ++i) {
-    start[i] = std::clamp(start[i], Spec(i).low, Spec(i).high);
-  }
-  fit_options.start = start;
   const FitResult fit = Fit(target, evaluate, fit_options, progress);
   const Evaluation& best = fit.evaluations[fit.best];
 
   const ScenarioConfig calibrated = WithParameters(scenario, best.parameters);
+  std::string fitted;
+  for (int i = 0; i < kCalibrationParameters; ++i) {
+    if (!fit_options.fitted[i]) continue;
+    fitted +=
+        (fitted.empty() ? "" : ", ") + std::string(Spec(i).key) + " " + Number(best.parameters[i]);
+  }
   std::vector<std::string> header = {
       "The inspection scenario calibrated by `conchrc calibrate` against " + target.source +
           (target.description.empty() ? "" : " (" + target.description + ")") + ".",
       "Command: " + command,
-      "Fitted (docs/calibration.md): timing.baxter_speed " + Number(best.parameters[0]) +
-          ", timing.youbot_speed " + Number(best.parameters[1]) + ", operator.pace " +
-          Number(best.parameters[2]) + "; loss " + Number(best.loss) + " over " +
+      "Fitted (docs/calibration.md): " + fitted + "; loss " + Number(best.loss) + " over " +
           std::to_string(best.runs) + " run(s); report: report.md of the calibration folder.",
       "Every other key is the calibrated scenario's as it was."};
   if (!cell_options.overrides.empty()) {
@@ -251,6 +322,16 @@ void RegisterCalibrateCommand(CLI::App& app) {
                       "where the calibrated scenario goes (default: <out>/scenario.yaml); its "
                       "paths are written relative to its folder");
   command->add_flag("--force", options->force, "replace the outputs of a non-empty --out");
+  command
+      ->add_option("--fit", options->fit,
+                   "the parameters the fit moves, comma-separated keys (default: all; the "
+                   "others stay at the scenario's values): timing.baxter_speed, "
+                   "timing.youbot_speed, operator.pace, timing.view_settle, "
+                   "timing.youbot_gripper_dwell, timing.base_settle")
+      ->delimiter(',');
+  command->add_option("--bound", options->bounds,
+                      "KEY=LOW:HIGH: the fit keeps KEY within LOW .. HIGH, inside its physical "
+                      "bounds (docs/calibration.md); repeatable");
   command->footer(
       "Exit codes: 0 calibrated (the report says which rows are within their tolerance); 2 bad "
       "input (the target: unknown row, negative time, a run folder of another cell; the "
@@ -259,6 +340,13 @@ void RegisterCalibrateCommand(CLI::App& app) {
     std::string text = "conchrc calibrate " + options->target;
     if (!options->scenario_file.empty()) text += " --scenario " + options->scenario_file;
     for (const std::string& o : options->cell.overrides) text += " --set " + o;
+    if (!options->fit.empty()) {
+      text += " --fit ";
+      for (std::size_t i = 0; i < options->fit.size(); ++i) {
+        text += (i ? "," : "") + options->fit[i];
+      }
+    }
+    for (const std::string& b : options->bounds) text += " --bound " + b;
     text += " --seed " + std::to_string(options->seed) + " --seeds " +
             std::to_string(options->seeds) + " --evaluations " +
             std::to_string(options->evaluations);

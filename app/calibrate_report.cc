@@ -44,15 +44,21 @@ std::string ParameterName(int i) { return std::string(Spec(i).key); }
 
 }  // namespace
 
+// The scenario's field of each parameter, in the fit's order.
+constexpr double ScenarioConfig::*kFields[kCalibrationParameters] = {
+    &ScenarioConfig::baxter_speed,         &ScenarioConfig::youbot_speed,
+    &ScenarioConfig::operator_pace,        &ScenarioConfig::view_settle,
+    &ScenarioConfig::youbot_gripper_dwell, &ScenarioConfig::base_settle};
+
 ScenarioConfig WithParameters(ScenarioConfig config, const ParameterVector& parameters) {
-  config.baxter_speed = parameters[static_cast<int>(CalibrationParameter::kBaxterSpeed)];
-  config.youbot_speed = parameters[static_cast<int>(CalibrationParameter::kYoubotSpeed)];
-  config.operator_pace = parameters[static_cast<int>(CalibrationParameter::kOperatorPace)];
+  for (int i = 0; i < kCalibrationParameters; ++i) config.*kFields[i] = parameters[i];
   return config;
 }
 
 ParameterVector ParametersOf(const ScenarioConfig& config) {
-  return {config.baxter_speed, config.youbot_speed, config.operator_pace};
+  ParameterVector parameters{};
+  for (int i = 0; i < kCalibrationParameters; ++i) parameters[i] = config.*kFields[i];
+  return parameters;
 }
 
 std::string ScenarioYaml(const ScenarioConfig& config, const fs::path& file,
@@ -85,17 +91,25 @@ std::string CalibrationReport(const CalibrationTarget& target, const FitResult& 
   if (target.runs > 0) out << ", " << target.runs << " run(s)";
   out << ".\n\nBest of " << fit.evaluations.size() << " evaluation(s): number " << fit.best + 1
       << ", loss " << Format("%.4f", best.loss) << " over " << best.runs << " run(s) ("
-      << best.completed << " completed)" << (fit.converged ? "; converged" : "")
-      << ".\n\n## Parameters\n\n| parameter | bounds | start | fitted |\n|---|---|---|---|\n";
+      << best.completed << " completed)" << (fit.converged ? "; converged" : "") << ".";
+  const std::array<bool, kTargetRows> counted = LossRows(fit.options.fitted);
+  std::string rows;
+  for (TargetRow row : kAllTargetRows) {
+    if (!counted[static_cast<int>(row)] || !target.row(row)) continue;
+    rows += (rows.empty() ? "" : ", ") + std::string(TargetRowKey(row));
+  }
+  out << " The loss counts the rows a fitted parameter moves: " << rows << ".\n";
+  out << "\n## Parameters\n\n| parameter | bounds | start | fitted |\n|---|---|---|---|\n";
   for (int i = 0; i < kCalibrationParameters; ++i) {
     const ParameterSpec& spec = Spec(i);
-    const bool fitted = target.row(spec.row).has_value();
-    out << "| " << spec.key << " | " << Format("%.3g", spec.low) << " .. "
-        << Format("%.3g", spec.high) << " | "
+    const bool has_row = target.row(spec.row).has_value();
+    out << "| " << spec.key << " | " << Format("%.3g", fit.options.low[i]) << " .. "
+        << Format("%.3g", fit.options.high[i]) << " | "
         << Format("%.3f", fit.evaluations.front().parameters[i]) << " | "
         << Format("%.3f", best.parameters[i])
-        << (fitted ? ""
-                   : " (not fitted: no target row " + std::string(TargetRowKey(spec.row)) + ")")
+        << (!fit.options.fitted[i] ? " (not fitted: held at its start)"
+            : has_row              ? ""
+                      : " (not fitted: no target row " + std::string(TargetRowKey(spec.row)) + ")")
         << " |\n";
   }
   out << "\n## Rows (seconds)\n\n"
@@ -147,10 +161,10 @@ json CalibrationJson(const CalibrationTarget& target, const FitResult& fit,
   for (int i = 0; i < kCalibrationParameters; ++i) {
     const ParameterSpec& spec = Spec(i);
     parameters.push_back({{"key", spec.key},
-                          {"low", spec.low},
-                          {"high", spec.high},
+                          {"low", fit.options.low[i]},
+                          {"high", fit.options.high[i]},
                           {"row", TargetRowKey(spec.row)},
-                          {"fitted", target.row(spec.row).has_value()}});
+                          {"fitted", fit.options.fitted[i] && target.row(spec.row).has_value()}});
   }
   json evaluations = json::array();
   for (const Evaluation& e : fit.evaluations) {

@@ -14,8 +14,7 @@
 
 namespace conchrc::app {
 
-// `config` with the fitted `parameters` set (timing.baxter_speed, timing.youbot_speed,
-// operator.pace).
+// `config` with the fitted `parameters` set (every parameter of calibrate_fit.h, by its key).
 ScenarioConfig WithParameters(ScenarioConfig config, const ParameterVector& parameters);
 // The parameters `config` holds, in the fit's order.
 ParameterVector ParametersOf(const ScenarioConfig& config);

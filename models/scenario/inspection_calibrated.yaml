@@ -1,15 +1,19 @@
-# The inspection scenario with the youBot's speed fitted to the paper's Table I (the real cell's
-# five runs, models/calibration/paper_table1.yaml) by `conchrc calibrate` (docs/calibration.md,
-# "The fit against the paper (2026-12-18)"): models/scenario/inspection.yaml, what `conchrc run`
-# plays without --scenario, with one key changed, timing.youbot_speed 1.0 -> 0.563 (a copy of the
-# whole file, because a key left out takes app/scenario/scenario_config.h's default, which is not
-# always the file's: operator.deviation is 0 there, 0.05 here). Use it:
+# The inspection scenario with its timing fitted to the paper's Table I (the real cell's five
+# runs, models/calibration/paper_table1.yaml) by `conchrc calibrate` (docs/calibration.md, "The
+# fit with the dwells"): models/scenario/inspection.yaml, what `conchrc run` plays without
+# --scenario, with five keys changed (a copy of the whole file, because a key left out takes
+# app/scenario/scenario_config.h's default, which is not always the file's: operator.deviation is
+# 0 there, 0.05 here):
+#   inspection.min_views 1 -> 6 (every view taken, as the paper's rotation before the camera; set)
+#   timing.youbot_speed 1.0 -> 0.563 (the youBot's speed where every measured run completed; held)
+#   timing.view_settle 0.2 -> 2.0, timing.youbot_gripper_dwell 0 -> 4.0, timing.base_settle
+#   0 -> 1.5 (fitted, each within its physical bound)
+# Baxter's speed and the operator's pace stay the defaults': slower or quicker, Baxter's
+# `approach object` fails more often and the cell stops completing. Use it:
 #   build/app/conchrc run --scenario models/scenario/inspection_calibrated.yaml --runs 5 --jobs 2
-# Only the youBot moved: the fit's best candidate (0.563, with Baxter at 0.563 and the operator's
-# pace at 0.738) completed 1 of 5 runs on seeds it was not fitted on, and slowing Baxter or
-# quickening the operator made Baxter's `approach object` fail; with the youBot alone at 0.563
-# every run measured completed. Baxter's (203 s) and the human (39 s) rows stay out of reach.
-# Figures: docs/benchmarks.md, "Calibration against the paper's Table I, after the recovery arcs".
+# On seeds 4-8, not fitted on: 5 of 5 completed; the collaboration (youBot + human actions) in
+# the paper's band, Baxter's and the youBot's rows short of theirs, the human row far above its
+# 39 s. Figures: docs/calibration.md and docs/benchmarks.md, "Calibration with the dwells".
 
 mode: concurrent                 # concurrent | sequential (the FlexHRC-equivalent single graph)
 cell: ../cell/inspection_cell.yaml
@@ -37,6 +41,7 @@ inspection:
   height: 480
   views: 6                       # views while the right arm rotates the object
   min_confidence: 0.7            # below: na, the object goes to the operator
+  min_views: 6                   # calibrated (default 1): every view, as the paper's rotation
   save_views: ""                 # a folder: every view and its object mask written there as PNG
 
 operator:
@@ -49,7 +54,9 @@ timing:                          # the robots' timing; `conchrc calibrate` fits 
   baxter_speed: 1.0              # fraction of the paper's 0.6 rad/s Baxter's arms cruise at, 0.5 .. 1
   youbot_speed: 0.563            # calibrated (default 1.0): the youBot's arm and base (0.6 rad/s, 0.4 m/s, 0.3 rad/s)
   gripper_settle: 0.05           # [s] fingers still before an open or close is done, 0 .. 2
-  view_settle: 0.2               # [s] the arm still before each inspection view, 0.05 .. 2
+  view_settle: 2.0               # calibrated (default 0.2): [s] the arm still before each inspection view, 0.05 .. 2
+  youbot_gripper_dwell: 4.0      # calibrated (default 0): [s] the youBot's fingers held after a close or hand-over open, 0 .. 4
+  base_settle: 1.5               # calibrated (default 0): [s] the youBot's base held at its goal after a move, 0 .. 3
 
 scene:                           # the motion-capture stand-in (paper: 8 OptiTrack Flex 13 cameras)
   # The robots' actions are grounded in these observations of the objects and boxes, never in

@@ -74,7 +74,7 @@ TEST(CalibrationFit, StepsProportionallyThenBySecantWithinBounds) {
   target.rows[static_cast<int>(TargetRow::kBaxterActions)] = RowTarget{160.0, 5.0};
   target.rows[static_cast<int>(TargetRow::kHumanActions)] = RowTarget{60.0, 5.0};
   Evaluation first;
-  first.parameters = {1.0, 1.0, 1.0};
+  first.parameters = DefaultParameters();
   first.mean = {100.0, 50.0, 80.0, 130.0};
   // Baxter time ~ 1 / speed: half the speed for twice the time; the pace ~ time; no youBot row
   ParameterVector next = NextCandidate(target, {first});
@@ -99,7 +99,7 @@ TEST(CalibrationFit, AStalledCandidateBacktracksHalfwayToTheBestCompletedOne) {
   target.rows[static_cast<int>(TargetRow::kBaxterActions)] = RowTarget{200.0, 5.0};
   target.rows[static_cast<int>(TargetRow::kYoubotActions)] = RowTarget{260.0, 5.0};
   Evaluation first;
-  first.parameters = {1.0, 1.0, 1.0};
+  first.parameters = DefaultParameters();
   first.mean = {80.0, 100.0, 80.0, 180.0};
   first.runs = first.completed = 3;
   first.loss = Loss(target, first);
@@ -129,6 +129,79 @@ TEST(CalibrationFit, AStalledCandidateBacktracksHalfwayToTheBestCompletedOne) {
   EXPECT_DOUBLE_EQ(after[2], 1.0);
 }
 
+// A row's parameters form a ladder: the speed moves first; once it is pinned at its bound the
+// dwells move, one after the other, and a row that then needs less time takes it off the last
+// dwell that moved, not the speed.
+TEST(CalibrationFit, ARowsDwellsMoveOnlyOnceItsSpeedIsPinned) {
+  CalibrationTarget target;
+  target.rows[static_cast<int>(TargetRow::kYoubotActions)] = RowTarget{260.0, 14.0};
+  FitOptions options;
+  const int speed = static_cast<int>(CalibrationParameter::kYoubotSpeed);
+  const int gripper = static_cast<int>(CalibrationParameter::kYoubotGripperDwell);
+  const int base = static_cast<int>(CalibrationParameter::kBaseSettle);
+  options.low[speed] = 0.563;  // the speed kept where the cell works
+  const auto evaluated = [](ParameterVector parameters, double youbot) {
+    Evaluation e;
+    e.parameters = parameters;
+    e.mean = {80.0, youbot, 80.0, youbot + 80.0};
+    e.runs = e.completed = 3;
+    return e;
+  };
+  ParameterVector p = DefaultParameters();
+  p[speed] = 0.563;
+  std::vector<Evaluation> history = {evaluated(p, 180.0)};
+  // the speed is at its bound: the gripper's dwell goes halfway to its upper bound, 4 s
+  ParameterVector next = NextCandidate(target, history, options);
+  EXPECT_DOUBLE_EQ(next[speed], 0.563);
+  EXPECT_DOUBLE_EQ(next[gripper], 2.0);
+  EXPECT_DOUBLE_EQ(next[base], 0.0);
+  // 8 dwells a run: the secant through (0, 180) and (2, 196) wants 10 s, clamped to 4
+  history.push_back(evaluated(next, 196.0));
+  next = NextCandidate(target, history, options);
+  EXPECT_DOUBLE_EQ(next[gripper], 4.0);
+  EXPECT_DOUBLE_EQ(next[base], 0.0);
+  // the gripper's dwell at its bound: the base's settle moves, halfway to 3 s
+  history.push_back(evaluated(next, 212.0));
+  next = NextCandidate(target, history, options);
+  EXPECT_DOUBLE_EQ(next[gripper], 4.0);
+  EXPECT_DOUBLE_EQ(next[base], 1.5);
+  // a target below: less time comes off the last parameter that can give it (the gripper's
+  // dwell, the base's settle being at 0), by the secant through (2, 196) and (4, 212)
+  CalibrationTarget lower;
+  lower.rows[static_cast<int>(TargetRow::kYoubotActions)] = RowTarget{190.0, 5.0};
+  next = NextCandidate(lower, {history[0], history[1], history[2]}, options);
+  EXPECT_DOUBLE_EQ(next[speed], 0.563);
+  EXPECT_DOUBLE_EQ(next[gripper], 1.25);
+  EXPECT_DOUBLE_EQ(next[base], 0.0);
+  // a parameter left out of the fit stays where it is
+  options.fitted[gripper] = false;
+  next = NextCandidate(target, {history[0]}, options);
+  EXPECT_DOUBLE_EQ(next[gripper], 0.0);
+  EXPECT_DOUBLE_EQ(next[base], 1.5);
+}
+
+TEST(CalibrationFit, BoundsOutsideThePhysicalOnesAreRefusedNamingTheKey) {
+  FitOptions options;
+  const int settle = static_cast<int>(CalibrationParameter::kViewSettle);
+  options.high[settle] = 5.0;  // above the 2 s bound
+  try {
+    CheckFitOptions(options);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("timing.view_settle"), std::string::npos)
+        << error.what();
+  }
+  options = FitOptions{};
+  options.start[static_cast<int>(CalibrationParameter::kBaseSettle)] = -1.0;
+  try {
+    CheckFitOptions(options);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("timing.base_settle"), std::string::npos)
+        << error.what();
+  }
+}
+
 TEST(CalibrationFit, LossIsInToleranceUnitsAndInfiniteForAStalledCandidate) {
   CalibrationTarget target;
   target.rows[static_cast<int>(TargetRow::kBaxterActions)] = RowTarget{200.0, 5.0};  // tol 20
@@ -138,6 +211,9 @@ TEST(CalibrationFit, LossIsInToleranceUnitsAndInfiniteForAStalledCandidate) {
   e.completed = 2;
   e.mean = {220.0, 0.0, 46.0, 0.0};
   EXPECT_DOUBLE_EQ(Loss(target, e), 2.0);
+  // a row no fitted parameter drives is not counted (the pace held: the human row)
+  ParameterMask fitted = {true, true, false, true, true, true};
+  EXPECT_DOUBLE_EQ(Loss(target, e, fitted), 1.0);
   e.completed = 1;
   EXPECT_TRUE(std::isinf(Loss(target, e)));
 }
@@ -145,7 +221,7 @@ TEST(CalibrationFit, LossIsInToleranceUnitsAndInfiniteForAStalledCandidate) {
 TEST(CalibrationReport, TheScenarioFileReadsBackToTheSameConfiguration) {
   TempFolder temp;
   ScenarioConfig config = LoadScenarioConfig("");
-  config = WithParameters(config, {0.612, 0.53, 0.8});
+  config = WithParameters(config, {0.612, 0.53, 0.8, 0.35, 1.5, 0.75});
   const fs::path file = temp.path() / "calibrated.yaml";
   Write(file, ScenarioYaml(config, file, {"a header", ""}));
   const ScenarioConfig back = LoadScenarioConfig(file.string());
@@ -156,6 +232,9 @@ TEST(CalibrationReport, TheScenarioFileReadsBackToTheSameConfiguration) {
   EXPECT_EQ(a, b);
   EXPECT_DOUBLE_EQ(back.baxter_speed, 0.612);
   EXPECT_DOUBLE_EQ(back.operator_pace, 0.8);
+  EXPECT_DOUBLE_EQ(back.view_settle, 0.35);
+  EXPECT_DOUBLE_EQ(back.youbot_gripper_dwell, 1.5);
+  EXPECT_DOUBLE_EQ(back.base_settle, 0.75);
 }
 
 // --- end to end, through the executable -------------------------------------------------
@@ -172,10 +251,10 @@ bench::ProcessResult Conchrc(const std::vector<std::string>& arguments,
 
 std::string ReadText(const fs::path& path) { return testing::ReadFile(path); }
 
-// The calibrated paper-cell scenario is the default scenario file with the youBot's speed
-// changed, nothing else (a key left out would take scenario_config.h's default, not always the
-// file's): a change of the defaults must be made in both files.
-TEST(CalibrationReport, TheShippedCalibratedScenarioIsTheDefaultsWithTheYoubotsSpeed) {
+// The calibrated paper-cell scenario is the default scenario file with the fit's keys changed,
+// nothing else (a key left out would take scenario_config.h's default, not always the file's):
+// a change of the defaults must be made in both files.
+TEST(CalibrationReport, TheShippedCalibratedScenarioIsTheDefaultsWithTheFittedTiming) {
   const fs::path scenarios = fs::path(CONCHRC_MODELS_DIR) / "scenario";
   const auto settings = [](const fs::path& file) {
     std::vector<std::string> lines;
@@ -188,20 +267,32 @@ TEST(CalibrationReport, TheShippedCalibratedScenarioIsTheDefaultsWithTheYoubotsS
   const std::vector<std::string> defaults = settings(scenarios / "inspection.yaml");
   const std::vector<std::string> calibrated = settings(scenarios / "inspection_calibrated.yaml");
   ASSERT_EQ(defaults.size(), calibrated.size());
-  int changed = 0;
+  const std::vector<std::string> fitted = {"min_views: 6", "youbot_speed: 0.563",
+                                           "view_settle: 2.0", "youbot_gripper_dwell: 4.0",
+                                           "base_settle: 1.5"};
+  std::size_t changed = 0;
   for (std::size_t i = 0; i < defaults.size(); ++i) {
     if (defaults[i] == calibrated[i]) continue;
+    ASSERT_LT(changed, fitted.size()) << calibrated[i];
+    EXPECT_NE(calibrated[i].find(fitted[changed]), std::string::npos) << calibrated[i];
     ++changed;
-    EXPECT_NE(calibrated[i].find("youbot_speed: 0.563"), std::string::npos) << calibrated[i];
   }
-  EXPECT_EQ(changed, 1);
+  EXPECT_EQ(changed, fitted.size());
   const ScenarioConfig loaded =
       LoadScenarioConfig((scenarios / "inspection_calibrated.yaml").string());
   const ScenarioConfig shipped = LoadScenarioConfig((scenarios / "inspection.yaml").string());
+  EXPECT_EQ(loaded.min_views, 6);
   EXPECT_DOUBLE_EQ(loaded.youbot_speed, 0.563);
+  EXPECT_DOUBLE_EQ(loaded.view_settle, 2.0);
+  EXPECT_DOUBLE_EQ(loaded.youbot_gripper_dwell, 4.0);
+  EXPECT_DOUBLE_EQ(loaded.base_settle, 1.5);
   EXPECT_DOUBLE_EQ(loaded.baxter_speed, shipped.baxter_speed);
   EXPECT_DOUBLE_EQ(loaded.operator_pace, shipped.operator_pace);
   EXPECT_DOUBLE_EQ(loaded.deviation, shipped.deviation);
+  // the defaults' new keys are the twin's behaviour before them
+  EXPECT_EQ(shipped.min_views, 1);
+  EXPECT_DOUBLE_EQ(shipped.youbot_gripper_dwell, 0.0);
+  EXPECT_DOUBLE_EQ(shipped.base_settle, 0.0);
 }
 
 TEST(CalibrateCommand, BadTargetsExitTwoNamingTheRowOrFile) {
@@ -243,13 +334,46 @@ TEST(CalibrateCommand, BadTargetsExitTwoNamingTheRowOrFile) {
   EXPECT_NE(message.find("another cell"), std::string::npos) << message;
 }
 
-// The twin run at known parameters on a one-object cell, without faults, is the target; the
-// fit starts at speeds 1 and pace 1.2 (the scenario's values, given with --set) on the same seed
-// and must find the parameters again: speeds within 0.03, the pace within 0.05, every row
-// within 2 % of the target's. (Known parameters of slower robots with a slow operator, e.g.
-// 0.6 / 0.5 / 1.2, stall this one-object run: docs/calibration.md.) Since an inspection ends at
-// its first confident view, a candidate close to the answer (0.592 / 0.500 / 1.013) stalls too,
-// and the fit needs 7 evaluations from this start (4 before): 8 are given.
+// --fit and --bound name a parameter of the fit and stay within its physical bounds; else exit
+// 2 naming the key, before anything is made.
+TEST(CalibrateCommand, BadParametersOrBoundsExitTwoNamingTheKey) {
+  TempFolder temp;
+  const fs::path err = temp.path() / "stderr.txt";
+  const std::string target =
+      (fs::path(CONCHRC_MODELS_DIR) / "calibration/paper_table1.yaml").string();
+  const fs::path out = temp.path() / "out";
+  bench::ProcessResult result =
+      Conchrc({"calibrate", target, "--out", out.string(), "--fit", "timing.arm_speed"}, err);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(ReadText(err).find("--fit timing.arm_speed"), std::string::npos) << ReadText(err);
+  result = Conchrc(
+      {"calibrate", target, "--out", out.string(), "--bound", "timing.view_settle=0.01:1"}, err);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(ReadText(err).find("timing.view_settle must lie within 0.050 .. 2.000"),
+            std::string::npos)
+      << ReadText(err);
+  result = Conchrc(
+      {"calibrate", target, "--out", out.string(), "--bound", "timing.youbot_speed=0.9"}, err);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(ReadText(err).find("expected timing.youbot_speed=LOW:HIGH"), std::string::npos)
+      << ReadText(err);
+  result =
+      Conchrc({"calibrate", target, "--out", out.string(), "--bound", "timing.speed=0.5:1"}, err);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(ReadText(err).find("timing.speed is not a parameter"), std::string::npos)
+      << ReadText(err);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// The twin run at known parameters on a one-object cell, without faults, is the target: Baxter
+// at 0.6, the operator's pace 1.0 and the youBot's gripper held 1.5 s after each close and
+// hand-over open (a dwell), the youBot's speed at 1. The fit moves Baxter's speed, the pace and
+// the gripper's dwell (--fit: the youBot's speed held, else the youBot row's ladder would move
+// the speed first and find another answer of the same row time) from speed 1, pace 1.2 and no
+// dwell (the scenario's values, given with --set) on the same seed, and must find them again:
+// the speed within 0.03, the pace within 0.05, the dwell within 0.1 s, every row within 2 % of
+// the target's. Measured (2026-12-18): the dwell is found at the 3rd evaluation (1.500; the
+// youBot row is 22.45 s + 2 x the dwell), the rest at the 4th (0.600, 1.002); 6 are given.
 TEST(CalibrateCommand, RecoversKnownParametersFromATwinMadeTarget) {
   TempFolder temp;
   const std::vector<std::string> cell = {"--set", "objects.count=1",
@@ -262,7 +386,7 @@ TEST(CalibrateCommand, RecoversKnownParametersFromATwinMadeTarget) {
       "run", "--runs", "1", "--seed", "3", "--out", (temp.path() / "target").string()};
   run.insert(run.end(), cell.begin(), cell.end());
   for (const char* known :
-       {"timing.baxter_speed=0.6", "timing.youbot_speed=0.5", "operator.pace=1.0"}) {
+       {"timing.baxter_speed=0.6", "timing.youbot_gripper_dwell=1.5", "operator.pace=1.0"}) {
     run.insert(run.end(), {"--set", known});
   }
   const fs::path err = temp.path() / "stderr.txt";
@@ -272,20 +396,23 @@ TEST(CalibrateCommand, RecoversKnownParametersFromATwinMadeTarget) {
                                         "--seed",        "3",
                                         "--seeds",       "1",
                                         "--jobs",        "1",
-                                        "--evaluations", "8",
+                                        "--evaluations", "6",
                                         "--out",         (temp.path() / "fit").string()};
   calibrate.insert(calibrate.end(), cell.begin(), cell.end());
-  calibrate.insert(calibrate.end(), {"--set", "operator.pace=1.2"});
+  calibrate.insert(calibrate.end(),
+                   {"--set", "operator.pace=1.2", "--fit",
+                    "timing.baxter_speed,operator.pace,timing.youbot_gripper_dwell"});
   const bench::ProcessResult result = Conchrc(calibrate, err);
   ASSERT_EQ(result.exit_code, 0) << ReadText(err);
   // progress went to standard error, one line per evaluation
-  EXPECT_NE(ReadText(err).find("calibrate: evaluation 1/8"), std::string::npos);
+  EXPECT_NE(ReadText(err).find("calibrate: evaluation 1/6"), std::string::npos);
 
   const json fit = json::parse(ReadText(temp.path() / "fit/calibration.json"));
   const json& best = fit.at("best").at("parameters");
   EXPECT_NEAR(best.at("timing.baxter_speed").get<double>(), 0.6, 0.03) << fit.dump(2);
-  EXPECT_NEAR(best.at("timing.youbot_speed").get<double>(), 0.5, 0.03) << fit.dump(2);
+  EXPECT_NEAR(best.at("timing.youbot_gripper_dwell").get<double>(), 1.5, 0.1) << fit.dump(2);
   EXPECT_NEAR(best.at("operator.pace").get<double>(), 1.0, 0.05) << fit.dump(2);
+  EXPECT_DOUBLE_EQ(best.at("timing.youbot_speed").get<double>(), 1.0);  // held
   const json& evaluation = fit.at("evaluations").at(fit.at("best").at("index").get<int>());
   for (const auto& [row, wanted] : fit.at("target").at("rows").items()) {
     const double mean = wanted.at("mean").get<double>();
@@ -294,7 +421,8 @@ TEST(CalibrateCommand, RecoversKnownParametersFromATwinMadeTarget) {
   // the calibrated scenario runs as it is
   const ScenarioConfig calibrated =
       LoadScenarioConfig((temp.path() / "fit/scenario.yaml").string());
-  EXPECT_DOUBLE_EQ(calibrated.youbot_speed, best.at("timing.youbot_speed").get<double>());
+  EXPECT_DOUBLE_EQ(calibrated.youbot_gripper_dwell,
+                   best.at("timing.youbot_gripper_dwell").get<double>());
 }
 
 }  // namespace
