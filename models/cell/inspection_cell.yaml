@@ -129,11 +129,15 @@ places:
   # right of the body's centre) and 0.3 m in front of them. The operator turns left to take it.
   youbot_handover_from_operator: [0.19, 0.9, -1.5707963267948966]
   operator_at_youbot_from_operator: [0.0, 0.40, 1.5707963267948966]
-  # Objects go down 5 cm short of the table's centre line: Baxter's right arm grasps top-down up
-  # to about x 0.8 (measured: x 0.85 at y -0.06 is out of reach), the operator leans over from
-  # the other side. Two spots, alternating, and a spare further to Baxter's right.
-  table_setback: 0.05
-  table_spots_y: [0.0, -0.12]
+  # Objects go down 8 cm short of the table's centre line, to Baxter's right of its centre:
+  # Baxter's right arm grasps top-down up to x 0.82 at y 0 and -0.04, 0.84 at -0.08 and -0.12,
+  # 0.86 from -0.16 to -0.32 (measured from its home posture, 2 cm steps), and a person puts an
+  # object down a few centimetres from where they aim (the bridge's operator 1.7 cm beyond the
+  # spot at x 0.80, y 0, which Baxter then failed to reach): each spot leaves 4 cm of room
+  # outwards (tests/control/execution_manager_test.cc). The operator leans over from the other
+  # side. Two spots, alternating, and a spare further to Baxter's right.
+  table_setback: 0.08
+  table_spots_y: [-0.04, -0.14]
   spare_table_spot_y: -0.24
   # Baxter's right gripper holds an object it cannot assess up over the table, towards the
   # operator's right hand (0.19 m to the right of their centre: +y when facing Baxter).

@@ -355,6 +355,31 @@ TEST_F(ExecutionManagerTest, TheLeftArmTakesASecondHandOverStraightFromAboveTheB
   }
 }
 
+// The operator's put-down spots (the cell file's places) lie inside the reach of Baxter's right
+// arm's top-down grasp with room for a person's placement: the spot 4 cm further out along
+// either table axis is reached too. The spot at y 0, x 0.80 was 2 cm inside: the bridge's
+// operator put an object down 1.7 cm beyond it, and the approach failed `unreachable`.
+TEST_F(ExecutionManagerTest, EveryTableSpotLeavesTheRightArmRoomForAPersonsPlacement) {
+  const twin::Cell& cell = SharedCell(0.02);
+  const twin::CellPlaces places = cell.places();
+  constexpr double kRoom = 0.04;  // m
+  for (const Eigen::Vector3d& spot :
+       {places.table_spot(0), places.table_spot(1), places.spare_table_spot()}) {
+    for (const Eigen::Vector3d& off :
+         {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(kRoom, 0, 0), Eigen::Vector3d(0, kRoom, 0),
+          Eigen::Vector3d(0, -kRoom, 0)}) {
+      Twin twin(cell);
+      twin.PlaceObject(0, spot + off + Eigen::Vector3d(0, 0, 0.001));
+      const auto ack =
+          twin.Run(Agent::kBaxterRight, {ActionKind::kApproach, Target::kObject, 0}, 30.0);
+      ASSERT_TRUE(ack.has_value());
+      EXPECT_EQ(ack->result, ActionResult::kDone)
+          << "object at (" << spot.x() + off.x() << ", " << spot.y() + off.y()
+          << "): " << ToString(ack->reason);
+    }
+  }
+}
+
 // Control knows no names of the cell: without the cell's controllers it refuses to start,
 // naming the first agent that has none.
 TEST_F(ExecutionManagerTest, RefusesToRunWithoutTheCellsControllerNames) {
