@@ -70,7 +70,10 @@ TEST(CellPlacesTest, TheShippedCellGivesThePlacesItsRunsUse) {
   EXPECT_EQ(places.robots.arm_handover, Eigen::Vector3d(0.72, 0.05, 1.0));
   EXPECT_DOUBLE_EQ(places.robots.youbot_handover_spot.x, 1.3 + 0.19);
   EXPECT_DOUBLE_EQ(places.robots.youbot_handover_spot.y, -0.12 + 0.9);
-  EXPECT_TRUE(places.robots.operator_handback.isApprox(Eigen::Vector3d(0.8, -0.07, 1.0)));
+  // where Baxter's right arm holds an unassessed object out to the operator: above the table
+  // spots' line, 8 cm short of the table's centre line since the spots moved into the arm's
+  // reach (models/cell/inspection_cell.yaml)
+  EXPECT_TRUE(places.robots.operator_handback.isApprox(Eigen::Vector3d(0.77, -0.07, 1.0)));
   // the knowledge the execution manager grounds actions in takes them
   const control::KnowledgeBase knowledge =
       control::DefaultKnowledge(cell.model(), *cell.MakeHomeData(), places.robots);
