@@ -4,13 +4,16 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "app/cli_checks.h"
 #include "app/har_record.h"
 #include "perception/accel_dataset.h"
 #include "perception/gesture_classifier.h"
@@ -134,13 +137,33 @@ void Eval(const HarOptions& options) {
   std::cout << perception::FormatEvaluation(perception::EvaluateModels(models, dataset, decision));
 }
 
+// A watch bias spread as GestureModel accepts it (perception::ValidWatchBiasSd): 0 or within
+// its bounds, checked at parse time so training never starts with one it refuses.
+CLI::Validator WatchBiasSd() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (end != text.c_str() && *end == '\0' && perception::ValidWatchBiasSd(value)) return "";
+        std::ostringstream message;
+        message << "expected 0 or a number from " << perception::kMinWatchBiasSdG << " to "
+                << perception::kMaxWatchBiasSdG << ", got '" << text << "'";
+        return message.str();
+      },
+      "0 or [1e-06 .. 1]");
+}
+
 void AddDecisionOptions(CLI::App* command, HarOptions* options) {
-  command->add_option("--compare", options->compare,
-                      "compare the models' distances relative to their thresholds (relative, "
-                      "the default) or raw (the rule before issue 17)");
-  command->add_option("--margin", options->margin,
-                      "the nearest accepting model wins only if the next is this much farther "
-                      "(relative: 0.1 is 10 %); else no decision (0: the nearest wins)");
+  command
+      ->add_option("--compare", options->compare,
+                   "compare the models' distances relative to their thresholds (relative, "
+                   "the default) or raw (the rule before issue 17)")
+      ->check(CLI::IsMember({"relative", "raw"}));
+  command
+      ->add_option("--margin", options->margin,
+                   "the nearest accepting model wins only if the next is this much farther "
+                   "(relative: 0.1 is 10 %); else no decision (0: the nearest wins)")
+      ->check(NonNegativeNumber());
 }
 
 }  // namespace
@@ -159,18 +182,33 @@ void RegisterHarCommand(CLI::App& app) {
       "report on DIR's other (held-out) trials");
   train->add_option("DIR", options->dataset, "dataset folder")->required();
   train->add_option("--out", options->models, "model file to write")->required();
-  train->add_option("--seed", options->seed, "seed of the k-means initialisation");
-  train->add_option("--max-components", options->training.max_components,
-                    "cap on the Gaussians per GMM (the number is chosen by cross-validation)");
-  train->add_option("--window-quantile", options->training.window_quantile,
-                    "model window: this quantile of the training trials' lengths (0 .. 1]");
-  train->add_option("--threshold-quantile", options->training.threshold_quantile,
-                    "threshold from this quantile of the cross-validated distances (0 .. 1]");
-  train->add_option("--threshold-margin", options->training.threshold_margin,
-                    "threshold = margin * that quantile (>= 1)");
-  train->add_option("--watch-bias-sd", options->training.watch_bias_sd_g,
-                    "factor out a watch's constant accelerometer bias of this prior spread per "
-                    "axis [g] (>= 0; 0, the default: none)");
+  // The ranges are GestureTrainingConfig's (perception/gesture_model.cc), checked here so a bad
+  // value is refused by its option's name before the dataset is read.
+  const double unbounded = std::numeric_limits<double>::infinity();
+  train->add_option("--seed", options->seed, "seed of the k-means initialisation")
+      ->check(UnsignedInteger());
+  train
+      ->add_option("--max-components", options->training.max_components,
+                   "cap on the Gaussians per GMM (the number is chosen by cross-validation)")
+      ->check(UnsignedInteger())
+      ->check(FiniteNumberIn(options->training.min_components, unbounded));
+  train
+      ->add_option("--window-quantile", options->training.window_quantile,
+                   "model window: this quantile of the training trials' lengths (0 .. 1]")
+      ->check(FiniteNumberIn(0, 1, /*low_open=*/true));
+  train
+      ->add_option("--threshold-quantile", options->training.threshold_quantile,
+                   "threshold from this quantile of the cross-validated distances (0 .. 1]")
+      ->check(FiniteNumberIn(0, 1, /*low_open=*/true));
+  train
+      ->add_option("--threshold-margin", options->training.threshold_margin,
+                   "threshold = margin * that quantile (>= 1)")
+      ->check(FiniteNumberIn(1, unbounded));
+  train
+      ->add_option("--watch-bias-sd", options->training.watch_bias_sd_g,
+                   "factor out a watch's constant accelerometer bias of this prior spread per "
+                   "axis [g] (0, the default: none; else 1e-06 .. 1)")
+      ->check(WatchBiasSd());
   AddDecisionOptions(train, options.get());
   train->callback([options] { Train(*options); });
 

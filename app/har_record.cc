@@ -6,12 +6,14 @@
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "app/cell_options.h"
+#include "app/cli_checks.h"
 #include "app/evaluation/lookalike_trials.h"
 #include "app/evaluation/operator_trials.h"
 #include "perception/gesture_classifier.h"
@@ -166,13 +168,23 @@ void RegisterHarRecordCommand(CLI::App* har) {
       "record twin trials of the simulated operator (pick_up, put_down, and unrelated "
       "idle/reach/walk) in the wrist-accelerometer dataset format");
   record->add_option("--out", options->out, "dataset folder to create")->required();
-  record->add_option("--trials", options->trials, "model trials per gesture and session (>= 3)");
-  record->add_option("--test-trials", options->test_trials,
-                     "held-out trials per gesture and per unrelated activity and session");
-  record->add_option("--sessions", options->sessions,
-                     "sessions (fresh twin and watch each, seeds SEED, SEED+1, ...)");
-  record->add_option("--seed", options->seed, "seed of the operator's variability and the noise");
-  record->add_option("--noise", options->accel_noise_g, "accelerometer white noise sd [g]");
+  // Parse-time checks name the option; the rules across options (--trials with --activities)
+  // stay in Record, still before the cell is built or anything is written.
+  record->add_option("--trials", options->trials, "model trials per gesture and session (>= 3)")
+      ->check(UnsignedInteger());
+  record
+      ->add_option("--test-trials", options->test_trials,
+                   "held-out trials per gesture and per unrelated activity and session")
+      ->check(UnsignedInteger());
+  record
+      ->add_option("--sessions", options->sessions,
+                   "sessions (fresh twin and watch each, seeds SEED, SEED+1, ...)")
+      ->check(UnsignedInteger())
+      ->check(FiniteNumberIn(1, std::numeric_limits<double>::infinity()));
+  record->add_option("--seed", options->seed, "seed of the operator's variability and the noise")
+      ->check(UnsignedInteger());
+  record->add_option("--noise", options->accel_noise_g, "accelerometer white noise sd [g]")
+      ->check(NonNegativeNumber());
   record->add_option("--activities", options->activities,
                      "gestures (pick_up, put_down; idle, reach, walk) or lookalike (7 modelled "
                      "look-alike activities and 6 unmodelled ones, app/evaluation/"

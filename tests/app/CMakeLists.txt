@@ -38,7 +38,7 @@ target_compile_definitions(app_bench_tests PRIVATE CONCHRC_EXECUTABLE="$<TARGET_
 add_executable(app_signal_child signal_child.cc)
 target_link_libraries(app_signal_child PRIVATE conchrc::options conchrc::report)
 conchrc_add_test(app_reliability_tests
-  SOURCES reliability_test.cc output_file_test.cc input_limits_test.cc
+  SOURCES reliability_test.cc output_file_test.cc input_limits_test.cc har_cli_test.cc
   LIBS conchrc::report conchrc::perception nlohmann_json::nlohmann_json
 )
 add_dependencies(app_reliability_tests app_signal_child conchrc)

@@ -1,0 +1,108 @@
+// `conchrc har train` and `conchrc har record` refuse bad numeric options at parse time (issue 20):
+// exit 2, a short message naming the option and its value, and no model file or dataset folder
+// written. The real binary runs, as a user would call it.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "temp_folder.h"
+
+namespace conchrc::app {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ReadFile;
+using testing::TempFolder;
+
+struct Outcome {
+  int code = -1;
+  std::string output;
+};
+
+// Runs conchrc with `args` (no shell metacharacters in them), standard output and error to `log`.
+Outcome Conchrc(const std::vector<std::string>& args, const fs::path& log) {
+  std::string command = CONCHRC_EXECUTABLE;
+  for (const std::string& arg : args) command += " '" + arg + "'";
+  command += " >'" + log.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  Outcome outcome;
+  if (WIFEXITED(status)) outcome.code = WEXITSTATUS(status);
+  outcome.output = ReadFile(log);
+  return outcome;
+}
+
+using Cases = std::vector<std::pair<std::string, std::string>>;
+
+// A small recorded dataset, so a refused option is the only thing wrong with the call.
+class HarCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const Outcome recorded = Conchrc({"har", "record", "--out", (temp_ / "set").string(),
+                                      "--trials", "3", "--test-trials", "1", "--sessions", "1"},
+                                     temp_ / "log");
+    ASSERT_EQ(recorded.code, 0) << recorded.output;
+  }
+  TempFolder temp_;
+};
+
+TEST_F(HarCli, BadTrainOptionsAreRefusedByNameBeforeTheDatasetIsRead) {
+  const Cases cases = {{"--max-components", "0"},      {"--max-components", "2.5"},
+                       {"--max-components", "-1"},     {"--window-quantile", "0"},
+                       {"--window-quantile", "1.5"},   {"--window-quantile", "nan"},
+                       {"--threshold-quantile", "0"},  {"--threshold-quantile", "inf"},
+                       {"--threshold-margin", "0.99"}, {"--threshold-margin", "x"},
+                       {"--watch-bias-sd", "-0.1"},    {"--watch-bias-sd", "1e-7"},
+                       {"--watch-bias-sd", "2"},       {"--seed", "-1"},
+                       {"--margin", "-0.1"},           {"--margin", "nan"},
+                       {"--compare", "sideways"}};
+  const fs::path model = temp_ / "models.txt";
+  for (const auto& [option, value] : cases) {
+    const Outcome outcome =
+        Conchrc({"har", "train", (temp_ / "set").string(), "--out", model.string(), option, value},
+                temp_ / "log");
+    EXPECT_EQ(outcome.code, 2) << option << " " << value << ": " << outcome.output;
+    EXPECT_NE(outcome.output.find(option), std::string::npos) << outcome.output;
+    EXPECT_NE(outcome.output.find(value), std::string::npos) << outcome.output;
+    EXPECT_LT(outcome.output.size(), 200u) << outcome.output;
+    EXPECT_FALSE(fs::exists(model)) << option << " " << value;
+  }
+  // the bounds themselves are valid, as GestureTrainingConfig accepts them
+  const Outcome trained = Conchrc(
+      {"har", "train", (temp_ / "set").string(), "--out", model.string(), "--max-components", "2",
+       "--window-quantile", "1", "--threshold-quantile", "1", "--threshold-margin", "1",
+       "--watch-bias-sd", "1e-6", "--margin", "0", "--seed", "3"},
+      temp_ / "log");
+  EXPECT_EQ(trained.code, 0) << trained.output;
+  EXPECT_TRUE(fs::exists(model));
+}
+
+TEST_F(HarCli, BadRecordOptionsAreRefusedByNameBeforeAnythingIsWritten) {
+  const Cases cases = {{"--trials", "-1"},  {"--trials", "3.5"},   {"--test-trials", "-2"},
+                       {"--sessions", "0"}, {"--sessions", "1.5"}, {"--seed", "-1"},
+                       {"--seed", "one"},   {"--noise", "-0.01"},  {"--noise", "inf"}};
+  const fs::path out = temp_ / "new";
+  for (const auto& [option, value] : cases) {
+    const Outcome outcome =
+        Conchrc({"har", "record", "--out", out.string(), option, value}, temp_ / "log");
+    EXPECT_EQ(outcome.code, 2) << option << " " << value << ": " << outcome.output;
+    EXPECT_NE(outcome.output.find(option), std::string::npos) << outcome.output;
+    EXPECT_NE(outcome.output.find(value), std::string::npos) << outcome.output;
+    EXPECT_LT(outcome.output.size(), 200u) << outcome.output;
+    EXPECT_FALSE(fs::exists(out)) << option << " " << value;
+    EXPECT_FALSE(fs::exists(out.string() + ".partial")) << option << " " << value;
+  }
+  // a look-alike recording of held-out sessions only still takes --trials 0
+  const Outcome recorded = Conchrc({"har", "record", "--out", out.string(), "--activities",
+                                    "lookalike", "--trials", "0", "--test-trials", "1"},
+                                   temp_ / "log");
+  EXPECT_EQ(recorded.code, 0) << recorded.output;
+  EXPECT_TRUE(fs::is_directory(out));
+}
+
+}  // namespace
+}  // namespace conchrc::app
