@@ -12,6 +12,7 @@ add_library(conchrc_twin
   egl_context.cc
   offscreen_renderer.cc
   render_model.cc
+  texture_residency.cc
   pixel_readback.cc
   urdf_to_mjcf.cc
   cell_config.cc

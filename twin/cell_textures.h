@@ -30,6 +30,7 @@ class CellTextures final : public TextureSource {
   // Throws std::logic_error if a face is missing, not a PNG, or not square of the first's size:
   // the cell made them, so that is a bug, not bad input.
   std::optional<TextureImage> Image(int id) const override;
+  bool HasImage(int id) const override { return cube_faces_.count(id) != 0; }
 
  private:
   const std::map<std::string, std::vector<unsigned char>>* assets_ = nullptr;

@@ -98,7 +98,6 @@ OffscreenRenderer::OffscreenRenderer(const EglContext& context, const RenderMode
   try {
     // The font is only used for overlays, which are not drawn here: the smallest scale is fastest.
     mjr_makeContext(&sized, &gpu_, mjFONTSCALE_100);
-    if (render.textures != nullptr) UploadTextureImages(sized, *render.textures, gpu_);
   } catch (...) {
     mjr_freeContext(&gpu_);
     mjv_freeScene(&scene_);
@@ -113,6 +112,9 @@ OffscreenRenderer::OffscreenRenderer(const EglContext& context, const RenderMode
   const size_t pixels = static_cast<size_t>(gpu_.offWidth) * static_cast<size_t>(gpu_.offHeight);
   readback_ = std::make_unique<PixelReadback>();
   depth_buffer_ = std::make_unique<float[]>(pixels);
+  if (render.textures != nullptr) {
+    textures_ = std::make_unique<TextureResidency>(model_, *render.textures);
+  }
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
@@ -222,6 +224,7 @@ void OffscreenRenderer::Draw(mjData* data, int width, int height) {
   // build the abstract scene, draw it into the offscreen buffer
   mjv_updateScene(&model_, data, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   const mjrRect viewport = {0, 0, width, height};
+  if (textures_ != nullptr) textures_->Prepare(scene_, viewport, gpu_);
   mjr_setBuffer(mjFB_OFFSCREEN, &gpu_);
   mjr_render(viewport, &scene_, &gpu_);
 }

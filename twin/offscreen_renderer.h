@@ -26,6 +26,7 @@
 #include "twin/egl_context.h"
 #include "twin/pixel_readback.h"
 #include "twin/render_model.h"
+#include "twin/texture_residency.h"
 
 namespace conchrc::twin {
 
@@ -84,8 +85,9 @@ class OffscreenRenderer {
   // the OpenGL context.
   //
   // `model` is a model (its own texture images drawn) or a RenderModel with the source of its
-  // full texture images (Cell::render_model()), uploaded here in place of the model's stand-ins:
-  // the same pixels as a model compiled from the full files, with no copy of them kept here.
+  // full texture images (Cell::render_model()), uploaded in place of the model's stand-ins when a
+  // frame may show them (twin/texture_residency.h): the same pixels as a model compiled from the
+  // full files, with no copy of them kept here and the GPU memory of a few, not of every object.
   OffscreenRenderer(const EglContext& context, const RenderModel& model, int max_geoms = 5000);
   // Same, with an offscreen buffer of `buffer_width` x `buffer_height` pixels instead of the
   // model's (<visual><global offwidth offheight/>), for renderers that only ever draw smaller
@@ -141,6 +143,10 @@ class OffscreenRenderer {
   // What is drawn (geom groups, frames, contact points...). Defaults: mjv_defaultOption.
   mjvOption& option() { return option_; }
 
+  // Which full texture images the context holds; null for a model drawn with its own images.
+  const TextureResidency* textures() const { return textures_.get(); }
+  TextureResidency* textures() { return textures_.get(); }
+
  private:
   Frame RenderCurrentCamera(mjData* data, int width, int height, bool with_depth);
   // Draws the current camera into the offscreen buffer (read back by readback_).
@@ -157,6 +163,7 @@ class OffscreenRenderer {
   mjrContext gpu_;
   std::unique_ptr<PixelReadback> readback_;  // colour and depth out of the offscreen buffer
   std::unique_ptr<float[]> depth_buffer_;
+  std::unique_ptr<TextureResidency> textures_;
 };
 
 }  // namespace conchrc::twin

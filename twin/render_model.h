@@ -33,13 +33,15 @@ class TextureSource {
   // The full image of texture `id` (0 <= id < ntex) of the model this source belongs to, or
   // nullopt when the model's own image is the full one. Its type (2D, cube) is the model's.
   virtual std::optional<TextureImage> Image(int id) const = 0;
+  // Whether Image(id) has a full image, without decoding it.
+  virtual bool HasImage(int id) const = 0;
 };
 
 struct RenderModel {
   // A model whose texture images are its own (any model compiled from its full files).
   RenderModel(const mjModel& own) : model(&own) {}  // NOLINT(google-explicit-constructor)
   // A model compiled with stand-ins, with the source of its full images; both must outlive the
-  // renderer's constructor (the images are uploaded there and not read again).
+  // renderer (it uploads an image when a frame may show it: twin/texture_residency.h).
   RenderModel(const mjModel& stand_ins, const TextureSource& full)
       : model(&stand_ins), textures(&full) {}
 
@@ -54,6 +56,10 @@ struct RenderModel {
 // its texture's type (a bug of the source).
 void UploadTextureImages(const mjModel& model, const TextureSource& textures,
                          const mjrContext& context);
+
+// The same for one texture `id` and its full image. Throws std::logic_error as above.
+void UploadTextureImage(const mjModel& model, int id, const TextureImage& image,
+                        const mjrContext& context);
 
 }  // namespace conchrc::twin
 

@@ -24,6 +24,9 @@ FrameComposer::FrameComposer(const twin::RenderModel& model, const ResolvedVideo
   // options checked the tile against the model's buffer
   renderer_ = std::make_unique<twin::OffscreenRenderer>(context_, model, video_.tile_width,
                                                         video_.tile_height, video_.quality);
+  // Tiles alternate cameras every frame: the full images of every object shown stay resident
+  // rather than being given back and uploaded again between two tiles of one frame.
+  if (twin::TextureResidency* textures = renderer_->textures()) textures->set_budget(model_.ntex);
   frame_ = cv::Mat(video_.height, video_.width, CV_8UC3, cv::Scalar(0, 0, 0));
 }
 

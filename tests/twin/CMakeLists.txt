@@ -14,6 +14,7 @@ conchrc_add_test(twin_tests
     surface_texture_test.cc
     egl_context_test.cc
     offscreen_renderer_test.cc
+    texture_residency_test.cc
     pixel_readback_test.cc
     video_writer_test.cc
     operator_model_test.cc
