@@ -2,11 +2,11 @@
 // for its texture images, where the full images are.
 //
 // Why apart: the cell's object textures are 24 cube faces of 512^2 (19.7 MB in a model's
-// tex_rgb) that only the GPU context reads, once, when a renderer is made (mjr_makeContext
-// uploads them; mjv_updateScene and mjr_render read the model's texture ids and types, never
-// its images). Cell::model() is compiled with an 8x8 grey stand-in for each face, and a renderer
-// of the cell uploads the full images from the cell's PNG assets instead (Cell::render_model()),
-// so no full copy of them stays in memory for the run.
+// tex_rgb) that only the GPU context reads, when they are uploaded (mjv_updateScene and
+// mjr_render read the model's texture ids and types, never its images). Cell::model() is compiled
+// with an 8x8 grey stand-in for each face, and a renderer of the cell uploads the full images
+// from the cell's PNG assets instead (Cell::render_model()), each when a frame may show its
+// object (twin/texture_residency.h), so no full copy of them stays in memory for the run.
 #ifndef CONCHRC_TWIN_RENDER_MODEL_H_
 #define CONCHRC_TWIN_RENDER_MODEL_H_
 
