@@ -199,15 +199,24 @@ void RegisterHarRecordCommand(CLI::App* har) {
       "the simulated watch into the streaming classifier with MODELS, and count per activity the "
       "gestures recognised and the false events");
   live_command->add_option("MODELS", live->models, "model file (from `har train`)")->required();
-  live_command->add_option("--rounds", live->rounds, "rounds (one pick_up and one put_down each)");
-  live_command->add_option("--seed", live->seed, "seed of the operator's variability and noise");
-  live_command->add_option("--sloppy", live->sloppy,
-                           "probability of a gesture performed too small (default 0)");
+  live_command->add_option("--rounds", live->rounds, "rounds (one pick_up and one put_down each)")
+      ->check(UnsignedInteger())
+      ->check(FiniteNumberIn(1, std::numeric_limits<double>::infinity()));
+  live_command->add_option("--seed", live->seed, "seed of the operator's variability and noise")
+      ->check(UnsignedInteger());
+  live_command
+      ->add_option("--sloppy", live->sloppy,
+                   "probability of a gesture performed too small (default 0)")
+      ->check(FiniteNumberIn(0, 1));
   live_command->add_flag("--events", live->events, "list every event");
-  live_command->add_option("--compare", live->compare,
-                           "the stream's decision: relative (default) or raw distances");
-  live_command->add_option("--margin", live->stream.decision.margin,
-                           "the stream's decision margin (>= 0, see `har eval --margin`)");
+  live_command
+      ->add_option("--compare", live->compare,
+                   "the stream's decision: relative (default) or raw distances")
+      ->check(CLI::IsMember({"relative", "raw"}));
+  live_command
+      ->add_option("--margin", live->stream.decision.margin,
+                   "the stream's decision margin (>= 0, see `har eval --margin`)")
+      ->check(NonNegativeNumber());
   AddCellOptions(live_command, &live->cell);
   live_command->callback([live] { Live(*live); });
 }

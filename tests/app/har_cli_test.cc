@@ -1,4 +1,4 @@
-// `conchrc har train` and `conchrc har record` refuse bad numeric options at parse time (issue 20):
+// `conchrc har train`, `har record` and `har live` refuse bad options at parse time (issue 20):
 // exit 2, a short message naming the option and its value, and no model file or dataset folder
 // written. The real binary runs, as a user would call it.
 #include <sys/wait.h>
@@ -102,6 +102,22 @@ TEST_F(HarCli, BadRecordOptionsAreRefusedByNameBeforeAnythingIsWritten) {
                                    temp_ / "log");
   EXPECT_EQ(recorded.code, 0) << recorded.output;
   EXPECT_TRUE(fs::is_directory(out));
+}
+
+// `har live` checks its options when parsed too: nothing is loaded or run for a bad one (the
+// models file named does not even exist).
+TEST_F(HarCli, BadLiveOptionsAreRefusedByNameBeforeTheModelsAreRead) {
+  const Cases cases = {{"--rounds", "0"},    {"--rounds", "2.5"}, {"--seed", "-1"},
+                       {"--sloppy", "1.5"},  {"--sloppy", "nan"}, {"--compare", "nearest"},
+                       {"--margin", "-0.1"}, {"--margin", "inf"}};
+  const std::string models = (temp_ / "no_such_models.txt").string();
+  for (const auto& [option, value] : cases) {
+    const Outcome outcome = Conchrc({"har", "live", models, option, value}, temp_ / "log");
+    EXPECT_EQ(outcome.code, 2) << option << " " << value << ": " << outcome.output;
+    EXPECT_NE(outcome.output.find(option), std::string::npos) << outcome.output;
+    EXPECT_NE(outcome.output.find(value), std::string::npos) << outcome.output;
+    EXPECT_EQ(outcome.output.find("no_such_models"), std::string::npos) << outcome.output;
+  }
 }
 
 }  // namespace
