@@ -16,6 +16,7 @@
 #include "bridge/ros_wire.h"
 #include "ros_test_env.h"
 #include "shared_ros.h"
+#include "wire_samples.h"
 
 namespace conchrc::bridge {
 namespace {
@@ -135,16 +136,7 @@ TEST_F(RosNodeTest, EveryMessageTypeRoundTripsEveryField) {
   EXPECT_EQ(body_back.pose.position, pose.position);
   EXPECT_EQ(body_back.pose.orientation, pose.orientation);
 
-  ImuMsg imu;
-  imu.header = {10.5, "watch"};
-  imu.orientation = {0.0, 1.0, 0.0, 0.0};
-  imu.angular_velocity = {0.1, 0.2, 0.3};
-  imu.linear_acceleration = {0.0, 0.0, 9.81};
-  for (std::size_t i = 0; i < 9; ++i) {
-    imu.orientation_covariance[i] = 1.0 + static_cast<double>(i);
-    imu.angular_velocity_covariance[i] = 10.0 + static_cast<double>(i);
-    imu.linear_acceleration_covariance[i] = 100.0 + static_cast<double>(i);
-  }
+  const ImuMsg imu = Sample<ImuMsg>();  // stamp 10.5, frame "watch"
   const ImuMsg imu_back = RoundTrip("/rt/imu", imu);
   EXPECT_DOUBLE_EQ(imu_back.header.stamp, 10.5);
   EXPECT_EQ(imu_back.orientation, imu.orientation);
