@@ -1,9 +1,6 @@
 // `conchrc har train`, `har record` and `har live` refuse bad options at parse time (issue 20):
 // exit 2, a short message naming the option and its value, and no model file or dataset folder
 // written. The real binary runs, as a user would call it.
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -11,30 +8,15 @@
 
 #include "gtest/gtest.h"
 #include "temp_folder.h"
+#include "tests/child_process.h"
 
 namespace conchrc::app {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::ReadFile;
+using testing::ChildOutcome;
+using testing::RunConchrc;
 using testing::TempFolder;
-
-struct Outcome {
-  int code = -1;
-  std::string output;
-};
-
-// Runs conchrc with `args` (no shell metacharacters in them), standard output and error to `log`.
-Outcome Conchrc(const std::vector<std::string>& args, const fs::path& log) {
-  std::string command = CONCHRC_EXECUTABLE;
-  for (const std::string& arg : args) command += " '" + arg + "'";
-  command += " >'" + log.string() + "' 2>&1";
-  const int status = std::system(command.c_str());
-  Outcome outcome;
-  if (WIFEXITED(status)) outcome.code = WEXITSTATUS(status);
-  outcome.output = ReadFile(log);
-  return outcome;
-}
 
 using Cases = std::vector<std::pair<std::string, std::string>>;
 
@@ -42,9 +24,10 @@ using Cases = std::vector<std::pair<std::string, std::string>>;
 class HarCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    const Outcome recorded = Conchrc({"har", "record", "--out", (temp_ / "set").string(),
-                                      "--trials", "3", "--test-trials", "1", "--sessions", "1"},
-                                     temp_ / "log");
+    const ChildOutcome recorded =
+        RunConchrc({"har", "record", "--out", (temp_ / "set").string(), "--trials", "3",
+                    "--test-trials", "1", "--sessions", "1"},
+                   temp_ / "log");
     ASSERT_EQ(recorded.code, 0) << recorded.output;
   }
   TempFolder temp_;
@@ -62,9 +45,9 @@ TEST_F(HarCli, BadTrainOptionsAreRefusedByNameBeforeTheDatasetIsRead) {
                        {"--compare", "sideways"}};
   const fs::path model = temp_ / "models.txt";
   for (const auto& [option, value] : cases) {
-    const Outcome outcome =
-        Conchrc({"har", "train", (temp_ / "set").string(), "--out", model.string(), option, value},
-                temp_ / "log");
+    const ChildOutcome outcome = RunConchrc(
+        {"har", "train", (temp_ / "set").string(), "--out", model.string(), option, value},
+        temp_ / "log");
     EXPECT_EQ(outcome.code, 2) << option << " " << value << ": " << outcome.output;
     EXPECT_NE(outcome.output.find(option), std::string::npos) << outcome.output;
     EXPECT_NE(outcome.output.find(value), std::string::npos) << outcome.output;
@@ -72,7 +55,7 @@ TEST_F(HarCli, BadTrainOptionsAreRefusedByNameBeforeTheDatasetIsRead) {
     EXPECT_FALSE(fs::exists(model)) << option << " " << value;
   }
   // the bounds themselves are valid, as GestureTrainingConfig accepts them
-  const Outcome trained = Conchrc(
+  const ChildOutcome trained = RunConchrc(
       {"har", "train", (temp_ / "set").string(), "--out", model.string(), "--max-components", "2",
        "--window-quantile", "1", "--threshold-quantile", "1", "--threshold-margin", "1",
        "--watch-bias-sd", "1e-6", "--margin", "0", "--seed", "3"},
@@ -87,8 +70,8 @@ TEST_F(HarCli, BadRecordOptionsAreRefusedByNameBeforeAnythingIsWritten) {
                        {"--seed", "one"},   {"--noise", "-0.01"},  {"--noise", "inf"}};
   const fs::path out = temp_ / "new";
   for (const auto& [option, value] : cases) {
-    const Outcome outcome =
-        Conchrc({"har", "record", "--out", out.string(), option, value}, temp_ / "log");
+    const ChildOutcome outcome =
+        RunConchrc({"har", "record", "--out", out.string(), option, value}, temp_ / "log");
     EXPECT_EQ(outcome.code, 2) << option << " " << value << ": " << outcome.output;
     EXPECT_NE(outcome.output.find(option), std::string::npos) << outcome.output;
     EXPECT_NE(outcome.output.find(value), std::string::npos) << outcome.output;
@@ -97,9 +80,9 @@ TEST_F(HarCli, BadRecordOptionsAreRefusedByNameBeforeAnythingIsWritten) {
     EXPECT_FALSE(fs::exists(out.string() + ".partial")) << option << " " << value;
   }
   // a look-alike recording of held-out sessions only still takes --trials 0
-  const Outcome recorded = Conchrc({"har", "record", "--out", out.string(), "--activities",
-                                    "lookalike", "--trials", "0", "--test-trials", "1"},
-                                   temp_ / "log");
+  const ChildOutcome recorded = RunConchrc({"har", "record", "--out", out.string(), "--activities",
+                                            "lookalike", "--trials", "0", "--test-trials", "1"},
+                                           temp_ / "log");
   EXPECT_EQ(recorded.code, 0) << recorded.output;
   EXPECT_TRUE(fs::is_directory(out));
 }
@@ -112,7 +95,7 @@ TEST_F(HarCli, BadLiveOptionsAreRefusedByNameBeforeTheModelsAreRead) {
                        {"--margin", "-0.1"}, {"--margin", "inf"}};
   const std::string models = (temp_ / "no_such_models.txt").string();
   for (const auto& [option, value] : cases) {
-    const Outcome outcome = Conchrc({"har", "live", models, option, value}, temp_ / "log");
+    const ChildOutcome outcome = RunConchrc({"har", "live", models, option, value}, temp_ / "log");
     EXPECT_EQ(outcome.code, 2) << option << " " << value << ": " << outcome.output;
     EXPECT_NE(outcome.output.find(option), std::string::npos) << outcome.output;
     EXPECT_NE(outcome.output.find(value), std::string::npos) << outcome.output;

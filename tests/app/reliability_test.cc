@@ -23,49 +23,19 @@
 #include "app/signals.h"
 #include "gtest/gtest.h"
 #include "temp_folder.h"
+#include "tests/child_process.h"
 
 namespace conchrc::app {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using testing::ChildOutcome;
 using testing::ReadFile;
+using testing::RunConchrc;
+using testing::StartChild;
 using testing::TempFolder;
-
-// Starts `argv` with its standard output and error into `log`; returns its pid. A positive
-// `file_size_limit` (bytes, RLIMIT_FSIZE with SIGXFSZ ignored) makes its writes fail past it, as
-// on a full disk.
-pid_t Start(const std::vector<std::string>& argv, const fs::path& log, rlim_t file_size_limit = 0) {
-  std::vector<std::string> strings = argv;
-  std::vector<char*> pointers;
-  for (std::string& s : strings) pointers.push_back(s.data());
-  pointers.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      ::dup2(fd, STDOUT_FILENO);
-      ::dup2(fd, STDERR_FILENO);
-    }
-    if (file_size_limit > 0) {
-      ::signal(SIGXFSZ, SIG_IGN);
-      const rlimit limit = {file_size_limit, file_size_limit};
-      ::setrlimit(RLIMIT_FSIZE, &limit);
-    }
-    ::execv(pointers[0], pointers.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-// Waits for `pid`; its exit code, or 128 + the signal that killed it.
-int Wait(pid_t pid) {
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return -1;
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
+using testing::WaitChild;
 
 // Polls (every 10 ms) until `ready` holds or `pid` has exited; false when it exited first.
 // Bounded by the child's life, not by a clock: the child ends on its own when it misbehaves.
@@ -100,22 +70,6 @@ bool Catches(pid_t pid, int signal) {
     }
   }
   return false;
-}
-
-struct Outcome {
-  int code = -1;
-  std::string output;  // standard output and error
-};
-
-// Runs `conchrc arguments...` to its end.
-Outcome Conchrc(const std::vector<std::string>& arguments, const fs::path& log,
-                rlim_t file_size_limit = 0) {
-  std::vector<std::string> argv = {CONCHRC_EXECUTABLE};
-  argv.insert(argv.end(), arguments.begin(), arguments.end());
-  Outcome outcome;
-  outcome.code = Wait(Start(argv, log, file_size_limit));
-  outcome.output = ReadFile(log);
-  return outcome;
 }
 
 pid_t ReadPid(const fs::path& file) {
@@ -160,7 +114,7 @@ TEST(StopSignals, FirstSignalRequestsAStopTheSecondExitsAtOnce) {
     ::raise(SIGINT);  // the second: _exit(128 + SIGINT) inside the handler
     ::_exit(11);
   }
-  EXPECT_EQ(Wait(pid), 128 + SIGINT);
+  EXPECT_EQ(WaitChild(pid), 128 + SIGINT);
 }
 
 TEST(StopSignals, RequestStopIsTheFirstSignalsPath) {
@@ -211,7 +165,7 @@ TEST(StopSignals, ExitCodeFollowsTheRunStatuses) {
 TEST(BatchSignals, SigtermStopsAndReapsEveryChildAndMergesTheirFolders) {
   TempFolder temp;
   const fs::path out = temp / "batch";
-  const pid_t parent = Start(
+  const pid_t parent = StartChild(
       {CONCHRC_SIGNAL_CHILD, "--runs", "2", "--jobs", "2", "--seed", "5", "--out", out.string()},
       temp / "parent.log");
   // both children are running their seed
@@ -223,7 +177,7 @@ TEST(BatchSignals, SigtermStopsAndReapsEveryChildAndMergesTheirFolders) {
   ASSERT_GT(first, 0);
   ASSERT_GT(second, 0);
   ::kill(parent, SIGTERM);
-  EXPECT_EQ(Wait(parent), 128 + SIGTERM) << ReadFile(temp / "parent.log");
+  EXPECT_EQ(WaitChild(parent), 128 + SIGTERM) << ReadFile(temp / "parent.log");
   // the parent reaped them before it exited
   EXPECT_TRUE(::kill(first, 0) != 0 && errno == ESRCH);
   EXPECT_TRUE(::kill(second, 0) != 0 && errno == ESRCH);
@@ -239,8 +193,8 @@ TEST(BatchSignals, ASecondSignalEndsParentAndChildrenAtOnce) {
   TempFolder temp;
   const fs::path out = temp / "batch";
   const pid_t parent =
-      Start({CONCHRC_SIGNAL_CHILD, "--runs", "2", "--jobs", "2", "--out", out.string()},
-            temp / "parent.log");
+      StartChild({CONCHRC_SIGNAL_CHILD, "--runs", "2", "--jobs", "2", "--out", out.string()},
+                 temp / "parent.log");
   ASSERT_TRUE(WaitUntil(parent, [&] {
     return ReadPid(out / "seed-1" / "pid") > 0 && ReadPid(out / "seed-2" / "pid") > 0;
   })) << ReadFile(temp / "parent.log");
@@ -248,7 +202,7 @@ TEST(BatchSignals, ASecondSignalEndsParentAndChildrenAtOnce) {
   const pid_t second = ReadPid(out / "seed-2" / "pid");
   ::kill(parent, SIGINT);
   ::kill(parent, SIGINT);
-  EXPECT_EQ(Wait(parent), 128 + SIGINT);
+  EXPECT_EQ(WaitChild(parent), 128 + SIGINT);
   EXPECT_TRUE(Gone(first));
   EXPECT_TRUE(Gone(second));
 }
@@ -257,11 +211,11 @@ TEST(BatchSignals, InProcessBatchStopsAfterTheInterruptedRun) {
   TempFolder temp;
   const fs::path out = temp / "batch";
   const pid_t pid =
-      Start({CONCHRC_SIGNAL_CHILD, "--runs", "3", "--out", out.string()}, temp / "run.log");
+      StartChild({CONCHRC_SIGNAL_CHILD, "--runs", "3", "--out", out.string()}, temp / "run.log");
   ASSERT_TRUE(WaitUntil(pid, [&] { return ReadPid(out / "pid") > 0; }))
       << ReadFile(temp / "run.log");
   ::kill(pid, SIGINT);
-  EXPECT_EQ(Wait(pid), 128 + SIGINT) << ReadFile(temp / "run.log");
+  EXPECT_EQ(WaitChild(pid), 128 + SIGINT) << ReadFile(temp / "run.log");
   // the first seed interrupted, the other two never started
   EXPECT_EQ(Statuses(out / "summary.json"), (std::vector<std::string>{"interrupted"}));
   EXPECT_TRUE(PartialFiles(out).empty());
@@ -270,10 +224,10 @@ TEST(BatchSignals, InProcessBatchStopsAfterTheInterruptedRun) {
 TEST(BatchSignals, CompletedRunsExitZero) {
   TempFolder temp;
   const fs::path out = temp / "batch";
-  const pid_t pid = Start(
+  const pid_t pid = StartChild(
       {CONCHRC_SIGNAL_CHILD, "--runs", "2", "--jobs", "2", "--steps", "5", "--out", out.string()},
       temp / "run.log");
-  EXPECT_EQ(Wait(pid), 0) << ReadFile(temp / "run.log");
+  EXPECT_EQ(WaitChild(pid), 0) << ReadFile(temp / "run.log");
   EXPECT_EQ(Statuses(out / "summary.json"), (std::vector<std::string>{"completed", "completed"}));
 }
 
@@ -281,10 +235,10 @@ TEST(BatchSignals, CompletedRunsExitZero) {
 TEST(BatchSignals, StalledChildrenAreMergedAndTheBatchExitsThree) {
   TempFolder temp;
   const fs::path out = temp / "batch";
-  const pid_t pid = Start({CONCHRC_SIGNAL_CHILD, "--runs", "2", "--jobs", "2", "--steps", "5",
-                           "--finish-as", "stalled", "--out", out.string()},
-                          temp / "run.log");
-  EXPECT_EQ(Wait(pid), kExitStalled) << ReadFile(temp / "run.log");
+  const pid_t pid = StartChild({CONCHRC_SIGNAL_CHILD, "--runs", "2", "--jobs", "2", "--steps", "5",
+                                "--finish-as", "stalled", "--out", out.string()},
+                               temp / "run.log");
+  EXPECT_EQ(WaitChild(pid), kExitStalled) << ReadFile(temp / "run.log");
   EXPECT_EQ(Statuses(out / "summary.json"), (std::vector<std::string>{"stalled", "stalled"}));
 }
 
@@ -295,14 +249,14 @@ TEST(ConchrcMerge, ABadSourceLeavesNoOutFolderBehind) {
   TempFolder temp;
   fs::create_directories(temp / "source");
   std::ofstream(temp / "source" / "manifest.json") << "{\"format\": 1e400}\n";
-  const Outcome outcome = Conchrc(
+  const ChildOutcome outcome = RunConchrc(
       {"merge", (temp / "source").string(), "--out", (temp / "merged").string()}, temp / "log");
   EXPECT_EQ(outcome.code, kExitBadInput) << outcome.output;
   EXPECT_NE(outcome.output.find("manifest.json"), std::string::npos) << outcome.output;
   EXPECT_FALSE(fs::exists(temp / "merged"));
   fs::create_directories(temp / "kept");
-  EXPECT_EQ(Conchrc({"merge", (temp / "source").string(), "--out", (temp / "kept").string()},
-                    temp / "log2")
+  EXPECT_EQ(RunConchrc({"merge", (temp / "source").string(), "--out", (temp / "kept").string()},
+                       temp / "log2")
                 .code,
             kExitBadInput);
   EXPECT_TRUE(fs::is_directory(temp / "kept"));
@@ -311,9 +265,9 @@ TEST(ConchrcMerge, ABadSourceLeavesNoOutFolderBehind) {
 TEST(ConchrcRun, DuplicateScenarioKeysAreAnError) {
   TempFolder temp;
   std::ofstream(temp / "dup.yaml") << "max_time: 5\nmax_time: 6\n";
-  const Outcome outcome =
-      Conchrc({"run", "--scenario", (temp / "dup.yaml").string(), "--out", (temp / "run").string()},
-              temp / "log");
+  const ChildOutcome outcome = RunConchrc(
+      {"run", "--scenario", (temp / "dup.yaml").string(), "--out", (temp / "run").string()},
+      temp / "log");
   EXPECT_EQ(outcome.code, kExitBadInput) << outcome.output;
   EXPECT_NE(outcome.output.find("dup.yaml:2: max_time: duplicate key (first at line 1)"),
             std::string::npos)
@@ -324,13 +278,14 @@ TEST(ConchrcRun, DuplicateScenarioKeysAreAnError) {
 TEST(ConchrcRun, SigintEndsTheRunAtTheNextStepWithItsFolderWritten) {
   TempFolder temp;
   const fs::path out = temp / "run";
-  const pid_t pid = Start({CONCHRC_EXECUTABLE, "run", "--out", out.string()}, temp / "run.log");
+  const pid_t pid =
+      StartChild({CONCHRC_EXECUTABLE, "run", "--out", out.string()}, temp / "run.log");
   ASSERT_TRUE(WaitUntil(pid, [&] {
     return fs::exists(out / "events.jsonl.partial") &&
            fs::file_size(out / "events.jsonl.partial") > 0;
   })) << ReadFile(temp / "run.log");
   ::kill(pid, SIGINT);
-  EXPECT_EQ(Wait(pid), 128 + SIGINT) << ReadFile(temp / "run.log");
+  EXPECT_EQ(WaitChild(pid), 128 + SIGINT) << ReadFile(temp / "run.log");
   EXPECT_EQ(Statuses(out / "summary.json"), (std::vector<std::string>{"interrupted"}));
   const json last = LastEvent(out / "events.jsonl");
   EXPECT_EQ(last.at("type"), "run_finished");
@@ -345,17 +300,17 @@ TEST(ConchrcRun, AStalledRunHasItsOwnExitCode) {
   TempFolder temp;
   const fs::path out = temp / "run";
   // one simulated second is too short for any object: stalled at the time limit
-  const pid_t pid = Start({CONCHRC_EXECUTABLE, "run", "--set", "max_time=1", "--out", out.string()},
-                          temp / "run.log");
-  EXPECT_EQ(Wait(pid), kExitStalled) << ReadFile(temp / "run.log");
+  const pid_t pid = StartChild(
+      {CONCHRC_EXECUTABLE, "run", "--set", "max_time=1", "--out", out.string()}, temp / "run.log");
+  EXPECT_EQ(WaitChild(pid), kExitStalled) << ReadFile(temp / "run.log");
   EXPECT_EQ(Statuses(out / "summary.json"), (std::vector<std::string>{"stalled"}));
   EXPECT_NE(ReadFile(temp / "run.log").find("did not complete"), std::string::npos);
 }
 
 TEST(ConchrcRun, HelpListsTheExitCodes) {
   TempFolder temp;
-  const pid_t pid = Start({CONCHRC_EXECUTABLE, "run", "--help"}, temp / "help.txt");
-  EXPECT_EQ(Wait(pid), 0);
+  const pid_t pid = StartChild({CONCHRC_EXECUTABLE, "run", "--help"}, temp / "help.txt");
+  EXPECT_EQ(WaitChild(pid), 0);
   const std::string help = ReadFile(temp / "help.txt");
   EXPECT_NE(help.find("3 every run ended but at least one stalled"), std::string::npos) << help;
   EXPECT_NE(help.find("130 / 143"), std::string::npos) << help;
@@ -364,8 +319,8 @@ TEST(ConchrcRun, HelpListsTheExitCodes) {
 TEST(ConchrcRun, AnUnknownInspectionCameraFailsBeforeTheFirstStep) {
   TempFolder temp;
   const fs::path out = temp / "run";
-  const Outcome outcome =
-      Conchrc({"run", "--set", "inspection.camera=nope", "--out", out.string()}, temp / "log");
+  const ChildOutcome outcome =
+      RunConchrc({"run", "--set", "inspection.camera=nope", "--out", out.string()}, temp / "log");
   EXPECT_EQ(outcome.code, kExitBadInput) << outcome.output;
   EXPECT_NE(outcome.output.find("inspection.camera: no camera 'nope'"), std::string::npos)
       << outcome.output;
@@ -375,7 +330,7 @@ TEST(ConchrcRun, AnUnknownInspectionCameraFailsBeforeTheFirstStep) {
 TEST(ConchrcRun, AMissingHarModelFailsBeforeTheFirstStep) {
   TempFolder temp;
   const fs::path out = temp / "run";
-  const Outcome outcome = Conchrc(
+  const ChildOutcome outcome = RunConchrc(
       {"run", "--set", "har_models=" + (temp / "no-such-model").string(), "--out", out.string()},
       temp / "log");
   EXPECT_EQ(outcome.code, kExitBadInput) << outcome.output;
@@ -386,8 +341,8 @@ TEST(ConchrcRun, AMissingHarModelFailsBeforeTheFirstStep) {
 TEST(ConchrcRun, PhysicsOnlyDurationIsBoundedAndNotANumberIsRefused) {
   TempFolder temp;
   for (const char* duration : {"nan", "1e9"}) {
-    const Outcome outcome =
-        Conchrc({"run", "--physics-only", "--duration", duration}, temp / "log");
+    const ChildOutcome outcome =
+        RunConchrc({"run", "--physics-only", "--duration", duration}, temp / "log");
     EXPECT_EQ(outcome.code, kExitBadInput) << duration << ": " << outcome.output;
     EXPECT_NE(outcome.output.find("--duration"), std::string::npos) << outcome.output;
     EXPECT_LT(outcome.output.size(), 300u) << outcome.output;  // no 300-digit bound
@@ -397,10 +352,10 @@ TEST(ConchrcRun, PhysicsOnlyDurationIsBoundedAndNotANumberIsRefused) {
 TEST(ConchrcRun, PhysicsOnlyStopsOnSigterm) {
   TempFolder temp;
   const pid_t pid =
-      Start({CONCHRC_EXECUTABLE, "run", "--physics-only", "--duration", "1e6"}, temp / "log");
+      StartChild({CONCHRC_EXECUTABLE, "run", "--physics-only", "--duration", "1e6"}, temp / "log");
   ASSERT_TRUE(WaitUntil(pid, [&] { return Catches(pid, SIGTERM); })) << ReadFile(temp / "log");
   ::kill(pid, SIGTERM);
-  EXPECT_EQ(Wait(pid), 128 + SIGTERM);
+  EXPECT_EQ(WaitChild(pid), 128 + SIGTERM);
   const std::string log = ReadFile(temp / "log");
   EXPECT_NE(log.find("interrupted by signal 15"), std::string::npos) << log;
 }
@@ -408,23 +363,23 @@ TEST(ConchrcRun, PhysicsOnlyStopsOnSigterm) {
 TEST(ConchrcRender, SettleAndOutputAreCheckedBeforeAnyWork) {
   TempFolder temp;
   for (const char* settle : {"nan", "1e308"}) {
-    const Outcome outcome = Conchrc({"render", "--camera", "inspection_camera", "--settle", settle,
-                                     "--out", (temp / "a.png").string()},
-                                    temp / "log");
+    const ChildOutcome outcome = RunConchrc({"render", "--camera", "inspection_camera", "--settle",
+                                             settle, "--out", (temp / "a.png").string()},
+                                            temp / "log");
     EXPECT_EQ(outcome.code, kExitBadInput) << settle << ": " << outcome.output;
     EXPECT_NE(outcome.output.find("--settle"), std::string::npos) << outcome.output;
     EXPECT_LT(outcome.output.size(), 300u) << outcome.output;
   }
   // a device is never replaced (as root the rename would succeed), a file is no folder
-  const Outcome device =
-      Conchrc({"render", "--camera", "inspection_camera", "--out", "/dev/full"}, temp / "log");
+  const ChildOutcome device =
+      RunConchrc({"render", "--camera", "inspection_camera", "--out", "/dev/full"}, temp / "log");
   EXPECT_EQ(device.code, kExitBadInput) << device.output;
   EXPECT_NE(device.output.find("/dev/full"), std::string::npos) << device.output;
   struct stat status = {};
   ASSERT_EQ(::stat("/dev/full", &status), 0);
   EXPECT_TRUE(S_ISCHR(status.st_mode));
   std::ofstream(temp / "file") << "x";
-  const Outcome under_file = Conchrc(
+  const ChildOutcome under_file = RunConchrc(
       {"render", "--camera", "inspection_camera", "--out", (temp / "file" / "a.png").string()},
       temp / "log");
   EXPECT_EQ(under_file.code, kExitBadInput) << under_file.output;
@@ -435,7 +390,8 @@ TEST(ConchrcRender, SettleAndOutputAreCheckedBeforeAnyWork) {
 TEST(ConchrcPerception, AnObjectCountBeyondTheBoundIsRefusedBeforeAnyWork) {
   TempFolder temp;
   for (const char* command : {"eval-tags", "eval-visual"}) {
-    const Outcome outcome = Conchrc({"perception", command, "--objects", "1000000"}, temp / "log");
+    const ChildOutcome outcome =
+        RunConchrc({"perception", command, "--objects", "1000000"}, temp / "log");
     EXPECT_EQ(outcome.code, kExitBadInput) << command << ": " << outcome.output;
     EXPECT_NE(outcome.output.find("--objects"), std::string::npos) << outcome.output;
     EXPECT_LT(outcome.output.size(), 300u) << outcome.output;
@@ -445,13 +401,13 @@ TEST(ConchrcPerception, AnObjectCountBeyondTheBoundIsRefusedBeforeAnyWork) {
 TEST(ConchrcPerception, ABadSeverityIsRefusedNamingTheOption) {
   TempFolder temp;
   for (const char* value : {"0", "1.5", "nan", "faint"}) {
-    const Outcome outcome =
-        Conchrc({"perception", "eval-visual", "--objects", "1", "--severity", value}, temp / "log");
+    const ChildOutcome outcome = RunConchrc(
+        {"perception", "eval-visual", "--objects", "1", "--severity", value}, temp / "log");
     EXPECT_EQ(outcome.code, kExitBadInput) << value << ": " << outcome.output;
     EXPECT_NE(outcome.output.find("--severity"), std::string::npos) << outcome.output;
     EXPECT_LT(outcome.output.size(), 300u) << outcome.output;
   }
-  const Outcome both = Conchrc(
+  const ChildOutcome both = RunConchrc(
       {"perception", "eval-visual", "--objects", "1", "--severity", "0.3", "--min-severity", "0.2"},
       temp / "log");
   EXPECT_EQ(both.code, kExitBadInput) << both.output;
@@ -465,8 +421,8 @@ TEST(ConchrcPerception, BadClassifierSettingsAreRefusedNamingTheOption) {
       {"--faint-fraction", "nan"},   {"--evidence-midpoint", "0"}, {"--evidence-midpoint", "-3"},
       {"--evidence-midpoint", "inf"}};
   for (const auto& [option, value] : cases) {
-    const Outcome outcome =
-        Conchrc({"perception", "eval-visual", "--objects", "1", option, value}, temp / "log");
+    const ChildOutcome outcome =
+        RunConchrc({"perception", "eval-visual", "--objects", "1", option, value}, temp / "log");
     EXPECT_EQ(outcome.code, kExitBadInput) << option << " " << value << ": " << outcome.output;
     EXPECT_NE(outcome.output.find(option), std::string::npos) << outcome.output;
     EXPECT_EQ(outcome.output.find("VisualDefectConfig"), std::string::npos) << outcome.output;
@@ -477,15 +433,16 @@ TEST(ConchrcModel, ExportOnAFullDiskLeavesNothingAndNamesTheFolder) {
   TempFolder temp;
   const fs::path out = temp / "export";
   // 64 KiB per file: cell.xml fits, the textures do not (as on a disk filling up)
-  const Outcome full = Conchrc({"model", "--export", out.string()}, temp / "log", 64 * 1024);
+  const ChildOutcome full =
+      RunConchrc({"model", "--export", out.string()}, temp / "log", {.file_size_limit = 64 * 1024});
   EXPECT_EQ(full.code, kExitBadInput) << full.output;
   EXPECT_NE(full.output.find("cannot write"), std::string::npos) << full.output;
   EXPECT_FALSE(fs::exists(temp / "export.partial"));
   EXPECT_FALSE(fs::exists(out / "cell.xml"));
-  const Outcome device = Conchrc({"model", "--export", "/dev/full"}, temp / "log");
+  const ChildOutcome device = RunConchrc({"model", "--export", "/dev/full"}, temp / "log");
   EXPECT_EQ(device.code, kExitBadInput) << device.output;
   // and a working export still works
-  const Outcome ok = Conchrc({"model", "--export", out.string()}, temp / "log");
+  const ChildOutcome ok = RunConchrc({"model", "--export", out.string()}, temp / "log");
   EXPECT_EQ(ok.code, 0) << ok.output;
   EXPECT_TRUE(fs::exists(out / "cell.xml"));
   EXPECT_FALSE(fs::exists(temp / "export.partial"));
@@ -507,7 +464,7 @@ TEST(ConchrcCli, BadFlagsAndPathsAreExitTwoWithShortMessages) {
       {"bench", "--quick", "--json", (temp / "file" / "b.json").string()},
   };
   for (const std::vector<std::string>& arguments : cases) {
-    const Outcome outcome = Conchrc(arguments, temp / "log");
+    const ChildOutcome outcome = RunConchrc(arguments, temp / "log");
     std::string line;
     for (const std::string& a : arguments) line += a + " ";
     EXPECT_EQ(outcome.code, kExitBadInput) << line << ": " << outcome.output;

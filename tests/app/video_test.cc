@@ -2,9 +2,7 @@
 // through the conchrc executable (read back with OpenCV, compared with `conchrc render`).
 // The viewer's tests are in viewer_test.cc.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -19,6 +17,7 @@
 #include "app/video/overlay.h"
 #include "app/video/video_options.h"
 #include "temp_folder.h"
+#include "tests/child_process.h"
 #include "twin/cell.h"
 #include "twin/cell_config.h"
 
@@ -26,32 +25,29 @@ namespace conchrc::app::video {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::ChildOutcome;
 using testing::ReadFile;
+using testing::RunConchrc;
 using testing::TempFolder;
 
-struct Result {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
+using Arguments = std::vector<std::string>;
 
-// Runs `prefix conchrc arguments` through the shell (prefix: e.g. environment settings).
-Result Conchrc(const std::string& arguments, const fs::path& folder,
-               const std::string& prefix = "") {
-  const fs::path log = folder / "command.log";
-  const std::string command =
-      prefix + std::string(CONCHRC_EXECUTABLE) + " " + arguments + " > " + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  Result result;
-  result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.output = ReadFile(log);
-  fs::remove(log);
-  return result;
+// `conchrc arguments...`, its output logged in `folder`.
+ChildOutcome Conchrc(const Arguments& arguments, const fs::path& folder) {
+  return RunConchrc(arguments, folder / "command.log");
+}
+
+Arguments Join(Arguments first, const Arguments& second) {
+  first.insert(first.end(), second.begin(), second.end());
+  return first;
 }
 
 // Two objects, a few simulated seconds, the run's own fault draws off: a quick, fixed run.
-const char* kShortRun =
-    "run --seed 3 --set objects.labels=FAULTY,NON_FAULTY --set max_time=1.5 "
-    "--set faults.youbot_grasp_failure=0 --set faults.youbot_drop=0";
+// clang-format off
+const Arguments kShortRun = {
+    "run", "--seed", "3", "--set", "objects.labels=FAULTY,NON_FAULTY", "--set", "max_time=1.5",
+    "--set", "faults.youbot_grasp_failure=0", "--set", "faults.youbot_drop=0"};
+// clang-format on
 
 const twin::Cell& DefaultCell() {
   static const twin::Cell cell = twin::Cell::Build(twin::LoadCellConfig(twin::DefaultCellPath()));
@@ -204,25 +200,25 @@ TEST(Overlay, ShowsActionsInTheTimelineColoursAndTheLastResults) {
 
 TEST(VideoCommand, BadOptionsNameTheOptionExitTwoAndLeaveNoFile) {
   const TempFolder folder;
-  const std::string out = " --out " + (folder / "run").string();
+  const Arguments out = {"--out", (folder / "run").string()};
   const std::string video = (folder / "v.mp4").string();
-  const std::vector<std::pair<std::string, std::string>> cases = {
-      {" --video " + video + " --video-camera overview,nowhere", "--video-camera"},
-      {" --video " + video + " --video-size 4000x3000", "--video-size"},
-      {" --video " + video + " --video-fps 0", "--video-fps"},
-      {" --video " + video + " --video-fps -5", "--video-fps"},
-      {" --video " + video + " --video-preset warp", "--video-preset"},
-      {" --video " + (folder / "missing" / "v.mp4").string(), "--video"},
-      {" --video " + (folder / "not-a-folder.txt" / "v.mp4").string(), "--video"},
+  const std::vector<std::pair<Arguments, std::string>> cases = {
+      {{"--video", video, "--video-camera", "overview,nowhere"}, "--video-camera"},
+      {{"--video", video, "--video-size", "4000x3000"}, "--video-size"},
+      {{"--video", video, "--video-fps", "0"}, "--video-fps"},
+      {{"--video", video, "--video-fps", "-5"}, "--video-fps"},
+      {{"--video", video, "--video-preset", "warp"}, "--video-preset"},
+      {{"--video", (folder / "missing" / "v.mp4").string()}, "--video"},
+      {{"--video", (folder / "not-a-folder.txt" / "v.mp4").string()}, "--video"},
   };
   std::ofstream(folder / "not-a-folder.txt") << "a file\n";
   for (const auto& [arguments, option] : cases) {
-    const Result result = Conchrc(std::string(kShortRun) + out + arguments, folder.path());
-    EXPECT_EQ(result.code, 2) << arguments << "\n" << result.output;
+    const ChildOutcome result = Conchrc(Join(Join(kShortRun, out), arguments), folder.path());
+    EXPECT_EQ(result.code, 2) << arguments.back() << "\n" << result.output;
     EXPECT_NE(result.output.find(option), std::string::npos) << result.output;
-    EXPECT_FALSE(fs::exists(video)) << arguments;
-    EXPECT_FALSE(fs::exists(folder / "v.partial.mp4")) << arguments;
-    EXPECT_FALSE(fs::exists(folder / "missing")) << arguments;
+    EXPECT_FALSE(fs::exists(video)) << arguments.back();
+    EXPECT_FALSE(fs::exists(folder / "v.partial.mp4")) << arguments.back();
+    EXPECT_FALSE(fs::exists(folder / "missing")) << arguments.back();
   }
 }
 
@@ -241,11 +237,12 @@ TEST(VideoCommand, AShortRecordingReadsBackAndStartsLikeARenderedStill) {
   const fs::path video = folder / "short.mp4";
   const fs::path raw = folder / "short.rgb";
   const fs::path still = folder / "still.png";
-  const std::string frames = " --video-size 320x180 --video-fps 10 --video-end 1.0";
+  const Arguments frames = {"--video-size", "320x180", "--video-fps", "10", "--video-end", "1.0"};
   // 11 frames: t = 0, 0.1, ..., 1.0 simulated s
-  Result result = Conchrc(std::string(kShortRun) + " --out " + (folder / "run").string() +
-                              " --video " + video.string() + frames + " --video-no-overlay",
-                          folder.path());
+  ChildOutcome result = Conchrc(Join(Join(kShortRun, {"--out", (folder / "run").string(), "--video",
+                                                      video.string(), "--video-no-overlay"}),
+                                     frames),
+                                folder.path());
   ASSERT_TRUE(result.code == 0 || result.code == 3) << result.output;  // 3: stopped at max_time
   ASSERT_TRUE(fs::exists(video)) << result.output;
   EXPECT_FALSE(fs::exists(folder / "short.partial.mp4"));
@@ -273,9 +270,8 @@ TEST(VideoCommand, AShortRecordingReadsBackAndStartsLikeARenderedStill) {
 
   // the same cell at t = 0 through `conchrc render`
   result = Conchrc(
-      "render --set objects.labels=FAULTY,NON_FAULTY --set objects.seed=3 --camera overview "
-      "--width 320 --height 180 --out " +
-          still.string(),
+      {"render", "--set", "objects.labels=FAULTY,NON_FAULTY", "--set", "objects.seed=3", "--camera",
+       "overview", "--width", "320", "--height", "180", "--out", still.string()},
       folder.path());
   ASSERT_EQ(result.code, 0) << result.output;
   const cv::Mat reference = cv::imread(still.string());
@@ -292,8 +288,9 @@ TEST(VideoCommand, AShortRecordingReadsBackAndStartsLikeARenderedStill) {
   EXPECT_LT(cv::countNonZero(large), 320 * 180 / 100);  // fewer than 1 % far off
 
   // the raw output: the same frames, unencoded, so the first one equals the still
-  result = Conchrc(std::string(kShortRun) + " --out " + (folder / "run-raw").string() +
-                       " --video " + raw.string() + frames + " --video-no-overlay --video-raw",
+  result = Conchrc(Join(Join(kShortRun, {"--out", (folder / "run-raw").string(), "--video",
+                                         raw.string(), "--video-no-overlay", "--video-raw"}),
+                        frames),
                    folder.path());
   ASSERT_TRUE(result.code == 0 || result.code == 3) << result.output;
   const nlohmann::json header = nlohmann::json::parse(ReadFile(raw.string() + ".json"));
@@ -309,13 +306,14 @@ TEST(VideoCommand, AShortRecordingReadsBackAndStartsLikeARenderedStill) {
 TEST(VideoCommand, RecordingDoesNotChangeTheRun) {
   const TempFolder folder;
   // long enough for the first inspection views (the scenario's own renderer beside ours)
-  const std::string run = "run --seed 2 --set objects.labels=FAULTY,NON_FAULTY --set max_time=4";
-  Result plain = Conchrc(run + " --out " + (folder / "plain").string(), folder.path());
+  const Arguments run = {"run",   "--seed",    "2", "--set", "objects.labels=FAULTY,NON_FAULTY",
+                         "--set", "max_time=4"};
+  ChildOutcome plain = Conchrc(Join(run, {"--out", (folder / "plain").string()}), folder.path());
   ASSERT_TRUE(plain.code == 0 || plain.code == 3) << plain.output;
-  Result recorded = Conchrc(run + " --out " + (folder / "recorded").string() + " --video " +
-                                (folder / "v.mp4").string() +
-                                " --video-size 320x180 --video-camera overview,inspection_camera",
-                            folder.path());
+  ChildOutcome recorded = Conchrc(
+      Join(run, {"--out", (folder / "recorded").string(), "--video", (folder / "v.mp4").string(),
+                 "--video-size", "320x180", "--video-camera", "overview,inspection_camera"}),
+      folder.path());
   ASSERT_TRUE(recorded.code == plain.code) << recorded.output;
   ASSERT_TRUE(fs::exists(folder / "v.mp4"));
   const std::string a = ReadFile(folder / "plain/events.jsonl");
