@@ -2,19 +2,13 @@
 // lasts as long as people need for it (docs/operator.md cites the ranges), and a run's
 // operator has one seeded pace: two seeds differ, one seed repeats.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
 #include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "app/report/run_recorder.h"
-#include "app/scenario/scenario_config.h"
-#include "app/scenario/scenario_run.h"
-#include "twin/cell.h"
-#include "twin/yaml_reader.h"
+#include "tests/scenario/fault_free_run.h"
 
 namespace conchrc::app {
 namespace {
@@ -36,32 +30,12 @@ const std::map<std::string, std::pair<double, double>>& HumanRange() {
 
 // The operator's action_finished events of one fault-free run of `labels`.
 std::vector<nlohmann::json> OperatorActions(const std::string& labels, std::uint64_t seed) {
-  twin::CellConfig cell_config = twin::LoadCellConfig(twin::DefaultCellPath());
-  twin::ApplyOverride(&cell_config, "objects.labels=" + labels);
-  cell_config.objects.seed = seed;
-  const twin::Cell cell = twin::Cell::Build(cell_config);
-  ScenarioConfig config = LoadScenarioConfig("");
-  for (const char* fault : {"faults.youbot_grasp_failure=0", "faults.youbot_drop=0",
-                            "faults.sloppy_gesture=0", "operator.deviation=0"}) {
-    ApplyScenarioOverride(&config, fault);
-  }
-  const std::filesystem::path folder =
-      std::filesystem::temp_directory_path() /
-      ("conchrc_operator_timing_" + std::to_string(::getpid()) + "_" + std::to_string(seed));
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
+  const RecordedRun run = RunFaultFree({labels}, seed, report::PlanningMode::kConcurrent);
+  EXPECT_TRUE(run.outcome.completed) << run.outcome.reason;
   std::vector<nlohmann::json> actions;
-  {
-    report::RunRecorder recorder(folder, "events.jsonl", seed, report::PlanningMode::kConcurrent);
-    const RunOutcome outcome =
-        RunScenario(cell, config, seed, report::PlanningMode::kConcurrent, recorder);
-    EXPECT_TRUE(outcome.completed) << outcome.reason;
-    for (const nlohmann::json& e : recorder.events()) {
-      if (e["type"] == "action_finished" && e["agent"] == "operator") actions.push_back(e);
-    }
-    recorder.Finish();
+  for (const nlohmann::json& e : run.events) {
+    if (e["type"] == "action_finished" && e["agent"] == "operator") actions.push_back(e);
   }
-  std::filesystem::remove_all(folder);
   return actions;
 }
 

@@ -18,6 +18,7 @@
 #include "app/scenario/scenario_run.h"
 #include "app/scenario/twin_backend.h"
 #include "control/knowledge.h"
+#include "tests/scenario/fault_free_run.h"
 #include "twin/cell.h"
 #include "twin/physics_loop.h"
 #include "twin/yaml_reader.h"
@@ -34,34 +35,10 @@ struct Outcome {
 Outcome RunInspection(const std::vector<std::string>& labels, std::uint64_t seed,
                       report::PlanningMode mode, const std::vector<std::string>& overrides = {},
                       const std::vector<std::string>& cell_overrides = {}) {
-  twin::CellConfig cell_config = twin::LoadCellConfig(twin::DefaultCellPath());
-  std::string list;
-  for (const std::string& label : labels) list += (list.empty() ? "" : ",") + label;
-  twin::ApplyOverride(&cell_config, "objects.labels=" + list);
-  for (const std::string& assignment : cell_overrides)
-    twin::ApplyOverride(&cell_config, assignment);
-  cell_config.objects.seed = seed;
-  const twin::Cell cell = twin::Cell::Build(cell_config);
-  ScenarioConfig config = LoadScenarioConfig("");
-  // Fault-free unless a test asks for faults: the paths under test are the nominal ones.
-  for (const char* fault : {"faults.youbot_grasp_failure=0", "faults.youbot_drop=0",
-                            "faults.sloppy_gesture=0", "operator.deviation=0"}) {
-    ApplyScenarioOverride(&config, fault);
-  }
-  for (const std::string& assignment : overrides) ApplyScenarioOverride(&config, assignment);
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() /
-                                       ("conchrc_scenario_test_" + std::to_string(::getpid()) +
-                                        "_" + std::to_string(seed) + report::ToString(mode));
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
+  RecordedRun run = RunFaultFree(labels, seed, mode, overrides, cell_overrides);
   Outcome outcome;
-  {
-    report::RunRecorder recorder(folder, "events.jsonl", seed, mode);
-    outcome.run = RunScenario(cell, config, seed, mode, recorder);
-    outcome.events = recorder.events();
-    recorder.Finish();
-  }
-  std::filesystem::remove_all(folder);
+  outcome.run = run.outcome;
+  outcome.events = std::move(run.events);
   for (const nlohmann::json& event : outcome.events) {
     if (event["type"] == "object_final") {
       outcome.where["object_" + std::to_string(event["object"].get<int>())] = event["where"];
