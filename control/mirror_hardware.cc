@@ -147,6 +147,7 @@ MirrorHardware::MirrorHardware(const mjModel& model, const mjData& data, MirrorC
     bodies_.push_back(body);
   }
   out_.resize(groups_.size());
+  sent_.resize(groups_.size());
   for (size_t g = 0; g < groups_.size(); ++g) out_[g].kind = groups_[g].kind;
   frame_.groups = out_;
   if (!(config_.control_period > 0.0) || !std::isfinite(config_.control_period)) {
@@ -222,6 +223,16 @@ ReadStatus MirrorHardware::Read(const mjModel& model, mjData* data) {
     if (all) watchdog_.Stamp(static_cast<int>(g), oldest);
   }
   const bool running = watchdog_.Update(now_) == WatchdogState::kRunning;
+  if (running) {
+    for (size_t g = 0; g < groups_.size(); ++g) {
+      const Group& group = groups_[g];
+      bool fresh = group.kind != CommandKind::kGripperPosition;
+      for (int i = 0; i < group.size && fresh; ++i) {
+        fresh = joints_[static_cast<size_t>(group.joint[static_cast<size_t>(i)])].fresh;
+      }
+      if (fresh) MatchInFlight(g);
+    }
+  }
   for (size_t j = 0; j < joints_.size(); ++j) {
     Joint& joint = joints_[j];
     if (!joint.seen) continue;
@@ -256,14 +267,67 @@ ReadStatus MirrorHardware::Read(const mjModel& model, mjData* data) {
   return ReadStatus::kOk;
 }
 
-void MirrorHardware::WriteGroup(const Group& group, const CycleCommands& commands, double dt,
+void MirrorHardware::Record(size_t g, const std::array<double, kMaxGroupJoints>& velocity) {
+  Sent& sent = sent_[g];
+  sent.newest = (sent.newest + 1) % kFramesKept;
+  sent.velocity[static_cast<size_t>(sent.newest)] = velocity;
+  sent.time[static_cast<size_t>(sent.newest)] = now_;
+  sent.count = std::min(sent.count + 1, kFramesKept);
+}
+
+void MirrorHardware::MatchInFlight(size_t g) {
+  Sent& sent = sent_[g];
+  if (sent.count < kFramesKept) return;  // too few frames to tell: none in flight
+  const Group& group = groups_[g];
+  // A velocity-mode robot reports the velocity of the frame it is carrying out; each candidate
+  // (0 to kFramesKept - 1 newer frames in flight) is scored by its misfit over the recent
+  // measurements (a memory of about 20 of them: one noisy sample does not switch it, a changed
+  // transport does within a few tenths of a second). Equal misfits (constant commands) keep
+  // the order they had.
+  constexpr double kMemory = 0.95;
+  std::array<double, kFramesKept> misfit{};
+  for (int i = 0; i < kFramesKept; ++i) {
+    const std::array<double, kMaxGroupJoints>& v = sent.Ago(i);
+    for (int j = 0; j < group.size; ++j) {
+      const auto k = static_cast<size_t>(j);
+      const double d = joints_[static_cast<size_t>(group.joint[k])].velocity - v[k];
+      misfit[static_cast<size_t>(i)] += d * d;
+    }
+    if (!std::isfinite(misfit[static_cast<size_t>(i)])) return;
+  }
+  int best = 0;
+  for (int i = 0; i < kFramesKept; ++i) {
+    const auto k = static_cast<size_t>(i);
+    sent.score[k] = kMemory * sent.score[k] + misfit[k];
+    if (sent.score[k] < sent.score[static_cast<size_t>(best)]) best = i;
+  }
+  sent.in_flight = best;
+}
+
+void MirrorHardware::WriteGroup(size_t g, const CycleCommands& commands, double dt,
                                 GroupCommand* out) {
+  const Group& group = groups_[g];
   out->send = true;
   out->size = group.size;
   const int n = group.size;
   const auto at = [&](int i) -> const Joint& {
     return joints_[static_cast<size_t>(group.joint[static_cast<size_t>(i)])];
   };
+  // where the frames in flight take the joints beyond the measured state (each carried out
+  // until the next was sent; the newest until now)
+  std::array<double, kMaxGroupJoints> in_flight{};
+  if (group.kind != CommandKind::kGripperPosition) {
+    const Sent& sent = sent_[g];
+    double until = now_;
+    for (int f = 0; f < sent.in_flight; ++f) {
+      const double since = sent.TimeAgo(f);
+      for (int i = 0; i < n; ++i) {
+        const auto k = static_cast<size_t>(i);
+        in_flight[k] += sent.Ago(f)[k] * (until - since);
+      }
+      until = since;
+    }
+  }
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<size_t>(i);
     const ActuatorCommand& c = commands.actuators[static_cast<size_t>(group.actuator[k])];
@@ -271,8 +335,10 @@ void MirrorHardware::WriteGroup(const Group& group, const CycleCommands& command
     if (group.kind == CommandKind::kGripperPosition) {
       out->values[k] = c.set ? c.position : joint.position;
     } else {
-      out->values[k] =
-          c.set ? c.velocity + config_.position_gain * (c.position - joint.position) : 0.0;
+      // the reference at the end of the period against where the joint is then: the measured
+      // position, the frames in flight and this one's feed-forward over the period
+      const double predicted = joint.position + in_flight[k] + c.velocity * dt;
+      out->values[k] = c.set ? c.velocity + config_.position_gain * (c.position - predicted) : 0.0;
     }
     // the twin's prediction of the joint one period on: its servo reference then
     divergence_.Predict(group.joint[k], c.set ? c.position : joint.position);
@@ -284,6 +350,7 @@ void MirrorHardware::WriteGroup(const Group& group, const CycleCommands& command
       limiter_.LimitJointVelocities({out->values.data(), static_cast<size_t>(n)},
                                     {scratch_q_.data(), static_cast<size_t>(n)},
                                     {scratch_range_.data(), static_cast<size_t>(n)}, dt);
+      Record(g, out->values);
       break;
     case CommandKind::kBaseVelocity: {
       double vx = out->values[0], vy = out->values[1], wz = out->values[2];
@@ -294,9 +361,15 @@ void MirrorHardware::WriteGroup(const Group& group, const CycleCommands& command
       out->values[0] = c * vx + s * vy;
       out->values[1] = -s * vx + c * vy;
       out->values[2] = wz;
+      scratch_v_.fill(0.0);  // kept in the base joints' (world) coordinates, as measured
       if (!std::isfinite(out->values[0]) || !std::isfinite(out->values[1])) {
         out->values[0] = out->values[1] = out->values[2] = 0.0;
+      } else {
+        scratch_v_[0] = vx;
+        scratch_v_[1] = vy;
+        scratch_v_[2] = wz;
       }
+      Record(g, scratch_v_);
       break;
     }
     case CommandKind::kGripperPosition:
@@ -324,6 +397,7 @@ bool MirrorHardware::Write(const mjModel& /*model*/, mjData* /*data*/,
       out.size = groups_[g].size;
       out.values.fill(0.0);
       out.send = groups_[g].kind != CommandKind::kGripperPosition;
+      if (out.send) Record(g, out.values);
     }
     last_tick_ = -1.0;
     Send(true);
@@ -333,7 +407,7 @@ bool MirrorHardware::Write(const mjModel& /*model*/, mjData* /*data*/,
   // the period the commands are for: the time since the last tick (the first: the configured)
   if (last_tick_ >= 0.0 && now_ > last_tick_) period_ = now_ - last_tick_;
   last_tick_ = now_;
-  for (size_t g = 0; g < groups_.size(); ++g) WriteGroup(groups_[g], commands, period_, &out_[g]);
+  for (size_t g = 0; g < groups_.size(); ++g) WriteGroup(g, commands, period_, &out_[g]);
   Send(false);
   return true;
 }

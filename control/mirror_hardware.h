@@ -20,9 +20,19 @@
 // hold). On a control tick: per command group, from the controllers' exported commands
 // (ActuatorCommand: the servo reference's rate and its position at the end of the period) --
 //  - joint velocity (Baxter's limbs in velocity mode, the youBot's arm): v = rate +
-//    position_gain * (reference - measured), a velocity-mode robot then follows the reference
+//    position_gain * (reference - predicted), a velocity-mode robot then follows the reference
 //    as the twin's position servo does, drift corrected; then CommandLimiter (0.6 rad/s,
-//    joint ranges, NaN -> zero);
+//    joint ranges, NaN -> zero). `predicted` is where the joint is at the period's end: the
+//    measured position, plus the frames still in flight (sent, not yet carried out in the
+//    measured state: a Smith predictor), plus this frame's rate over the period. Which frames
+//    are in flight is measured, per group: the robot's reported velocity matches the frame it
+//    was carrying out when measured, so the frames sent after that one are in flight (the best
+//    match among the last kFramesKept frames over the recent measurements; none until that many
+//    were sent). The correction used to hold the measured position (of the period's start) to
+//    the reference at the period's end: a robot acting N periods late was pushed on to where
+//    its reference would be N + 1 periods on, and at every stop it overshot by that and the
+//    position gain took it back (the youBot arm's 0.8 rad turn, 2 periods late: 8.9 mrad past
+//    its goal, 1.89-1.96 s against the twin's 1.56 s; 1.61-1.64 s now);
 //  - base velocity (the youBot's cmd_vel): the same on the base joints (x, y, yaw in the
 //    world), limited to 0.4 m/s and 0.3 rad/s, turned into the base's own frame;
 //  - gripper position: the reference, clamped to the finger range (NaN: the measured position).
@@ -145,6 +155,9 @@ class MirrorHardware final : public HardwareInterface {
   // The frame sent last (its groups valid until the next Write).
   const CommandFrame& last_frame() const { return frame_; }
   long long frames_sent() const { return frames_; }
+  // How many of group `group`'s newest frames the robot had not carried out in the state
+  // measured last (the file comment; 0 for a gripper group).
+  int frames_in_flight(int group) const { return sent_[static_cast<size_t>(group)].in_flight; }
   const std::vector<std::string>& joint_names() const { return joint_names_; }
   const MirrorConfig& config() const { return config_; }
 
@@ -169,8 +182,29 @@ class MirrorHardware final : public HardwareInterface {
     bool seen = false;
   };
   int AddJoint(const mjModel& model, int joint_id, const std::string& owner);
-  void WriteGroup(const Group& group, const CycleCommands& commands, double dt, GroupCommand* out);
+  void WriteGroup(size_t g, const CycleCommands& commands, double dt, GroupCommand* out);
   void Send(bool stop);
+  // The frames a velocity group sent, newest first, and how many of them the robot had not yet
+  // carried out in the state measured last (the file comment).
+  static constexpr int kFramesKept = 8;
+  struct Sent {
+    std::array<std::array<double, kMaxGroupJoints>, kFramesKept> velocity{};  // joint coordinates
+    std::array<double, kFramesKept> time{};   // when each was sent, s
+    std::array<double, kFramesKept> score{};  // by frames in flight: the velocities' misfit
+    int count = 0;                            // frames kept
+    int newest = -1;                          // ring index of the newest
+    int in_flight = 0;
+    const std::array<double, kMaxGroupJoints>& Ago(int i) const {
+      return velocity[static_cast<size_t>((newest - i + kFramesKept) % kFramesKept)];
+    }
+    double TimeAgo(int i) const {
+      return time[static_cast<size_t>((newest - i + kFramesKept) % kFramesKept)];
+    }
+  };
+  // Records the velocities of group g's frame sent at now_ (joint coordinates).
+  void Record(size_t g, const std::array<double, kMaxGroupJoints>& velocity);
+  // Which of group g's frames its freshly measured velocities match (Read).
+  void MatchInFlight(size_t g);
 
   MirrorConfig config_;
   CommandSink* sink_;
@@ -188,9 +222,11 @@ class MirrorHardware final : public HardwareInterface {
   CommandLimiter limiter_;
   DivergenceMonitor divergence_;
   std::vector<GroupCommand> out_;
+  std::vector<Sent> sent_;  // per group (velocity groups only are used)
   CommandFrame frame_;
   long long frames_ = 0;
   std::array<double, kMaxGroupJoints> scratch_q_{};
+  std::array<double, kMaxGroupJoints> scratch_v_{};
   std::array<JointRange, kMaxGroupJoints> scratch_range_{};
 };
 

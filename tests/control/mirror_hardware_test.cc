@@ -247,6 +247,9 @@ TEST(MirrorHardwareTest, TheExecutionManagerDrivesTheBaseAndAnArmOverTheMirrorWi
   EXPECT_GT(rig.robot.max_base_linear, 0.1);
   EXPECT_EQ(rig.mirror->watchdog().trips(), 0);
   EXPECT_EQ(rig.mirror->divergence().diverged_count(), 0);
+  // a robot that acts at once has no frames in flight
+  EXPECT_EQ(rig.mirror->frames_in_flight(rig.mirror->group_index("youbot_arm")), 0);
+  EXPECT_EQ(rig.mirror->frames_in_flight(rig.mirror->group_index("youbot_base")), 0);
 }
 
 // The robots' motions over the mirror take the twin's time although the robot acts on every
@@ -254,16 +257,23 @@ TEST(MirrorHardwareTest, TheExecutionManagerDrivesTheBaseAndAnArmOverTheMirrorWi
 // serve-ros they took 1.7-2.8 times the twin's: the speed governor braked on the same stale
 // measurement at each of a period's substeps (with latency, ringing between 0 and 0.6 rad/s),
 // and the references were integrated over the nominal period whatever the cycles' own
-// (docs/bridge.md, "Motion durations over ROS").
+// (docs/bridge.md, "Motion durations over ROS"). Then the short youBot arm turn still took
+// 0.33-0.40 s more: the position correction held the measured joints, not the joints as the
+// frames in flight leave them, to the reference at the period's end, so at every stop the
+// robot overshot by about its latency and a period of motion (8.9 mrad), which the 5/s gain
+// took back. With the frames in flight predicted each motion takes the twin's time plus about
+// the latency and a period or two.
 TEST(MirrorHardwareTest, MotionsOverTheMirrorTakeTheTwinsTimeDespiteLatencyAndLateCycles) {
   const twin::Cell& cell = testing::SharedCell(0.02);
   struct Motion {
     Agent agent;
     ActionRequest request;
+    const char* group;
   };
-  const Motion motions[] = {{Agent::kBaxterRight, {ActionKind::kApproach, Target::kInspection}},
-                            {Agent::kYoubotArm, {ActionKind::kApproach, Target::kOperator}},
-                            {Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kOperator}}};
+  const Motion motions[] = {
+      {Agent::kBaxterRight, {ActionKind::kApproach, Target::kInspection}, "baxter_right_arm"},
+      {Agent::kYoubotArm, {ActionKind::kApproach, Target::kOperator}, "youbot_arm"},
+      {Agent::kYoubotBase, {ActionKind::kMoveTo, Target::kOperator}, "youbot_base"}};
   for (const Motion& motion : motions) {
     SCOPED_TRACE(std::string(ToString(motion.agent)));
     testing::Twin twin(cell);
@@ -283,12 +293,15 @@ TEST(MirrorHardwareTest, MotionsOverTheMirrorTakeTheTwinsTimeDespiteLatencyAndLa
       const std::optional<Acknowledgement> over = rig.Await(motion.agent, 30.0);
       ASSERT_TRUE(over.has_value());
       EXPECT_EQ(over->result, ActionResult::kDone) << ToString(over->reason);
-      // Done within 15 % of the twin's time, or 40 cycles (2.0-2.8 times it before). The
-      // latency makes the joints overshoot by the commands in flight, which the position
-      // correction then takes back: the youBot arm's short turn, 1.56 s in the twin, 1.89 s.
+      // Done within the twin's time plus the latency and 13 periods (2.0-2.8 times it before
+      // the period fixes; the youBot arm's 1.56 s turn 1.89-1.96 s before the frames in
+      // flight, 1.61-1.64 s with them).
       std::printf("%s every %d periods: %.2f s, the twin %.2f s\n",
                   std::string(ToString(motion.agent)).c_str(), cycle_periods, rig.t, twin_time);
-      EXPECT_LE(rig.t, std::max(1.15 * twin_time, twin_time + 40 * kPeriod));
+      EXPECT_LE(rig.t, twin_time + 0.02 + 13 * kPeriod);
+      // the mirror found the robot's latency: the frames sent and not yet carried out
+      EXPECT_EQ(rig.mirror->frames_in_flight(rig.mirror->group_index(motion.group)),
+                rig.robot.latency);
       EXPECT_GE(rig.t, 0.9 * twin_time);  // and not by going faster than the twin
       EXPECT_LE(rig.robot.max_joint_speed, kArmJointSpeedLimit);
       EXPECT_LE(rig.robot.max_base_linear, kBaseLinearSpeedLimit);
