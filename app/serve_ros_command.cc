@@ -52,7 +52,8 @@ void RunServeRos(const ServeRosCommandOptions& options) {
             << " accepted, " << stats.commands_rejected << " rejected, " << stats.frames_malformed
             << " malformed frames dropped; " << stats.joint_states_published << " joint states, "
             << stats.images_published << " images published; grasps held " << stats.grasp_holds
-            << ", released " << stats.grasp_releases << "\n";
+            << ", released " << stats.grasp_releases << "; " << stats.behind_seconds
+            << " s wall behind the real-time factor, not made up\n";
 }
 
 }  // namespace

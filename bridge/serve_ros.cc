@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bridge/grasp_holds.h"
+#include "bridge/real_time_pacer.h"
 #include "bridge/robot_commands.h"
 #include "bridge/ros_node.h"
 #include "bridge/twin_messages.h"
@@ -234,13 +235,13 @@ class Server {
     ++stats_.images_published;
   }
 
-  // Keeps simulated time at real_time_factor x wall time (sleeps when ahead).
-  void Pace(double simulated, std::chrono::steady_clock::time_point wall0) const {
-    const double target = simulated / config_.real_time_factor;
+  // Keeps simulated time at real_time_factor x wall time or below (bridge/real_time_pacer.h).
+  void Pace(double simulated, std::chrono::steady_clock::time_point wall0) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    if (target - wall > 5e-4)
-      std::this_thread::sleep_for(std::chrono::duration<double>(target - wall));
+    const double wait = pacer_.Wait(simulated, wall);
+    stats_.behind_seconds = pacer_.behind();
+    if (wait > 5e-4) std::this_thread::sleep_for(std::chrono::duration<double>(wait));
   }
 
   const twin::Cell& cell_;
@@ -259,6 +260,7 @@ class Server {
   Publisher<ImuMsg> imu_;
   std::vector<Publisher<PoseStampedMsg>> poses_;
   ServeRosStats stats_;
+  RealTimePacer pacer_{config_.real_time_factor};
 };
 
 }  // namespace

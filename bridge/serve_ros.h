@@ -1,7 +1,7 @@
 // `conchrc serve-ros`: the twin behind the real cell's ROS 1 interfaces (issue 14), as the
 // vendors' own simulators stand in for their robots. It steps the twin's cell (twin::Cell and
 // twin::PhysicsLoop, as `conchrc run` builds them) on simulated time, published on /clock (it sets
-// /use_sim_time), paced at the bridge file's real-time factor, and
+// /use_sim_time), paced at the bridge file's real-time factor or slower (real_time_pacer.h), and
 //   accepts  Baxter JointCommand (velocity, position and raw-position modes) per limb, gripper
 //            EndEffectorCommand (go {"position": 0..100}, grip, release, calibrate, stop), head
 //            HeadPanCommand, /robot/set_super_enable (Bool); youBot cmd_vel (Twist), brics_actuator
@@ -69,6 +69,9 @@ struct ServeRosStats {
   long long images_published = 0;
   long long grasp_holds = 0;  // objects a gripper took hold of (grasp_holds.h)
   long long grasp_releases = 0;
+  // [s] wall time the twin fell behind the real-time factor and did not make up (it goes on at
+  // the factor after a hold-up instead of racing simulated time ahead)
+  double behind_seconds = 0.0;
 };
 
 // Serves until `duration` of simulated time has passed or `stop()` returns true (polled every

@@ -9,6 +9,7 @@ conchrc_add_test(bridge_tests
     commanded_servos_test.cc
     robot_commands_test.cc
     ros_node_test.cc
+    real_time_pacer_test.cc
     ros_wire_test.cc
     serve_ros_test.cc
     state_intake_test.cc
