@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <functional>
 #include <opencv2/imgproc.hpp>
@@ -156,10 +157,34 @@ void BridgeLoop::ReportEvents() {
     if (watchdog.stale_source() >= 0) {
       fields["stale"] = watchdog.source_name(watchdog.stale_source());
     }
-    if (event_) event_("watchdog", std::move(fields));
+    // The person at the cell learns here why the robots stand and what resumes them (the run's
+    // events say it too, but nobody reads a file while a robot stands).
+    if (watchdog_state_ == control::WatchdogState::kTripped) {
+      std::fprintf(stderr,
+                   "bridge: warning: watchdog tripped at %.2f s (%s stale): every robot "
+                   "commanded to stand still, the planners paused\n",
+                   data_->time,
+                   watchdog.stale_source() >= 0
+                       ? watchdog.source_name(watchdog.stale_source()).c_str()
+                       : "a robot's states");
+    } else if (watchdog_state_ == control::WatchdogState::kAwaitingConfirm) {
+      std::fprintf(stderr,
+                   "bridge: fresh states again at %.2f s: the robots move on once the "
+                   "operator confirms (std_msgs/Bool true on %s)\n",
+                   data_->time, options_.confirm_topic.c_str());
+    } else if (watchdog_state_ == control::WatchdogState::kRunning && watchdog.trips() > 0) {
+      std::fprintf(stderr, "bridge: confirmed at %.2f s: the robots move on\n", data_->time);
+    }
   }
   while (const std::optional<control::DivergenceEvent> e = mirror_->divergence().Poll()) {
-    if (e->started) ++divergences_;
+    if (e->started) {
+      ++divergences_;
+      std::fprintf(stderr,
+                   "bridge: warning: %s diverged at %.2f s: measured %.3f off the twin's "
+                   "prediction one period ahead since %.2f s (bound %.3f)\n",
+                   mirror_->divergence().name(e->joint).c_str(), e->time, e->error, e->since,
+                   config_.divergence_bound);
+    }
     if (event_) {
       event_("divergence", {{"joint", mirror_->divergence().name(e->joint)},
                             {"started", e->started},
@@ -236,15 +261,39 @@ void BridgeCamera::Close() {
   subscription_.Reset();
   open_ = false;
   have_ = false;
+  waiting_ = false;
+}
+
+void BridgeCamera::BeginWait() {
+  // A wait not asked about for two cycles was of a view that ended otherwise (the action failed,
+  // or the robots were held): this is another view, which waits for an image of its own.
+  const long long step = loop_.steps();
+  const bool asked_on = step <= last_asked_ + 2;
+  last_asked_ = step;
+  if (waiting_ && asked_on) return;
+  Open();
+  waiting_ = true;
+  // an image taken at or after the settled view (on the ROS clock)
+  wanted_ = loop_.time() + loop_.origin() - 1e-6;
+  deadline_ = std::chrono::steady_clock::now() +
+              std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                  std::chrono::duration<double>(wait_));
+}
+
+bool BridgeCamera::Ready() {
+  BeginWait();
+  if (have_ && latest_.header.stamp >= wanted_) return true;
+  if (std::chrono::steady_clock::now() > deadline_ || !loop_.node().ok()) return true;
+  ++waited_cycles_;
+  return false;
 }
 
 twin::Frame BridgeCamera::View(const std::string& camera, int width, int height) {
-  Open();
-  // an image taken at or after the settled view (on the ROS clock)
-  const double wanted = loop_.time() + loop_.origin() - 1e-6;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_);
-  while (!(have_ && latest_.header.stamp >= wanted)) {
-    if (std::chrono::steady_clock::now() > deadline || !loop_.node().ok()) {
+  BeginWait();
+  waiting_ = false;  // the next view waits for an image of its own
+  ++views_;
+  while (!(have_ && latest_.header.stamp >= wanted_)) {
+    if (std::chrono::steady_clock::now() > deadline_ || !loop_.node().ok()) {
       ++missed_;
       return {};
     }

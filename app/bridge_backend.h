@@ -151,21 +151,36 @@ class BridgeCamera final : public CameraSource {
   // View opens it, Close (after an inspection) unsubscribes.
   void Open();
   void Close();
+  // True once an image stamped at or after the present view (the first Ready of the view) has
+  // arrived, or the wait is over (View then counts it missed). The loop goes on commanding every
+  // period meanwhile: the image comes in with the cycles' messages (BridgeLoop::Step spins).
+  bool Ready() override;
+  // The image Ready waited for (without Ready first: waits for it here, holding the cycle up).
   twin::Frame View(const std::string& camera, int width, int height) override;
   long long images() const { return images_; }
+  long long views() const { return views_; }
+  // cycles in which a view's image was not there yet (Ready false), the loop commanding on
+  long long waited_cycles() const { return waited_cycles_; }
   long long rejected() const { return rejected_; }  // wrong size or encoding
   long long missed() const { return missed_; }      // no image in time
 
  private:
+  void BeginWait();  // the present view's wait, unless it began
+
   BridgeLoop& loop_;
   double wait_;
   bridge::Subscription subscription_;
   bridge::ImageMsg latest_;
   bool open_ = false;
   bool have_ = false;
+  // the present view's wait (from its first Ready to its View): the stamp wanted, until when
+  bool waiting_ = false;
+  double wanted_ = 0.0;
+  std::chrono::steady_clock::time_point deadline_;
+  long long last_asked_ = -10;  // the loop's step at the last Ready or View
   std::unique_ptr<twin::EglContext> context_;
   std::unique_ptr<twin::OffscreenRenderer> renderer_;
-  long long images_ = 0, rejected_ = 0, missed_ = 0;
+  long long images_ = 0, rejected_ = 0, missed_ = 0, views_ = 0, waited_cycles_ = 0;
 };
 
 }  // namespace conchrc::app

@@ -169,6 +169,11 @@ void RunBridge(const BridgeOptions& options) {
         std::printf("bridge seed %llu: %s after %.2f s (%.1f s wall)%s%s\n",
                     static_cast<unsigned long long>(seed), outcome.status.c_str(), outcome.total,
                     outcome.wall, outcome.reason.empty() ? "" : ": ", outcome.reason.c_str());
+        std::printf(
+            "bridge: camera: %lld views, %lld cycles waiting for their images while the "
+            "loop went on, %lld missed, %lld rejected; %lld images received\n",
+            camera.views(), camera.waited_cycles(), camera.missed(), camera.rejected(),
+            camera.images());
       });
   if (!options.record_bag.empty()) {
     const std::uint64_t messages = node.FinishBag();

@@ -100,7 +100,10 @@ class ExecutionManager {
   // at once at view 0 (near the spread's end, ViewSlot), else after the wrist turns back to
   // view 0's angle, where every inspection ends. Without a callback only view 0 happens
   // (predictions run without one: they forecast an inspection confident at its first view).
-  using ViewCallback = std::function<bool(const InspectionView&)>;
+  // std::nullopt: the view's image is not there yet (a real camera's, over the network); the
+  // arm holds the view and the callback is asked again at the next tick, so that the control
+  // cycle goes on commanding every robot instead of waiting inside the tick.
+  using ViewCallback = std::function<std::optional<bool>(const InspectionView&)>;
   void SetViewCallback(ViewCallback callback) { view_callback_ = std::move(callback); }
 
   // The supervisor tick (run by the registered supervisor controller; public for tests).

@@ -198,7 +198,9 @@ Status ExecutionManager::PollStepOnce(Agent agent, const Step& step, double t, c
         view.object = holding_[a].object;
         view.index = step.index;
         view.angle = data->qpos[group.qpos_address(group.size() - 1)];
-        enough = view_callback_(view);
+        const std::optional<bool> answer = view_callback_(view);
+        if (!answer) return Status::kRunning;  // no image yet: asked again at the next tick
+        enough = *answer;
       }
       // a pipeline that reads more of the rotation goes on to inspection_min_views views
       enough = enough && step.index + 1 >= config_.inspection_min_views;

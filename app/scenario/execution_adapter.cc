@@ -256,7 +256,7 @@ class ExecutionAgents : public RobotAgents {
     hand_site_ = mj_name2id(&loop.model(), mjOBJ_SITE, "operator_right_hand_site");
     // the scenario's answer ("no more views") ends the inspection at that view
     manager_->SetViewCallback([this](const control::InspectionView& view) {
-      return callback_ ? callback_(view.index) : false;
+      return callback_ ? callback_(view.index) : std::optional<bool>(false);
     });
     control::PredictorConfig prediction;
     prediction.control_period = config.control_period;

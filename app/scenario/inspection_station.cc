@@ -53,8 +53,9 @@ void InspectionStation::Begin(int object) {
 }
 
 // Runs inside the control tick (the execution manager's view callback).
-bool InspectionStation::TakeView(int view) {
+std::optional<bool> InspectionStation::TakeView(int view) {
   if (inspecting_ < 0) return true;
+  if (!camera_.Ready()) return std::nullopt;
   const twin::Frame frame =
       camera_.View(config_.inspection_camera, config_.view_width, config_.view_height);
   if (frame.bgr.empty()) return false;  // no image: the next view

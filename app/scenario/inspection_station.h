@@ -32,8 +32,9 @@ class InspectionStation {
   void Begin(int object);
   // A settled view `view` of the present inspection (called inside the physics step, kinematics
   // current): renders and classifies it. True when no more views are needed (the inspector is
-  // confident, or no inspection is under way).
-  bool TakeView(int view);
+  // confident, or no inspection is under way); std::nullopt when the camera's image of the view
+  // is not there yet (CameraSource::Ready: asked again at the next tick).
+  std::optional<bool> TakeView(int view);
   // The inspection of `object` ended done: its reading is decided and logged.
   void Finish(int object);
   // The reading of `object`, once its inspection has finished.

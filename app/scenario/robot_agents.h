@@ -57,8 +57,9 @@ struct PlanForecasts {
 
 // Called at each settled view of `check object status` with the view index; the scenario renders
 // the inspection camera and feeds the inspector. Returns true when no more views are needed: the
-// inspection then ends done at that view.
-using ViewCallback = std::function<bool(int view_index)>;
+// inspection then ends done at that view; std::nullopt when the view's image is not there yet
+// (the arm holds the view and the callback is asked again at the next control tick).
+using ViewCallback = std::function<std::optional<bool>(int view_index)>;
 
 class RobotAgents {
  public:

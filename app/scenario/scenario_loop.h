@@ -72,6 +72,11 @@ class ScenarioLoop {
 class CameraSource {
  public:
   virtual ~CameraSource() = default;
+  // Whether View can give the present settled view's image now. False: it is not there yet (a
+  // real camera's image stamped at or after the view, over the network); the arm holds the view
+  // and Ready is asked again at the next control tick, so that waiting for it does not hold the
+  // control cycle up. A rendered camera is always ready.
+  virtual bool Ready() { return true; }
   virtual twin::Frame View(const std::string& camera, int width, int height) = 0;
 };
 

@@ -14,8 +14,10 @@
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "bag_reader.h"
@@ -81,21 +83,17 @@ std::vector<json> ReadEvents(const std::filesystem::path& file) {
 class BridgeStopTest : public ::testing::Test {
  protected:
   void StartUntilTheBaseMoves(const std::vector<std::string>& bridge_options = {}) {
-#ifdef CONCHRC_BRIDGE_OWN_MASTER
-    // this binary's own master (the test stops it) and its one node
-    master_ = std::make_unique<conchrc::testing::RosMaster>(folder_.path() / "ros");
-    own_node_ = std::make_unique<RosNode>("conchrc_bridge_master_test", master_->uri(), 30.0);
-    node_ = own_node_.get();
-#else
-    node_ = &conchrc::testing::Ros().node;
-#endif
-    bridge_file_ = (folder_.path() / "bridge.yaml").string();
-    // one object: the motion-capture bodies the cell has
-    std::ofstream(bridge_file_) << "real_time_factor: 1.0\nmotion_capture:\n  bodies:\n"
-                                   "    object_0: object_0\n    faulty_box: faulty_box\n"
-                                   "    non_faulty_box: non_faulty_box\n";
+    StartRobotsAndBridge(bridge_options);
+    if (HasFatalFailure()) return;
+    for (int i = 0; i < 60000 && moving_ < 20 && bridge_.running(); ++i) node_->SpinFor(0.01);
+    ASSERT_GE(moving_, 20) << "the base never moved; see " << folder_.path() / "bridge.log";
+  }
+  // serve-ros, then the bridge with `bridge_options` (cmd_vel watched from before it starts).
+  void StartRobotsAndBridge(const std::vector<std::string>& bridge_options) {
+    if (node_ == nullptr) SetUpRos();
     // the bridge starts once serve-ros is up (its /use_sim_time is read when a node starts)
     StartRobots(robots_, "serve-ros.log");
+    if (HasFatalFailure()) return;
     twists_ = node_->Subscribe<TwistMsg>("cmd_vel", 1000, [this](const TwistMsg& m) {
       last_ = m;
       ++count_;
@@ -113,8 +111,22 @@ class BridgeStopTest : public ::testing::Test {
                                        (folder_.path() / "run").string()};
     bridge.insert(bridge.end(), bridge_options.begin(), bridge_options.end());
     bridge_.Start(bridge, (folder_.path() / "bridge.log").string());
-    for (int i = 0; i < 60000 && moving_ < 20 && bridge_.running(); ++i) node_->SpinFor(0.01);
-    ASSERT_GE(moving_, 20) << "the base never moved; see " << folder_.path() / "bridge.log";
+  }
+  // The test's node and the bridge file (one object).
+  void SetUpRos() {
+#ifdef CONCHRC_BRIDGE_OWN_MASTER
+    // this binary's own master (the test stops it) and its one node
+    master_ = std::make_unique<conchrc::testing::RosMaster>(folder_.path() / "ros");
+    own_node_ = std::make_unique<RosNode>("conchrc_bridge_master_test", master_->uri(), 30.0);
+    node_ = own_node_.get();
+#else
+    node_ = &conchrc::testing::Ros().node;
+#endif
+    bridge_file_ = (folder_.path() / "bridge.yaml").string();
+    // one object: the motion-capture bodies the cell has
+    std::ofstream(bridge_file_) << "real_time_factor: 1.0\nmotion_capture:\n  bodies:\n"
+                                   "    object_0: object_0\n    faulty_box: faulty_box\n"
+                                   "    non_faulty_box: non_faulty_box\n";
   }
   // Starts serve-ros (no operator, no camera, one object) in `robots` and waits for its joint
   // states.
@@ -259,6 +271,26 @@ TEST(BridgeRunTest, TheBridgeDrivesServeRosThroughAOneObjectInspection) {
   EXPECT_EQ(loop["watchdog_trips"], 0);
   EXPECT_GT(instructions, 0);  // the operator's part went through the display topic
 
+  // A view waits for an image stamped after it while the loop goes on commanding (the kView
+  // step asks again each period, BridgeCamera::Ready), not inside the tick, where it held the
+  // cycle 0.1-0.24 s and, on a loaded machine, past the watchdog age (docs/bridge.md, "Session
+  // 18"). The bridge's last lines count the cycles its views waited for their images.
+  if (!result.empty()) {
+    std::ostringstream log_text;
+    log_text << std::ifstream(folder.path() / "bridge.log").rdbuf();
+    const std::string log = log_text.str();
+    long long views = 0, waited = 0;
+    const std::size_t at = log.find("bridge: camera: ");
+    ASSERT_NE(at, std::string::npos) << log;
+    ASSERT_EQ(
+        std::sscanf(log.c_str() + at, "bridge: camera: %lld views, %lld cycles", &views, &waited),
+        2)
+        << log.substr(at);
+    std::printf("%lld views, %lld cycles waiting for their images\n", views, waited);
+    EXPECT_GE(views, 1);
+    EXPECT_GE(waited, 1);  // the image (10 Hz, rendered on demand) comes a cycle or more later
+  }
+
   // the loop kept commanding while forecasts were pending: cmd_vel at half its rate over the
   // whole run at least (the loop itself falls behind 100 Hz on a loaded machine), less one for
   // the windows' edges (the event and the command topics are two connections). The forecasts
@@ -388,12 +420,20 @@ TEST_F(BridgeStopTest, SigtermStopsTheRobotsThenWritesTheRunFolderAndTheBag) {
 TEST_F(BridgeStopTest, TheWatchdogStopsALostRobotAndResumesOnlyAfterAConfirmation) {
   StartUntilTheBaseMoves();
   long long zeros = 0;
+  std::chrono::steady_clock::time_point first_zero;
   Subscription stops = node_->Subscribe<TwistMsg>("cmd_vel", 1000, [&](const TwistMsg& m) {
-    if (m.linear[0] == 0.0 && m.linear[1] == 0.0 && m.angular[2] == 0.0) ++zeros;
+    if (m.linear[0] == 0.0 && m.linear[1] == 0.0 && m.angular[2] == 0.0) {
+      if (zeros++ == 0) first_zero = std::chrono::steady_clock::now();
+    }
   });
   robots_.Stop();  // SIGTERM: serve-ros's /clock and joint states end
+  const auto gone = std::chrono::steady_clock::now();
   for (int i = 0; i < 3000 && zeros < 20 && bridge_.running(); ++i) node_->SpinFor(0.01);
   ASSERT_GE(zeros, 20) << "no stop frames after the robots went; see " << folder_.path();
+  // (on /clock, which stood still with serve-ros: the bridge's run clock goes on in wall time
+  // after BridgeLoopOptions::clock_timeout, then the states are watchdog_age old)
+  std::printf("the first stop frame %.2f s of wall time after serve-ros was stopped\n",
+              std::chrono::duration<double>(first_zero - gone).count());
   EXPECT_EQ(last_.linear[0], 0.0);
   EXPECT_EQ(last_.linear[1], 0.0);
   EXPECT_EQ(last_.angular[2], 0.0);
@@ -429,6 +469,73 @@ TEST_F(BridgeStopTest, TheWatchdogStopsALostRobotAndResumesOnlyAfterAConfirmatio
   EXPECT_GE(loop["watchdog_trips"].get<int>(), 1);
   EXPECT_GE(loop["clock_restarts"].get<int>(), 1);
   EXPECT_GE(loop["confirmations"].get<int>(), 1);
+  // the person at the terminal is told what happened and what resumes the robots
+  std::ostringstream log_text;
+  log_text << std::ifstream(folder_.path() / "bridge.log").rdbuf();
+  const std::string log = log_text.str();
+  EXPECT_NE(log.find("bridge: warning: watchdog tripped"), std::string::npos) << log;
+  EXPECT_NE(log.find("std_msgs/Bool true on /conchrc/confirm"), std::string::npos) << log;
+  EXPECT_NE(log.find("bridge: confirmed"), std::string::npos) << log;
+}
+
+// --dry-run: the bridge subscribes, mirrors and plans (its state on /conchrc/state holds a
+// suggestion made from serve-ros's mirrored cell) and publishes nothing to the robots: no
+// command topic is even advertised, no message arrives on any, serve-ros's base stays where it
+// started, and the run folder's loop event says so.
+TEST_F(BridgeStopTest, ADryRunMirrorsAndPlansButSendsTheRobotsNothing) {
+  SetUpRos();
+  CommandWatch commands;
+  commands.Watch(*node_);
+  long long grippers = 0;
+  for (const char* topic :
+       {"/robot/end_effector/left_gripper/command", "/robot/end_effector/right_gripper/command"}) {
+    commands.subscriptions.push_back(node_->Subscribe<EndEffectorCommandMsg>(
+        topic, 100, [&](const EndEffectorCommandMsg&) { ++grippers; }));
+  }
+  commands.subscriptions.push_back(
+      node_->Subscribe<JointPositionsMsg>("arm_1/gripper_controller/position_command", 100,
+                                          [&](const JointPositionsMsg&) { ++grippers; }));
+  json state;
+  Subscription state_topic = node_->Subscribe<StringMsg>(
+      "/conchrc/state", 10,
+      [&](const StringMsg& m) { state = json::parse(m.data, nullptr, false); });
+  OdometryMsg odom;
+  long long odometry = 0;
+  Subscription odom_topic = node_->Subscribe<OdometryMsg>("odom", 10, [&](const OdometryMsg& m) {
+    odom = m;
+    ++odometry;
+  });
+  StartRobotsAndBridge({"--dry-run"});
+  ASSERT_FALSE(HasFatalFailure());
+  const auto suggested = [&] {
+    return state.is_object() && state.contains("suggestion") && state["suggestion"].is_object();
+  };
+  for (int i = 0; i < 60000 && !suggested() && bridge_.running(); ++i) node_->SpinFor(0.01);
+  ASSERT_TRUE(suggested()) << "no suggestion on /conchrc/state; see "
+                           << folder_.path() / "bridge.log";
+  EXPECT_FALSE(state["suggestion"].value("agent", "").empty());
+  EXPECT_FALSE(state["suggestion"].value("action", "").empty());
+  node_->SpinFor(3.0);  // the suggested action has started by now: still nothing goes out
+  for (const Subscription& s : commands.subscriptions) EXPECT_EQ(s.publishers(), 0);
+  EXPECT_EQ(commands.messages, 0);
+  EXPECT_EQ(grippers, 0);
+  EXPECT_EQ(count_, 0);  // cmd_vel
+  ASSERT_GT(odometry, 0);
+  EXPECT_LT(std::hypot(odom.pose.position[0], odom.pose.position[1]), 1e-3);
+
+  const int status = bridge_.Stop(std::chrono::milliseconds(20000));  // SIGTERM
+  ASSERT_TRUE(WIFEXITED(status)) << "see " << folder_.path() / "bridge.log";
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM) << "see " << folder_.path() / "bridge.log";
+  json loop;
+  for (const json& e : ReadEvents(folder_.path() / "run" / "events.jsonl")) {
+    if (e["type"] == "loop") loop = e;
+  }
+  ASSERT_TRUE(loop.is_object()) << "see " << folder_.path() / "run";
+  EXPECT_EQ(loop["dry_run"], true);
+  EXPECT_GT(loop["frames"].get<long long>(), 100);  // the controllers ran on the mirror
+  EXPECT_EQ(loop["published"], 0);
+  EXPECT_GT(loop["joint_states"].get<long long>(), 100);  // mirrored
+  EXPECT_GT(loop["poses"].get<long long>(), 0);
 }
 
 #else

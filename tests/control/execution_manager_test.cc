@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <vector>
 
 #include "control/attachment.h"
@@ -152,6 +153,41 @@ TEST_F(ExecutionManagerTest, AConfidentFirstViewIsOneRenderAndNoTurnBack) {
              "right to hand-over pose");
   ExpectDone(twin.Run(Agent::kBaxterLeft, {ActionKind::kApproach, Target::kHandover, 0}),
              "left to hand-over pose");
+}
+
+// A view whose image is not there yet (std::nullopt: a real camera's image over ROS, stamped
+// after the view, app/bridge_backend.h's BridgeCamera) holds the view: the callback is asked
+// again at every control tick, the wrist stays at the view, and the inspection goes on once the
+// image has come. So waiting for the image never holds the control cycle up inside a tick.
+TEST_F(ExecutionManagerTest, AViewWhoseImageIsNotThereYetIsAskedAgainEachTickWhileTheArmHolds) {
+  Twin twin(SharedCell(0.02));
+  GraspFromTheTable(twin);
+  const ServoGroup& wrist = twin.manager->arm(Agent::kBaxterRight).group();
+  const int w2 = wrist.qpos_address(wrist.size() - 1);
+  constexpr int kNotYet = 25;
+  int asked = 0;
+  double first_time = -1.0, answer_time = -1.0, first_angle = 0.0, drift = 0.0;
+  twin.manager->SetViewCallback([&](const InspectionView& view) -> std::optional<bool> {
+    EXPECT_EQ(view.index, 0);
+    const double angle = twin.loop.data()->qpos[w2];
+    if (asked == 0) {
+      first_time = twin.loop.time();
+      first_angle = angle;
+    }
+    drift = std::max(drift, std::abs(angle - first_angle));
+    if (++asked <= kNotYet) return std::nullopt;
+    answer_time = twin.loop.time();
+    return true;  // confident at once, as in AConfidentFirstViewIsOneRenderAndNoTurnBack
+  });
+  ExpectDone(twin.Run(Agent::kBaxterRight, {ActionKind::kCheckStatus, Target::kInspection, 0}),
+             "right check object status, image late");
+  EXPECT_EQ(asked, kNotYet + 1);
+  // once a tick: kNotYet control periods from the first ask to the answer
+  EXPECT_NEAR(answer_time - first_time, kNotYet * twin.loop.controllers().control_period(), 1e-6);
+  EXPECT_LT(drift, 0.01);  // the view held
+  EXPECT_EQ(twin.manager->held_object(Agent::kBaxterRight), 0);
+  ExpectDone(twin.Run(Agent::kBaxterRight, {ActionKind::kApproach, Target::kHandover, 0}),
+             "right to hand-over pose");
 }
 
 // The calibration's timing keys (app/calibrate_fit.h): with inspection_min_views at every view
