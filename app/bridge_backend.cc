@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <future>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <utility>
@@ -239,11 +240,42 @@ void BridgeLoop::StopRobots() {
 BridgeCamera::BridgeCamera(BridgeLoop& loop, int width, int height, double wait)
     : loop_(loop),
       wait_(wait),
+      width_(width),
+      height_(height),
       context_(std::make_unique<twin::EglContext>()),
       renderer_(std::make_unique<twin::OffscreenRenderer>(*context_, loop.cell().render_model(),
-                                                          width, height)) {}
+                                                          width, height)),
+      depth_data_(twin::MakeData(loop.model())) {
+  // the depth renders on a thread of its own (StartDepth), which makes the context current there
+  context_->ReleaseCurrent();
+}
 
-BridgeCamera::~BridgeCamera() = default;
+BridgeCamera::~BridgeCamera() { DiscardDepth(); }
+
+void BridgeCamera::StartDepth() {
+  if (depth_.valid()) return;
+  // the mirror and the image as they are now (the view held, its image in): the job renders the
+  // copy while the loop goes on with the mirror itself, and View shows this image with that depth
+  // (a newer image may come in meanwhile; the pair stays of one moment)
+  mj_copyData(depth_data_.get(), &loop_.model(), loop_.data());
+  view_image_ = latest_;
+  depth_ = std::async(std::launch::async, [this, camera = loop_.config().baxter.camera] {
+    context_->MakeCurrent();
+    // released on this thread however the render ends (a throw reaches View through get()),
+    // so that the loop's thread can make it current again (the next render, the destructor)
+    struct Release {
+      const twin::EglContext& context;
+      ~Release() { context.ReleaseCurrent(); }
+    } release{*context_};
+    return renderer_->Render(depth_data_.get(), camera, width_, height_, /*with_depth=*/true).depth;
+  });
+}
+
+void BridgeCamera::DiscardDepth() {
+  if (!depth_.valid()) return;
+  depth_.wait();
+  depth_ = {};
+}
 
 void BridgeCamera::Open() {
   if (open_) return;
@@ -271,6 +303,7 @@ void BridgeCamera::BeginWait() {
   const bool asked_on = step <= last_asked_ + 2;
   last_asked_ = step;
   if (waiting_ && asked_on) return;
+  DiscardDepth();  // of another view
   Open();
   waiting_ = true;
   // an image taken at or after the settled view (on the ROS clock)
@@ -282,8 +315,14 @@ void BridgeCamera::BeginWait() {
 
 bool BridgeCamera::Ready() {
   BeginWait();
-  if (have_ && latest_.header.stamp >= wanted_) return true;
-  if (std::chrono::steady_clock::now() > deadline_ || !loop_.node().ok()) return true;
+  if (have_ && latest_.header.stamp >= wanted_) {
+    // the image is in: the mirror's depth of the same view renders off the loop's thread
+    StartDepth();
+    if (depth_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) return true;
+    ++depth_cycles_;
+  } else if (std::chrono::steady_clock::now() > deadline_ || !loop_.node().ok()) {
+    return true;  // View counts the miss
+  }
   ++waited_cycles_;
   return false;
 }
@@ -295,27 +334,33 @@ twin::Frame BridgeCamera::View(const std::string& camera, int width, int height)
   while (!(have_ && latest_.header.stamp >= wanted_)) {
     if (std::chrono::steady_clock::now() > deadline_ || !loop_.node().ok()) {
       ++missed_;
+      DiscardDepth();
       return {};
     }
     loop_.SpinFor(0.005);
   }
-  const bool rgb = latest_.encoding == "rgb8", bgr = latest_.encoding == "bgr8";
-  if (static_cast<int>(latest_.width) != width || static_cast<int>(latest_.height) != height ||
-      !(rgb || bgr) || latest_.step < 3 * latest_.width ||
-      latest_.data.size() < static_cast<std::size_t>(latest_.step) * latest_.height) {
+  // the depth of the same camera in the mirror (the measured arm, the tracked object): rendered
+  // while Ready waited, or now (View without Ready), with the image it was started with
+  StartDepth();
+  bridge::ImageMsg& image = view_image_;
+  const bool rgb = image.encoding == "rgb8", bgr = image.encoding == "bgr8";
+  if (static_cast<int>(image.width) != width || static_cast<int>(image.height) != height ||
+      width != width_ || height != height_ || camera != loop_.config().baxter.camera ||
+      !(rgb || bgr) || image.step < 3 * image.width ||
+      image.data.size() < static_cast<std::size_t>(image.step) * image.height) {
     ++rejected_;
+    DiscardDepth();
     return {};
   }
   twin::Frame frame;
-  const cv::Mat image(height, width, CV_8UC3, latest_.data.data(), latest_.step);
+  // the message's bytes, not copied (cvtColor and clone make the frame's own)
+  const cv::Mat pixels(height, width, CV_8UC3, image.data.data(), image.step);
   if (rgb) {
-    cv::cvtColor(image, frame.bgr, cv::COLOR_RGB2BGR);
+    cv::cvtColor(pixels, frame.bgr, cv::COLOR_RGB2BGR);
   } else {
-    frame.bgr = image.clone();
+    frame.bgr = pixels.clone();
   }
-  // the depth of the same camera in the mirror (the measured arm, the tracked object)
-  if (!context_->IsCurrent()) context_->MakeCurrent();
-  frame.depth = renderer_->Render(loop_.data(), camera, width, height, /*with_depth=*/true).depth;
+  frame.depth = depth_.get();
   return frame;
 }
 

@@ -24,6 +24,7 @@
 
 #include <array>
 #include <chrono>
+#include <future>
 #include <memory>
 #include <string>
 #include <utility>
@@ -144,7 +145,8 @@ class BridgeCamera final : public CameraSource {
  public:
   // `wait`: seconds of wall time a view waits for an image stamped at or after it. Makes the
   // render context for the views' depth now (at width x height), so that the first view does
-  // not hold the loop up for it.
+  // not hold the loop up for it, and releases it from this thread: the depth is rendered on a
+  // thread of its own.
   BridgeCamera(BridgeLoop& loop, int width, int height, double wait = 5.0);
   ~BridgeCamera() override;
   // Subscribes the image topic (the robots' side renders only while someone subscribes);
@@ -161,11 +163,20 @@ class BridgeCamera final : public CameraSource {
   long long views() const { return views_; }
   // cycles in which a view's image was not there yet (Ready false), the loop commanding on
   long long waited_cycles() const { return waited_cycles_; }
+  // of those, the cycles in which the image was in and the mirror's depth still rendering
+  long long depth_cycles() const { return depth_cycles_; }
   long long rejected() const { return rejected_; }  // wrong size or encoding
   long long missed() const { return missed_; }      // no image in time
 
  private:
   void BeginWait();  // the present view's wait, unless it began
+  // The depth of the view (the mirror's, `baxter.camera` at the views' size) rendered on a thread
+  // of its own from a copy of the mirror: at 640x480 a render held the loop 75-125 ms here.
+  // Ready and View run on the loop's thread inside the control tick (the kinematics of the
+  // mirror current), so the copy is of one consistent state; the context is current on the
+  // render's thread only while it renders.
+  void StartDepth();    // unless it is under way; takes the image in with the copy
+  void DiscardDepth();  // waits for a render under way and drops it
 
   BridgeLoop& loop_;
   double wait_;
@@ -178,9 +189,14 @@ class BridgeCamera final : public CameraSource {
   double wanted_ = 0.0;
   std::chrono::steady_clock::time_point deadline_;
   long long last_asked_ = -10;  // the loop's step at the last Ready or View
+  int width_, height_;
   std::unique_ptr<twin::EglContext> context_;
   std::unique_ptr<twin::OffscreenRenderer> renderer_;
-  long long images_ = 0, rejected_ = 0, missed_ = 0, views_ = 0, waited_cycles_ = 0;
+  twin::MjDataPtr depth_data_;   // the mirror copied for the render under way
+  bridge::ImageMsg view_image_;  // the image in when it was copied: the view's
+  long long images_ = 0, rejected_ = 0, missed_ = 0, views_ = 0, waited_cycles_ = 0,
+            depth_cycles_ = 0;
+  std::future<cv::Mat> depth_;  // last: a render under way ends before what it uses goes
 };
 
 }  // namespace conchrc::app

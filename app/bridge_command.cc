@@ -171,9 +171,10 @@ void RunBridge(const BridgeOptions& options) {
                     outcome.wall, outcome.reason.empty() ? "" : ": ", outcome.reason.c_str());
         std::printf(
             "bridge: camera: %lld views, %lld cycles waiting for their images while the "
-            "loop went on, %lld missed, %lld rejected; %lld images received\n",
-            camera.views(), camera.waited_cycles(), camera.missed(), camera.rejected(),
-            camera.images());
+            "loop went on (%lld of them for the mirror's depth), %lld missed, %lld rejected; "
+            "%lld images received\n",
+            camera.views(), camera.waited_cycles(), camera.depth_cycles(), camera.missed(),
+            camera.rejected(), camera.images());
       });
   if (!options.record_bag.empty()) {
     const std::uint64_t messages = node.FinishBag();

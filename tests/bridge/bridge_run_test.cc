@@ -279,16 +279,23 @@ TEST(BridgeRunTest, TheBridgeDrivesServeRosThroughAOneObjectInspection) {
     std::ostringstream log_text;
     log_text << std::ifstream(folder.path() / "bridge.log").rdbuf();
     const std::string log = log_text.str();
-    long long views = 0, waited = 0;
+    long long views = 0, waited = 0, depth = 0;
     const std::size_t at = log.find("bridge: camera: ");
     ASSERT_NE(at, std::string::npos) << log;
-    ASSERT_EQ(
-        std::sscanf(log.c_str() + at, "bridge: camera: %lld views, %lld cycles", &views, &waited),
-        2)
+    ASSERT_EQ(std::sscanf(log.c_str() + at,
+                          "bridge: camera: %lld views, %lld cycles waiting for their images "
+                          "while the loop went on (%lld of them",
+                          &views, &waited, &depth),
+              3)
         << log.substr(at);
-    std::printf("%lld views, %lld cycles waiting for their images\n", views, waited);
+    std::printf("%lld views, %lld cycles waiting for their images, %lld for the depth\n", views,
+                waited, depth);
     EXPECT_GE(views, 1);
     EXPECT_GE(waited, 1);  // the image (10 Hz, rendered on demand) comes a cycle or more later
+    // The mirror's depth of the view renders on a thread of its own, the loop commanding on:
+    // the first ask after the image came in finds it under way (it has only just been started,
+    // a render takes milliseconds even on a GPU), and an inline render never would.
+    EXPECT_GE(depth, 1);
   }
 
   // the loop kept commanding while forecasts were pending: cmd_vel at half its rate over the
