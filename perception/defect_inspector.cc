@@ -19,6 +19,19 @@ std::string Format(const char* format, double a, double b = 0.0) {
   return buffer;
 }
 
+// The object's bounding box in `mask` grown by a margin (the quiet zone of a tag at the
+// silhouette's edge lies on the object's wood and the background around it), as a view of
+// `image`; the whole image without a mask or object.
+cv::Mat ObjectCrop(const cv::Mat& image, const cv::Mat& mask) {
+  if (mask.empty()) return image;
+  const cv::Rect box = cv::boundingRect(mask);
+  if (box.area() == 0) return image;
+  constexpr int kMargin = 16;  // pixels: more than a module of the smallest tag zbar reads here
+  const cv::Rect grown(box.x - kMargin, box.y - kMargin, box.width + 2 * kMargin,
+                       box.height + 2 * kMargin);
+  return image(grown & cv::Rect(0, 0, image.cols, image.rows));
+}
+
 }  // namespace
 
 DefectInspector::DefectInspector(DefectInspectorConfig config)
@@ -74,7 +87,8 @@ void DefectInspector::DecodeTags(const cv::Mat& image, const cv::Mat& object_mas
     view->method = method;
     return labelled;
   };
-  const auto binarised = [](const cv::Mat& input) {
+  // `window_of`: the image whose size sets the threshold's window (the whole view for a crop)
+  const auto binarised = [](const cv::Mat& input, const cv::Mat& window_of) {
     cv::Mat grey, out;
     if (input.channels() == 3) {
       cv::cvtColor(input, grey, cv::COLOR_BGR2GRAY);
@@ -82,20 +96,23 @@ void DefectInspector::DecodeTags(const cv::Mat& image, const cv::Mat& object_mas
       grey = input;
     }
     // a window of a few modules; the constant keeps flat wood from turning into noise
-    const int block = 2 * (std::max(grey.cols, grey.rows) / 40) + 1;
+    const int block = 2 * (std::max(window_of.cols, window_of.rows) / 40) + 1;
     cv::adaptiveThreshold(grey, out, 255, cv::ADAPTIVE_THRESH_MEAN_C, cv::THRESH_BINARY,
                           std::max(block, 15), 6);
     return out;
   };
-  if (attempt(image, "image")) return;
+  // zbar's time grows with the pixels it scans, and a tag lies on the object: with a mask the
+  // whole-view attempts scan the object's bounding box and a margin, not the background
+  const cv::Mat object_view = ObjectCrop(image, object_mask);
+  if (attempt(object_view, "image")) return;
   if (!config_.unwrap_cylinder || image.type() != CV_8UC3) {
-    if (config_.binarise) attempt(binarised(image), "image binarised");
+    if (config_.binarise) attempt(binarised(object_view, image), "image binarised");
     return;
   }
   const auto silhouette = FitCylinderSilhouette(
       object_mask.empty() ? SegmentWoodObject(image, config_.wood) : cv::Mat(object_mask != 0));
   if (!silhouette || silhouette->radius_px < 8.0) {
-    if (config_.binarise) attempt(binarised(image), "image binarised");
+    if (config_.binarise) attempt(binarised(object_view, image), "image binarised");
     return;
   }
   view->radius_px = silhouette->radius_px;
@@ -114,9 +131,9 @@ void DefectInspector::DecodeTags(const cv::Mat& image, const cv::Mat& object_mas
     }
   }
   if (!config_.binarise) return;
-  if (attempt(binarised(image), "image binarised")) return;
+  if (attempt(binarised(object_view, image), "image binarised")) return;
   for (std::size_t i = 0; i < unwraps.size(); ++i) {
-    if (attempt(binarised(unwrapped[i]), unwraps[i].second + " binarised")) {
+    if (attempt(binarised(unwrapped[i], unwrapped[i]), unwraps[i].second + " binarised")) {
       view->unwrapped = true;
       return;
     }

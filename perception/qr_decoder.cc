@@ -2,16 +2,13 @@
 
 #include <zbar.h>
 
+#include <memory>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <utility>
 
 namespace conchrc::perception {
 namespace {
-
-zbar::zbar_image_scanner_t* AsScanner(void* handle) {
-  return static_cast<zbar::zbar_image_scanner_t*>(handle);
-}
 
 // zbar's fourcc for 8-bit grey, spelled out (zbar's macro uses C-style casts)
 constexpr unsigned long kY800 =
@@ -22,57 +19,26 @@ struct ImageDeleter {
   void operator()(zbar::zbar_image_t* image) const { zbar::zbar_image_destroy(image); }
 };
 
-}  // namespace
+struct ScannerDeleter {
+  void operator()(zbar::zbar_image_scanner_t* scanner) const {
+    zbar::zbar_image_scanner_destroy(scanner);
+  }
+};
 
-void QrDecoder::ScannerDeleter::operator()(void* scanner) const {
-  if (scanner != nullptr) zbar::zbar_image_scanner_destroy(AsScanner(scanner));
-}
-
-QrDecoder::QrDecoder() : scanner_(zbar::zbar_image_scanner_create()) {
-  if (!scanner_) throw std::runtime_error("QrDecoder: zbar_image_scanner_create failed");
+// A scanner as zbar makes it (its QR reader's random generator freshly seeded), for QR codes only.
+std::unique_ptr<zbar::zbar_image_scanner_t, ScannerDeleter> MakeQrScanner() {
+  std::unique_ptr<zbar::zbar_image_scanner_t, ScannerDeleter> scanner(
+      zbar::zbar_image_scanner_create());
+  if (!scanner) throw std::runtime_error("QrDecoder: zbar_image_scanner_create failed");
   // only QR codes: other symbologies cost time and give false positives on wood grain
-  zbar::zbar_image_scanner_set_config(AsScanner(scanner_.get()), zbar::ZBAR_NONE,
-                                      zbar::ZBAR_CFG_ENABLE, 0);
-  zbar::zbar_image_scanner_set_config(AsScanner(scanner_.get()), zbar::ZBAR_QRCODE,
-                                      zbar::ZBAR_CFG_ENABLE, 1);
-  // the scanner keeps no inter-frame cache: each call is independent
-  zbar::zbar_image_scanner_enable_cache(AsScanner(scanner_.get()), 0);
+  zbar::zbar_image_scanner_set_config(scanner.get(), zbar::ZBAR_NONE, zbar::ZBAR_CFG_ENABLE, 0);
+  zbar::zbar_image_scanner_set_config(scanner.get(), zbar::ZBAR_QRCODE, zbar::ZBAR_CFG_ENABLE, 1);
+  // no inter-frame cache: a symbol is reported from the image it is in
+  zbar::zbar_image_scanner_enable_cache(scanner.get(), 0);
+  return scanner;
 }
 
-QrDecoder::~QrDecoder() = default;
-QrDecoder::QrDecoder(QrDecoder&&) noexcept = default;
-QrDecoder& QrDecoder::operator=(QrDecoder&&) noexcept = default;
-
-std::vector<QrSymbol> QrDecoder::Decode(const cv::Mat& image) {
-  if (image.empty()) throw std::invalid_argument("QrDecoder::Decode: empty image");
-  if (image.depth() != CV_8U ||
-      (image.channels() != 1 && image.channels() != 3 && image.channels() != 4)) {
-    throw std::invalid_argument(
-        "QrDecoder::Decode: expected an 8-bit grey, BGR or BGRA image, got type " +
-        cv::typeToString(image.type()));
-  }
-  cv::Mat grey;
-  if (image.channels() == 3) {
-    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-  } else if (image.channels() == 4) {
-    cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
-  } else {
-    grey = image.isContinuous() ? image : image.clone();
-  }
-  std::vector<QrSymbol> symbols = Scan(grey);
-  if (!symbols.empty()) return symbols;
-
-  // dim or low-contrast renders: stretch the grey levels to the full range and try once more
-  double lo = 0.0;
-  double hi = 0.0;
-  cv::minMaxLoc(grey, &lo, &hi);
-  if (hi - lo < 8.0) return symbols;  // blank image: nothing to stretch
-  cv::Mat stretched;
-  grey.convertTo(stretched, CV_8U, 255.0 / (hi - lo), -lo * 255.0 / (hi - lo));
-  return Scan(stretched);
-}
-
-std::vector<QrSymbol> QrDecoder::Scan(const cv::Mat& grey) {
+std::vector<QrSymbol> Scan(zbar::zbar_image_scanner_t* scanner, const cv::Mat& grey) {
   std::unique_ptr<zbar::zbar_image_t, ImageDeleter> zimage(zbar::zbar_image_create());
   if (!zimage) throw std::runtime_error("QrDecoder: zbar_image_create failed");
   zbar::zbar_image_set_format(zimage.get(), kY800);
@@ -82,7 +48,7 @@ std::vector<QrSymbol> QrDecoder::Scan(const cv::Mat& grey) {
   zbar::zbar_image_set_data(zimage.get(), grey.data, grey.total(), nullptr);
 
   std::vector<QrSymbol> out;
-  const int n = zbar::zbar_scan_image(AsScanner(scanner_.get()), zimage.get());
+  const int n = zbar::zbar_scan_image(scanner, zimage.get());
   if (n <= 0) return out;
   for (const zbar::zbar_symbol_t* s = zbar::zbar_image_first_symbol(zimage.get()); s != nullptr;
        s = zbar::zbar_symbol_next(s)) {
@@ -98,6 +64,41 @@ std::vector<QrSymbol> QrDecoder::Scan(const cv::Mat& grey) {
     out.push_back(std::move(symbol));
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<QrSymbol> QrDecoder::Decode(const cv::Mat& image) const {
+  if (image.empty()) throw std::invalid_argument("QrDecoder::Decode: empty image");
+  if (image.depth() != CV_8U ||
+      (image.channels() != 1 && image.channels() != 3 && image.channels() != 4)) {
+    throw std::invalid_argument(
+        "QrDecoder::Decode: expected an 8-bit grey, BGR or BGRA image, got type " +
+        cv::typeToString(image.type()));
+  }
+  cv::Mat grey;
+  if (image.channels() == 3) {
+    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  } else if (image.channels() == 4) {
+    cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
+  } else {
+    grey = image.isContinuous() ? image : image.clone();
+  }
+  const auto scanner = MakeQrScanner();
+  std::vector<QrSymbol> symbols = Scan(scanner.get(), grey);
+  if (!symbols.empty()) return symbols;
+
+  // dim or low-contrast renders: stretch the grey levels to the full range and try once more
+  double lo = 0.0;
+  double hi = 0.0;
+  cv::minMaxLoc(grey, &lo, &hi);
+  if (hi - lo < 8.0) return symbols;  // blank image: nothing to stretch
+  // An image of the full range (a binarised one always is) stretches to the same pixels: its
+  // second scan is still worth it, as the reader's random generator has moved on, and zbar's
+  // grouping of finder lines (a random sample) may succeed where the first one did not.
+  cv::Mat stretched;
+  grey.convertTo(stretched, CV_8U, 255.0 / (hi - lo), -lo * 255.0 / (hi - lo));
+  return Scan(scanner.get(), stretched);
 }
 
 }  // namespace conchrc::perception

@@ -1,7 +1,6 @@
 // QR code decoding with zbar (OpenCV 4.6 as packaged by Debian 12 is built without its QR decoder).
 #pragma once
 
-#include <memory>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -20,30 +19,19 @@ struct QrSymbol {
   int quality = 0;
 };
 
-// Owning wrapper around a zbar image scanner configured for QR codes only. Non-copyable (it owns
-// the C scanner handle), movable. Not thread-safe: use one decoder per thread.
+// QR decoding with a zbar image scanner configured for QR codes only. Every Decode is a function
+// of its image alone: zbar's QR reader draws from a random generator (its RANSAC fits) seeded
+// when the scanner is made, so one long-lived scanner read an image differently depending on
+// every image scanned before it (an inspection's views decided by the objects before them).
+// Each Decode therefore makes a scanner of its own. Thread-compatible: distinct decoders may be
+// used on distinct threads.
 class QrDecoder {
  public:
-  QrDecoder();
-  ~QrDecoder();
-  QrDecoder(QrDecoder&&) noexcept;
-  QrDecoder& operator=(QrDecoder&&) noexcept;
-  QrDecoder(const QrDecoder&) = delete;
-  QrDecoder& operator=(const QrDecoder&) = delete;
-
   // Decodes every QR symbol in `image`: 8-bit, 1 channel (grey), 3 channels (BGR) or 4 channels
   // (BGRA), any size. Returns the symbols in zbar's order (possibly empty). If nothing is found
   // in the image as given, one retry runs on a contrast-stretched copy (dim renders).
   // Throws std::invalid_argument for an empty image or another depth/channel count.
-  std::vector<QrSymbol> Decode(const cv::Mat& image);
-
- private:
-  std::vector<QrSymbol> Scan(const cv::Mat& grey);
-
-  struct ScannerDeleter {
-    void operator()(void* scanner) const;
-  };
-  std::unique_ptr<void, ScannerDeleter> scanner_;
+  std::vector<QrSymbol> Decode(const cv::Mat& image) const;
 };
 
 }  // namespace conchrc::perception

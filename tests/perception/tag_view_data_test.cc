@@ -39,13 +39,41 @@ TEST(TagViewDataTest, TheSavedFailingViewsRead) {
 }
 
 // Without binarisation these views read nothing: what the decoder before the change lacked.
+// (non_faulty_binarised, saved as one of them, reads from the side-view unwrap since every decode
+// reads its image alone: README.md.)
 TEST(TagViewDataTest, WithoutBinarisationTheyDoNotRead) {
   DefectInspectorConfig config = ScenarioConfig();
   config.binarise = false;
   DefectInspector inspector(config);
-  for (const std::string name : {"na_soft_edges", "na_thirty_degrees", "non_faulty_binarised"}) {
+  for (const std::string name : {"na_soft_edges", "na_thirty_degrees"}) {
     const TagView view = Load(name);
     EXPECT_TRUE(inspector.AddView(view.image, 0, view.mask).labels.empty()) << name;
+  }
+}
+
+// A view reads the same, by the same attempt, whatever was decoded before it: zbar's QR reader
+// draws from a random generator, and a scanner kept across decodes made one view's reading
+// depend on every image before it (perception/qr_decoder.h).
+TEST(TagViewDataTest, AViewReadsTheSameWhateverWasDecodedBeforeIt) {
+  const std::vector<std::string> names = {"na_soft_edges", "na_thirty_degrees",
+                                          "non_faulty_top_row_under_finger", "non_faulty_binarised",
+                                          "na_under_finger"};
+  std::vector<InspectionView> alone;
+  for (const std::string& name : names) {
+    DefectInspector inspector(ScenarioConfig());
+    const TagView view = Load(name);
+    alone.push_back(inspector.AddView(view.image, 0, view.mask));
+  }
+  DefectInspector inspector(ScenarioConfig());
+  for (int round = 0; round < 2; ++round) {
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const TagView view = Load(names[i]);
+      inspector.Reset();
+      const InspectionView& read = inspector.AddView(view.image, 0, view.mask);
+      EXPECT_EQ(read.labels, alone[i].labels) << names[i] << ", round " << round;
+      EXPECT_EQ(read.method, alone[i].method) << names[i] << ", round " << round;
+      EXPECT_EQ(read.attempts, alone[i].attempts) << names[i] << ", round " << round;
+    }
   }
 }
 
