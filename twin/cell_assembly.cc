@@ -55,8 +55,9 @@ std::string OpenBox(const BoxConfig& box) {
                            std::to_string(kEnvConaffinity) + "\" rgba=\"" + rgba + "\"";
   // The bottom slab reaches kBottomDepth below the bottom face (under the floor, where a box
   // stands on it), so an object dropped from above the rim, at up to 4 m/s, cannot pass through
-  // it in a 2 ms step: through a 1 cm slab it did (campaign seed 1197), and the solver then
-  // pushed it out through a wall.
+  // it in one step (8 mm at 2 ms, 20 mm at the shipped cell's 5 ms, against 60 mm): through a
+  // 1 cm slab it did at 2 ms (campaign seed 1197), and the solver then pushed it out through a
+  // wall.
   constexpr double kBottomDepth = 0.05;
   const double bottom_half = (kWall + kBottomDepth) / 2;
   out << "    <body name=\"" << box.name << "\" pos=\"" << V3(box.position) << "\">\n"

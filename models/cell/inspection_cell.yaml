@@ -3,7 +3,7 @@
 # Units: metres, radians, kilograms, seconds. Every key is optional; a missing key takes the
 # default documented in twin/cell_config.h. Unknown keys are errors.
 
-timestep: 0.002          # physics step [s], 0.0001 .. 0.01
+timestep: 0.005          # physics step [s], 0.0001 .. 0.01
 
 robots:
   - name: baxter
@@ -11,7 +11,7 @@ robots:
     # The simulator spawns Baxter's base (= torso frame) 0.93 m above the floor (robot-facts.md).
     position: [0, 0, 0.93]
     yaw: 0
-    armature: 0.05       # rotor inertia per joint; keeps the stiff servos stable at 2 ms
+    armature: 0.05       # rotor inertia per joint; keeps the stiff servos stable at 2 and 5 ms
     gravity_compensation: true   # Baxter's firmware compensates gravity; so does the twin
     servo_gains:         # position servos; first matching regex wins
       - {match: "_(s0|s1|e0|e1)$", kp: 1500, kv: 80}
