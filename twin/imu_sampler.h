@@ -18,8 +18,8 @@
 // Timing. After mj_step, sensordata holds the readings of the state before the integration,
 // at data.time - timestep: the sampler dates them so. Samples are at k / rate_hz of simulated time
 // (k = 0, 1, ...), linearly interpolated between the two physics steps around that time (the
-// physics step, 2 ms, does not divide 1/32 s). Call Poll after every physics step; it returns at
-// most one sample per call, and the rate must be below the physics rate.
+// physics step, 5 ms in the shipped cell, does not divide 1/32 s). Call Poll after every physics
+// step; it returns at most one sample per call, and the rate must be below the physics rate.
 //
 // Noise (configurable, seeded): a constant bias per axis drawn once at construction (normal,
 // bias_sd) and white noise per sample (normal, noise_sd), for the accelerometer in g and the
@@ -72,8 +72,8 @@ class ImuSampler {
   // the next sample falls and the one before it (the other end of the interpolation), with a
   // margin of a step. Sensors are the accelerometer's whole-body pass (mj_rnePostConstraint): a
   // loop that only feeds this sampler may skip them on the other steps (mjDSBL_SENSOR, see
-  // SetSensorsForNextStep), about 5 of every 6 steps at 32 Hz and 500 Hz; Poll then keeps stale
-  // readings it never uses, so the samples are bit-identical.
+  // SetSensorsForNextStep), about 5 of every 6 steps at 32 Hz and 500 Hz, about half at 200 Hz;
+  // Poll then keeps stale readings it never uses, so the samples are bit-identical.
   bool NeedsReadingsAt(double step_time) const;
 
   // Noise-free reading of the present sensordata in the watch frame (g, rad/s).

@@ -10,10 +10,10 @@
 // Rate. A motion-capture system delivers frames at a fixed rate (the paper, Section V: eight
 // OptiTrack Flex 13 cameras, a camera that runs at 120 frames per second), so Poll samples at k /
 // rate_hz of simulated time (k = 0, 1, ...), each at the first physics step at or after its time
-// (no interpolation: a frame is one instant; at the cell's 2 ms step the jitter is under 2 ms, less
-// than a real system's latency). After PhysicsLoop::Step / mj_step, xpos and xquat are those of the
-// state before the integration, at data.time - timestep: Poll stamps the observation with that
-// time.
+// (no interpolation: a frame is one instant; the jitter is under one step, 5 ms at the shipped
+// cell's step, within the 8.3 ms between two frames at 120 Hz). After PhysicsLoop::Step / mj_step,
+// xpos and xquat are those of the state before the integration, at data.time - timestep: Poll
+// stamps the observation with that time.
 //
 // How to call it:
 //   twin::SceneObserver observer(cell.model(), {"object_0", "faulty_box", "base_footprint"},
