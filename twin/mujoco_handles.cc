@@ -1,6 +1,10 @@
 #include "twin/mujoco_handles.h"
 
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <array>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -78,6 +82,39 @@ MjModelPtr LoadModelFromFile(const std::string& path) {
   return model;
 }
 
+std::size_t ReleaseZeroPages(void* begin, std::size_t size) {
+  static const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+  const std::uintptr_t start = reinterpret_cast<std::uintptr_t>(begin);
+  const std::uintptr_t first = (start + page - 1) / page * page;
+  const std::uintptr_t end = (start + size) / page * page;
+  const auto is_zero = [&](std::uintptr_t at) {
+    const auto* words = reinterpret_cast<const std::uint64_t*>(at);
+    for (std::size_t i = 0; i < page / sizeof(std::uint64_t); ++i) {
+      if (words[i] != 0) return false;
+    }
+    return true;
+  };
+  std::size_t released = 0;
+  std::uintptr_t run = 0;  // start of the current run of zero pages, 0 when none
+  const auto flush = [&](std::uintptr_t until) {
+    if (run == 0) return;
+    // anonymous private memory (the heap, malloc's mappings) reads back as zeros after this
+    if (madvise(reinterpret_cast<void*>(run), until - run, MADV_DONTNEED) == 0) {
+      released += until - run;
+    }
+    run = 0;
+  };
+  for (std::uintptr_t at = first; at + page <= end; at += page) {
+    if (is_zero(at)) {
+      if (run == 0) run = at;
+    } else {
+      flush(at);
+    }
+  }
+  flush(end);
+  return released;
+}
+
 MjDataPtr MakeData(const mjModel& model, int key) {
   MjDataPtr data(mj_makeData(&model));
   if (!data) throw std::runtime_error("mj_makeData failed (out of memory?)");
@@ -88,6 +125,17 @@ MjDataPtr MakeData(const mjModel& model, int key) {
     mj_resetData(&model, data.get());
   }
   mj_forward(&model, data.get());
+  // MuJoCo 2.2.2 sizes the constraint arrays by njmax (efc_AR alone is njmax^2 doubles: 37 MB of
+  // the 69 MB buffer at 32 objects) and zeroes the whole buffer, which makes it resident; a step
+  // writes the rows it has (nefc, a few hundred), so most of those pages stay zero for good.
+  // Safe because the buffer is private anonymous memory this data alone uses: MuJoCo's own
+  // allocator is glibc's posix_memalign (brk heap, arena heaps or a mapping of its own, all
+  // MAP_PRIVATE | MAP_ANONYMOUS), and only whole pages inside the block are given back, so no
+  // allocator header or neighbouring block shares them. A user allocator may hand out other
+  // memory (a shared or file mapping would lose its bytes' meaning), so then nothing is given back.
+  if (mju_user_malloc == nullptr) {
+    ReleaseZeroPages(data->buffer, static_cast<std::size_t>(data->nbuffer));
+  }
   return data;
 }
 

@@ -61,8 +61,18 @@ MjModelPtr LoadModelFromString(std::string_view mjcf, std::string_view what = "i
 // Loads an MJCF or MJB file from disk. Throws ModelError naming the path.
 MjModelPtr LoadModelFromFile(const std::string& path);
 
-// Allocates data for `model` and resets it (to keyframe `key` when key >= 0).
+// Allocates data for `model` and resets it (to keyframe `key` when key >= 0), forward-computed,
+// with the pages of its buffer that hold only zeros given back (ReleaseZeroPages) unless
+// mju_user_malloc is set.
 MjDataPtr MakeData(const mjModel& model, int key = -1);
+
+// Gives the whole pages of [begin, begin + size) that hold only zeros back to the kernel
+// (madvise MADV_DONTNEED): `begin` must be private anonymous memory (glibc's heap or mappings)
+// that no other thread writes meanwhile; it then reads as zeros as before, and is resident again
+// only where it is written. Bytes of partial pages at either end are never touched. Returns the
+// bytes given back. Why: mj_makeData zeroes buffers sized for the most constraint rows a model
+// may have.
+std::size_t ReleaseZeroPages(void* begin, std::size_t size);
 
 }  // namespace conchrc::twin
 
