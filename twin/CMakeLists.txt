@@ -20,6 +20,7 @@ add_library(conchrc_twin
   cell_places.cc
   operator_body.cc
   cell_assembly.cc
+  warehouse_layout.cc
   cell_textures.cc
   cell.cc
   physics_loop.cc

@@ -14,6 +14,7 @@
 #include "twin/surface_texture.h"
 #include "twin/tag_texture.h"
 #include "twin/urdf_to_mjcf.h"
+#include "twin/warehouse_layout.h"
 
 namespace conchrc::twin {
 namespace {
@@ -91,37 +92,6 @@ std::vector<perception::InspectionLabel> DrawLabels(const ObjectsConfig& objects
   std::vector<InspectionLabel> labels;
   for (int i = 0; i < objects.count; ++i) labels.push_back(kChoices[pick(random)]);
   return labels;
-}
-
-std::vector<Eigen::Vector2d> PlaceObjects(const CellConfig& config, std::mt19937_64& random) {
-  // Rejection sampling with a bounded number of tries: an impossible request is bad input.
-  const ObjectsConfig& objects = config.objects;
-  const Eigen::Vector2d half = config.warehouse_size / 2 - Eigen::Vector2d::Constant(0.1);
-  if (half.x() <= 0 || half.y() <= 0) {
-    throw CellConfigError(config.source + ": warehouse.size: expected at least 0.2 m per side");
-  }
-  std::uniform_real_distribution<double> ux(-half.x(), half.x()), uy(-half.y(), half.y());
-  std::vector<Eigen::Vector2d> placed;
-  constexpr int kTriesPerObject = 2000;
-  for (int i = 0; i < objects.count; ++i) {
-    bool ok = false;
-    for (int attempt = 0; attempt < kTriesPerObject && !ok; ++attempt) {
-      const Eigen::Vector2d candidate =
-          config.warehouse_center + Eigen::Vector2d(ux(random), uy(random));
-      ok = std::all_of(placed.begin(), placed.end(), [&](const Eigen::Vector2d& other) {
-        return (other - candidate).norm() >= objects.min_separation;
-      });
-      if (ok) placed.push_back(candidate);
-    }
-    if (!ok) {
-      throw CellConfigError(config.source + ": objects.count: " + std::to_string(objects.count) +
-                            " objects do not fit in the warehouse area (" +
-                            FormatNumbers({config.warehouse_size.x(), config.warehouse_size.y()}) +
-                            " m) at objects.min_separation " +
-                            FormatNumbers({objects.min_separation}) + " m");
-    }
-  }
-  return placed;
 }
 
 double HomeValue(const ConvertedJoint& joint, const std::map<std::string, double>& home) {
@@ -301,10 +271,12 @@ CellAssembly AssembleCell(const CellConfig& config) {
         << "\" size=\"0.01\" rgba=\"0 0 0 0\"/>\n"
         << "    </body>\n";
   for (const BoxConfig& box : config.boxes) world << OpenBox(box);
+  // Tagged objects, placed from the seed in the warehouse area (twin/warehouse_layout.h).
+  assembly.labels = DrawLabels(config.objects, random);
+  const WarehouseLayout layout = LayOutWarehouse(config, random);
   world << "    <geom name=\"warehouse_area\" type=\"box\" pos=\""
-        << FormatNumbers({config.warehouse_center.x(), config.warehouse_center.y(), 0.001})
-        << "\" size=\""
-        << FormatNumbers({config.warehouse_size.x() / 2, config.warehouse_size.y() / 2, 0.001})
+        << FormatNumbers({layout.area_center.x(), layout.area_center.y(), 0.001}) << "\" size=\""
+        << FormatNumbers({layout.area_size.x() / 2, layout.area_size.y() / 2, 0.001})
         << "\" rgba=\"0.95 0.8 0.1 1\" contype=\"0\" conaffinity=\"0\"/>\n";
   for (const CameraConfig& camera : config.cameras) {
     if (camera.body != "world") continue;
@@ -313,9 +285,7 @@ CellAssembly AssembleCell(const CellConfig& config) {
           << FormatNumbers({camera.fovy}) << "\"/>\n";
   }
 
-  // Tagged objects, placed from the seed in the warehouse area.
-  assembly.labels = DrawLabels(config.objects, random);
-  const std::vector<Eigen::Vector2d> places = PlaceObjects(config, random);
+  const std::vector<Eigen::Vector2d>& places = layout.places;
   const ObjectsConfig& objects = config.objects;
   for (int i = 0; i < objects.count; ++i) {
     const std::string name = "object_" + std::to_string(i);

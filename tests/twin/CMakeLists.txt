@@ -7,6 +7,7 @@ conchrc_add_test(twin_tests
     cell_controllers_test.cc
     cell_places_test.cc
     cell_assembly_test.cc
+    warehouse_layout_test.cc
     cell_test.cc
     cell_servos_test.cc
     cell_render_test.cc
