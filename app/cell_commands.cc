@@ -42,8 +42,8 @@ void RunModel(const ModelOptions& options) {
   }
   if (!options.export_dir.empty()) {
     cell.Export(options.export_dir);
-    std::cout << "exported " << options.export_dir << "/cell.xml and "
-              << cell.assembled().assets.size() << " textures\n";
+    std::cout << "exported " << options.export_dir << "/cell.xml and " << 6 * cell.objects().size()
+              << " textures\n";
   }
 }
 

@@ -28,6 +28,24 @@ MjModelPtr Compile(const AssembledCell& cell, const std::string& mjcf, const std
   return LoadModel(vfs, "cell.xml", what);
 }
 
+std::string HashOf(const AssembledCell& cell) {
+  std::uint64_t hash = 1469598103934665603ULL;
+  const auto mix = [&](const unsigned char* data, std::size_t size) {
+    for (std::size_t i = 0; i < size; ++i) {
+      hash ^= data[i];
+      hash *= 1099511628211ULL;
+    }
+  };
+  mix(reinterpret_cast<const unsigned char*>(cell.mjcf.data()), cell.mjcf.size());
+  for (const auto& [name, bytes] : cell.assets) {
+    mix(reinterpret_cast<const unsigned char*>(name.data()), name.size());
+    mix(bytes.data(), bytes.size());
+  }
+  char text[17];
+  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
 }  // namespace
 
 Cell Cell::Build(const CellConfig& config) {
@@ -65,13 +83,17 @@ Cell Cell::Build(const CellConfig& config) {
   cell.model_ = Compile(assembly.cell, assembly.cell.mjcf, config.source);
   // the force-limited servos' exact saturation (the MJCF keeps MuJoCo's own actuators)
   MoveServoDampingIntoJoints(cell.model_.get());
-  cell.assembled_ = std::make_unique<AssembledCell>(std::move(assembly.cell));
+  // The PNG faces are hashed and dropped (1.1 MB an object): a renderer makes an object's image
+  // again from its recipe when a frame shows it, an export encodes them again.
+  cell.hash_ = HashOf(assembly.cell);
+  cell.mjcf_ = std::move(assembly.cell.mjcf);
+  assembly.cell.assets.clear();
   const mjModel* m = cell.model_.get();
-  std::map<int, CubeFaceFiles> cube_faces;
-  for (const auto& [texture, files] : assembly.cube_textures) {
-    cube_faces[mj_name2id(m, mjOBJ_TEXTURE, texture.c_str())] = files;
+  std::map<int, ObjectTexture> textures;
+  for (const auto& [name, texture] : assembly.object_textures) {
+    textures[mj_name2id(m, mjOBJ_TEXTURE, name.c_str())] = texture;
   }
-  cell.textures_ = CellTextures(&cell.assembled_->assets, std::move(cube_faces));
+  cell.textures_ = CellTextures(std::move(textures));
   cell.home_key_ = mj_name2id(m, mjOBJ_KEY, "home");
   // A camera on a body no robot has was dropped without a word (issue 20): each must exist.
   for (std::size_t i = 0; i < config.cameras.size(); ++i) {
@@ -173,8 +195,9 @@ void Cell::Export(const std::string& directory) const {
   // The files are written into a staging folder beside the target, every write and close
   // checked (perception/output_file.h); on any failure the staging folder is removed and the
   // error names the folder (exit code 2), so nothing half-written is left.
+  const AssembledCell assembled = Assemble();
   std::vector<std::string> names = {"cell.xml"};
-  for (const auto& entry : assembled_->assets) names.push_back(entry.first);
+  for (const auto& entry : assembled.assets) names.push_back(entry.first);
   // every file it replaces must be a regular file or absent (a folder or device is refused)
   for (const std::string& name : names) {
     perception::ResolveOutputPath(target / name, /*create_folders=*/true);
@@ -185,8 +208,8 @@ void Cell::Export(const std::string& directory) const {
   try {
     fs::remove_all(staging);
     fs::create_directories(staging);
-    perception::WriteNewFile(staging / "cell.xml", assembled_->mjcf);
-    for (const auto& [name, bytes] : assembled_->assets) {
+    perception::WriteNewFile(staging / "cell.xml", assembled.mjcf);
+    for (const auto& [name, bytes] : assembled.assets) {
       perception::WriteNewFile(
           staging / name,
           std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
@@ -204,22 +227,19 @@ void Cell::Export(const std::string& directory) const {
   }
 }
 
-std::string Cell::ModelHash() const {
-  std::uint64_t hash = 1469598103934665603ULL;
-  const auto mix = [&](const unsigned char* data, std::size_t size) {
-    for (std::size_t i = 0; i < size; ++i) {
-      hash ^= data[i];
-      hash *= 1099511628211ULL;
+AssembledCell Cell::Assemble(const std::set<int>& without) const {
+  std::set<int> textures;
+  for (const int object : without) {
+    if (object < 0 || object >= static_cast<int>(objects_.size())) {
+      throw std::logic_error("Cell::Assemble: no object " + std::to_string(object));
     }
-  };
-  mix(reinterpret_cast<const unsigned char*>(assembled_->mjcf.data()), assembled_->mjcf.size());
-  for (const auto& [name, bytes] : assembled_->assets) {
-    mix(reinterpret_cast<const unsigned char*>(name.data()), name.size());
-    mix(bytes.data(), bytes.size());
+    const std::string texture = objects_[static_cast<std::size_t>(object)].name + "_tex";
+    textures.insert(mj_name2id(model_.get(), mjOBJ_TEXTURE, texture.c_str()));
   }
-  char text[17];
-  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(hash));
-  return text;
+  AssembledCell cell;
+  cell.mjcf = mjcf_;
+  cell.assets = textures_.EncodeFaces(textures);
+  return cell;
 }
 
 std::string DefaultModelsDir() {

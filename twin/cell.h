@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -70,12 +71,16 @@ class Cell {
   // controllers and the predictor read it as it is; to draw it, render render_model(), which
   // brings the full images (twin/render_model.h).
   const mjModel& model() const { return *model_; }
-  // model() with the full images of its object textures, decoded from assembled() when a
-  // renderer is made (OffscreenRenderer uploads them and keeps no copy).
+  // model() with the full images of its object textures, made from each object's recipe when a
+  // renderer uploads them (twin/texture_residency.h; the cell keeps no image).
   RenderModel render_model() const { return RenderModel(*model_, textures_); }
   const TextureSource& textures() const { return textures_; }
   const CellConfig& config() const { return config_; }
-  const AssembledCell& assembled() const { return *assembled_; }
+  // The assembled MJCF and its PNG faces, made again on each call (encoding every object's six
+  // faces: about 0.1 s an object); Build keeps the MJCF alone. The objects (indices) in
+  // `without` get no face files: for a caller that brings its own.
+  AssembledCell Assemble(const std::set<int>& without = {}) const;
+  const std::string& mjcf() const { return mjcf_; }
 
   const std::vector<CellRobot>& robots() const { return robots_; }
   // What each robot agent's controllers drive, from the cell file's robots[i].controllers,
@@ -109,15 +114,16 @@ class Cell {
   // MuJoCo's own tools. All or nothing: files go to a temporary folder renamed at the end.
   void Export(const std::string& directory) const;
 
-  // FNV-1a hash of the MJCF and assets: identifies the model in a run's manifest.
-  std::string ModelHash() const;
+  // FNV-1a hash of the MJCF and assets (computed at Build): identifies the model in a run's
+  // manifest.
+  const std::string& ModelHash() const { return hash_; }
 
  private:
   Cell() = default;
 
   CellConfig config_;
-  // on the heap, so that textures_ may point at its assets across moves of the Cell
-  std::unique_ptr<AssembledCell> assembled_;
+  std::string mjcf_;
+  std::string hash_;
   MjModelPtr model_;
   CellTextures textures_;
   std::vector<CellRobot> robots_;

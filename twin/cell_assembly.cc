@@ -11,7 +11,6 @@
 #include <stdexcept>
 
 #include "twin/operator_body.h"
-#include "twin/surface_texture.h"
 #include "twin/tag_texture.h"
 #include "twin/urdf_to_mjcf.h"
 #include "twin/warehouse_layout.h"
@@ -291,26 +290,14 @@ CellAssembly AssembleCell(const CellConfig& config) {
     const std::string name = "object_" + std::to_string(i);
     const Eigen::Vector3d position(places[i].x(), places[i].y(), objects.height / 2);
     assembly.object_positions.push_back(position);
-    TagTextureSpec spec;
-    spec.payload = perception::Payload(assembly.labels[i]);
-    spec.radius_m = objects.radius;
-    spec.height_m = objects.height;
-    spec.wood_seed = objects.seed * 1000 + static_cast<std::uint64_t>(i);
-    cv::Mat surface;
-    if (objects.surface == ObjectSurface::kVisual) {
-      // the visual evaluation's texture density (twin/inspection_evaluation.h: 640 px round)
-      const int width = 640;
-      const int height = std::max(
-          64, static_cast<int>(std::lround(width * objects.height / (2 * M_PI * objects.radius))));
-      // FAULTY: one or two defects of random kinds; NON_FAULTY: sound wood
-      const SurfaceTextureSpec visual = RandomSurfaceSpec(
-          spec.wood_seed, assembly.labels[i] == perception::InspectionLabel::kFaulty ? 1.0 : 0.0,
-          width, height);
-      surface = GenerateSurfaceTexture(visual, spec.wood_seed).image;
-    } else {
-      surface = MakeTagTexture(spec);
-    }
-    const std::array<cv::Mat, 6> faces = CylinderCubeFaces(surface, 512);
+    ObjectTexture texture;
+    texture.surface = objects.surface;
+    texture.label = assembly.labels[i];
+    texture.spec.payload = perception::Payload(assembly.labels[i]);
+    texture.spec.radius_m = objects.radius;
+    texture.spec.height_m = objects.height;
+    texture.spec.wood_seed = objects.seed * 1000 + static_cast<std::uint64_t>(i);
+    const std::array<cv::Mat, 6> faces = ObjectCubeFaces(texture);
     static const char* const kFaceAttributes[] = {"fileright", "fileleft",  "fileup",
                                                   "filedown",  "filefront", "fileback"};
     static const char* const kFaceNames[] = {"px", "nx", "py", "ny", "pz", "nz"};
@@ -318,9 +305,10 @@ CellAssembly AssembleCell(const CellConfig& config) {
     for (int f = 0; f < 6; ++f) {
       const std::string file = name + "_" + kFaceNames[f] + ".png";
       assembly.cell.assets[file] = EncodePng(faces[static_cast<std::size_t>(f)]);
-      assembly.cube_textures[name + "_tex"][static_cast<std::size_t>(f)] = file;
+      texture.files[static_cast<std::size_t>(f)] = file;
       assets << ' ' << kFaceAttributes[f] << "=\"" << file << "\"";
     }
+    assembly.object_textures[name + "_tex"] = texture;
     assets << "/>\n    <material name=\"" << name << "_mat\" texture=\"" << name
            << "_tex\" texuniform=\"false\"/>\n";
     world << "    <body name=\"" << name << "\" pos=\"" << V3(position) << "\">\n"

@@ -31,8 +31,9 @@ struct CellAssembly {
   std::vector<perception::InspectionLabel> labels;  // one per object
   std::vector<Eigen::Vector3d> object_positions;    // world [m], cylinder centre
   std::vector<std::pair<std::string, std::string>> holder_sites;  // site, its body
-  // Each object's cube texture (by name) and its six face files in `cell.assets`.
-  std::map<std::string, CubeFaceFiles> cube_textures;
+  // Each object's cube texture (by name): what it is made from and its six face files in
+  // `cell.assets`.
+  std::map<std::string, ObjectTexture> object_textures;
 };
 
 // Throws CellConfigError / UrdfError (std::invalid_argument) naming the file and key.

@@ -153,12 +153,24 @@ cv::Mat MakeTagTexture(const TagTextureSpec& spec) {
 }
 
 std::array<cv::Mat, 6> CylinderCubeFaces(const cv::Mat& unwrapped, int face_size) {
+  Require(face_size >= 16, "face_size must be >= 16");
+  std::array<cv::Mat, 6> faces;
+  for (cv::Mat& face : faces) face.create(face_size, face_size, CV_8UC3);
+  CylinderCubeFacesInto(unwrapped, faces);
+  return faces;
+}
+
+void CylinderCubeFacesInto(const cv::Mat& unwrapped, const std::array<cv::Mat, 6>& faces) {
   Require(!unwrapped.empty() && unwrapped.type() == CV_8UC3,
           "CylinderCubeFaces needs a CV_8UC3 unwrapped texture");
+  const int face_size = faces[0].cols;
   Require(face_size >= 16, "face_size must be >= 16");
+  for (const cv::Mat& face : faces) {
+    Require(face.type() == CV_8UC3 && face.rows == face_size && face.cols == face_size,
+            "CylinderCubeFacesInto needs six square CV_8UC3 faces of one size");
+  }
   const double width = unwrapped.cols;
   const double height = unwrapped.rows;
-  std::array<cv::Mat, 6> faces;
   for (int face = 0; face < 6; ++face) {
     cv::Mat map_u(face_size, face_size, CV_32F);
     cv::Mat map_v(face_size, face_size, CV_32F);
@@ -214,10 +226,11 @@ std::array<cv::Mat, 6> CylinderCubeFaces(const cv::Mat& unwrapped, int face_size
             static_cast<float>(std::clamp((1.0 - z_unit) / 2.0 * height - 0.5, 0.0, height - 1.0));
       }
     }
-    // wrap around the circumference; rows are clamped above
-    cv::remap(unwrapped, faces[face], map_u, map_v, cv::INTER_LINEAR, cv::BORDER_WRAP);
+    // wrap around the circumference; rows are clamped above (into the face's own pixels: remap
+    // keeps a destination of the right size and type)
+    cv::Mat out = faces[static_cast<std::size_t>(face)];
+    cv::remap(unwrapped, out, map_u, map_v, cv::INTER_LINEAR, cv::BORDER_WRAP);
   }
-  return faces;
 }
 
 std::array<cv::Mat, 6> MakeTagCubeFaces(const TagTextureSpec& spec, int face_size) {

@@ -115,6 +115,9 @@ cv::Mat MakeTagTexture(const TagTextureSpec& spec);
 // each face_size x face_size, in MuJoCo's order right, left, up, down, front, back (see the file
 // comment). The caps take the colour of the top/bottom rows at the same angle.
 std::array<cv::Mat, 6> CylinderCubeFaces(const cv::Mat& unwrapped, int face_size = 512);
+// The same into `faces`, six square CV_8UC3 images of one size (at least 16) whose pixels are
+// written in place, e.g. views of one caller's buffer. Throws std::invalid_argument otherwise.
+void CylinderCubeFacesInto(const cv::Mat& unwrapped, const std::array<cv::Mat, 6>& faces);
 
 // MakeTagTexture followed by CylinderCubeFaces.
 std::array<cv::Mat, 6> MakeTagCubeFaces(const TagTextureSpec& spec, int face_size = 512);

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <random>
+#include <set>
 #include <span>
 #include <stdexcept>
 #include <string_view>
@@ -22,6 +23,7 @@
 
 namespace conchrc::app {
 
+using twin::AssembledCell;
 using twin::Cell;
 using twin::CellConfig;
 using twin::CylinderCubeFaces;
@@ -177,7 +179,8 @@ void SetFreePose(const mjModel& m, mjData* d, int joint, const Eigen::Vector3d& 
 
 MjModelPtr CompileWithObjectSurfaces(const Cell& cell, const std::map<int, cv::Mat>& surfaces,
                                      int face_size) {
-  std::map<std::string, std::vector<unsigned char>> replaced;
+  std::set<int> replaced_objects;
+  std::map<std::string, std::vector<unsigned char>> files;
   for (const auto& [object, image] : surfaces) {
     Check(object >= 0 && object < static_cast<int>(cell.objects().size()),
           "no object " + std::to_string(object) + " in the cell (" +
@@ -188,18 +191,18 @@ MjModelPtr CompileWithObjectSurfaces(const Cell& cell, const std::map<int, cv::M
     for (int f = 0; f < 6; ++f) {
       const std::string file =
           cell.objects()[static_cast<std::size_t>(object)].name + "_" + kFaceNames[f] + ".png";
-      Check(cell.assembled().assets.count(file) == 1,
-            "the assembled cell has no texture file " + file);
-      replaced[file] = EncodePng(faces[static_cast<std::size_t>(f)]);
+      files[file] = EncodePng(faces[static_cast<std::size_t>(f)]);
     }
+    replaced_objects.insert(object);
   }
+  // the others' faces as the cell makes them (the replaced ones are not encoded for nothing)
+  const AssembledCell assembled = cell.Assemble(replaced_objects);
+  files.insert(assembled.assets.begin(), assembled.assets.end());
   Vfs vfs;
-  for (const auto& [name, bytes] : cell.assembled().assets) {
-    const auto it = replaced.find(name);
-    const std::vector<unsigned char>& use = it != replaced.end() ? it->second : bytes;
-    vfs.AddFile(name, std::as_bytes(std::span<const unsigned char>(use.data(), use.size())));
+  for (const auto& [name, bytes] : files) {
+    vfs.AddFile(name, std::as_bytes(std::span<const unsigned char>(bytes.data(), bytes.size())));
   }
-  vfs.AddFile("cell.xml", cell.assembled().mjcf);
+  vfs.AddFile("cell.xml", assembled.mjcf);
   return LoadModel(vfs, "cell.xml", cell.config().source + " (object surfaces replaced)");
 }
 

@@ -116,11 +116,12 @@ TEST_F(CellRenderTest, EveryCameraRendersAnUprightNonEmptyImage) {
 // compiled from the full files, and without the upload the held object must look different.
 TEST_F(CellRenderTest, RenderModelDrawsThePixelsOfTheFullCompile) {
   const Cell& cell = DefaultCell();
+  const AssembledCell assembled = cell.Assemble();
   Vfs vfs;
-  for (const auto& [name, bytes] : cell.assembled().assets) {
+  for (const auto& [name, bytes] : assembled.assets) {
     vfs.AddFile(name, std::as_bytes(std::span<const unsigned char>(bytes.data(), bytes.size())));
   }
-  vfs.AddFile("cell.xml", cell.assembled().mjcf);
+  vfs.AddFile("cell.xml", assembled.mjcf);
   const MjModelPtr full = LoadModel(vfs, "cell.xml", "the assembled cell");
   MjDataPtr data = cell.MakeHomeData();
   PresentToInspectionCamera(cell, cell.model(), data.get(), 0);

@@ -18,6 +18,7 @@
 #include "tests/mujoco_fixture.h"
 #include "twin/cell_assembly.h"
 #include "twin/cell_config.h"
+#include "twin/cell_textures.h"
 #include "twin/mujoco_handles.h"
 #include "twin/physics_loop.h"
 
@@ -187,11 +188,12 @@ TEST_F(CellTest, ExportedMjcfReloadsWithTheSameStructure) {
 // What the assembled cell compiles to with its full texture files: what Cell::model() stood for
 // before its stand-ins, and what its renderers must draw.
 MjModelPtr CompileWithFullTextures(const Cell& cell) {
+  const AssembledCell assembled = cell.Assemble();
   Vfs vfs;
-  for (const auto& [name, bytes] : cell.assembled().assets) {
+  for (const auto& [name, bytes] : assembled.assets) {
     vfs.AddFile(name, std::as_bytes(std::span<const unsigned char>(bytes.data(), bytes.size())));
   }
-  vfs.AddFile("cell.xml", cell.assembled().mjcf);
+  vfs.AddFile("cell.xml", assembled.mjcf);
   return LoadModel(vfs, "cell.xml", "the assembled cell");
 }
 
@@ -289,6 +291,30 @@ TEST_F(CellTest, ImpossibleObjectCountIsAClearError) {
     FAIL();
   } catch (const CellConfigError& error) {
     EXPECT_NE(std::string(error.what()).find("objects.count"), std::string::npos);
+  }
+}
+
+// The cell keeps no PNG face (1.1 MB an object): a renderer's full image of an object is made
+// again from its recipe, pixel for pixel what MuJoCo decodes from the face files an export writes.
+TEST_F(CellTest, ObjectImagesAreMadeAgainAsTheirPngFacesDecode) {
+  const Cell& cell = DefaultCell();
+  const AssembledCell assembled = cell.Assemble();
+  EXPECT_EQ(assembled.mjcf, cell.mjcf());
+  EXPECT_EQ(assembled.assets.size(), 6 * cell.objects().size());
+  for (const CellObject& object : cell.objects()) {
+    const int id = mj_name2id(&cell.model(), mjOBJ_TEXTURE, (object.name + "_tex").c_str());
+    ASSERT_TRUE(cell.textures().HasImage(id));
+    const std::optional<TextureImage> image = cell.textures().Image(id);
+    ASSERT_TRUE(image.has_value());
+    std::vector<unsigned char> decoded;
+    for (const char* face : {"px", "nx", "py", "ny", "pz", "nz"}) {
+      const std::string file = object.name + "_" + face + ".png";
+      const TextureImage png = DecodePngRgb(assembled.assets.at(file), file);
+      decoded.insert(decoded.end(), png.rgb.begin(), png.rgb.end());
+    }
+    EXPECT_EQ(image->width, 512);
+    EXPECT_EQ(image->height, 6 * 512);
+    EXPECT_TRUE(image->rgb == decoded) << object.name;
   }
 }
 

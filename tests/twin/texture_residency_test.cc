@@ -33,11 +33,12 @@ const Cell& TwelveObjectCell() {
 
 // The same cell compiled from its full files, each texture image its own.
 MjModelPtr FullCompile(const Cell& cell) {
+  const AssembledCell assembled = cell.Assemble();
   Vfs vfs;
-  for (const auto& [name, bytes] : cell.assembled().assets) {
+  for (const auto& [name, bytes] : assembled.assets) {
     vfs.AddFile(name, std::as_bytes(std::span<const unsigned char>(bytes.data(), bytes.size())));
   }
-  vfs.AddFile("cell.xml", cell.assembled().mjcf);
+  vfs.AddFile("cell.xml", assembled.mjcf);
   return LoadModel(vfs, "cell.xml", "the assembled cell");
 }
 
