@@ -1,11 +1,13 @@
 #include "app/bridge_command.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -19,6 +21,7 @@
 #include "app/scenario_command.h"
 #include "app/signals.h"
 #include "bridge/bridge_config.h"
+#include "bridge/ros_messages.h"
 #include "bridge/ros_node.h"
 #include "twin/cell.h"
 
@@ -26,6 +29,92 @@ namespace conchrc::app {
 namespace {
 
 using nlohmann::json;
+
+// `conchrc bridge`'s exit code when Baxter does not read back as enabled in time.
+constexpr int kExitNotEnabled = 4;
+
+// Baxter's enable, as baxter_tools' `enable_robot.py -e` does it: after the robot's first state
+// (baxter.state, AssemblyState) true on baxter.enable (std_msgs/Bool), sent again every 0.1 s
+// (a message sent before the robot's subscription is connected is lost) until the state reads
+// enabled; false on the same topic at the end, after the robots' stop frame (a disabled Baxter's
+// joints hold and its commands are refused).
+class BaxterEnable {
+ public:
+  BaxterEnable(bridge::RosNode& node, const bridge::BaxterBridgeConfig& config)
+      : node_(node),
+        config_(config),
+        enable_(node.Advertise<bridge::BoolMsg>(config.enable, 10)),
+        state_(node.Subscribe<bridge::AssemblyStateMsg>(
+            config.state, 10, [this](const bridge::AssemblyStateMsg& m) { last_ = m; })) {}
+  BaxterEnable(const BaxterEnable&) = delete;
+  BaxterEnable& operator=(const BaxterEnable&) = delete;
+  // an exception or an early return: Baxter is still disabled at the end
+  ~BaxterEnable() {
+    try {
+      Disable();
+    } catch (const std::exception& error) {
+      std::cerr << "bridge: Baxter's disable not sent: " << error.what() << '\n';
+    }
+  }
+
+  // Returns once Baxter reads enabled. Throws ExitStatus: kExitNotEnabled when it does not
+  // within enable_timeout (wall), 128 + N on a stop request; Baxter is disabled again first.
+  void Enable() {
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point deadline =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                           std::chrono::duration<double>(config_.enable_timeout));
+    Clock::time_point next_send = Clock::now();
+    while (Clock::now() < deadline && !StopRequested() && node_.ok()) {
+      // sent even to a Baxter that reads enabled already: it is disabled at the end either way
+      if (last_ && Clock::now() >= next_send) {
+        enable_.Publish({true});
+        sent_ = true;
+        next_send = Clock::now() + std::chrono::milliseconds(100);
+      }
+      if (sent_ && last_->enabled) {
+        std::cerr << "bridge: Baxter enabled (" << config_.state << ")\n";
+        return;
+      }
+      node_.SpinFor(0.01);
+    }
+    Disable();
+    if (StopRequested()) {
+      throw ExitStatus(kExitSignalBase + StopSignal(), "interrupted before Baxter was enabled");
+    }
+    std::string state = "no message";
+    if (last_) {
+      const bridge::AssemblyStateMsg& m = *last_;
+      state = "enabled " + std::to_string(m.enabled) + ", stopped " + std::to_string(m.stopped) +
+              ", error " + std::to_string(m.error) + ", estop_button " +
+              std::to_string(m.estop_button) + ", estop_source " + std::to_string(m.estop_source);
+    }
+    char timeout[32];
+    std::snprintf(timeout, sizeof timeout, "%g", config_.enable_timeout);
+    throw ExitStatus(kExitNotEnabled, "Baxter did not enable within baxter.enable_timeout (" +
+                                          std::string(timeout) + " s) after true on " +
+                                          config_.enable + " (" + config_.state + ": " + state +
+                                          "); nothing was commanded");
+  }
+
+  // False on the enable topic (once, and only after an enable was sent), then 0.2 s of message
+  // handling so that it goes out before the node shuts down.
+  void Disable() {
+    if (!sent_) return;
+    sent_ = false;
+    enable_.Publish({false});
+    node_.SpinFor(0.2);
+    std::cerr << "bridge: Baxter disabled (" << config_.enable << " false)\n";
+  }
+
+ private:
+  bridge::RosNode& node_;
+  bridge::BaxterBridgeConfig config_;
+  bridge::Publisher<bridge::BoolMsg> enable_;
+  bridge::Subscription state_;
+  std::optional<bridge::AssemblyStateMsg> last_;
+  bool sent_ = false;
+};
 
 struct BridgeOptions {
   ScenarioCommandOptions scenario;
@@ -129,6 +218,13 @@ void RunBridge(const BridgeOptions& options) {
   // opened before the run (a bad path is refused before the robots move); every topic the
   // bridge reads and writes from then on
   if (!options.record_bag.empty()) node.RecordBag(options.record_bag);
+  // Baxter enabled before the run folder is made and anything is commanded (dry-run: left as
+  // it is), disabled after the run's stop frame
+  std::optional<BaxterEnable> baxter_enable;
+  if (!options.dry_run) {
+    baxter_enable.emplace(node, config.baxter);
+    baxter_enable->Enable();
+  }
   BatchSetup setup = ScenarioBatchSetup(options.scenario, loaded);
   setup.config["bridge"] = path;
   setup.config["dry_run"] = options.dry_run;
@@ -176,6 +272,7 @@ void RunBridge(const BridgeOptions& options) {
             camera.views(), camera.waited_cycles(), camera.depth_cycles(), camera.missed(),
             camera.rejected(), camera.images());
       });
+  if (baxter_enable) baxter_enable->Disable();
   if (!options.record_bag.empty()) {
     const std::uint64_t messages = node.FinishBag();
     std::printf("bridge: %s (%llu messages)\n", options.record_bag.c_str(),
@@ -215,9 +312,12 @@ void RegisterBridgeCommand(CLI::App& app, std::vector<std::string> arguments) {
                     "cycles up (as before they ran on a worker; for comparison)");
   command->footer(
       "Exit codes: 0 the run completed; 1 internal error or no ROS master; 2 bad input (a file, "
-      "a key, a flag); 3 the run stalled or lost the master (summary.json says why); 130 / 143 "
-      "SIGINT / SIGTERM: the robots are commanded to stand still, then the run folder is "
-      "written with status interrupted.");
+      "a key, a flag); 3 the run stalled or lost the master (summary.json says why); 4 Baxter "
+      "did not read enabled on baxter.state within baxter.enable_timeout after the bridge's "
+      "enable (nothing commanded, no run folder); 130 / 143 SIGINT / SIGTERM: the robots are "
+      "commanded to stand still, then the run folder is written with status interrupted. "
+      "Unless --dry-run, Baxter is enabled at the start (baxter.enable) and disabled at the "
+      "end, after the robots' stop frame.");
   command->callback([options] { RunBridge(*options); });
 }
 

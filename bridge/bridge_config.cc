@@ -93,6 +93,8 @@ void ReadBaxter(YamlReader& reader, BaxterBridgeConfig* baxter) {
   ReadTopic(reader, "head_pan", &baxter->head_pan);
   ReadTopic(reader, "head_camera", &baxter->head_camera);
   ReadTopic(reader, "enable", &baxter->enable);
+  ReadTopic(reader, "state", &baxter->state);
+  ReadPositive(reader, "enable_timeout", &baxter->enable_timeout, 600.0);
   std::uint64_t id = baxter->gripper_id;
   reader.Read("gripper_id", &id);
   if (id > 0xffffffffu) {

@@ -50,6 +50,10 @@ struct BaxterBridgeConfig {
   std::string head_pan = "/robot/head/command_head_pan";   // HeadPanCommand
   std::string head_camera = "/cameras/head_camera/image";  // sensor_msgs/Image
   std::string enable = "/robot/set_super_enable";          // std_msgs/Bool
+  std::string state = "/robot/state";                      // baxter_core_msgs/AssemblyState
+  // `conchrc bridge` sends enable after Baxter's first state and refuses to command unless the
+  // state reads enabled within this time [s wall], (0, 600].
+  double enable_timeout = 5.0;
   std::uint32_t gripper_id = 65538;  // the electric gripper's EndEffectorCommand/State id
   // Twin joint -> Baxter joint names, file order. Default: the 7 joints of each arm, head_pan
   // and the four finger joints, with the same names (the twin's URDF uses Baxter's).

@@ -85,6 +85,8 @@ class RobotCommands {
     return gripper_status_[static_cast<std::size_t>(side)];
   }
   const PlanarBase& base_joints() const { return base_joints_; }
+  // Whether Baxter is enabled (/robot/set_super_enable; true at start).
+  bool baxter_enabled() const { return baxter_enabled_; }
   long long accepted() const { return accepted_; }
   long long rejected() const { return rejected_; }
 

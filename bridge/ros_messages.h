@@ -88,6 +88,14 @@ struct HeadPanCommandMsg {
   std::uint8_t enable_pan_request = 2;
 };
 
+// baxter_core_msgs/AssemblyState on Baxter's /robot/state: whether the robot is enabled
+// (/robot/set_super_enable), e-stopped (estop_button: 0 unpressed, 1 pressed, 2 unknown,
+// 3 released; estop_source: 0 none, 1 user, 2 unknown, 3 fault, 4 brain) or in error.
+struct AssemblyStateMsg {
+  std::uint8_t ready = 0, enabled = 0, stopped = 0, error = 0;
+  std::uint8_t estop_button = 0, estop_source = 0;
+};
+
 // geometry_msgs/Twist (youBot cmd_vel: linear.x forward, linear.y left, angular.z CCW).
 struct TwistMsg {
   std::array<double, 3> linear{};   // [m/s]

@@ -2,6 +2,7 @@
 // includes roscpp and the message headers.
 #include "bridge/ros_node.h"
 
+#include <baxter_core_msgs/AssemblyState.h>
 #include <baxter_core_msgs/EndEffectorCommand.h>
 #include <baxter_core_msgs/EndEffectorState.h>
 #include <baxter_core_msgs/HeadPanCommand.h>
@@ -54,6 +55,7 @@ CONCHRC_ROS_TYPE(JointCommandMsg, baxter_core_msgs::JointCommand)
 CONCHRC_ROS_TYPE(EndEffectorCommandMsg, baxter_core_msgs::EndEffectorCommand)
 CONCHRC_ROS_TYPE(EndEffectorStateMsg, baxter_core_msgs::EndEffectorState)
 CONCHRC_ROS_TYPE(HeadPanCommandMsg, baxter_core_msgs::HeadPanCommand)
+CONCHRC_ROS_TYPE(AssemblyStateMsg, baxter_core_msgs::AssemblyState)
 CONCHRC_ROS_TYPE(TwistMsg, geometry_msgs::Twist)
 CONCHRC_ROS_TYPE(OdometryMsg, nav_msgs::Odometry)
 CONCHRC_ROS_TYPE(PoseStampedMsg, geometry_msgs::PoseStamped)
@@ -375,6 +377,7 @@ CONCHRC_ROS_MESSAGE(JointCommandMsg)
 CONCHRC_ROS_MESSAGE(EndEffectorCommandMsg)
 CONCHRC_ROS_MESSAGE(EndEffectorStateMsg)
 CONCHRC_ROS_MESSAGE(HeadPanCommandMsg)
+CONCHRC_ROS_MESSAGE(AssemblyStateMsg)
 CONCHRC_ROS_MESSAGE(TwistMsg)
 CONCHRC_ROS_MESSAGE(OdometryMsg)
 CONCHRC_ROS_MESSAGE(PoseStampedMsg)

@@ -62,6 +62,14 @@ CONCHRC_WIRE_FIELDS(EndEffectorCommandMsg) {
   v.String("sender", m.sender);
   v.template Number<std::uint32_t>("sequence", m.sequence);
 }
+CONCHRC_WIRE_FIELDS(AssemblyStateMsg) {
+  v.template Number<std::uint8_t>("ready", m.ready);
+  v.template Number<std::uint8_t>("enabled", m.enabled);
+  v.template Number<std::uint8_t>("stopped", m.stopped);
+  v.template Number<std::uint8_t>("error", m.error);
+  v.template Number<std::uint8_t>("estop_button", m.estop_button);
+  v.template Number<std::uint8_t>("estop_source", m.estop_source);
+}
 CONCHRC_WIRE_FIELDS(EndEffectorStateMsg) {
   v.Time("timestamp", m.timestamp);
   v.template Number<std::uint32_t>("id", m.id);
@@ -462,6 +470,7 @@ CONCHRC_WIRE_MESSAGE(JointCommandMsg, "baxter_core_msgs/JointCommand")
 CONCHRC_WIRE_MESSAGE(EndEffectorCommandMsg, "baxter_core_msgs/EndEffectorCommand")
 CONCHRC_WIRE_MESSAGE(EndEffectorStateMsg, "baxter_core_msgs/EndEffectorState")
 CONCHRC_WIRE_MESSAGE(HeadPanCommandMsg, "baxter_core_msgs/HeadPanCommand")
+CONCHRC_WIRE_MESSAGE(AssemblyStateMsg, "baxter_core_msgs/AssemblyState")
 CONCHRC_WIRE_MESSAGE(TwistMsg, "geometry_msgs/Twist")
 CONCHRC_WIRE_MESSAGE(OdometryMsg, "nav_msgs/Odometry")
 CONCHRC_WIRE_MESSAGE(PoseStampedMsg, "geometry_msgs/PoseStamped")

@@ -145,6 +145,7 @@ class Server {
     baxter_states_ = node.Advertise<JointStateMsg>(b.joint_states, second);
     gripper_states_[0] = node.Advertise<EndEffectorStateMsg>(b.left_gripper_state, second);
     gripper_states_[1] = node.Advertise<EndEffectorStateMsg>(b.right_gripper_state, second);
+    assembly_state_ = node.Advertise<AssemblyStateMsg>(b.state, second);
     image_ = node.Advertise<ImageMsg>(b.head_camera, 2);
     youbot_states_ = node.Advertise<JointStateMsg>(config_.youbot.joint_states, second);
     odom_ = node.Advertise<OdometryMsg>(config_.youbot.odom, second);
@@ -193,6 +194,11 @@ class Server {
     baxter_states_.Publish(JointStates(*loop_.data(), baxter_state_, t));
     youbot_states_.Publish(JointStates(*loop_.data(), youbot_state_, t));
     stats_.joint_states_published += 2;
+    // Baxter's /robot/state: enabled and ready as /robot/set_super_enable last set it (the twin
+    // has no e-stop and no fault to report)
+    AssemblyStateMsg assembly;
+    assembly.enabled = assembly.ready = commands_.baxter_enabled();
+    assembly_state_.Publish(assembly);
     const mjData& d = *loop_.data();
     for (int side = 0; side < 2; ++side) {
       const ServoSet& g = commands_.gripper(side);
@@ -255,6 +261,7 @@ class Server {
   Publisher<ClockMsg> clock_;
   Publisher<JointStateMsg> baxter_states_, youbot_states_;
   std::array<Publisher<EndEffectorStateMsg>, 2> gripper_states_;
+  Publisher<AssemblyStateMsg> assembly_state_;
   Publisher<ImageMsg> image_;
   Publisher<OdometryMsg> odom_;
   Publisher<ImuMsg> imu_;

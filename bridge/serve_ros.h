@@ -6,7 +6,8 @@
 //            EndEffectorCommand (go {"position": 0..100}, grip, release, calibrate, stop), head
 //            HeadPanCommand, /robot/set_super_enable (Bool); youBot cmd_vel (Twist), brics_actuator
 //            arm velocities and positions and gripper positions (with the driver's unit strings);
-//   publishes Baxter /robot/joint_states and gripper EndEffectorState, the head camera Image
+//   publishes Baxter /robot/joint_states, /robot/state (AssemblyState: enabled as
+//            set_super_enable last set it) and gripper EndEffectorState, the head camera Image
 //            (rgb8, rendered only while someone subscribes), youBot joint_states and odom, a
 //            PoseStamped per motion-capture body (the twin's true poses) and the operator's watch
 //            as sensor_msgs/Imu (twin::ImuSampler);

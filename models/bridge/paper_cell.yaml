@@ -30,6 +30,8 @@ baxter:
   head_pan: /robot/head/command_head_pan                   # HeadPanCommand
   head_camera: /cameras/head_camera/image                  # sensor_msgs/Image
   enable: /robot/set_super_enable                          # std_msgs/Bool
+  state: /robot/state                                      # baxter_core_msgs/AssemblyState
+  enable_timeout: 5        # s wall: the bridge's enable must read back as enabled by then
   gripper_id: 65538        # the electric gripper
   camera: head_camera      # the twin camera published as the head camera
   camera_width: 800        # the vendor simulator's 800x800 at 30 Hz

@@ -33,6 +33,9 @@ TEST(BridgeConfigTest, ShippedFileIsThePapersCellWithTheRealTopics) {
   EXPECT_EQ(config.baxter.joint_states, "/robot/joint_states");
   EXPECT_EQ(config.baxter.head_camera, "/cameras/head_camera/image");
   EXPECT_EQ(config.baxter.gripper_id, 65538u);
+  EXPECT_EQ(config.baxter.enable, "/robot/set_super_enable");
+  EXPECT_EQ(config.baxter.state, "/robot/state");
+  EXPECT_DOUBLE_EQ(config.baxter.enable_timeout, DefaultBridgeConfig().baxter.enable_timeout);
   EXPECT_EQ(config.youbot.cmd_vel, "cmd_vel");
   EXPECT_EQ(config.youbot.arm_velocity_command, "arm_1/arm_controller/velocity_command");
   EXPECT_EQ(config.youbot.velocity_unit, "s^-1 rad");
@@ -101,6 +104,10 @@ TEST(BridgeConfigTest, ErrorsNameFileLineKeyAndWhatWasExpected) {
   EXPECT_EQ(ErrorOf("baxter: 3\n"), "bridge.yaml:1: baxter: expected a mapping");
   EXPECT_EQ(ErrorOf("baxter:\n  gripper_id: 4294967296\n"),
             "bridge.yaml:2: baxter.gripper_id: expected an unsigned 32-bit integer");
+  EXPECT_EQ(ErrorOf("baxter:\n  enable_timeout: 0\n"),
+            "bridge.yaml:2: baxter.enable_timeout: expected a number in (0, 600]");
+  EXPECT_EQ(ErrorOf("baxter:\n  state: robot/state/\n").substr(0, 56),
+            "bridge.yaml:2: baxter.state: expected a ROS topic name (");
   EXPECT_EQ(ErrorOf("baxter:\n  camera_width: 8\n"),
             "bridge.yaml:2: baxter.camera_width: expected an integer in [16, 4096]");
   EXPECT_EQ(ErrorOf("motion_capture:\n  bodies:\n    a/b: object_0\n"),

@@ -232,6 +232,32 @@ TEST(BridgeRunTest, TheBridgeDrivesServeRosThroughAOneObjectInspection) {
   int instructions = 0;
   Subscription instruction = node.Subscribe<StringMsg>("/conchrc/operator/instruction", 10,
                                                        [&](const StringMsg&) { ++instructions; });
+  // Baxter disabled first, as a real one boots (serve-ros starts enabled): the bridge must
+  // enable it before its first command and disable it after its last. Enable messages and
+  // serve-ros's /robot/state changes, each with the commands received by then.
+  std::vector<std::pair<bool, long long>> enables, enabled_states;
+  bool bridge_started = false;
+  Subscription enable_topic =
+      node.Subscribe<BoolMsg>("/robot/set_super_enable", 100, [&](const BoolMsg& m) {
+        if (bridge_started) enables.emplace_back(m.data, commands.messages);
+      });
+  Subscription state_topic =
+      node.Subscribe<AssemblyStateMsg>("/robot/state", 1000, [&](const AssemblyStateMsg& m) {
+        if (enabled_states.empty() || enabled_states.back().first != (m.enabled != 0)) {
+          enabled_states.emplace_back(m.enabled != 0, commands.messages);
+        }
+      });
+  {
+    Publisher<BoolMsg> disable = node.Advertise<BoolMsg>("/robot/set_super_enable", 1, true);
+    disable.Publish({false});
+    for (int i = 0; i < 3000 && !(!enabled_states.empty() && !enabled_states.back().first); ++i) {
+      node.SpinFor(0.01);
+    }
+  }
+  ASSERT_FALSE(enabled_states.empty()) << "no /robot/state from serve-ros";
+  ASSERT_FALSE(enabled_states.back().first) << "serve-ros did not disable Baxter";
+  enabled_states.erase(enabled_states.begin(), enabled_states.end() - 1);
+  bridge_started = true;
 
   const std::filesystem::path out = folder.path() / "run";
   std::vector<std::string> run = {CONCHRC_EXECUTABLE, "bridge", "--bridge",
@@ -270,6 +296,22 @@ TEST(BridgeRunTest, TheBridgeDrivesServeRosThroughAOneObjectInspection) {
   ASSERT_TRUE(loop.is_object());
   EXPECT_EQ(loop["watchdog_trips"], 0);
   EXPECT_GT(instructions, 0);  // the operator's part went through the display topic
+
+  // The bridge enabled Baxter before its first command (serve-ros read enabled by then) and
+  // disabled it after its last (serve-ros read disabled at the end): true first, then false.
+  ASSERT_GT(commands.messages, 0);
+  ASSERT_GE(enables.size(), 2u);
+  EXPECT_TRUE(enables.front().first);
+  EXPECT_EQ(enables.front().second, 0);
+  EXPECT_FALSE(enables.back().first);
+  EXPECT_EQ(enables.back().second, commands.messages);
+  EXPECT_EQ(std::count_if(enables.begin(), enables.end(), [](const auto& e) { return !e.first; }),
+            1);
+  ASSERT_EQ(enabled_states.size(), 3u);  // disabled, enabled by the bridge, disabled by it
+  EXPECT_TRUE(enabled_states[1].first);
+  EXPECT_EQ(enabled_states[1].second, 0);
+  EXPECT_FALSE(enabled_states[2].first);
+  EXPECT_EQ(enabled_states[2].second, commands.messages);
 
   // A view waits for an image stamped after it while the loop goes on commanding (the kView
   // step asks again each period, BridgeCamera::Ready), not inside the tick, where it held the
@@ -543,6 +585,53 @@ TEST_F(BridgeStopTest, ADryRunMirrorsAndPlansButSendsTheRobotsNothing) {
   EXPECT_EQ(loop["published"], 0);
   EXPECT_GT(loop["joint_states"].get<long long>(), 100);  // mirrored
   EXPECT_GT(loop["poses"].get<long long>(), 0);
+}
+
+// A Baxter that stays e-stopped (the test's states on a topic of its own): the bridge sends
+// enable, does not read enabled within enable_timeout, disables again, commands nothing, writes
+// no run folder and exits 4 naming the state it read.
+TEST_F(BridgeStopTest, ABaxterThatDoesNotEnableIsNeverCommanded) {
+  SetUpRos();
+  std::ofstream(bridge_file_, std::ios::app)
+      << "baxter:\n  state: /conchrc_test/robot/state\n"
+         "  enable: /conchrc_test/robot/set_super_enable\n  enable_timeout: 1\n";
+  CommandWatch commands;
+  commands.Watch(*node_);
+  std::vector<bool> enables;
+  Subscription enable_topic =
+      node_->Subscribe<BoolMsg>("/conchrc_test/robot/set_super_enable", 100,
+                                [&](const BoolMsg& m) { enables.push_back(m.data); });
+  Publisher<AssemblyStateMsg> state =
+      node_->Advertise<AssemblyStateMsg>("/conchrc_test/robot/state", 10);
+  AssemblyStateMsg stopped;
+  stopped.stopped = 1;
+  stopped.estop_button = 1;  // pressed
+  stopped.estop_source = 1;  // the user
+  bridge_.Start({CONCHRC_EXECUTABLE, "bridge", "--bridge", bridge_file_, "--set", "objects.count=1",
+                 "--out", (folder_.path() / "run").string()},
+                (folder_.path() / "bridge.log").string());
+  // a guard against a hang, not a timing requirement
+  for (int i = 0; i < 12000 && bridge_.running(); ++i) {
+    state.Publish(stopped);
+    node_->SpinFor(0.01);
+  }
+  const int status = bridge_.Stop(std::chrono::milliseconds(20000));
+  node_->SpinFor(0.3);
+  ASSERT_TRUE(WIFEXITED(status)) << "see " << folder_.path() / "bridge.log";
+  EXPECT_EQ(WEXITSTATUS(status), 4) << "see " << folder_.path() / "bridge.log";
+  std::ostringstream log_text;
+  log_text << std::ifstream(folder_.path() / "bridge.log").rdbuf();
+  const std::string log = log_text.str();
+  EXPECT_NE(log.find("Baxter did not enable within baxter.enable_timeout"), std::string::npos)
+      << log;
+  EXPECT_NE(log.find("stopped 1, error 0, estop_button 1, estop_source 1"), std::string::npos)
+      << log;
+  ASSERT_GE(enables.size(), 2u);
+  EXPECT_TRUE(enables.front());
+  EXPECT_FALSE(enables.back());
+  EXPECT_EQ(std::count(enables.begin(), enables.end(), false), 1);
+  EXPECT_EQ(commands.messages, 0);
+  EXPECT_FALSE(std::filesystem::exists(folder_.path() / "run"));
 }
 
 #else

@@ -1,6 +1,7 @@
 // The generated robot messages carry the MD5 sums the robots' drivers check on connection: the
 // headers gencpp generated at build time against genmsg's sums computed from the same .msg files
 // (bridge/msg_md5.py, also at build time), and both against the sums the real definitions have.
+#include <baxter_core_msgs/AssemblyState.h>
 #include <baxter_core_msgs/EndEffectorCommand.h>
 #include <baxter_core_msgs/EndEffectorState.h>
 #include <baxter_core_msgs/HeadPanCommand.h>
@@ -37,6 +38,8 @@ const std::map<std::string, std::string>& RobotSums() {
       {"baxter_core_msgs/EndEffectorCommand", "c003234e90416f2ca02ac7837c42cbb7"},
       {"baxter_core_msgs/EndEffectorState", "ade777f069d738595bc19e246b8ec7a0"},
       {"baxter_core_msgs/HeadPanCommand", "23b8a3f4b7ee9de7099d029e57660a8c"},
+      // baxter_common's generated code for AssemblyState (with `ready`) carries this sum
+      {"baxter_core_msgs/AssemblyState", "356d9dd237ce73b2667da9235f541933"},
       {"brics_actuator/Poison", "b16420a6fd4cc18f64b776ee10e98bb0"},
       {"brics_actuator/JointValue", "c8dad5a006889ad7de711a684999f0c6"},
       {"brics_actuator/JointPositions", "2b7638f5c85f5257bef140a00cd0eec3"},
@@ -62,6 +65,7 @@ TEST(MsgChecksumTest, GeneratedHeadersCarryGenmsgAndTheRobotsSums) {
   ExpectSums<baxter_core_msgs::EndEffectorCommand>(genmsg);
   ExpectSums<baxter_core_msgs::EndEffectorState>(genmsg);
   ExpectSums<baxter_core_msgs::HeadPanCommand>(genmsg);
+  ExpectSums<baxter_core_msgs::AssemblyState>(genmsg);
   ExpectSums<brics_actuator::Poison>(genmsg);
   ExpectSums<brics_actuator::JointValue>(genmsg);
   ExpectSums<brics_actuator::JointPositions>(genmsg);

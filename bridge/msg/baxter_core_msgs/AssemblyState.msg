@@ -1,0 +1,19 @@
+# Baxter's robot assembly state, published by the robot on /robot/state.
+# Fields and constants of baxter_common's baxter_core_msgs/AssemblyState (SDK 1.1 and later:
+# with `ready`); the enable tool (baxter_tools enable_robot.py) waits for `enabled` after sending
+# true on /robot/set_super_enable.
+bool ready
+bool enabled
+bool stopped
+bool error
+uint8 estop_button
+uint8 ESTOP_BUTTON_UNPRESSED=0
+uint8 ESTOP_BUTTON_PRESSED=1
+uint8 ESTOP_BUTTON_UNKNOWN=2
+uint8 ESTOP_BUTTON_RELEASED=3
+uint8 estop_source
+uint8 ESTOP_SOURCE_NONE=0
+uint8 ESTOP_SOURCE_USER=1
+uint8 ESTOP_SOURCE_UNKNOWN=2
+uint8 ESTOP_SOURCE_FAULT=3
+uint8 ESTOP_SOURCE_BRAIN=4
